@@ -1,0 +1,142 @@
+// omninav: the command-line tool. It parses arguments, builds options, calls the library
+// and maps exceptions to exit codes (README, "Exit codes"); nothing else.
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "omninav/core/errors.h"
+#include "omninav/io/config_io.h"
+#include "omninav/io/log_summary.h"
+#include "omninav/io/record_source.h"
+#include "omninav/io/sensor_config_io.h"
+#include "omninav/sim/simulate.h"
+#include "omninav/sim/world_io.h"
+#include "omninav/viz/map_picture.h"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInternal = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitUsage = 64;
+constexpr int kExitInterrupted = 130;
+
+std::atomic<bool> g_stop{false};
+extern "C" void OnSignal(int) { g_stop = true; }
+
+void ThrowIfStopped() {
+  if (g_stop) throw omninav::Interrupted();
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw omninav::IoError(path, "cannot open for reading");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int RunSimulate(const std::string& world_path, const std::string& out, uint64_t seed,
+                bool seed_given, const std::string& config_path, const std::string& sensors_path,
+                bool no_noise, bool force, bool quiet) {
+  omninav::Config config;
+  if (!config_path.empty()) config = omninav::io::LoadConfig(config_path);
+  omninav::SimulatorOptions options = config.simulator;
+  if (seed_given) options.seed = seed;
+  if (no_noise) options.noise = false;
+  omninav::SensorConfig sensors;
+  if (!sensors_path.empty()) sensors = omninav::io::LoadSensorConfig(sensors_path);
+  const std::string world_text = ReadText(world_path);
+  omninav::sim::World world = omninav::sim::ParseWorld(world_text, world_path);
+  if (world.name.empty()) world.name = world_path;
+
+  const auto result = omninav::sim::SimulateLog(
+      world, sensors, options, out, force, world_text, [quiet](double t) {
+        ThrowIfStopped();
+        if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\rsimulated %.0f s", t);
+      });
+  if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+  omninav::viz::WriteLogPreview(out, (std::filesystem::path(out) / "truth" / "preview.png").string());
+  std::printf(
+      "wrote %s: %.1f s, %.2f m travelled; %ld ODOM, %ld LASER, %ld STEREO, %ld TRUTH records; "
+      "stereo matched %.1f%% of pixels; odometry drifted %.3f m and %.2f deg\n",
+      out.c_str(), result.duration_s, result.path_length_m, result.odom_records,
+      result.laser_records, result.stereo_records, result.truth_records,
+      100.0 * result.stereo_match_share, result.odometry_error_m,
+      result.odometry_heading_error_rad * 180.0 / M_PI);
+  return kExitOk;
+}
+
+int RunInfo(const std::string& log, bool skip_bad) {
+  omninav::io::ReadOptions options;
+  options.skip_bad = skip_bad;
+  auto source = omninav::io::OpenLog(log, options);
+  const auto summary = omninav::io::SummarizeLog(*source);
+  std::fputs(omninav::io::FormatLogSummary(summary).c_str(), stdout);
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"omninav: 3D-aware navigation maps from omnidirectional stereo and a 2D laser"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "omninav 0.1.0");
+
+  std::string world_path, out, config_path, sensors_path;
+  uint64_t seed = 1;
+  bool no_noise = false, force = false, quiet = false;
+  CLI::App* simulate = app.add_subcommand("simulate", "Record a simulated log v1 from a world");
+  simulate->add_option("world", world_path, "World YAML (docs/formats.md)")->required();
+  simulate->add_option("-o,--output", out, "Log directory to create")->required();
+  CLI::Option* seed_opt = simulate->add_option("--seed", seed, "Random seed (default 1)");
+  simulate->add_option("--config", config_path, "Configuration YAML (simulator section)");
+  simulate->add_option("--sensors", sensors_path, "sensors.yaml to simulate (default: built in)");
+  simulate->add_flag("--no-noise", no_noise, "Exact sensors and odometry");
+  simulate->add_flag("--force", force, "Replace the output directory if it exists");
+  simulate->add_flag("-q,--quiet", quiet, "No progress on stderr");
+
+  std::string log;
+  bool skip_bad = false;
+  CLI::App* info = app.add_subcommand("info", "Print what a log holds");
+  info->add_option("log", log, "Log v1 directory or Carmen log")->required();
+  info->add_flag("--skip-bad", skip_bad, "Skip bad records (counted) instead of stopping");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitUsage;
+  }
+
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  try {
+    if (*simulate) {
+      return RunSimulate(world_path, out, seed, seed_opt->count() > 0, config_path, sensors_path,
+                         no_noise, force, quiet);
+    }
+    if (*info) return RunInfo(log, skip_bad);
+  } catch (const omninav::Interrupted&) {
+    std::fprintf(stderr, "\nomninav: interrupted; nothing was written\n");
+    return kExitInterrupted;
+  } catch (const omninav::InputError& e) {
+    std::fprintf(stderr, "omninav: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const omninav::IoError& e) {
+    std::fprintf(stderr, "omninav: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "omninav: internal error: %s\n", e.what());
+    return kExitInternal;
+  }
+  return kExitUsage;
+}

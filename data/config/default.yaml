@@ -1,0 +1,48 @@
+# omninav's defaults, spelled out. Every key is optional in a config file; an unknown key
+# is an error. Section numbers refer to the paper (Miura et al.) that omninav implements.
+mapping:
+  grid:
+    resolution_m: 0.05        # Sec. V: 5 cm cells
+    window_cells: 200         # Sec. V: 200 x 200 cells centred on the robot
+  prior: 0.5                  # P(E) before any observation
+  obstacle_threshold: 0.7     # Sec. II-B.2: obstacle if P > 0.7
+  free_threshold: 0.2         # Sec. II-B.2: free space if P < 0.2
+  clamp_min: 0.02             # probabilities stay within [clamp_min, clamp_max]
+  clamp_max: 0.98
+  stereo:                     # observation model for eqs. (1), (2)
+    p_detect_given_occupied: 0.7    # P(O|E)
+    p_detect_given_free: 0.3        # P(O|not E)
+    observation_threshold: 5        # Sec. II-B.2: stereo threshold
+  lrf:
+    p_detect_given_occupied: 0.9
+    p_detect_given_free: 0.1
+    observation_threshold: 1        # Sec. II-B.2: LRF threshold
+  stereo_range_k: 2.0         # occupied interval from d -/+ k * disparity_sigma
+  lrf_range_halfwidth_m: 0.05 # occupied interval R -/+ this (constant, footnote 1)
+  floor_margin_m: 0.05        # stereo points below this height are floor
+  floor_free_evidence: true   # beyond the paper: free floor seen beyond obstacles
+  no_return_range_m: 5.0      # directions without a measurement count up to this range
+  visibility: ray             # Sec. III: off (previous method), ray (eq. 3), cell
+  visibility_sigma_factor: 2.0  # the 2.0 of eq. (3)
+simulator:
+  noise: true
+  seed: 1
+  speed_mps: 0.4              # cruise speed while recording a log
+  max_turn_rate_rps: 0.8
+  lookahead_m: 0.6            # pure-pursuit lookahead
+  goal_tolerance_m: 0.1
+  step_s: 0.01                # integration step of the motion
+  max_duration_s: 900.0
+  lrf_rate_hz: 10.0
+  lrf_time_offset_s: 0.0
+  lrf_dropout: 0.002          # share of beams without a return
+  stereo_rate_hz: 10.0        # Sec. II-A: a disparity image about every 0.1 s
+  stereo_time_offset_s: 0.05  # stereo is not synchronous with the LRF
+  stereo_dropout: 0.10        # share of textured pixels the matcher misses
+  stereo_outlier: 0.003       # share of pixels with a random disparity
+  odom_rate_hz: 50.0
+  odom_scale_error: 0.01              # systematic: wheels 1% too large
+  odom_heading_drift_rad_per_m: 0.004 # systematic heading drift
+  odom_trans_sigma_per_sqrt_m: 0.01
+  odom_rot_sigma_per_sqrt_rad: 0.02
+  odom_rot_sigma_per_sqrt_m: 0.005

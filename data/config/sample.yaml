@@ -1,0 +1,5 @@
+# The settings that recorded data/sample/ (see data/sample/README.md): the defaults, with
+# stereo at 3 Hz so that the bundled log stays a few MB.
+simulator:
+  seed: 7
+  stereo_rate_hz: 3.0

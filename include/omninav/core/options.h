@@ -1,0 +1,74 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace omninav {
+
+// Every tunable of omninav, as plain data with the defaults the paper gives (section
+// numbers refer to ../shared/reference/paper.txt). data/config/default.yaml spells the
+// same values out; a YAML file may set any subset, and an unknown key is an error.
+
+struct GridOptions {
+  double resolution_m = 0.05;  // Sec. V: 5 cm cells
+  int window_cells = 200;      // Sec. V: 200 x 200 robot-centred window
+};
+
+// Observation model of one sensor for Bayes' rule, eqs. (1) and (2).
+struct SensorModelOptions {
+  double p_detect_given_occupied = 0.7;  // P(O|E)
+  double p_detect_given_free = 0.3;      // P(O|not E)
+  int observation_threshold = 5;         // Sec. II-B.2: "undecided with observation" above it
+};
+
+enum class VisibilityMode { kOff, kRay, kCell };
+
+struct MappingOptions {
+  GridOptions grid;
+  double prior = 0.5;               // P(E) before any observation
+  double obstacle_threshold = 0.7;  // Sec. II-B.2: obstacle if P > 0.7
+  double free_threshold = 0.2;      // Sec. II-B.2: free space if P < 0.2
+  double clamp_min = 0.02;          // probabilities are kept within [clamp_min, clamp_max]
+  double clamp_max = 0.98;          // so that a cell can still change its mind
+  SensorModelOptions stereo{0.7, 0.3, 5};
+  SensorModelOptions lrf{0.9, 0.1, 1};
+  double stereo_range_k = 2.0;         // occupied interval from d -/+ k * disparity_sigma
+  double lrf_range_halfwidth_m = 0.05;  // occupied interval R -/+ this (constant, footnote 1)
+  double floor_margin_m = 0.05;        // stereo points below this height are floor
+  bool floor_free_evidence = true;     // beyond the paper: free floor seen past obstacles
+  double no_return_range_m = 5.0;      // directions without a measurement count up to here
+  VisibilityMode visibility = VisibilityMode::kRay;  // Sec. III, eq. (3)
+  double visibility_sigma_factor = 2.0;              // the 2.0 of eq. (3)
+};
+
+// The simulator's sensor rates and noise, beyond the geometry in sensors.yaml.
+struct SimulatorOptions {
+  bool noise = true;  // false: exact ranges and disparities, no dropouts, exact odometry
+  uint64_t seed = 1;
+  double speed_mps = 0.4;          // cruise speed of the unicycle
+  double max_turn_rate_rps = 0.8;  // angular speed limit
+  double lookahead_m = 0.6;        // pure-pursuit lookahead
+  double goal_tolerance_m = 0.1;   // the last waypoint counts as reached within this
+  double step_s = 0.01;            // integration step of the motion
+  double max_duration_s = 900.0;   // a path that takes longer is an error
+  double lrf_rate_hz = 10.0;
+  double lrf_time_offset_s = 0.0;
+  double lrf_dropout = 0.002;      // share of beams with no return
+  double stereo_rate_hz = 10.0;
+  double stereo_time_offset_s = 0.05;  // not synchronous with the LRF
+  double stereo_dropout = 0.10;        // share of textured pixels the matcher misses
+  double stereo_outlier = 0.003;       // share of pixels with a random disparity
+  double odom_rate_hz = 50.0;
+  double odom_scale_error = 0.01;             // systematic: wheels 1% too large
+  double odom_heading_drift_rad_per_m = 0.004; // systematic heading drift per metre driven
+  double odom_trans_sigma_per_sqrt_m = 0.01;   // random walk on the distance
+  double odom_rot_sigma_per_sqrt_rad = 0.02;   // random walk on the heading, per turned radian
+  double odom_rot_sigma_per_sqrt_m = 0.005;    // random walk on the heading, per metre driven
+};
+
+struct Config {
+  MappingOptions mapping;
+  SimulatorOptions simulator;
+};
+
+}  // namespace omninav

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "omninav/core/records.h"
+#include "omninav/core/sensor_config.h"
+
+namespace omninav::io {
+
+struct ReadOptions {
+  // false: the first bad record throws InputError (file, line, what is wrong).
+  // true: a bad record is skipped, counted and kept in skipped() (the first 100).
+  bool skip_bad = false;
+  // Load and check each STEREO record's PNG (a missing or wrong PNG is then a bad record).
+  bool load_images = true;
+  // Carmen logs only: the LRF's bearings, when the default convention does not fit
+  // (FLASER n: 180 degrees starting at -90 degrees).
+  std::optional<double> carmen_angle_min_rad;
+  std::optional<double> carmen_angle_increment_rad;
+  std::optional<double> carmen_range_max_m;
+};
+
+struct SkippedRecord {
+  int line = 0;
+  std::string reason;
+};
+
+// A stream of sensor records in time order, read with constant memory in the log's
+// length. Implemented by the log v1 reader and the Carmen reader.
+class RecordSource {
+ public:
+  virtual ~RecordSource() = default;
+
+  // What the log says about its sensors (for Carmen logs: derived from the first scan).
+  virtual const SensorConfig& sensors() const = 0;
+  // The next record, or std::nullopt at the end of the log.
+  virtual std::optional<Record> Next() = 0;
+  // "log v1" or "carmen".
+  virtual std::string format() const = 0;
+  // The path that was opened.
+  virtual const std::string& path() const = 0;
+
+  int skipped_count() const { return skipped_count_; }
+  const std::vector<SkippedRecord>& skipped() const { return skipped_; }
+
+ protected:
+  void NoteSkipped(int line, const std::string& reason);
+
+ private:
+  int skipped_count_ = 0;
+  std::vector<SkippedRecord> skipped_;
+};
+
+// Opens a log v1 directory or a Carmen log file (.log, .clf, optionally .gz), by what
+// `path` is. Throws IoError when it cannot be opened and InputError when it is neither.
+std::unique_ptr<RecordSource> OpenLog(const std::string& path, const ReadOptions& options = {});
+
+}  // namespace omninav::io

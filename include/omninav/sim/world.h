@@ -1,0 +1,44 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "omninav/core/pose2.h"
+
+namespace omninav::sim {
+
+// A vertical prism standing in the world: a box (rectangle footprint, rotated by yaw) or a
+// cylinder, occupying heights [z_min, z_max]. Textureless surfaces give no stereo match.
+struct WorldObject {
+  enum class Type { kBox, kCylinder };
+  Type type = Type::kBox;
+  Eigen::Vector2d center{0.0, 0.0};  // m, world frame
+  Eigen::Vector2d size{1.0, 1.0};    // m, box only: extent along its own x and y
+  double radius_m = 0.5;             // cylinder only
+  double yaw_rad = 0.0;              // box only
+  double z_min_m = 0.0;
+  double z_max_m = 1.0;
+  bool textured = true;
+  int source_line = 0;  // line of the world file, for messages
+};
+
+// A simulated environment (world YAML, docs/formats.md). The floor z = 0 is implicit and
+// textured.
+struct World {
+  std::string name;
+  std::vector<WorldObject> objects;
+  Pose2 start;                           // world_T_robot at t = 0
+  std::optional<Eigen::Vector2d> goal;   // for navigation
+  std::vector<Eigen::Vector2d> path;     // waypoints followed when recording a log
+
+  // Axis-aligned bounds of every footprint, the start, the path and the goal.
+  void Bounds(Eigen::Vector2d* min_xy, Eigen::Vector2d* max_xy) const;
+};
+
+// The corners of a box footprint, counter-clockwise.
+std::vector<Eigen::Vector2d> BoxCorners(const WorldObject& box);
+
+}  // namespace omninav::sim

@@ -1,0 +1,21 @@
+omninav_add_library(core
+  SOURCES core/pose2.cc core/errors.cc core/trajectory.cc
+  PUBLIC_DEPS Eigen3::Eigen)
+
+omninav_add_library(io
+  SOURCES io/yaml_reader.cc io/line_reader.cc io/tokenize.cc io/config_io.cc io/sensor_config_io.cc io/disparity_png.cc
+          io/log_reader.cc io/log_writer.cc io/carmen_reader.cc io/record_source.cc
+          io/atomic_output.cc io/map_server.cc io/log_summary.cc
+  PUBLIC_DEPS omninav::core
+  PRIVATE_DEPS yaml-cpp opencv_core opencv_imgcodecs ZLIB::ZLIB)
+
+omninav_add_library(stereo
+  SOURCES stereo/omni_stereo_model.cc
+  PUBLIC_DEPS omninav::core)
+
+omninav_add_library(sim
+  SOURCES sim/world.cc sim/world_io.cc sim/ray_caster.cc sim/lrf_simulator.cc
+          sim/stereo_simulator.cc sim/odometry_simulator.cc sim/path_follower.cc
+          sim/truth_map.cc sim/simulate.cc
+  PUBLIC_DEPS omninav::core omninav::io omninav::stereo
+  PRIVATE_DEPS yaml-cpp)

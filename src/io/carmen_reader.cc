@@ -1,0 +1,184 @@
+#include "omninav/io/carmen_reader.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "line_reader.h"
+#include "omninav/core/errors.h"
+#include "tokenize.h"
+
+namespace omninav::io {
+namespace {
+
+struct BadRecord {
+  std::string what;
+};
+
+double Number(std::string_view field, const char* name, bool finite = true) {
+  double v = 0.0;
+  if (!ParseDouble(field, &v) || (finite && !std::isfinite(v))) {
+    throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not a finite number"};
+  }
+  return v;
+}
+
+size_t Count(std::string_view field, const char* name) {
+  long n = 0;
+  if (!ParseCount(field, &n) || n > 100000) {
+    throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not a valid count"};
+  }
+  return static_cast<size_t>(n);
+}
+
+void NeedFields(const std::vector<std::string_view>& f, size_t n, const char* type) {
+  if (f.size() < n) {
+    throw BadRecord{std::string("truncated ") + type + " record: " + std::to_string(f.size()) +
+                    " fields, expected " + std::to_string(n)};
+  }
+}
+
+}  // namespace
+
+CarmenReader::CarmenReader(const std::string& path, const ReadOptions& options)
+    : path_(path), options_(options) {
+  sensors_.has_stereo = false;
+  sensors_.lrf.mount = Mount{0.0, 0.0, 0.35, 0.0};
+  sensors_.lrf.range_max_m = options_.carmen_range_max_m.value_or(50.0);
+  lines_ = std::make_unique<LineReader>(path);
+  while (!lrf_known_ && ReadRecordLine()) {
+  }
+  if (!lrf_known_) throw InputError(path_, "no FLASER or ROBOTLASER1 record: not a Carmen LRF log");
+}
+
+CarmenReader::~CarmenReader() = default;
+
+std::optional<Record> CarmenReader::Next() {
+  while (pending_.empty()) {
+    if (!ReadRecordLine()) return std::nullopt;
+  }
+  Record r = std::move(pending_.front());
+  pending_.pop_front();
+  return r;
+}
+
+bool CarmenReader::ReadRecordLine() {
+  std::string line;
+  bool too_long = false;
+  if (!lines_->ReadLine(&line, &too_long)) return false;
+  try {
+    if (too_long) throw BadRecord{"line longer than 1 MiB"};
+    ParseLine(line);
+  } catch (const BadRecord& bad) {
+    if (!options_.skip_bad) throw InputError(path_, lines_->line_number(), bad.what);
+    NoteSkipped(lines_->line_number(), bad.what);
+  }
+  return true;
+}
+
+void CarmenReader::AddScan(double t, std::vector<double> ranges, const Pose2& reference) {
+  if (static_cast<int>(ranges.size()) != sensors_.lrf.beams) {
+    throw BadRecord{"wrong beam count " + std::to_string(ranges.size()) +
+                    ": the first scan had " + std::to_string(sensors_.lrf.beams)};
+  }
+  if (t < last_time_s_) {
+    std::ostringstream msg;
+    msg.precision(10);
+    msg << "time " << t << " goes backwards (the previous record is at " << last_time_s_ << ")";
+    throw BadRecord{msg.str()};
+  }
+  last_time_s_ = t;
+  pending_.push_back(TruthRecord{t, reference});
+  pending_.push_back(LaserRecord{t, std::move(ranges)});
+}
+
+void CarmenReader::ParseLine(const std::string& line) {
+  const std::vector<std::string_view> f = SplitFields(line);
+  if (f.empty()) return;
+  const std::string_view type = f[0];
+  if (type == "PARAM") {
+    if (f.size() < 3 || lrf_known_) return;
+    double v = 0.0;
+    if (f[1] == "robot_frontlaser_offset" && ParseDouble(f[2], &v)) sensors_.lrf.mount.x = v;
+    if (f[1] == "robot_front_laser_max" && ParseDouble(f[2], &v) && v > 0.0 &&
+        !options_.carmen_range_max_m) {
+      // Readings at the maximum are "no return"; stay just below it.
+      sensors_.lrf.range_max_m = v - 0.01;
+    }
+    return;
+  }
+  if (type == "ODOM") {
+    NeedFields(f, 8, "ODOM");
+    const double t = Number(f[7], "time");
+    const Pose2 pose{Number(f[1], "x"), Number(f[2], "y"), Number(f[3], "theta")};
+    if (t == 0.0 && last_time_s_ > 0.0) {
+      NoteSkipped(lines_->line_number(), "ODOM with time 0 (a corrected log's pose copy)");
+      return;
+    }
+    if (t < last_time_s_) {
+      std::ostringstream msg;
+      msg.precision(10);
+      msg << "time " << t << " goes backwards (the previous record is at " << last_time_s_
+          << ")";
+      throw BadRecord{msg.str()};
+    }
+    last_time_s_ = t;
+    pending_.push_back(OdomRecord{t, pose});
+    return;
+  }
+  if (type == "FLASER") {
+    NeedFields(f, 2, "FLASER");
+    const size_t n = Count(f[1], "beam count");
+    NeedFields(f, n + 9, "FLASER");
+    std::vector<double> ranges(n);
+    for (size_t i = 0; i < n; ++i) ranges[i] = Number(f[2 + i], "range", false);
+    const Pose2 reference{Number(f[2 + n], "x"), Number(f[3 + n], "y"),
+                          Number(f[4 + n], "theta")};
+    const double t = Number(f[8 + n], "time");
+    if (!lrf_known_) {
+      sensors_.lrf.beams = static_cast<int>(n);
+      const double inc = (n == 180 || n == 181) ? M_PI / 180.0 : M_PI / static_cast<double>(n);
+      sensors_.lrf.angle_min_rad = options_.carmen_angle_min_rad.value_or(-M_PI / 2.0);
+      sensors_.lrf.angle_increment_rad = options_.carmen_angle_increment_rad.value_or(inc);
+      lrf_known_ = true;
+    }
+    AddScan(t, std::move(ranges), reference);
+    return;
+  }
+  if (type == "ROBOTLASER1") {
+    // ROBOTLASER1 type start_angle fov resolution max_range accuracy remission_mode n r_1..r_n
+    //   m rem_1..rem_m laser_x laser_y laser_theta robot_x robot_y robot_theta tv rv
+    //   forward_safety side_safety turn_axis t host logger_t
+    NeedFields(f, 9, "ROBOTLASER1");
+    const size_t n = Count(f[8], "beam count");
+    NeedFields(f, 10 + n, "ROBOTLASER1");
+    std::vector<double> ranges(n);
+    for (size_t i = 0; i < n; ++i) ranges[i] = Number(f[9 + i], "range", false);
+    const size_t m = Count(f[9 + n], "remission count");
+    const size_t base = 10 + n + m;
+    NeedFields(f, base + 13, "ROBOTLASER1");
+    const Pose2 reference{Number(f[base + 3], "robot x"), Number(f[base + 4], "robot y"),
+                          Number(f[base + 5], "robot theta")};
+    const double t = Number(f[base + 11], "time");
+    if (!lrf_known_) {
+      sensors_.lrf.beams = static_cast<int>(n);
+      sensors_.lrf.angle_min_rad =
+          options_.carmen_angle_min_rad.value_or(Number(f[2], "start angle"));
+      sensors_.lrf.angle_increment_rad =
+          options_.carmen_angle_increment_rad.value_or(Number(f[4], "angular resolution"));
+      if (!options_.carmen_range_max_m) sensors_.lrf.range_max_m = Number(f[5], "max range");
+      // The laser's pose relative to the robot, from the first record.
+      const Pose2 world_T_laser{Number(f[base], "laser x"), Number(f[base + 1], "laser y"),
+                                Number(f[base + 2], "laser theta")};
+      const Pose2 robot_T_laser = reference.inverse() * world_T_laser;
+      sensors_.lrf.mount.x = robot_T_laser.x;
+      sensors_.lrf.mount.y = robot_T_laser.y;
+      sensors_.lrf.mount.yaw = robot_T_laser.theta;
+      lrf_known_ = true;
+    }
+    AddScan(t, std::move(ranges), reference);
+    return;
+  }
+  // PARAM-like and other messages (NEFF, SYNC, TRUEPOS, RLASER, ...) are not used.
+}
+
+}  // namespace omninav::io

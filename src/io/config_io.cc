@@ -1,0 +1,197 @@
+#include "omninav/io/config_io.h"
+
+#include <sstream>
+
+#include "yaml_reader.h"
+
+namespace omninav::io {
+namespace {
+
+void ReadModel(YamlMap map, SensorModelOptions* m) {
+  map.Get("p_detect_given_occupied", &m->p_detect_given_occupied);
+  map.Get("p_detect_given_free", &m->p_detect_given_free);
+  map.Get("observation_threshold", &m->observation_threshold);
+  map.CheckRange("p_detect_given_occupied", m->p_detect_given_occupied, 0.5, 1.0);
+  map.CheckRange("p_detect_given_free", m->p_detect_given_free, 0.0, 0.5);
+  map.CheckRange("observation_threshold", m->observation_threshold, 0, 1e6);
+  map.Finish();
+}
+
+void ReadMapping(YamlMap map, MappingOptions* m) {
+  {
+    YamlMap grid = map.Child("grid");
+    grid.Get("resolution_m", &m->grid.resolution_m);
+    grid.Get("window_cells", &m->grid.window_cells);
+    grid.CheckRange("resolution_m", m->grid.resolution_m, 0.005, 1.0);
+    grid.CheckRange("window_cells", m->grid.window_cells, 10, 10000);
+    grid.Finish();
+  }
+  map.Get("prior", &m->prior);
+  map.Get("obstacle_threshold", &m->obstacle_threshold);
+  map.Get("free_threshold", &m->free_threshold);
+  map.Get("clamp_min", &m->clamp_min);
+  map.Get("clamp_max", &m->clamp_max);
+  ReadModel(map.Child("stereo"), &m->stereo);
+  ReadModel(map.Child("lrf"), &m->lrf);
+  map.Get("stereo_range_k", &m->stereo_range_k);
+  map.Get("lrf_range_halfwidth_m", &m->lrf_range_halfwidth_m);
+  map.Get("floor_margin_m", &m->floor_margin_m);
+  map.Get("floor_free_evidence", &m->floor_free_evidence);
+  map.Get("no_return_range_m", &m->no_return_range_m);
+  std::string visibility = VisibilityModeName(m->visibility);
+  map.Get("visibility", &visibility);
+  m->visibility = ParseVisibilityMode(visibility, map.file());
+  map.Get("visibility_sigma_factor", &m->visibility_sigma_factor);
+
+  map.CheckRange("prior", m->prior, 0.01, 0.99);
+  map.CheckRange("free_threshold", m->free_threshold, 0.0, m->prior);
+  map.CheckRange("obstacle_threshold", m->obstacle_threshold, m->prior, 1.0);
+  map.CheckRange("clamp_min", m->clamp_min, 1e-6, m->free_threshold);
+  map.CheckRange("clamp_max", m->clamp_max, m->obstacle_threshold, 1.0 - 1e-6);
+  map.CheckRange("stereo_range_k", m->stereo_range_k, 0.0, 10.0);
+  map.CheckRange("lrf_range_halfwidth_m", m->lrf_range_halfwidth_m, 0.0, 1.0);
+  map.CheckRange("floor_margin_m", m->floor_margin_m, 0.0, 0.5);
+  map.CheckRange("no_return_range_m", m->no_return_range_m, 0.0, 100.0);
+  map.CheckRange("visibility_sigma_factor", m->visibility_sigma_factor, 0.0, 10.0);
+  map.Finish();
+}
+
+void ReadSimulator(YamlMap map, SimulatorOptions* s) {
+  map.Get("noise", &s->noise);
+  map.Get("seed", &s->seed);
+  map.Get("speed_mps", &s->speed_mps);
+  map.Get("max_turn_rate_rps", &s->max_turn_rate_rps);
+  map.Get("lookahead_m", &s->lookahead_m);
+  map.Get("goal_tolerance_m", &s->goal_tolerance_m);
+  map.Get("step_s", &s->step_s);
+  map.Get("max_duration_s", &s->max_duration_s);
+  map.Get("lrf_rate_hz", &s->lrf_rate_hz);
+  map.Get("lrf_time_offset_s", &s->lrf_time_offset_s);
+  map.Get("lrf_dropout", &s->lrf_dropout);
+  map.Get("stereo_rate_hz", &s->stereo_rate_hz);
+  map.Get("stereo_time_offset_s", &s->stereo_time_offset_s);
+  map.Get("stereo_dropout", &s->stereo_dropout);
+  map.Get("stereo_outlier", &s->stereo_outlier);
+  map.Get("odom_rate_hz", &s->odom_rate_hz);
+  map.Get("odom_scale_error", &s->odom_scale_error);
+  map.Get("odom_heading_drift_rad_per_m", &s->odom_heading_drift_rad_per_m);
+  map.Get("odom_trans_sigma_per_sqrt_m", &s->odom_trans_sigma_per_sqrt_m);
+  map.Get("odom_rot_sigma_per_sqrt_rad", &s->odom_rot_sigma_per_sqrt_rad);
+  map.Get("odom_rot_sigma_per_sqrt_m", &s->odom_rot_sigma_per_sqrt_m);
+
+  map.CheckRange("speed_mps", s->speed_mps, 0.01, 5.0);
+  map.CheckRange("max_turn_rate_rps", s->max_turn_rate_rps, 0.01, 10.0);
+  map.CheckRange("lookahead_m", s->lookahead_m, 0.05, 10.0);
+  map.CheckRange("goal_tolerance_m", s->goal_tolerance_m, 0.01, 1.0);
+  map.CheckRange("step_s", s->step_s, 1e-4, 0.1);
+  map.CheckRange("max_duration_s", s->max_duration_s, 1.0, 1e6);
+  map.CheckRange("lrf_rate_hz", s->lrf_rate_hz, 0.1, 1000.0);
+  map.CheckRange("stereo_rate_hz", s->stereo_rate_hz, 0.1, 1000.0);
+  map.CheckRange("odom_rate_hz", s->odom_rate_hz, 0.1, 1000.0);
+  map.CheckRange("lrf_time_offset_s", s->lrf_time_offset_s, 0.0, 10.0);
+  map.CheckRange("stereo_time_offset_s", s->stereo_time_offset_s, 0.0, 10.0);
+  map.CheckRange("lrf_dropout", s->lrf_dropout, 0.0, 1.0);
+  map.CheckRange("stereo_dropout", s->stereo_dropout, 0.0, 1.0);
+  map.CheckRange("stereo_outlier", s->stereo_outlier, 0.0, 1.0);
+  map.CheckRange("odom_scale_error", s->odom_scale_error, -0.5, 0.5);
+  map.CheckRange("odom_heading_drift_rad_per_m", s->odom_heading_drift_rad_per_m, -1.0, 1.0);
+  map.CheckRange("odom_trans_sigma_per_sqrt_m", s->odom_trans_sigma_per_sqrt_m, 0.0, 1.0);
+  map.CheckRange("odom_rot_sigma_per_sqrt_rad", s->odom_rot_sigma_per_sqrt_rad, 0.0, 1.0);
+  map.CheckRange("odom_rot_sigma_per_sqrt_m", s->odom_rot_sigma_per_sqrt_m, 0.0, 1.0);
+  map.Finish();
+}
+
+void WriteModel(std::ostream& out, const char* name, const SensorModelOptions& m) {
+  out << "  " << name << ":\n"
+      << "    p_detect_given_occupied: " << m.p_detect_given_occupied << "\n"
+      << "    p_detect_given_free: " << m.p_detect_given_free << "\n"
+      << "    observation_threshold: " << m.observation_threshold << "\n";
+}
+
+}  // namespace
+
+const char* VisibilityModeName(VisibilityMode mode) {
+  switch (mode) {
+    case VisibilityMode::kOff:
+      return "off";
+    case VisibilityMode::kRay:
+      return "ray";
+    case VisibilityMode::kCell:
+      return "cell";
+  }
+  return "?";
+}
+
+VisibilityMode ParseVisibilityMode(const std::string& name, const std::string& file) {
+  if (name == "off") return VisibilityMode::kOff;
+  if (name == "ray") return VisibilityMode::kRay;
+  if (name == "cell") return VisibilityMode::kCell;
+  throw InputError(file, "visibility mode '" + name + "' is not one of off, ray, cell");
+}
+
+namespace {
+Config ReadConfig(const YAML::Node& root, const std::string& file) {
+  Config config;
+  YamlMap top(root, file);
+  ReadMapping(top.Child("mapping"), &config.mapping);
+  ReadSimulator(top.Child("simulator"), &config.simulator);
+  top.Finish();
+  return config;
+}
+}  // namespace
+
+Config ParseConfig(const std::string& yaml_text, const std::string& file_name) {
+  return ReadConfig(ParseYaml(yaml_text, file_name), file_name);
+}
+
+Config LoadConfig(const std::string& path) { return ReadConfig(LoadYamlFile(path), path); }
+
+std::string ConfigToYaml(const Config& c) {
+  std::ostringstream out;
+  out.precision(10);
+  const MappingOptions& m = c.mapping;
+  out << "mapping:\n"
+      << "  grid:\n"
+      << "    resolution_m: " << m.grid.resolution_m << "\n"
+      << "    window_cells: " << m.grid.window_cells << "\n"
+      << "  prior: " << m.prior << "\n"
+      << "  obstacle_threshold: " << m.obstacle_threshold << "\n"
+      << "  free_threshold: " << m.free_threshold << "\n"
+      << "  clamp_min: " << m.clamp_min << "\n"
+      << "  clamp_max: " << m.clamp_max << "\n";
+  WriteModel(out, "stereo", m.stereo);
+  WriteModel(out, "lrf", m.lrf);
+  out << "  stereo_range_k: " << m.stereo_range_k << "\n"
+      << "  lrf_range_halfwidth_m: " << m.lrf_range_halfwidth_m << "\n"
+      << "  floor_margin_m: " << m.floor_margin_m << "\n"
+      << "  floor_free_evidence: " << (m.floor_free_evidence ? "true" : "false") << "\n"
+      << "  no_return_range_m: " << m.no_return_range_m << "\n"
+      << "  visibility: " << VisibilityModeName(m.visibility) << "\n"
+      << "  visibility_sigma_factor: " << m.visibility_sigma_factor << "\n";
+  const SimulatorOptions& s = c.simulator;
+  out << "simulator:\n"
+      << "  noise: " << (s.noise ? "true" : "false") << "\n"
+      << "  seed: " << s.seed << "\n"
+      << "  speed_mps: " << s.speed_mps << "\n"
+      << "  max_turn_rate_rps: " << s.max_turn_rate_rps << "\n"
+      << "  lookahead_m: " << s.lookahead_m << "\n"
+      << "  goal_tolerance_m: " << s.goal_tolerance_m << "\n"
+      << "  step_s: " << s.step_s << "\n"
+      << "  max_duration_s: " << s.max_duration_s << "\n"
+      << "  lrf_rate_hz: " << s.lrf_rate_hz << "\n"
+      << "  lrf_time_offset_s: " << s.lrf_time_offset_s << "\n"
+      << "  lrf_dropout: " << s.lrf_dropout << "\n"
+      << "  stereo_rate_hz: " << s.stereo_rate_hz << "\n"
+      << "  stereo_time_offset_s: " << s.stereo_time_offset_s << "\n"
+      << "  stereo_dropout: " << s.stereo_dropout << "\n"
+      << "  stereo_outlier: " << s.stereo_outlier << "\n"
+      << "  odom_rate_hz: " << s.odom_rate_hz << "\n"
+      << "  odom_scale_error: " << s.odom_scale_error << "\n"
+      << "  odom_heading_drift_rad_per_m: " << s.odom_heading_drift_rad_per_m << "\n"
+      << "  odom_trans_sigma_per_sqrt_m: " << s.odom_trans_sigma_per_sqrt_m << "\n"
+      << "  odom_rot_sigma_per_sqrt_rad: " << s.odom_rot_sigma_per_sqrt_rad << "\n"
+      << "  odom_rot_sigma_per_sqrt_m: " << s.odom_rot_sigma_per_sqrt_m << "\n";
+  return out.str();
+}
+
+}  // namespace omninav::io

@@ -1,0 +1,158 @@
+#include "omninav/io/log_reader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "line_reader.h"
+#include "omninav/core/errors.h"
+#include "omninav/io/disparity_png.h"
+#include "omninav/io/sensor_config_io.h"
+#include "tokenize.h"
+
+namespace fs = std::filesystem;
+
+namespace omninav::io {
+namespace {
+
+// Thrown inside the reader for a bad record; turned into an InputError or a skip.
+struct BadRecord {
+  std::string what;
+};
+
+double Number(std::string_view field, const char* name, bool finite = true) {
+  double v = 0.0;
+  if (!ParseDouble(field, &v)) {
+    throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not a number"};
+  }
+  if (finite && !std::isfinite(v)) {
+    throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not finite"};
+  }
+  return v;
+}
+
+void ExpectFields(const std::vector<std::string_view>& f, size_t n, const char* usage) {
+  if (f.size() < n) {
+    throw BadRecord{"truncated record: " + std::to_string(f.size()) + " fields, expected " +
+                    std::to_string(n) + " (" + usage + ")"};
+  }
+  if (f.size() > n) {
+    throw BadRecord{"extra fields: " + std::to_string(f.size()) + " fields, expected " +
+                    std::to_string(n) + " (" + usage + ")"};
+  }
+}
+
+Pose2 PoseFields(const std::vector<std::string_view>& f) {
+  return {Number(f[2], "x"), Number(f[3], "y"), Number(f[4], "theta")};
+}
+
+// A relative path that stays inside the log directory.
+bool IsSafeRelativePath(const std::string& p) {
+  if (p.empty() || p[0] == '/') return false;
+  for (const auto& part : fs::path(p)) {
+    if (part == "..") return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+LogReader::LogReader(const std::string& log_dir, const ReadOptions& options)
+    : dir_(log_dir), options_(options) {
+  std::error_code ec;
+  if (!fs::is_directory(dir_, ec)) throw IoError(dir_, "is not a log directory");
+  const std::string sensors_path = (fs::path(dir_) / "sensors.yaml").string();
+  if (!fs::exists(sensors_path, ec)) throw IoError(sensors_path, "missing (every log v1 has one)");
+  sensors_ = LoadSensorConfig(sensors_path);
+  tsv_path_ = (fs::path(dir_) / "log.tsv").string();
+  if (!fs::exists(tsv_path_, ec)) throw IoError(tsv_path_, "missing (every log v1 has one)");
+  lines_ = std::make_unique<LineReader>(tsv_path_);
+}
+
+LogReader::~LogReader() = default;
+
+std::optional<Record> LogReader::Next() {
+  std::string line;
+  bool too_long = false;
+  while (lines_->ReadLine(&line, &too_long)) {
+    try {
+      if (too_long) throw BadRecord{"line longer than 1 MiB"};
+      const auto first = line.find_first_not_of(" \t");
+      if (first == std::string::npos || line[first] == '#') continue;
+      Record r = ParseLine(line);
+      const double t = RecordTime(r);
+      if (t < last_time_s_) {
+        std::ostringstream msg;
+        msg.precision(10);
+        msg << "time " << t << " goes backwards (the previous record is at " << last_time_s_
+            << ")";
+        throw BadRecord{msg.str()};
+      }
+      last_time_s_ = t;
+      return r;
+    } catch (const BadRecord& bad) {
+      if (!options_.skip_bad) throw InputError(tsv_path_, lines_->line_number(), bad.what);
+      NoteSkipped(lines_->line_number(), bad.what);
+    } catch (const InputError& e) {  // a bad PNG behind a STEREO record
+      if (!options_.skip_bad) {
+        throw InputError(tsv_path_, lines_->line_number(), std::string("STEREO: ") + e.what());
+      }
+      NoteSkipped(lines_->line_number(), e.what());
+    } catch (const IoError& e) {
+      if (!options_.skip_bad) {
+        throw InputError(tsv_path_, lines_->line_number(), std::string("STEREO: ") + e.what());
+      }
+      NoteSkipped(lines_->line_number(), e.what());
+    }
+  }
+  return std::nullopt;
+}
+
+Record LogReader::ParseLine(const std::string& line) {
+  const std::vector<std::string_view> f = SplitFields(line);
+  if (f.empty()) throw BadRecord{"empty record"};
+  const std::string_view type = f[0];
+  if (f.size() < 2) throw BadRecord{"truncated record: no time after '" + std::string(type) + "'"};
+  const double t = Number(f[1], "time");
+  if (type == "ODOM") {
+    ExpectFields(f, 5, "ODOM t x y theta");
+    return OdomRecord{t, PoseFields(f)};
+  }
+  if (type == "TRUTH") {
+    ExpectFields(f, 5, "TRUTH t x y theta");
+    return TruthRecord{t, PoseFields(f)};
+  }
+  if (type == "LASER") {
+    if (f.size() < 3) throw BadRecord{"truncated record: no beam count (LASER t n r_1 ... r_n)"};
+    long n = 0;
+    if (!ParseCount(f[2], &n)) {
+      throw BadRecord{"beam count '" + std::string(f[2]) + "' is not a whole number"};
+    }
+    if (n != sensors_.lrf.beams) {
+      throw BadRecord{"wrong beam count " + std::to_string(n) + ": sensors.yaml says " +
+                      std::to_string(sensors_.lrf.beams)};
+    }
+    ExpectFields(f, static_cast<size_t>(n) + 3, "LASER t n r_1 ... r_n");
+    LaserRecord scan{t, {}};
+    scan.ranges_m.reserve(n);
+    // NaN and inf are valid readings here: they mean "no return" (docs/formats.md).
+    for (long i = 0; i < n; ++i) scan.ranges_m.push_back(Number(f[3 + i], "range", false));
+    return scan;
+  }
+  if (type == "STEREO") {
+    ExpectFields(f, 3, "STEREO t path");
+    StereoRecord st{t, std::string(f[2]), {}};
+    if (!sensors_.has_stereo) throw BadRecord{"STEREO record but sensors.yaml has no stereo"};
+    if (!IsSafeRelativePath(st.path)) {
+      throw BadRecord{"path '" + st.path + "' leaves the log directory"};
+    }
+    if (options_.load_images) {
+      st.disparity = ReadDisparityPng((fs::path(dir_) / st.path).string(), sensors_.stereo.width,
+                                      sensors_.stereo.height);
+    }
+    return st;
+  }
+  throw BadRecord{"unknown record type '" + std::string(type) + "'"};
+}
+
+}  // namespace omninav::io

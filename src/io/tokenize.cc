@@ -1,0 +1,47 @@
+#include "tokenize.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <string>
+
+namespace omninav::io {
+
+std::vector<std::string_view> SplitFields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+    if (i >= line.size() || line[i] == '#') break;
+    size_t j = i;
+    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '#') ++j;
+    fields.push_back(line.substr(i, j - i));
+    i = j;
+  }
+  return fields;
+}
+
+bool ParseDouble(std::string_view field, double* value) {
+  if (field.empty() || field.size() > 64) return false;
+  char buf[65];
+  field.copy(buf, field.size());
+  buf[field.size()] = '\0';
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(buf, &end);
+  if (end != buf + field.size() || errno == ERANGE) return false;
+  *value = v;
+  return true;
+}
+
+bool ParseCount(std::string_view field, long* value) {
+  if (field.empty() || field.size() > 18) return false;
+  long v = 0;
+  for (char c : field) {
+    if (c < '0' || c > '9') return false;
+    v = v * 10 + (c - '0');
+  }
+  *value = v;
+  return true;
+}
+
+}  // namespace omninav::io

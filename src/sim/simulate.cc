@@ -1,0 +1,151 @@
+#include "omninav/sim/simulate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "omninav/core/errors.h"
+#include "omninav/io/atomic_output.h"
+#include "omninav/io/log_writer.h"
+#include "omninav/io/map_server.h"
+#include "omninav/sim/path_follower.h"
+#include "omninav/sim/ray_caster.h"
+#include "omninav/sim/sensor_simulators.h"
+#include "omninav/sim/truth_map.h"
+
+namespace fs = std::filesystem;
+
+namespace omninav::sim {
+namespace {
+
+enum class Sensor { kOdom, kLaser, kStereo };
+
+// A periodic sensor clock: event k at offset + k / rate, counted in whole events so that
+// times do not drift with repeated additions.
+struct Clock {
+  Sensor sensor;
+  double rate_hz;
+  double offset_s;
+  long next = 0;
+  double NextTime() const { return offset_s + next / rate_hz; }
+};
+
+}  // namespace
+
+SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
+                             const SimulatorOptions& options, const std::string& out_dir,
+                             bool overwrite, const std::string& world_text,
+                             const std::function<void(double)>& progress) {
+  if (world.path.empty()) {
+    throw InputError(world.name, "the world has no robot.path to follow");
+  }
+  io::StagedDirectory out(out_dir, overwrite);
+  io::LogWriter writer(out.path(), sensors);
+  writer.Comment("simulated from world '" + world.name + "', seed " +
+                 std::to_string(options.seed) + (options.noise ? "" : ", noise off"));
+
+  const RayCaster caster(world);
+  // Independent random streams per sensor, so that changing one sensor's settings does
+  // not change another's noise.
+  LrfSimulator lrf(caster, sensors.lrf, options, options.seed * 4 + 1);
+  StereoSimulator stereo(caster, sensors.stereo, options, options.seed * 4 + 2);
+  OdometrySimulator odometry(world.start, options, options.seed * 4 + 3);
+  PathFollower follower(world.path, options);
+
+  std::vector<Clock> clocks = {{Sensor::kOdom, options.odom_rate_hz, 0.0},
+                               {Sensor::kLaser, options.lrf_rate_hz, options.lrf_time_offset_s}};
+  if (sensors.has_stereo) {
+    clocks.push_back({Sensor::kStereo, options.stereo_rate_hz, options.stereo_time_offset_s});
+  }
+
+  SimulationResult result;
+  long matched = 0;
+  long pixels = 0;
+  auto emit = [&](Sensor sensor, double t, const Pose2& truth, const Pose2& odom) {
+    switch (sensor) {
+      case Sensor::kOdom:
+        writer.Write(OdomRecord{t, odom});
+        writer.Write(TruthRecord{t, truth});
+        ++result.odom_records;
+        ++result.truth_records;
+        break;
+      case Sensor::kLaser:
+        writer.Write(lrf.Scan(t, truth));
+        ++result.laser_records;
+        break;
+      case Sensor::kStereo: {
+        StereoRecord frame = stereo.Frame(t, truth);
+        for (uint16_t v : frame.disparity.data) matched += v != 0;
+        pixels += static_cast<long>(frame.disparity.data.size());
+        writer.Write(frame);
+        ++result.stereo_records;
+        break;
+      }
+    }
+  };
+
+  // Events due in (t0, t1], in time order (ties: odometry, laser, stereo).
+  auto emit_until = [&](double t0, double t1, const Pose2& truth0, const Pose2& truth1,
+                        const Pose2& odom0, const Pose2& odom1, bool inclusive_start) {
+    while (true) {
+      Clock* due = nullptr;
+      for (Clock& c : clocks) {
+        const double te = c.NextTime();
+        const bool in = (inclusive_start ? te >= t0 - 1e-9 : te > t0 + 1e-9) && te <= t1 + 1e-9;
+        if (in && (due == nullptr || te < due->NextTime() - 1e-12)) due = &c;
+      }
+      if (due == nullptr) return;
+      const double te = due->NextTime();
+      const double alpha = t1 > t0 ? std::clamp((te - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
+      emit(due->sensor, te, Interpolate(truth0, truth1, alpha), Interpolate(odom0, odom1, alpha));
+      ++due->next;
+    }
+  };
+
+  Pose2 truth = world.start;
+  Pose2 odom = odometry.odom_T_robot();
+  emit_until(0.0, 0.0, truth, truth, odom, odom, true);
+  double t = 0.0;
+  long step = 0;
+  double next_progress = 0.0;
+  while (true) {
+    const auto cmd = follower.Command(truth, options.step_s);
+    if (!cmd) break;
+    const double t_next = (step + 1) * options.step_s;
+    if (t_next > options.max_duration_s) {
+      throw InputError(world.name, "the robot did not finish its path within " +
+                                       std::to_string(options.max_duration_s) + " s");
+    }
+    const Pose2 truth_next = IntegrateUnicycle(truth, *cmd, options.step_s);
+    odometry.Step(truth, truth_next);
+    const Pose2 odom_next = odometry.odom_T_robot();
+    result.path_length_m += (truth_next.translation() - truth.translation()).norm();
+    emit_until(t, t_next, truth, truth_next, odom, odom_next, false);
+    truth = truth_next;
+    odom = odom_next;
+    t = t_next;
+    ++step;
+    if (progress && t >= next_progress) {
+      progress(t);
+      next_progress = t + 1.0;
+    }
+  }
+  result.duration_s = t;
+  result.odometry_error_m = (odom.translation() - truth.translation()).norm();
+  result.odometry_heading_error_rad = std::fabs(NormalizeAngle(odom.theta - truth.theta));
+  result.stereo_match_share = pixels > 0 ? static_cast<double>(matched) / pixels : 0.0;
+  writer.Close();
+
+  if (!world_text.empty()) {
+    io::WriteFileAtomic((fs::path(out.path()) / "world.yaml").string(), world_text);
+  }
+  std::error_code ec;
+  fs::create_directory(fs::path(out.path()) / "truth", ec);
+  if (ec) throw IoError(out.path(), "cannot create truth/: " + ec.message());
+  io::WriteMapServer((fs::path(out.path()) / "truth" / "occupancy").string(),
+                     RenderTruthOccupancy(world, sensors.robot.height_m, 0.05));
+  out.Commit();
+  return result;
+}
+
+}  // namespace omninav::sim

@@ -1,0 +1,106 @@
+#include "omninav/sim/world_io.h"
+
+#include <cmath>
+
+#include "io/yaml_reader.h"
+
+namespace omninav::sim {
+namespace {
+
+using io::YamlMap;
+
+Eigen::Vector2d Point(YamlMap& map, const std::string& key) {
+  std::vector<double> v;
+  map.GetVector(key, 2, &v);
+  return {v[0], v[1]};
+}
+
+WorldObject ReadObject(const YAML::Node& node, const std::string& file, int index) {
+  YamlMap m(node, file, "objects[" + std::to_string(index) + "]");
+  WorldObject o;
+  o.source_line = m.line();
+  m.Require("type");
+  m.Require("center");
+  std::string type;
+  m.Get("type", &type);
+  if (type == "box") {
+    o.type = WorldObject::Type::kBox;
+    m.Require("size");
+    std::vector<double> size;
+    m.GetVector("size", 2, &size);
+    o.size = {size[0], size[1]};
+    if (!(o.size.x() > 0.0 && o.size.y() > 0.0)) m.Fail("size", "a box needs a size > 0 on both axes");
+    m.Get("yaw", &o.yaw_rad);
+  } else if (type == "cylinder") {
+    o.type = WorldObject::Type::kCylinder;
+    m.Require("radius");
+    m.Get("radius", &o.radius_m);
+    m.CheckPositive("radius", o.radius_m);
+  } else {
+    m.Fail("type", "'" + type + "' is not one of box, cylinder");
+  }
+  o.center = Point(m, "center");
+  m.Require("z");
+  std::vector<double> z;
+  m.GetVector("z", 2, &z);
+  o.z_min_m = z[0];
+  o.z_max_m = z[1];
+  if (!(o.z_max_m > o.z_min_m) || o.z_min_m < 0.0) {
+    m.Fail("z", "the height range [z_min, z_max] must have 0 <= z_min < z_max");
+  }
+  m.Get("textured", &o.textured);
+  m.Finish();
+  return o;
+}
+
+World ReadWorld(const YAML::Node& root, const std::string& file) {
+  World w;
+  YamlMap top(root, file);
+  top.Get("name", &w.name);
+  top.Require("objects");
+  YAML::Node objects = top.Raw("objects");
+  if (!objects.IsSequence()) top.Fail("objects", "expected a list of objects");
+  int index = 0;
+  for (const auto& node : objects) w.objects.push_back(ReadObject(node, file, index++));
+  {
+    YamlMap robot = top.Child("robot");
+    std::vector<double> start;
+    robot.GetVector("start", 3, &start);
+    if (!start.empty()) w.start = Pose2(start[0], start[1], start[2]);
+    if (robot.Has("goal")) w.goal = Point(robot, "goal");
+    YAML::Node path = robot.Raw("path");
+    if (path.IsDefined()) {
+      if (!path.IsSequence()) robot.Fail("path", "expected a list of [x, y] waypoints");
+      int i = 0;
+      for (const auto& p : path) {
+        if (!p.IsSequence() || p.size() != 2) {
+          throw InputError(file, p.Mark().line + 1,
+                           "'robot.path[" + std::to_string(i) + "]': expected [x, y]");
+        }
+        try {
+          const double x = p[0].as<double>();
+          const double y = p[1].as<double>();
+          if (!std::isfinite(x) || !std::isfinite(y)) throw YAML::Exception(p.Mark(), "nan");
+          w.path.emplace_back(x, y);
+        } catch (const YAML::Exception&) {
+          throw InputError(file, p.Mark().line + 1,
+                           "'robot.path[" + std::to_string(i) + "]': expected two numbers");
+        }
+        ++i;
+      }
+    }
+    robot.Finish();
+  }
+  top.Finish();
+  return w;
+}
+
+}  // namespace
+
+World LoadWorld(const std::string& path) { return ReadWorld(io::LoadYamlFile(path), path); }
+
+World ParseWorld(const std::string& yaml_text, const std::string& file_name) {
+  return ReadWorld(io::ParseYaml(yaml_text, file_name), file_name);
+}
+
+}  // namespace omninav::sim

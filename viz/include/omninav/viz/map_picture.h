@@ -1,0 +1,28 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "omninav/core/trajectory.h"
+#include "omninav/io/map_server.h"
+
+namespace omninav::viz {
+
+struct DrawnTrajectory {
+  const Trajectory* trajectory = nullptr;
+  std::array<uint8_t, 3> rgb{255, 0, 0};
+  std::string label;
+};
+
+// Draws trajectories over a map_server map (scaled up by `scale` pixels per cell) with a
+// legend, and writes it as a PNG atomically. Throws IoError.
+void WriteMapPicture(const std::string& png_path, const io::GrayMap& map,
+                     const std::vector<DrawnTrajectory>& trajectories, int scale = 2);
+
+// For a simulated log: its truth map with the true and the odometry trajectories, written
+// to `png_path`. Throws like io::OpenLog.
+void WriteLogPreview(const std::string& log_dir, const std::string& png_path);
+
+}  // namespace omninav::viz
