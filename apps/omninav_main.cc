@@ -58,13 +58,14 @@ int RunSimulate(const std::string& world_path, const std::string& out, uint64_t 
   omninav::sim::World world = omninav::sim::ParseWorld(world_text, world_path);
   if (world.name.empty()) world.name = world_path;
 
-  const auto result = omninav::sim::SimulateLog(
-      world, sensors, options, out, force, world_text, [quiet](double t) {
+  const auto result =
+      omninav::sim::SimulateLog(world, sensors, options, out, force, world_text, [quiet](double t) {
         ThrowIfStopped();
         if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\rsimulated %.0f s", t);
       });
   if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
-  omninav::viz::WriteLogPreview(out, (std::filesystem::path(out) / "truth" / "preview.png").string());
+  omninav::viz::WriteLogPreview(out,
+                                (std::filesystem::path(out) / "truth" / "preview.png").string());
   std::printf(
       "wrote %s: %.1f s, %.2f m travelled; %ld ODOM, %ld LASER, %ld STEREO, %ld TRUTH records; "
       "stereo matched %.1f%% of pixels; odometry drifted %.3f m and %.2f deg\n",

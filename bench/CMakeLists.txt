@@ -1,1 +1,6 @@
+find_package(benchmark REQUIRED)
 
+add_executable(bench_simulator bench_simulator.cc)
+target_link_libraries(bench_simulator PRIVATE omninav::sim benchmark::benchmark)
+target_compile_definitions(bench_simulator PRIVATE OMNINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+omninav_set_warnings(bench_simulator)

@@ -1,1 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_library(omninav_test_helpers STATIC helpers/test_helpers.cc)
+target_include_directories(omninav_test_helpers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(omninav_test_helpers PUBLIC omninav::core omninav::io omninav::sim
+  GTest::gtest)
+target_compile_definitions(omninav_test_helpers PUBLIC
+  OMNINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  OMNINAV_BINARY="$<TARGET_FILE:omninav>")
+omninav_set_warnings(omninav_test_helpers)
+
+# omninav_add_test(<module>/<name> [LIBS ...]): tests/<module>/<name>.cc, one executable.
+function(omninav_add_test path)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  get_filename_component(name ${path} NAME)
+  add_executable(${name} ${path}.cc)
+  target_link_libraries(${name} PRIVATE omninav_test_helpers ${ARG_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  omninav_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+omninav_add_test(core/pose2_test)
+omninav_add_test(io/config_io_test)
+omninav_add_test(io/sensor_config_io_test)
+omninav_add_test(io/log_io_test LIBS opencv_core opencv_imgcodecs)
+omninav_add_test(io/carmen_reader_test LIBS ZLIB::ZLIB)
+omninav_add_test(io/map_server_test LIBS opencv_core opencv_imgcodecs)
+omninav_add_test(io/atomic_output_test)
+omninav_add_test(sim/world_io_test)
+omninav_add_test(sim/ray_caster_test)
+omninav_add_test(sim/truth_map_test)
+omninav_add_test(sim/sensor_simulators_test)
+omninav_add_test(sim/simulate_test)
+omninav_add_test(stereo/omni_stereo_model_test LIBS omninav::stereo omninav::sim)
+omninav_add_test(apps/cli_test)
+add_dependencies(cli_test omninav)

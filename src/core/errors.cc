@@ -3,7 +3,9 @@
 namespace omninav {
 
 InputError::InputError(const std::string& file, int line, const std::string& what)
-    : std::runtime_error(file + ":" + std::to_string(line) + ": " + what), file_(file), line_(line) {}
+    : std::runtime_error(file + ":" + std::to_string(line) + ": " + what),
+      file_(file),
+      line_(line) {}
 
 InputError::InputError(const std::string& file, const std::string& what)
     : std::runtime_error(file + ": " + what), file_(file) {}

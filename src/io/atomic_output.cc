@@ -46,8 +46,8 @@ StagedDirectory::StagedDirectory(const std::string& target, bool overwrite)
   if (!fs::is_directory(parent, ec)) {
     throw IoError(target_, "the parent directory '" + parent.string() + "' does not exist");
   }
-  staging_ = (parent / ("." + t.filename().string() + ".partial-" + std::to_string(::getpid())))
-                 .string();
+  staging_ =
+      (parent / ("." + t.filename().string() + ".partial-" + std::to_string(::getpid()))).string();
   fs::remove_all(staging_, ec);
   if (!fs::create_directory(staging_, ec)) {
     throw IoError(target_, "cannot create the output directory: " + ec.message());

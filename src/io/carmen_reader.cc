@@ -77,8 +77,8 @@ bool CarmenReader::ReadRecordLine() {
 
 void CarmenReader::AddScan(double t, std::vector<double> ranges, const Pose2& reference) {
   if (static_cast<int>(ranges.size()) != sensors_.lrf.beams) {
-    throw BadRecord{"wrong beam count " + std::to_string(ranges.size()) +
-                    ": the first scan had " + std::to_string(sensors_.lrf.beams)};
+    throw BadRecord{"wrong beam count " + std::to_string(ranges.size()) + ": the first scan had " +
+                    std::to_string(sensors_.lrf.beams)};
   }
   if (t < last_time_s_) {
     std::ostringstream msg;
@@ -117,8 +117,7 @@ void CarmenReader::ParseLine(const std::string& line) {
     if (t < last_time_s_) {
       std::ostringstream msg;
       msg.precision(10);
-      msg << "time " << t << " goes backwards (the previous record is at " << last_time_s_
-          << ")";
+      msg << "time " << t << " goes backwards (the previous record is at " << last_time_s_ << ")";
       throw BadRecord{msg.str()};
     }
     last_time_s_ = t;
@@ -131,8 +130,7 @@ void CarmenReader::ParseLine(const std::string& line) {
     NeedFields(f, n + 9, "FLASER");
     std::vector<double> ranges(n);
     for (size_t i = 0; i < n; ++i) ranges[i] = Number(f[2 + i], "range", false);
-    const Pose2 reference{Number(f[2 + n], "x"), Number(f[3 + n], "y"),
-                          Number(f[4 + n], "theta")};
+    const Pose2 reference{Number(f[2 + n], "x"), Number(f[3 + n], "y"), Number(f[4 + n], "theta")};
     const double t = Number(f[8 + n], "time");
     if (!lrf_known_) {
       sensors_.lrf.beams = static_cast<int>(n);

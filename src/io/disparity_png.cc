@@ -41,8 +41,7 @@ DisparityImage FromMat(const cv::Mat& m, const std::string& name, int w, int h) 
 
 }  // namespace
 
-DisparityImage ReadDisparityPng(const std::string& path, int expected_width,
-                                int expected_height) {
+DisparityImage ReadDisparityPng(const std::string& path, int expected_width, int expected_height) {
   std::vector<uint8_t> bytes;
   {
     FILE* f = std::fopen(path.c_str(), "rb");

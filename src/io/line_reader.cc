@@ -26,8 +26,8 @@ bool LineReader::ReadLine(std::string* line, bool* too_long) {
       int err = 0;
       const char* msg = gzerror(file_, &err);
       if (err != Z_OK && err != Z_STREAM_END) {
-        throw IoError(path_, std::string("read error after line ") +
-                                 std::to_string(line_number_) + ": " + msg);
+        throw IoError(path_, std::string("read error after line ") + std::to_string(line_number_) +
+                                 ": " + msg);
       }
       break;
     }

@@ -84,8 +84,7 @@ std::optional<Record> LogReader::Next() {
       if (t < last_time_s_) {
         std::ostringstream msg;
         msg.precision(10);
-        msg << "time " << t << " goes backwards (the previous record is at " << last_time_s_
-            << ")";
+        msg << "time " << t << " goes backwards (the previous record is at " << last_time_s_ << ")";
         throw BadRecord{msg.str()};
       }
       last_time_s_ = t;

@@ -15,8 +15,8 @@ namespace omninav::io {
 
 void WriteMapServer(const std::string& base, const GrayMap& map, double occupied_thresh,
                     double free_thresh) {
-  std::string pgm = "P5\n" + std::to_string(map.width) + " " + std::to_string(map.height) +
-                    "\n255\n";
+  std::string pgm =
+      "P5\n" + std::to_string(map.width) + " " + std::to_string(map.height) + "\n255\n";
   pgm.append(map.data.begin(), map.data.end());
   WriteFileAtomic(base + ".pgm", pgm);
 

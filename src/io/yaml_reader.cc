@@ -36,9 +36,7 @@ std::string YamlMap::KeyPath(const std::string& key) const {
   return where_.empty() ? key : where_ + "." + key;
 }
 
-bool YamlMap::Has(const std::string& key) const {
-  return node_.IsMap() && node_[key].IsDefined();
-}
+bool YamlMap::Has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
 
 YAML::Node YamlMap::Lookup(const std::string& key) {
   if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
@@ -124,9 +122,7 @@ void YamlMap::Get(const std::string& key, Mount* value) {
   if (v.size() == 4) *value = Mount{v[0], v[1], v[2], v[3]};
 }
 
-YamlMap YamlMap::Child(const std::string& key) {
-  return YamlMap(Lookup(key), file_, KeyPath(key));
-}
+YamlMap YamlMap::Child(const std::string& key) { return YamlMap(Lookup(key), file_, KeyPath(key)); }
 
 YAML::Node YamlMap::Raw(const std::string& key) { return Lookup(key); }
 

@@ -75,8 +75,8 @@ void RayCaster::ColumnCrossings(const Eigen::Vector2d& origin, const Eigen::Vect
             [](const Crossing& a, const Crossing& b) { return a.t_in < b.t_in; });
 }
 
-std::optional<RayCaster::Hit> RayCaster::FirstHit(const std::vector<Crossing>& crossings,
-                                                  double z0, double slope, double max_rho,
+std::optional<RayCaster::Hit> RayCaster::FirstHit(const std::vector<Crossing>& crossings, double z0,
+                                                  double slope, double max_rho,
                                                   bool with_floor) const {
   double best = max_rho;
   std::optional<Hit> hit;

@@ -41,8 +41,8 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
   }
   io::StagedDirectory out(out_dir, overwrite);
   io::LogWriter writer(out.path(), sensors);
-  writer.Comment("simulated from world '" + world.name + "', seed " +
-                 std::to_string(options.seed) + (options.noise ? "" : ", noise off"));
+  writer.Comment("simulated from world '" + world.name + "', seed " + std::to_string(options.seed) +
+                 (options.noise ? "" : ", noise off"));
 
   const RayCaster caster(world);
   // Independent random streams per sensor, so that changing one sensor's settings does

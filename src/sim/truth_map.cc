@@ -18,7 +18,7 @@ bool Separated(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::V
     bmin = std::min(bmin, p.dot(axis));
     bmax = std::max(bmax, p.dot(axis));
   }
-  return amax <= bmin || bmax <= amin;
+  return amax <= bmin + 1e-9 || bmax <= amin + 1e-9;  // touching is not overlapping
 }
 
 }  // namespace

@@ -29,7 +29,8 @@ WorldObject ReadObject(const YAML::Node& node, const std::string& file, int inde
     std::vector<double> size;
     m.GetVector("size", 2, &size);
     o.size = {size[0], size[1]};
-    if (!(o.size.x() > 0.0 && o.size.y() > 0.0)) m.Fail("size", "a box needs a size > 0 on both axes");
+    if (!(o.size.x() > 0.0 && o.size.y() > 0.0))
+      m.Fail("size", "a box needs a size > 0 on both axes");
     m.Get("yaw", &o.yaw_rad);
   } else if (type == "cylinder") {
     o.type = WorldObject::Type::kCylinder;

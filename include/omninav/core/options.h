@@ -32,11 +32,11 @@ struct MappingOptions {
   double clamp_max = 0.98;          // so that a cell can still change its mind
   SensorModelOptions stereo{0.7, 0.3, 5};
   SensorModelOptions lrf{0.9, 0.1, 1};
-  double stereo_range_k = 2.0;         // occupied interval from d -/+ k * disparity_sigma
+  double stereo_range_k = 2.0;          // occupied interval from d -/+ k * disparity_sigma
   double lrf_range_halfwidth_m = 0.05;  // occupied interval R -/+ this (constant, footnote 1)
-  double floor_margin_m = 0.05;        // stereo points below this height are floor
-  bool floor_free_evidence = true;     // beyond the paper: free floor seen past obstacles
-  double no_return_range_m = 5.0;      // directions without a measurement count up to here
+  double floor_margin_m = 0.05;         // stereo points below this height are floor
+  bool floor_free_evidence = true;      // beyond the paper: free floor seen past obstacles
+  double no_return_range_m = 5.0;       // directions without a measurement count up to here
   VisibilityMode visibility = VisibilityMode::kRay;  // Sec. III, eq. (3)
   double visibility_sigma_factor = 2.0;              // the 2.0 of eq. (3)
 };
@@ -53,17 +53,17 @@ struct SimulatorOptions {
   double max_duration_s = 900.0;   // a path that takes longer is an error
   double lrf_rate_hz = 10.0;
   double lrf_time_offset_s = 0.0;
-  double lrf_dropout = 0.002;      // share of beams with no return
+  double lrf_dropout = 0.002;  // share of beams with no return
   double stereo_rate_hz = 10.0;
   double stereo_time_offset_s = 0.05;  // not synchronous with the LRF
   double stereo_dropout = 0.10;        // share of textured pixels the matcher misses
   double stereo_outlier = 0.003;       // share of pixels with a random disparity
   double odom_rate_hz = 50.0;
-  double odom_scale_error = 0.01;             // systematic: wheels 1% too large
-  double odom_heading_drift_rad_per_m = 0.004; // systematic heading drift per metre driven
-  double odom_trans_sigma_per_sqrt_m = 0.01;   // random walk on the distance
-  double odom_rot_sigma_per_sqrt_rad = 0.02;   // random walk on the heading, per turned radian
-  double odom_rot_sigma_per_sqrt_m = 0.005;    // random walk on the heading, per metre driven
+  double odom_scale_error = 0.01;               // systematic: wheels 1% too large
+  double odom_heading_drift_rad_per_m = 0.004;  // systematic heading drift per metre driven
+  double odom_trans_sigma_per_sqrt_m = 0.01;    // random walk on the distance
+  double odom_rot_sigma_per_sqrt_rad = 0.02;    // random walk on the heading, per turned radian
+  double odom_rot_sigma_per_sqrt_m = 0.005;     // random walk on the heading, per metre driven
 };
 
 struct Config {

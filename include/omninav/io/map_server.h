@@ -24,7 +24,11 @@ struct GrayMap {
 
   GrayMap() = default;
   GrayMap(int w, int h, double resolution, double ox, double oy, uint8_t fill)
-      : width(w), height(h), resolution_m(resolution), origin_x_m(ox), origin_y_m(oy),
+      : width(w),
+        height(h),
+        resolution_m(resolution),
+        origin_x_m(ox),
+        origin_y_m(oy),
         data(static_cast<size_t>(w) * h, fill) {}
   // Access by cell index (ix from the left, iy from the bottom).
   uint8_t& cell(int ix, int iy) { return data[static_cast<size_t>(height - 1 - iy) * width + ix]; }

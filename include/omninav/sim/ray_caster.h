@@ -30,7 +30,7 @@ class RayCaster {
   struct Hit {
     double rho_m = 0.0;  // horizontal distance from the origin
     double z_m = 0.0;
-    int object = -1;     // -1 for the floor
+    int object = -1;  // -1 for the floor
     bool textured = true;
   };
 

@@ -11,8 +11,8 @@ namespace omninav::sim {
 
 struct SimulationResult {
   double duration_s = 0.0;
-  double path_length_m = 0.0;       // distance the true robot travelled
-  double odometry_error_m = 0.0;    // final dead-reckoning position error
+  double path_length_m = 0.0;     // distance the true robot travelled
+  double odometry_error_m = 0.0;  // final dead-reckoning position error
   double odometry_heading_error_rad = 0.0;
   long odom_records = 0;
   long laser_records = 0;

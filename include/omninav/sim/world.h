@@ -30,9 +30,9 @@ struct WorldObject {
 struct World {
   std::string name;
   std::vector<WorldObject> objects;
-  Pose2 start;                           // world_T_robot at t = 0
-  std::optional<Eigen::Vector2d> goal;   // for navigation
-  std::vector<Eigen::Vector2d> path;     // waypoints followed when recording a log
+  Pose2 start;                          // world_T_robot at t = 0
+  std::optional<Eigen::Vector2d> goal;  // for navigation
+  std::vector<Eigen::Vector2d> path;    // waypoints followed when recording a log
 
   // Axis-aligned bounds of every footprint, the start, the path and the goal.
   void Bounds(Eigen::Vector2d* min_xy, Eigen::Vector2d* max_xy) const;

@@ -1,0 +1,101 @@
+// The command-line tool end to end: exit codes and messages as documented in the README.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "helpers/test_helpers.h"
+#include "omninav/io/sensor_config_io.h"
+
+namespace fs = std::filesystem;
+
+namespace omninav {
+namespace {
+
+using omninav::testing::RunCommand;
+using omninav::testing::SourcePath;
+using omninav::testing::TempDir;
+using omninav::testing::WriteText;
+
+std::string Bin() { return OMNINAV_BINARY; }
+
+// A world with a short path, so that a simulation takes well under a second.
+std::string ShortWorld(const TempDir& dir) {
+  WriteText(dir / "w.yaml",
+            "name: short\nobjects:\n"
+            "  - {type: box, center: [3.0, 0.0], size: [0.1, 4.0], z: [0.0, 2.0]}\n"
+            "robot:\n  start: [0.0, 0.0, 0.0]\n  goal: [2.0, 0.0]\n  path: [[1.0, 0.0]]\n");
+  return dir / "w.yaml";
+}
+
+TEST(CliTest, SimulateThenInfo) {
+  TempDir dir;
+  std::string out;
+  ASSERT_EQ(
+      RunCommand(Bin() + " simulate " + ShortWorld(dir) + " -o " + (dir / "log") + " -q", &out), 0)
+      << out;
+  EXPECT_NE(out.find("LASER"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(dir / "log/truth/preview.png"));
+  ASSERT_EQ(RunCommand(Bin() + " info " + (dir / "log"), &out), 0) << out;
+  EXPECT_NE(out.find("LASER"), std::string::npos);
+  EXPECT_NE(out.find("10.00 Hz"), std::string::npos) << out;
+  EXPECT_NE(out.find("truth:     yes"), std::string::npos) << out;
+}
+
+TEST(CliTest, BadRecordIsExitTwoWithFileAndLine) {
+  TempDir dir;
+  std::string out;
+  fs::create_directory(dir / "log");
+  WriteText(dir / "log/sensors.yaml", io::SensorConfigToYaml(SensorConfig{}));
+  WriteText(dir / "log/log.tsv", "ODOM 0.0 0 0 0\nLASER 0.1 2 1.0 2.0\n");
+  EXPECT_EQ(RunCommand(Bin() + " info " + (dir / "log"), &out), 2);
+  EXPECT_NE(out.find(dir / "log/log.tsv:2: wrong beam count 2"), std::string::npos) << out;
+  // With --skip-bad it reads on and counts.
+  EXPECT_EQ(RunCommand(Bin() + " info --skip-bad " + (dir / "log"), &out), 0) << out;
+  EXPECT_NE(out.find("skipped:   1 bad record(s), first at line 2"), std::string::npos) << out;
+}
+
+TEST(CliTest, WrongSensorsKeyIsExitTwo) {
+  TempDir dir;
+  std::string out;
+  WriteText(dir / "s.yaml", io::SensorConfigToYaml(SensorConfig{}) + "  exposure: 3\n");
+  EXPECT_EQ(RunCommand(Bin() + " simulate " + ShortWorld(dir) + " -o " + (dir / "log") +
+                           " --sensors " + (dir / "s.yaml"),
+                       &out),
+            2);
+  EXPECT_NE(out.find("unknown key 'stereo.exposure'"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "log"));
+}
+
+TEST(CliTest, ExistingOutputIsExitTwoAndUntouched) {
+  TempDir dir;
+  std::string out;
+  fs::create_directory(dir / "log");
+  EXPECT_EQ(RunCommand(Bin() + " simulate " + ShortWorld(dir) + " -o " + (dir / "log"), &out), 2);
+  EXPECT_NE(out.find("already exists"), std::string::npos) << out;
+  EXPECT_TRUE(fs::is_empty(dir / "log"));
+  EXPECT_EQ(
+      RunCommand(Bin() + " simulate " + ShortWorld(dir) + " -o " + (dir / "log") + " --force -q",
+                 &out),
+      0)
+      << out;
+  EXPECT_TRUE(fs::exists(dir / "log/log.tsv"));
+}
+
+TEST(CliTest, MissingFileAndUsageErrors) {
+  std::string out;
+  EXPECT_EQ(RunCommand(Bin() + " info /nonexistent/log", &out), 2);
+  EXPECT_NE(out.find("/nonexistent/log: no such file or directory"), std::string::npos) << out;
+  EXPECT_EQ(RunCommand(Bin() + " info", &out), 64);
+  EXPECT_EQ(RunCommand(Bin() + " frobnicate", &out), 64);
+}
+
+TEST(CliTest, BundledSampleIsALabLogWithTruth) {
+  std::string out;
+  ASSERT_EQ(RunCommand(Bin() + " info " + SourcePath("data/sample"), &out), 0) << out;
+  EXPECT_NE(out.find("truth:     yes"), std::string::npos) << out;
+  EXPECT_NE(out.find("STEREO"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace omninav

@@ -1,0 +1,107 @@
+#include "omninav/io/config_io.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "helpers/test_helpers.h"
+#include "omninav/core/errors.h"
+#include "omninav/io/sensor_config_io.h"
+
+namespace omninav::io {
+namespace {
+
+using omninav::testing::SourcePath;
+
+TEST(ConfigIoTest, EveryShippedConfigLoads) {
+  int loaded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(SourcePath("data/config"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    if (entry.path().filename() == "sensors.yaml") {
+      EXPECT_NO_THROW(LoadSensorConfig(entry.path().string()));
+    } else {
+      EXPECT_NO_THROW(LoadConfig(entry.path().string()));
+    }
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 3);
+}
+
+TEST(ConfigIoTest, DefaultYamlHoldsThePapersValues) {
+  const Config c = LoadConfig(SourcePath("data/config/default.yaml"));
+  EXPECT_DOUBLE_EQ(c.mapping.obstacle_threshold, 0.7);
+  EXPECT_DOUBLE_EQ(c.mapping.free_threshold, 0.2);
+  EXPECT_EQ(c.mapping.stereo.observation_threshold, 5);
+  EXPECT_EQ(c.mapping.lrf.observation_threshold, 1);
+  EXPECT_EQ(c.mapping.grid.window_cells, 200);
+  EXPECT_DOUBLE_EQ(c.mapping.grid.resolution_m, 0.05);
+  EXPECT_DOUBLE_EQ(c.mapping.stereo.p_detect_given_occupied, 0.7);
+  EXPECT_DOUBLE_EQ(c.mapping.lrf.p_detect_given_free, 0.1);
+  EXPECT_EQ(c.mapping.visibility, VisibilityMode::kRay);
+}
+
+TEST(ConfigIoTest, DefaultYamlEqualsTheCompiledDefaults) {
+  // default.yaml documents the defaults; it must not drift from the structs.
+  const Config from_file = LoadConfig(SourcePath("data/config/default.yaml"));
+  EXPECT_EQ(ConfigToYaml(from_file), ConfigToYaml(Config{}));
+}
+
+TEST(ConfigIoTest, ASubsetOverridesOnlyWhatItNames) {
+  const Config c = ParseConfig("mapping:\n  lrf:\n    observation_threshold: 3\n", "x.yaml");
+  EXPECT_EQ(c.mapping.lrf.observation_threshold, 3);
+  EXPECT_DOUBLE_EQ(c.mapping.lrf.p_detect_given_occupied, 0.9);
+  EXPECT_EQ(c.mapping.stereo.observation_threshold, 5);
+}
+
+TEST(ConfigIoTest, UnknownKeyNamesKeyFileAndLine) {
+  try {
+    ParseConfig("mapping:\n  prior: 0.5\n  obstacle_treshold: 0.8\n", "my.yaml");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "my.yaml");
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(std::string(e.what()).find("unknown key 'mapping.obstacle_treshold'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ConfigIoTest, WrongTypeAndRangeAreErrorsWithTheValue) {
+  try {
+    ParseConfig("mapping:\n  prior: high\n", "a.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("'high'"), std::string::npos) << e.what();
+  }
+  try {
+    ParseConfig("mapping:\n  stereo:\n    p_detect_given_occupied: 1.5\n", "b.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(std::string(e.what()).find("1.5"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ParseConfig("mapping:\n  visibility: sometimes\n", "c.yaml"), InputError);
+  EXPECT_THROW(ParseConfig("mapping: [1, 2\n", "d.yaml"), InputError);  // YAML syntax
+}
+
+TEST(ConfigIoTest, WrittenConfigReadsBackEqual) {
+  Config c;
+  c.mapping.visibility = VisibilityMode::kCell;
+  c.mapping.clamp_max = 0.95;
+  c.simulator.seed = 42;
+  c.simulator.noise = false;
+  const Config back = ParseConfig(ConfigToYaml(c), "round.yaml");
+  EXPECT_EQ(back.mapping.visibility, VisibilityMode::kCell);
+  EXPECT_DOUBLE_EQ(back.mapping.clamp_max, 0.95);
+  EXPECT_EQ(back.simulator.seed, 42u);
+  EXPECT_FALSE(back.simulator.noise);
+}
+
+TEST(ConfigIoTest, MissingFileIsAnIoError) {
+  EXPECT_THROW(LoadConfig("/nonexistent/omninav.yaml"), IoError);
+}
+
+}  // namespace
+}  // namespace omninav::io

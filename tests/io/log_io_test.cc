@@ -1,0 +1,182 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "helpers/test_helpers.h"
+#include "omninav/core/errors.h"
+#include "omninav/io/disparity_png.h"
+#include "omninav/io/log_reader.h"
+#include "omninav/io/log_writer.h"
+#include "omninav/io/record_source.h"
+#include "omninav/io/sensor_config_io.h"
+
+namespace omninav::io {
+namespace {
+
+using omninav::testing::TempDir;
+using omninav::testing::WriteText;
+
+SensorConfig SmallSensors() {
+  SensorConfig s;
+  s.lrf.beams = 3;
+  s.stereo.width = 8;
+  s.stereo.height = 4;
+  return s;
+}
+
+DisparityImage Pattern(int w, int h) {
+  DisparityImage img(w, h);
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) img.at(r, c) = static_cast<uint16_t>(r * 1000 + c * 7);
+  return img;
+}
+
+TEST(LogIoTest, RoundTripsEveryRecordType) {
+  TempDir dir;
+  {
+    LogWriter w(dir.path(), SmallSensors());
+    w.Write(OdomRecord{0.0, Pose2(1.5, -2.25, 0.125)});
+    w.Write(TruthRecord{0.0, Pose2(1.5, -2.0, 0.1)});
+    w.Write(LaserRecord{0.02, {1.2345, 30.0, 0.5}});
+    w.Write(StereoRecord{0.05, "", Pattern(8, 4)});
+    w.Close();
+  }
+  LogReader reader(dir.path());
+  EXPECT_EQ(reader.sensors().lrf.beams, 3);
+  auto r1 = reader.Next();
+  ASSERT_TRUE(r1 && std::holds_alternative<OdomRecord>(*r1));
+  EXPECT_NEAR(std::get<OdomRecord>(*r1).odom_T_robot.y, -2.25, 1e-6);
+  EXPECT_NEAR(std::get<OdomRecord>(*r1).odom_T_robot.theta, 0.125, 1e-6);
+  auto r2 = reader.Next();
+  ASSERT_TRUE(r2 && std::holds_alternative<TruthRecord>(*r2));
+  EXPECT_NEAR(std::get<TruthRecord>(*r2).world_T_robot.x, 1.5, 1e-6);
+  auto r3 = reader.Next();
+  ASSERT_TRUE(r3 && std::holds_alternative<LaserRecord>(*r3));
+  const auto& scan = std::get<LaserRecord>(*r3);
+  EXPECT_NEAR(scan.time_s, 0.02, 1e-6);
+  ASSERT_EQ(scan.ranges_m.size(), 3u);
+  EXPECT_NEAR(scan.ranges_m[0], 1.2345, 1e-4);
+  EXPECT_NEAR(scan.ranges_m[2], 0.5, 1e-4);
+  auto r4 = reader.Next();
+  ASSERT_TRUE(r4 && std::holds_alternative<StereoRecord>(*r4));
+  const auto& st = std::get<StereoRecord>(*r4);
+  EXPECT_EQ(st.path, "stereo/000000.png");
+  EXPECT_EQ(st.disparity.data, Pattern(8, 4).data);
+  EXPECT_FALSE(reader.Next().has_value());
+  EXPECT_EQ(reader.skipped_count(), 0);
+}
+
+// A log whose log.tsv is `body`, with one good 8x4 PNG at stereo/ok.png.
+class MalformedLogTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    WriteText(dir_ / "sensors.yaml", SensorConfigToYaml(SmallSensors()));
+    std::filesystem::create_directory(dir_ / "stereo");
+    WriteDisparityPng(dir_ / "stereo/ok.png", Pattern(8, 4));
+  }
+  // Reads the whole log; returns the error message ("" when it read through).
+  std::string ReadAll(const std::string& body, int* error_line = nullptr) {
+    WriteText(dir_ / "log.tsv", body);
+    try {
+      LogReader reader(dir_.path());
+      while (reader.Next()) {
+      }
+    } catch (const InputError& e) {
+      if (error_line) *error_line = e.line();
+      EXPECT_EQ(e.file(), dir_ / "log.tsv");
+      return e.what();
+    }
+    return "";
+  }
+  TempDir dir_;
+};
+
+struct MalformedCase {
+  const char* name;
+  const char* bad_line;
+  const char* message;
+};
+
+TEST_F(MalformedLogTest, EachBadRecordGivesItsDocumentedError) {
+  const MalformedCase cases[] = {
+      {"truncated line", "ODOM 0.5 1.0 2.0", "truncated record"},
+      {"extra fields", "TRUTH 0.5 1 2 3 4", "extra fields"},
+      {"wrong beam count", "LASER 0.5 4 1 2 3 4", "wrong beam count 4: sensors.yaml says 3"},
+      {"too few ranges", "LASER 0.5 3 1 2", "truncated record"},
+      {"not a number", "ODOM 0.5 1.0 abc 0.1", "y 'abc' is not a number"},
+      {"NaN time", "ODOM nan 1.0 2.0 0.1", "time 'nan' is not finite"},
+      {"inf pose", "TRUTH 0.5 1.0 inf 0.1", "y 'inf' is not finite"},
+      {"missing PNG", "STEREO 0.5 stereo/none.png", "cannot open the disparity image"},
+      {"path escapes", "STEREO 0.5 ../outside.png", "leaves the log directory"},
+      {"absolute path", "STEREO 0.5 /etc/passwd", "leaves the log directory"},
+      {"time backwards", "ODOM 0.05 0 0 0", "goes backwards"},
+      {"unknown type", "SONAR 0.5 1 2 3", "unknown record type 'SONAR'"},
+  };
+  for (const MalformedCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    int line = 0;
+    const std::string body =
+        std::string("# header\nODOM 0.1 0 0 0\n") + c.bad_line + "\nODOM 0.9 0 0 0\n";
+    const std::string what = ReadAll(body, &line);
+    EXPECT_NE(what.find(c.message), std::string::npos) << what;
+    EXPECT_EQ(line, 3) << what;
+  }
+}
+
+TEST_F(MalformedLogTest, WrongPngSizeDepthOrChannelsAreErrors) {
+  cv::imwrite(dir_ / "stereo/big.png", cv::Mat(5, 9, CV_16UC1, cv::Scalar(100)));
+  cv::imwrite(dir_ / "stereo/eight.png", cv::Mat(4, 8, CV_8UC1, cv::Scalar(100)));
+  cv::imwrite(dir_ / "stereo/rgb.png", cv::Mat(4, 8, CV_16UC3, cv::Scalar(1, 2, 3)));
+  WriteText(dir_ / "stereo/junk.png", "this is not a png");
+  EXPECT_NE(ReadAll("STEREO 0.1 stereo/big.png\n").find("expected 8x4 pixels"), std::string::npos);
+  EXPECT_NE(ReadAll("STEREO 0.1 stereo/eight.png\n").find("got 8-bit"), std::string::npos);
+  EXPECT_NE(ReadAll("STEREO 0.1 stereo/rgb.png\n").find("3 channel(s)"), std::string::npos);
+  EXPECT_NE(ReadAll("STEREO 0.1 stereo/junk.png\n").find("not a PNG"), std::string::npos);
+  EXPECT_EQ(ReadAll("STEREO 0.1 stereo/ok.png\n"), "");
+}
+
+TEST_F(MalformedLogTest, NanAndInfRangesAreNoReturnNotErrors) {
+  EXPECT_EQ(ReadAll("LASER 0.1 3 nan inf -1\n"), "");
+  LogReader reader(dir_.path());
+  const auto r = reader.Next();
+  ASSERT_TRUE(r.has_value());
+  const auto& scan = std::get<LaserRecord>(*r);
+  for (double range : scan.ranges_m) EXPECT_FALSE(reader.sensors().lrf.IsReturn(range));
+}
+
+TEST_F(MalformedLogTest, SkipBadCountsAndGoesOn) {
+  WriteText(dir_ / "log.tsv",
+            "ODOM 0.1 0 0 0\nODOM 0.2 0 0\nLASER 0.3 2 1 2\nODOM 0.4 1 1 1\nODOM 0.35 0 0 0\n");
+  ReadOptions options;
+  options.skip_bad = true;
+  LogReader reader(dir_.path(), options);
+  int good = 0;
+  while (reader.Next()) ++good;
+  EXPECT_EQ(good, 2);
+  EXPECT_EQ(reader.skipped_count(), 3);
+  ASSERT_EQ(reader.skipped().size(), 3u);
+  EXPECT_EQ(reader.skipped()[0].line, 2);
+  EXPECT_EQ(reader.skipped()[2].line, 5);
+}
+
+TEST_F(MalformedLogTest, MissingSensorsYamlOrLogTsvIsAnIoError) {
+  std::filesystem::remove(dir_ / "sensors.yaml");
+  WriteText(dir_ / "log.tsv", "ODOM 0 0 0 0\n");
+  EXPECT_THROW(LogReader{dir_.path()}, IoError);
+  EXPECT_THROW(OpenLog(dir_ / "nothing-here"), IoError);
+}
+
+TEST_F(MalformedLogTest, AnOverlongLineIsRejectedWithoutReadingItIntoMemory) {
+  std::string body = "ODOM 0.1 0 0 0\nLASER 0.2 3";
+  body.append(3 << 20, '1');  // 3 MiB of digits on one line
+  body += "\nODOM 0.3 0 0 0\n";
+  int line = 0;
+  const std::string what = ReadAll(body, &line);
+  EXPECT_NE(what.find("longer than 1 MiB"), std::string::npos) << what;
+  EXPECT_EQ(line, 2);
+}
+
+}  // namespace
+}  // namespace omninav::io
