@@ -36,3 +36,8 @@ omninav_add_test(sim/simulate_test)
 omninav_add_test(stereo/omni_stereo_model_test LIBS omninav::stereo omninav::sim)
 omninav_add_test(apps/cli_test)
 add_dependencies(cli_test omninav)
+
+# Another CMake project can find_package(omninav) from an installed tree.
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 300)
