@@ -75,11 +75,7 @@ bool CarmenReader::ReadRecordLine() {
   return true;
 }
 
-void CarmenReader::AddScan(double t, std::vector<double> ranges, const Pose2& reference) {
-  if (static_cast<int>(ranges.size()) != sensors_.lrf.beams) {
-    throw BadRecord{"wrong beam count " + std::to_string(ranges.size()) + ": the first scan had " +
-                    std::to_string(sensors_.lrf.beams)};
-  }
+void CarmenReader::CheckTime(double t) {
   if (t < last_time_s_) {
     std::ostringstream msg;
     msg.precision(10);
@@ -87,7 +83,16 @@ void CarmenReader::AddScan(double t, std::vector<double> ranges, const Pose2& re
     throw BadRecord{msg.str()};
   }
   last_time_s_ = t;
+}
+
+void CarmenReader::AddScan(double t, std::vector<double> ranges, const Pose2& reference) {
+  if (static_cast<int>(ranges.size()) != sensors_.lrf.beams) {
+    throw BadRecord{"wrong beam count " + std::to_string(ranges.size()) + ": the first scan had " +
+                    std::to_string(sensors_.lrf.beams)};
+  }
+  CheckTime(t);
   pending_.push_back(TruthRecord{t, reference});
+  last_scan_reference_ = reference;
   pending_.push_back(LaserRecord{t, std::move(ranges)});
 }
 
@@ -110,17 +115,16 @@ void CarmenReader::ParseLine(const std::string& line) {
     NeedFields(f, 8, "ODOM");
     const double t = Number(f[7], "time");
     const Pose2 pose{Number(f[1], "x"), Number(f[2], "y"), Number(f[3], "theta")};
-    if (t == 0.0 && last_time_s_ > 0.0) {
-      NoteSkipped(lines_->line_number(), "ODOM with time 0 (a corrected log's pose copy)");
+    const bool copies_scan_pose =
+        last_scan_reference_ && std::fabs(pose.x - last_scan_reference_->x) < 1e-5 &&
+        std::fabs(pose.y - last_scan_reference_->y) < 1e-5 &&
+        std::fabs(NormalizeAngle(pose.theta - last_scan_reference_->theta)) < 1e-5;
+    last_scan_reference_.reset();
+    if (copies_scan_pose) {
+      NoteDropped("ODOM records repeating the scan's corrected pose");
       return;
     }
-    if (t < last_time_s_) {
-      std::ostringstream msg;
-      msg.precision(10);
-      msg << "time " << t << " goes backwards (the previous record is at " << last_time_s_ << ")";
-      throw BadRecord{msg.str()};
-    }
-    last_time_s_ = t;
+    CheckTime(t);
     pending_.push_back(OdomRecord{t, pose});
     return;
   }

@@ -48,6 +48,8 @@ LogSummary SummarizeLog(RecordSource& source) {
   s.duration_s = any ? last - first : 0.0;
   s.has_truth = s.streams[3].count > 0;
   s.skipped = source.skipped_count();
+  s.dropped = source.dropped_count();
+  s.dropped_reason = source.dropped_reason();
   s.skipped_examples = source.skipped();
   return s;
 }
@@ -93,11 +95,13 @@ std::string FormatLogSummary(const LogSummary& s) {
     out << buf;
   }
   if (s.has_truth) {
-    std::snprintf(buf, sizeof(buf), "truth:     yes, %.2f m travelled\n", s.truth_length_m);
+    std::snprintf(buf, sizeof(buf), "truth:     yes%s, %.2f m travelled\n",
+                  s.format == "carmen" ? " (the scans' corrected poses)" : "", s.truth_length_m);
   } else {
     std::snprintf(buf, sizeof(buf), "truth:     no\n");
   }
   out << buf;
+  if (s.dropped > 0) out << "dropped:   " << s.dropped << " " << s.dropped_reason << "\n";
   if (s.skipped > 0) {
     out << "skipped:   " << s.skipped << " bad record(s)";
     if (!s.skipped_examples.empty()) {

@@ -15,6 +15,11 @@ void RecordSource::NoteSkipped(int line, const std::string& reason) {
   if (skipped_.size() < 100) skipped_.push_back({line, reason});
 }
 
+void RecordSource::NoteDropped(const std::string& reason) {
+  ++dropped_count_;
+  if (dropped_reason_.empty()) dropped_reason_ = reason;
+}
+
 std::unique_ptr<RecordSource> OpenLog(const std::string& path, const ReadOptions& options) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw IoError(path, "no such file or directory");

@@ -28,7 +28,7 @@ const std::string kLog =
     "PARAM robot_front_laser_max 80.99 host 0\n"
     "ODOM 0.1 0.2 0.3 0 0 0 10.0 host 10.0\n" +
     Flaser(180, 1.0, 1.0, 10.05) +
-    "ODOM 1.0 0.5 0.1 0 0 0 0 host 0\n"  // corrected-log artefact
+    "ODOM 1.0 0.5 0.1 0 0 0 7.9 host 7.9\n"  // corrected-log artefact
     "NEFF 10\n"
     "ODOM 0.2 0.2 0.3 0 0 0 10.1 host 10.1\n" +
     Flaser(180, 2.0, 1.1, 10.15);
@@ -54,7 +54,8 @@ TEST(CarmenReaderTest, ReadsScansOdometryAndReferencePoses) {
   ASSERT_EQ(scan.ranges_m.size(), 180u);
   EXPECT_NEAR(scan.ranges_m[10], 1.1, 1e-9);
   EXPECT_NEAR(std::get<OdomRecord>(records[3]).time_s, 10.1, 1e-12);
-  EXPECT_EQ(reader.skipped_count(), 1);  // the time-0 ODOM
+  EXPECT_EQ(reader.dropped_count(), 1);  // the ODOM repeating the first scan's pose
+  EXPECT_EQ(reader.skipped_count(), 0);
 }
 
 TEST(CarmenReaderTest, ReadsGzippedLogsTransparently) {

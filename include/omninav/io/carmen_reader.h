@@ -17,9 +17,9 @@ class LineReader;
 // robot_front_laser_max set the LRF's mounting and range.
 //
 // FLASER n: n bearings spanning 180 degrees from -90 degrees (1 degree apart for n = 180
-// or 181), unless ReadOptions overrides them. ODOM records with time 0, which corrected
-// logs carry after every scan (holding the corrected pose, not odometry), are dropped and
-// counted in skipped().
+// or 181), unless ReadOptions overrides them. Corrected logs follow every scan with an
+// ODOM record that repeats the scan's corrected pose under a bogus time (mostly 0): an
+// ODOM right after a scan with the scan's pose is dropped and counted in dropped_count().
 class CarmenReader : public RecordSource {
  public:
   // Reads ahead to the first scan to learn the LRF. Throws IoError when the file cannot be
@@ -36,6 +36,8 @@ class CarmenReader : public RecordSource {
   // Reads one line into pending_ (0, 1 or 2 records); false at the end of the file.
   bool ReadRecordLine();
   void ParseLine(const std::string& line);
+  // Records time t, or throws BadRecord when it is earlier than the last one.
+  void CheckTime(double t);
   void AddScan(double t, std::vector<double> ranges, const Pose2& reference);
 
   std::string path_;
@@ -45,6 +47,7 @@ class CarmenReader : public RecordSource {
   std::unique_ptr<LineReader> lines_;
   std::deque<Record> pending_;
   double last_time_s_ = -1e300;
+  std::optional<Pose2> last_scan_reference_;  // until the next ODOM record
 };
 
 }  // namespace omninav::io

@@ -25,6 +25,8 @@ struct LogSummary {
   bool has_truth = false;
   double truth_length_m = 0.0;  // distance travelled by the reference trajectory
   int skipped = 0;
+  int dropped = 0;
+  std::string dropped_reason;
   std::vector<SkippedRecord> skipped_examples;
   long stereo_matched_pixels = 0;  // over all frames, when images were loaded
   long stereo_pixels = 0;

@@ -45,13 +45,20 @@ class RecordSource {
 
   int skipped_count() const { return skipped_count_; }
   const std::vector<SkippedRecord>& skipped() const { return skipped_; }
+  // Records the format says to pass over (not errors), e.g. the pose copies of corrected
+  // Carmen logs; `dropped_reason()` says what they are.
+  int dropped_count() const { return dropped_count_; }
+  const std::string& dropped_reason() const { return dropped_reason_; }
 
  protected:
   void NoteSkipped(int line, const std::string& reason);
+  void NoteDropped(const std::string& reason);
 
  private:
   int skipped_count_ = 0;
   std::vector<SkippedRecord> skipped_;
+  int dropped_count_ = 0;
+  std::string dropped_reason_;
 };
 
 // Opens a log v1 directory or a Carmen log file (.log, .clf, optionally .gz), by what
