@@ -4,3 +4,7 @@ add_executable(bench_simulator bench_simulator.cc)
 target_link_libraries(bench_simulator PRIVATE omninav::sim benchmark::benchmark)
 target_compile_definitions(bench_simulator PRIVATE OMNINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 omninav_set_warnings(bench_simulator)
+
+add_executable(map_accuracy map_accuracy.cc)
+target_link_libraries(map_accuracy PRIVATE omninav::mapping omninav::io omninav::viz)
+omninav_set_warnings(map_accuracy)

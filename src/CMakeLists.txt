@@ -10,8 +10,8 @@ omninav_add_library(io
   PRIVATE_DEPS yaml-cpp opencv_core opencv_imgcodecs ZLIB::ZLIB)
 
 omninav_add_library(stereo
-  SOURCES stereo/omni_stereo_model.cc
-  PUBLIC_DEPS omninav::core)
+  SOURCES stereo/omni_stereo_model.cc stereo/disparity_cloud.cc
+  PUBLIC_DEPS omninav::core pcl_common)
 
 omninav_add_library(sim
   SOURCES sim/world.cc sim/world_io.cc sim/ray_caster.cc sim/lrf_simulator.cc
@@ -19,3 +19,9 @@ omninav_add_library(sim
           sim/truth_map.cc sim/simulate.cc
   PUBLIC_DEPS omninav::core omninav::io omninav::stereo
   PRIVATE_DEPS yaml-cpp)
+
+omninav_add_library(mapping
+  SOURCES mapping/occupancy.cc mapping/stereo_columns.cc mapping/map_builder.cc
+          mapping/log_mapper.cc mapping/map_evaluation.cc mapping/map_export.cc
+  PUBLIC_DEPS omninav::core omninav::io omninav::stereo octomap octomath
+  PRIVATE_DEPS pcl_io opencv_core opencv_imgcodecs)

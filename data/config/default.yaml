@@ -20,6 +20,11 @@ mapping:
   stereo_range_k: 2.0         # occupied interval from d -/+ k * disparity_sigma
   lrf_range_halfwidth_m: 0.05 # occupied interval R -/+ this (constant, footnote 1)
   floor_margin_m: 0.05        # stereo points below this height are floor
+  stereo_max_range_m: 8.0     # stereo points farther than this are not used
+  floor_sigma_k: 3.0          # a pixel is floor when its disparity is within k sigma of the floor's
+  stereo_min_support: 2       # obstacle points needed in a column's interval to accept R
+  stereo_interval_pixels: 4   # beyond the paper: R's interval shrinks as 1/sqrt(min(pixels, this))
+  lrf_max_range_m: 15.0       # LRF returns farther than this only clear space up to it
   floor_free_evidence: true   # beyond the paper: free floor seen beyond obstacles
   no_return_range_m: 5.0      # directions without a measurement count up to this range
   visibility: ray             # Sec. III: off (previous method), ray (eq. 3), cell

@@ -36,6 +36,11 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("stereo_range_k", &m->stereo_range_k);
   map.Get("lrf_range_halfwidth_m", &m->lrf_range_halfwidth_m);
   map.Get("floor_margin_m", &m->floor_margin_m);
+  map.Get("stereo_max_range_m", &m->stereo_max_range_m);
+  map.Get("floor_sigma_k", &m->floor_sigma_k);
+  map.Get("stereo_min_support", &m->stereo_min_support);
+  map.Get("stereo_interval_pixels", &m->stereo_interval_pixels);
+  map.Get("lrf_max_range_m", &m->lrf_max_range_m);
   map.Get("floor_free_evidence", &m->floor_free_evidence);
   map.Get("no_return_range_m", &m->no_return_range_m);
   std::string visibility = VisibilityModeName(m->visibility);
@@ -51,6 +56,11 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.CheckRange("stereo_range_k", m->stereo_range_k, 0.0, 10.0);
   map.CheckRange("lrf_range_halfwidth_m", m->lrf_range_halfwidth_m, 0.0, 1.0);
   map.CheckRange("floor_margin_m", m->floor_margin_m, 0.0, 0.5);
+  map.CheckRange("stereo_max_range_m", m->stereo_max_range_m, 0.5, 100.0);
+  map.CheckRange("floor_sigma_k", m->floor_sigma_k, 0.0, 20.0);
+  map.CheckRange("stereo_min_support", m->stereo_min_support, 1, 1000);
+  map.CheckRange("stereo_interval_pixels", m->stereo_interval_pixels, 1, 1000);
+  map.CheckRange("lrf_max_range_m", m->lrf_max_range_m, 0.5, 200.0);
   map.CheckRange("no_return_range_m", m->no_return_range_m, 0.0, 100.0);
   map.CheckRange("visibility_sigma_factor", m->visibility_sigma_factor, 0.0, 10.0);
   map.Finish();
@@ -164,6 +174,11 @@ std::string ConfigToYaml(const Config& c) {
   out << "  stereo_range_k: " << m.stereo_range_k << "\n"
       << "  lrf_range_halfwidth_m: " << m.lrf_range_halfwidth_m << "\n"
       << "  floor_margin_m: " << m.floor_margin_m << "\n"
+      << "  stereo_max_range_m: " << m.stereo_max_range_m << "\n"
+      << "  floor_sigma_k: " << m.floor_sigma_k << "\n"
+      << "  stereo_min_support: " << m.stereo_min_support << "\n"
+      << "  stereo_interval_pixels: " << m.stereo_interval_pixels << "\n"
+      << "  lrf_max_range_m: " << m.lrf_max_range_m << "\n"
       << "  floor_free_evidence: " << (m.floor_free_evidence ? "true" : "false") << "\n"
       << "  no_return_range_m: " << m.no_return_range_m << "\n"
       << "  visibility: " << VisibilityModeName(m.visibility) << "\n"

@@ -35,6 +35,11 @@ struct MappingOptions {
   double stereo_range_k = 2.0;          // occupied interval from d -/+ k * disparity_sigma
   double lrf_range_halfwidth_m = 0.05;  // occupied interval R -/+ this (constant, footnote 1)
   double floor_margin_m = 0.05;         // stereo points below this height are floor
+  double stereo_max_range_m = 8.0;      // stereo points farther than this are not used
+  double floor_sigma_k = 3.0;           // a pixel is floor within d_floor -/+ k * sigma
+  int stereo_min_support = 2;           // obstacle points needed to accept a column's R
+  int stereo_interval_pixels = 4;       // R's interval shrinks as 1/sqrt(min(pixels, this))
+  double lrf_max_range_m = 15.0;        // LRF returns farther than this only clear space
   bool floor_free_evidence = true;      // beyond the paper: free floor seen past obstacles
   double no_return_range_m = 5.0;       // directions without a measurement count up to here
   VisibilityMode visibility = VisibilityMode::kRay;  // Sec. III, eq. (3)

@@ -1,0 +1,76 @@
+// Map accuracy on a simulated log with truth, for every visibility mode: the false-free
+// share of truth-occupied observed cells (safety) and the share of truth-free cells within
+// 3 m of the path that the free-space map calls free (coverage).
+//
+//   build/bench/map_accuracy LOG [--pose truth|odometry] [--config FILE]
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include "omninav/core/errors.h"
+#include "omninav/io/config_io.h"
+#include "omninav/io/map_server.h"
+#include "omninav/io/record_source.h"
+#include "omninav/mapping/log_mapper.h"
+#include "omninav/mapping/map_evaluation.h"
+#include "omninav/mapping/map_export.h"
+#include "omninav/viz/map_panel.h"
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s LOG [--pose truth|odometry] [--config FILE] [--dump DIR]\n",
+                 argv[0]);
+    return 64;
+  }
+  const std::string log = argv[1];
+  omninav::mapping::PoseSource pose = omninav::mapping::PoseSource::kTruth;
+  omninav::Config config;
+  std::string dump;
+  for (int i = 2; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--pose")) {
+      pose = !std::strcmp(argv[i + 1], "odometry") ? omninav::mapping::PoseSource::kOdometry
+                                                   : omninav::mapping::PoseSource::kTruth;
+    } else if (!std::strcmp(argv[i], "--dump")) {
+      dump = argv[i + 1];
+    } else if (!std::strcmp(argv[i], "--config")) {
+      config = omninav::io::LoadConfig(argv[i + 1]);
+    }
+  }
+  try {
+    const omninav::io::GrayMap truth = omninav::io::ReadMapServer(
+        (std::filesystem::path(log) / "truth" / "occupancy.yaml").string());
+    std::printf("log %s, poses from %s\n", log.c_str(), omninav::mapping::PoseSourceName(pose));
+    std::printf("%-10s %14s %14s %10s %10s\n", "visibility", "false-free", "coverage", "frames",
+                "rays kept");
+    for (auto mode : {omninav::VisibilityMode::kOff, omninav::VisibilityMode::kRay,
+                      omninav::VisibilityMode::kCell}) {
+      omninav::MappingOptions options = config.mapping;
+      options.visibility = mode;
+      auto source = omninav::io::OpenLog(log);
+      omninav::mapping::MapBuilder map(options, source->sensors());
+      omninav::mapping::MapLogOptions run;
+      run.pose_source = pose;
+      const auto result = omninav::mapping::MapLog(*source, &map, run);
+      const auto acc = omninav::mapping::EvaluateMap(map, truth, result.truth);
+      if (!dump.empty()) {
+        const std::string dir = dump + "/" + omninav::io::VisibilityModeName(mode);
+        std::filesystem::create_directories(dir);
+        map.Finish();
+        const auto block = omninav::mapping::ExportBounds(map);
+        omninav::mapping::WriteLayers(map, block, dir);
+        omninav::viz::WritePanel(dir + "/panel.png", map, block, result.poses.poses().back().pose,
+                                 &result.poses);
+      }
+      std::printf("%-10s %7.3f%% (%4ld) %7.2f%% (%5ld) %10ld %10ld\n",
+                  omninav::io::VisibilityModeName(mode), 100.0 * acc.false_free_share(),
+                  acc.false_free, 100.0 * acc.free_coverage(), acc.free_near_path,
+                  result.stereo_frames, map.counters().stereo_rays_skipped);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "map_accuracy: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

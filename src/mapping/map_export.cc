@@ -1,0 +1,142 @@
+#include "omninav/mapping/map_export.h"
+
+#include <octomap/OcTree.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "omninav/core/errors.h"
+#include "omninav/io/atomic_output.h"
+
+namespace fs = std::filesystem;
+
+namespace omninav::mapping {
+namespace {
+
+template <typename F>
+io::GrayMap Render(const MapBuilder& map, const CellBox& block, F&& value) {
+  const double res = map.options().grid.resolution_m;
+  io::GrayMap img(block.width(), block.height(), res, block.min.x * res, block.min.y * res,
+                  io::GrayMap::kUnknown);
+  for (int iy = 0; iy < block.height(); ++iy) {
+    for (int ix = 0; ix < block.width(); ++ix) {
+      img.cell(ix, iy) = value(CellIndex{block.min.x + ix, block.min.y + iy});
+    }
+  }
+  return img;
+}
+
+uint8_t ProbabilityValue(double p, uint16_t count) {
+  if (count == 0) return io::GrayMap::kUnknown;
+  return static_cast<uint8_t>(std::lround(254.0 * (1.0 - p)));
+}
+
+// Renames `tmp` to `path`, removing `tmp` when that fails.
+void MoveIntoPlace(const std::string& tmp, const std::string& path) {
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw IoError(path, "cannot write");
+  }
+}
+
+}  // namespace
+
+CellBox ExportBounds(const MapBuilder& map) { return map.ExploredBounds(); }
+
+io::GrayMap FreeSpaceImage(const MapBuilder& map, const CellBox& block) {
+  return Render(map, block, [&](const CellIndex& c) -> uint8_t {
+    if (!map.Observed(c)) return io::GrayMap::kUnknown;
+    return map.Free(c) ? io::GrayMap::kFree : io::GrayMap::kOccupied;
+  });
+}
+
+io::GrayMap StereoImage(const MapBuilder& map, const CellBox& block) {
+  return Render(map, block, [&](const CellIndex& c) {
+    return ProbabilityValue(map.StereoProbability(c), map.cell(c).stereo.count);
+  });
+}
+
+io::GrayMap LrfImage(const MapBuilder& map, const CellBox& block) {
+  return Render(map, block, [&](const CellIndex& c) {
+    return ProbabilityValue(map.LrfProbability(c), map.cell(c).lrf.count);
+  });
+}
+
+void WriteOctree(const MapBuilder& map, const std::string& path) {
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  if (!const_cast<octomap::OcTree&>(map.octree()).writeBinaryConst(tmp)) {
+    std::remove(tmp.c_str());
+    throw IoError(path, "cannot write the OcTree");
+  }
+  MoveIntoPlace(tmp, path);
+}
+
+void WriteObstacleCloud(const MapBuilder& map, const std::string& path) {
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  const octomap::OcTree& tree = map.octree();
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const double size = it.getSize();
+    const double res = tree.getResolution();
+    // A pruned leaf stands for several voxels: emit each voxel centre.
+    const int n = static_cast<int>(std::lround(size / res));
+    const octomap::point3d c = it.getCoordinate();
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k) {
+          cloud.push_back(pcl::PointXYZ(static_cast<float>(c.x() - size / 2 + (i + 0.5) * res),
+                                        static_cast<float>(c.y() - size / 2 + (j + 0.5) * res),
+                                        static_cast<float>(c.z() - size / 2 + (k + 0.5) * res)));
+        }
+  }
+  cloud.width = static_cast<uint32_t>(cloud.size());
+  cloud.height = 1;
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  if (cloud.empty() || pcl::io::savePCDFileBinaryCompressed(tmp, cloud) != 0) {
+    // PCL refuses to write an empty cloud in binary form; an ASCII header with no points is
+    // still a valid PCD.
+    if (!cloud.empty() || pcl::io::savePCDFileASCII(tmp, cloud) != 0) {
+      std::remove(tmp.c_str());
+      throw IoError(path, "cannot write the PCD");
+    }
+  }
+  MoveIntoPlace(tmp, path);
+}
+
+void WriteLayers(const MapBuilder& map, const CellBox& block, const std::string& dir) {
+  const fs::path d(dir);
+  io::WriteMapServer((d / "freespace").string(), FreeSpaceImage(map, block));
+  io::WriteMapServer((d / "stereo").string(), StereoImage(map, block));
+  io::WriteMapServer((d / "lrf").string(), LrfImage(map, block));
+
+  // Height mean, 16-bit millimetres (0 = nothing observed), row 0 = top like the PGMs.
+  const double res = map.options().grid.resolution_m;
+  cv::Mat heights(block.height(), block.width(), CV_16UC1, cv::Scalar(0));
+  for (int iy = 0; iy < block.height(); ++iy) {
+    for (int ix = 0; ix < block.width(); ++ix) {
+      const HeightStats& h = map.cell({block.min.x + ix, block.min.y + iy}).height;
+      if (h.n == 0) continue;
+      heights.at<uint16_t>(block.height() - 1 - iy, ix) =
+          static_cast<uint16_t>(std::clamp(std::lround(h.mean_m * 1000.0), 1L, 65535L));
+    }
+  }
+  std::vector<uint8_t> png;
+  cv::imencode(".png", heights, png);
+  io::WriteFileAtomic((d / "height_mean.png").string(), std::string(png.begin(), png.end()));
+  std::ostringstream yaml;
+  yaml.precision(10);
+  yaml << "# mean obstacle height per cell (Sec. III), 16-bit PNG\n"
+       << "image: height_mean.png\n"
+       << "resolution: " << res << "\n"
+       << "origin: [" << block.min.x * res << ", " << block.min.y * res << ", 0.0]\n"
+       << "value_scale: 0.001   # metres per PNG unit; 0 = no height observed\n";
+  io::WriteFileAtomic((d / "height_mean.yaml").string(), yaml.str());
+}
+
+}  // namespace omninav::mapping
