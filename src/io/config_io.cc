@@ -37,9 +37,13 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("lrf_range_halfwidth_m", &m->lrf_range_halfwidth_m);
   map.Get("floor_margin_m", &m->floor_margin_m);
   map.Get("stereo_max_range_m", &m->stereo_max_range_m);
+  map.Get("stereo_obstacle_range_m", &m->stereo_obstacle_range_m);
   map.Get("floor_sigma_k", &m->floor_sigma_k);
   map.Get("stereo_min_support", &m->stereo_min_support);
   map.Get("stereo_interval_pixels", &m->stereo_interval_pixels);
+  map.Get("stereo_interval_ref_m", &m->stereo_interval_ref_m);
+  map.Get("stereo_min_height_observations", &m->stereo_min_height_observations);
+  map.Get("fusion_height_check", &m->fusion_height_check);
   map.Get("lrf_max_range_m", &m->lrf_max_range_m);
   map.Get("floor_free_evidence", &m->floor_free_evidence);
   map.Get("no_return_range_m", &m->no_return_range_m);
@@ -47,6 +51,11 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("visibility", &visibility);
   m->visibility = ParseVisibilityMode(visibility, map.file());
   map.Get("visibility_sigma_factor", &m->visibility_sigma_factor);
+  std::string lines = m->visibility_lines == VisibilityLines::kAll ? "all" : "lowest";
+  map.Get("visibility_lines", &lines);
+  if (lines != "all" && lines != "lowest")
+    map.Fail("visibility_lines", "'" + lines + "' is not one of lowest, all");
+  m->visibility_lines = lines == "all" ? VisibilityLines::kAll : VisibilityLines::kLowest;
 
   map.CheckRange("prior", m->prior, 0.01, 0.99);
   map.CheckRange("free_threshold", m->free_threshold, 0.0, m->prior);
@@ -57,9 +66,12 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.CheckRange("lrf_range_halfwidth_m", m->lrf_range_halfwidth_m, 0.0, 1.0);
   map.CheckRange("floor_margin_m", m->floor_margin_m, 0.0, 0.5);
   map.CheckRange("stereo_max_range_m", m->stereo_max_range_m, 0.5, 100.0);
+  map.CheckRange("stereo_obstacle_range_m", m->stereo_obstacle_range_m, 0.1, m->stereo_max_range_m);
   map.CheckRange("floor_sigma_k", m->floor_sigma_k, 0.0, 20.0);
   map.CheckRange("stereo_min_support", m->stereo_min_support, 1, 1000);
   map.CheckRange("stereo_interval_pixels", m->stereo_interval_pixels, 1, 1000);
+  map.CheckRange("stereo_interval_ref_m", m->stereo_interval_ref_m, 0.0, 100.0);
+  map.CheckRange("stereo_min_height_observations", m->stereo_min_height_observations, 0, 65535);
   map.CheckRange("lrf_max_range_m", m->lrf_max_range_m, 0.5, 200.0);
   map.CheckRange("no_return_range_m", m->no_return_range_m, 0.0, 100.0);
   map.CheckRange("visibility_sigma_factor", m->visibility_sigma_factor, 0.0, 10.0);
@@ -175,14 +187,20 @@ std::string ConfigToYaml(const Config& c) {
       << "  lrf_range_halfwidth_m: " << m.lrf_range_halfwidth_m << "\n"
       << "  floor_margin_m: " << m.floor_margin_m << "\n"
       << "  stereo_max_range_m: " << m.stereo_max_range_m << "\n"
+      << "  stereo_obstacle_range_m: " << m.stereo_obstacle_range_m << "\n"
       << "  floor_sigma_k: " << m.floor_sigma_k << "\n"
       << "  stereo_min_support: " << m.stereo_min_support << "\n"
       << "  stereo_interval_pixels: " << m.stereo_interval_pixels << "\n"
+      << "  stereo_interval_ref_m: " << m.stereo_interval_ref_m << "\n"
+      << "  stereo_min_height_observations: " << m.stereo_min_height_observations << "\n"
+      << "  fusion_height_check: " << (m.fusion_height_check ? "true" : "false") << "\n"
       << "  lrf_max_range_m: " << m.lrf_max_range_m << "\n"
       << "  floor_free_evidence: " << (m.floor_free_evidence ? "true" : "false") << "\n"
       << "  no_return_range_m: " << m.no_return_range_m << "\n"
       << "  visibility: " << VisibilityModeName(m.visibility) << "\n"
-      << "  visibility_sigma_factor: " << m.visibility_sigma_factor << "\n";
+      << "  visibility_sigma_factor: " << m.visibility_sigma_factor << "\n"
+      << "  visibility_lines: " << (m.visibility_lines == VisibilityLines::kAll ? "all" : "lowest")
+      << "\n";
   const SimulatorOptions& s = c.simulator;
   out << "simulator:\n"
       << "  noise: " << (s.noise ? "true" : "false") << "\n"

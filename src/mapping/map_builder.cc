@@ -31,20 +31,27 @@ class EventScratch {
     origin_ = {center.x - radius, center.y - radius};
   }
 
-  void Mark(const CellIndex& c, Event e) {
+  // `level` (1..BayesUpdater::kLevels) is the strength of an occupied event; a cell keeps
+  // its strongest event, and the strongest level among its occupied events.
+  void Mark(const CellIndex& c, Event e, int level = BayesUpdater::kLevels) {
     const int x = c.x - origin_.x;
     const int y = c.y - origin_.y;
     if (x < 0 || y < 0 || x >= side_ || y >= side_) return;
     const int idx = y * side_ + x;
-    if (cells_[idx] == kNoEvent) touched_.push_back(idx);
-    cells_[idx] = std::max<uint8_t>(cells_[idx], e);
+    uint8_t& v = cells_[idx];
+    if (v == 0) touched_.push_back(idx);
+    const uint8_t coded =
+        static_cast<uint8_t>(e == kOccupiedEvent ? kOccupiedEvent + level : static_cast<int>(e));
+    v = std::max(v, coded);
   }
 
   template <typename F>
   void ForEach(F&& f) const {
     for (int idx : touched_) {
-      f(CellIndex{origin_.x + idx % side_, origin_.y + idx / side_},
-        static_cast<Event>(cells_[idx]));
+      const uint8_t v = cells_[idx];
+      const Event e = v >= kOccupiedEvent ? kOccupiedEvent : static_cast<Event>(v);
+      f(CellIndex{origin_.x + idx % side_, origin_.y + idx / side_}, e,
+        v > kOccupiedEvent ? v - kOccupiedEvent : BayesUpdater::kLevels);
     }
   }
 
@@ -55,27 +62,78 @@ class EventScratch {
   int side_ = 0;
 };
 
-// Calls f(cell, t_mid) for the cells of the wedge of angular `width` around `bearing`, out
-// to `max_range`: one central ray from the origin, and more rays beyond the distance where
-// the wedge grows wider than a cell, so that far cells between two directions are not
-// missed. Cells may be visited more than once.
-template <typename F>
-void ForEachWedgeCell(const Eigen::Vector2d& origin, double bearing, double width, double max_range,
-                      double resolution, F&& f) {
-  const int n = std::clamp(static_cast<int>(std::ceil(width * max_range / resolution)), 1, 16);
-  const double t_split = width > 0.0 ? resolution / width : max_range;
-  for (int j = 0; j < n; ++j) {
-    const bool central = j == n / 2;
-    const double a = n == 1 ? bearing : bearing + width * ((j + 0.5) / n - 0.5);
-    const double t_start = central ? 0.0 : t_split;
-    if (t_start >= max_range) continue;
-    for (GridRayIterator it(origin, {std::cos(a), std::sin(a)}, max_range, resolution); !it.done();
-         it.Next()) {
+// What one direction of an observation says along its ray: free before `free_end`, and,
+// when `occupied`, an obstacle in [free_end, occ_end] (the paper's [R_min, R_max]).
+struct Span {
+  bool measured = false;  // false: no range measurement in this direction
+  bool occupied = false;
+  double free_end = 0.0;
+  double occ_start = 0.0;  // cells in [free_end, occ_start) get no event
+  double occ_end = 0.0;
+  double range = 0.0;         // the measured range, for telling surfaces apart
+  double same_surface = 0.0;  // ranges of two neighbours closer than this are one surface
+};
+
+// The span of a sub-ray a fraction w in (0, 0.5] of the way from direction a towards its
+// neighbour b: on one surface, the ranges are interpolated; across a range jump (an
+// object's edge) or next to a direction without measurement, only the space before the
+// nearer of the two is free and nothing is marked occupied, because the sub-ray may pass
+// beside the object or hit the nearer one.
+Span BlendSpan(const Span& a, const Span& b, double w) {
+  if (!b.measured)
+    return {true, false, a.free_end, a.free_end, a.free_end, a.range, a.same_surface};
+  const bool one_surface = a.occupied && b.occupied &&
+                           std::fabs(a.range - b.range) <= std::max(a.same_surface, b.same_surface);
+  if (one_surface) {
+    return {true,
+            true,
+            a.free_end + w * (b.free_end - a.free_end),
+            a.occ_start + w * (b.occ_start - a.occ_start),
+            a.occ_end + w * (b.occ_end - a.occ_end),
+            a.range + w * (b.range - a.range),
+            a.same_surface};
+  }
+  const double free_end = std::min(a.free_end, b.free_end);
+  return {true, false, free_end, free_end, free_end, a.range, a.same_surface};
+}
+
+// Calls f(cell, t_mid, span) for the cells of the wedge of angular `width` around
+// `bearing` (direction `mid`, between neighbours `before` at bearing - width and `after`
+// at bearing + width): one central ray from the origin with `mid` itself, and, beyond the
+// distance where the wedge grows wider than a cell, more rays with blended spans, so that
+// far cells between two directions are neither missed nor wrongly cleared. Cells may be
+// visited more than once; `reach(span)` is how far a ray goes.
+template <typename Reach, typename F>
+void ForEachWedgeCell(const Eigen::Vector2d& origin, double bearing, double width,
+                      const Span& before, const Span& mid, const Span& after, double resolution,
+                      Reach&& reach, F&& f) {
+  auto cast = [&](double angle, double t_start, const Span& span) {
+    const double max_range = reach(span);
+    if (t_start >= max_range) return;
+    for (GridRayIterator it(origin, {std::cos(angle), std::sin(angle)}, max_range, resolution);
+         !it.done(); it.Next()) {
       if (it.t_exit() <= t_start) continue;
-      f(it.cell(), it.t_mid());
+      f(it.cell(), it.t_mid(), span);
     }
+  };
+  cast(bearing, 0.0, mid);
+  const double far = reach(mid);
+  const int n = std::min(static_cast<int>(std::ceil(width * far / resolution)), 16);
+  if (n <= 1) return;
+  const double t_split = resolution / width;
+  for (int j = 0; j < n; ++j) {
+    const double u = (j + 0.5) / n - 0.5;  // in (-0.5, 0.5)
+    if (u == 0.0) continue;
+    cast(bearing + u * width, t_split, BlendSpan(mid, u < 0 ? before : after, std::fabs(u)));
   }
 }
+
+struct RayCell {
+  CellIndex cell;
+  double t;
+  double free_end;
+  bool occupied;
+};
 
 uint64_t CellKey(const CellIndex& c) {
   return (static_cast<uint64_t>(static_cast<uint32_t>(c.x)) << 32) | static_cast<uint32_t>(c.y);
@@ -91,9 +149,11 @@ struct MapBuilder::Impl {
   pcl::PointCloud<pcl::PointXYZ> world_cloud;
   std::vector<StereoColumn> columns;
   EventScratch scratch;
-  std::vector<std::pair<CellIndex, double>> ray_cells;
+  std::vector<RayCell> ray_cells;
+  std::vector<Span> spans;
   octomap::KeySet keys;
-  std::unordered_map<uint64_t, float> column_top;
+  std::unordered_map<uint64_t, std::pair<float, float>> column_extent;  // top, bottom
+  std::vector<std::vector<std::pair<float, float>>> sight;              // per column: (rho, z) seen
   int scratch_radius = 0;
 };
 
@@ -147,7 +207,7 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
     octomap::OcTreeKey key;
     if (octree_->coordToKeyChecked(p.x, p.y, p.z, key)) m.keys.insert(key);
   }
-  m.column_top.clear();
+  m.column_extent.clear();
   // Key k of an OcTree voxel spans [(k - 32768) res, (k - 32767) res): the same cells as
   // the 2D grid, so a voxel column is exactly one grid cell.
   constexpr int center = 32768;
@@ -155,13 +215,31 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
     octree_->updateNode(key, true, /*lazy_eval=*/true);
     const CellIndex c{static_cast<int>(key[0]) - center, static_cast<int>(key[1]) - center};
     const float z = static_cast<float>(octree_->keyToCoord(key[2]));
-    auto [it, inserted] = m.column_top.emplace(CellKey(c), z);
-    if (!inserted) it->second = std::max(it->second, z);
+    auto [it, inserted] = m.column_extent.emplace(CellKey(c), std::make_pair(z, z));
+    if (!inserted) {
+      it->second.first = std::max(it->second.first, z);
+      it->second.second = std::min(it->second.second, z);
+    }
   }
   counters_.obstacle_voxels_inserted += static_cast<long>(m.keys.size());
-  for (const auto& [key, top] : m.column_top) {
+  for (const auto& [key, extent] : m.column_extent) {
     const CellIndex c{static_cast<int32_t>(key >> 32), static_cast<int32_t>(key & 0xffffffffu)};
-    grid_.Mutable(c).height.Add(top);
+    grid_.Mutable(c).height.Add(extent.first, extent.second);
+  }
+
+  // Every line of sight that reached something, per column: (rho, z) of its end.
+  const bool all_lines = options_.visibility_lines == VisibilityLines::kAll;
+  if (all_lines) {
+    m.sight.resize(sc.width);
+    for (auto& v : m.sight) v.clear();
+    for (size_t i = 0; i < m.points.cloud.size(); ++i) {
+      const float d = m.points.disparity_px[i];
+      if (stereo::ClassifyPixel(m.model, m.points.row[i], d, options_.floor_sigma_k) ==
+          stereo::PixelKind::kBelowFloor) {
+        continue;
+      }
+      m.sight[m.points.column[i]].emplace_back(static_cast<float>(fb / d), m.points.cloud[i].z);
+    }
   }
 
   // Rays, one wedge per column (Sec. II-B.1), with the visibility check (Sec. III).
@@ -171,38 +249,83 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
   const double H = sc.mount.z;
   const double k_sigma = options_.visibility_sigma_factor;
   const VisibilityMode mode = options_.visibility;
+  // What each column says, as spans.
+  m.spans.resize(sc.width);
   for (int col = 0; col < sc.width; ++col) {
     const StereoColumn& column = m.columns[col];
+    Span& span = m.spans[col];
+    span = Span{};
+    if (column.has_obstacle) {
+      // Like costmap_2d's obstacle_range and raytrace_range: an obstacle is marked only when
+      // near enough for its range interval to be tight; one farther away, up to the mapping
+      // range, still says the space before it is free.
+      span.measured = true;
+      span.occupied = column.range_m <= options_.stereo_obstacle_range_m;
+      span.free_end = std::min(column.range_min_m, options_.stereo_max_range_m);
+      span.occ_start = span.free_end;
+      span.occ_end = span.occupied ? column.range_max_m : span.free_end;
+      span.range = column.range_m;
+      span.same_surface = column.range_max_m - column.range_min_m;
+    } else if (column.has_floor && options_.floor_free_evidence) {
+      // Beyond the paper: with floor points only, free space reaches the farthest of them.
+      span.measured = true;
+      span.free_end = span.occ_start = span.occ_end = span.range = column.floor_far_m;
+    }
+  }
+  auto free_reach = [](const Span& s) { return s.occupied ? s.occ_end : s.free_end; };
+  auto count_reach = [&](const Span&) { return options_.no_return_range_m; };
+  for (int col = 0; col < sc.width; ++col) {
+    const StereoColumn& column = m.columns[col];
+    const Span& span = m.spans[col];
+    const Span& before = m.spans[(col + sc.width - 1) % sc.width];
+    const Span& after = m.spans[(col + 1) % sc.width];
     const double bearing = world_T_robot.theta + m.model.ColumnBearing(col);
-    if (!column.has_obstacle && !column.has_floor) {
-      // No range measurement in this direction: only the counts grow.
-      ForEachWedgeCell(origin, bearing, width, options_.no_return_range_m, res,
-                       [&](const CellIndex& c, double) { m.scratch.Mark(c, kNoMeasurement); });
-      continue;
+    if (!span.measured || !column.has_obstacle) {
+      // No range measurement in this direction, or nothing measured beyond the floor
+      // evidence (a textureless object, perhaps): the counts grow.
+      const double from = span.measured ? span.free_end : 0.0;
+      ForEachWedgeCell(origin, bearing, width, before, Span{}, after, res, count_reach,
+                       [&](const CellIndex& c, double t, const Span&) {
+                         if (t > from) m.scratch.Mark(c, kNoMeasurement);
+                       });
+      if (!span.measured) continue;
     }
-    // An obstacle beyond the stereo's mapping range still says the space before it is free.
-    const bool occupied = column.has_obstacle && column.range_m <= options_.stereo_max_range_m;
-    // With floor points only (beyond the paper, option floor_free_evidence), free space
-    // reaches the farthest floor point, and the line of sight ends on the floor (h = 0).
-    if (!column.has_obstacle && !options_.floor_free_evidence) {
-      ForEachWedgeCell(origin, bearing, width, options_.no_return_range_m, res,
-                       [&](const CellIndex& c, double) { m.scratch.Mark(c, kNoMeasurement); });
-      continue;
-    }
-    const double free_end = column.has_obstacle
-                                ? std::min(column.range_min_m, options_.stereo_max_range_m)
-                                : column.floor_far_m;
-    const double reach = occupied ? column.range_max_m : free_end;
-    const double d = column.has_obstacle ? column.range_m : column.floor_far_m;
+    // The line of sight of eq. (3) ends at the obstacle's lowest point seen at R, or on the
+    // floor at the farthest floor point.
+    const double d = span.range;
     const double h = column.has_obstacle ? column.height_m : 0.0;
+    // Beyond the paper (option stereo_interval_ref_m): a detection spread over a wide
+    // interval says less about each of its cells.
+    int occupied_level = BayesUpdater::kLevels;
+    if (options_.stereo_interval_ref_m > 0.0 && span.occupied) {
+      const double share = options_.stereo_interval_ref_m / (span.occ_end - span.free_end);
+      occupied_level = std::clamp(static_cast<int>(std::lround(share * BayesUpdater::kLevels)), 1,
+                                  BayesUpdater::kLevels);
+    }
     m.ray_cells.clear();
-    ForEachWedgeCell(origin, bearing, width, reach, res,
-                     [&](const CellIndex& c, double t) { m.ray_cells.emplace_back(c, t); });
+    ForEachWedgeCell(origin, bearing, width, before, span, after, res, free_reach,
+                     [&](const CellIndex& c, double t, const Span& s) {
+                       m.ray_cells.push_back({c, t, s.free_end, s.occupied && t >= s.occ_start});
+                     });
 
     // Eq. (3): an old obstacle at range d1 does not conflict with this observation when
     // mu + 2 sigma <= (h - H) d1 / d + H, i.e. it lies below the line of sight.
+    //
+    // Beyond the paper (visibility_lines: all): the old obstacle's observed extent, from
+    // the bottom of its OctoMap column to mu + 2 sigma, conflicts only with the lines of
+    // sight of this column that actually passed through it at d1 - so a table top is not
+    // erased by seeing the wall under it, which eq. (3) with the lowest line alone would do.
+    const std::vector<std::pair<float, float>>* lines = all_lines ? &m.sight[col] : nullptr;
     auto below_line_of_sight = [&](const MapCell& mc, double d1) {
-      return mc.height.mean_m + k_sigma * mc.height.sigma() <= (h - H) * d1 / d + H;
+      const double top = mc.height.mean_m + k_sigma * mc.height.sigma();
+      if (lines == nullptr) return top <= (h - H) * d1 / d + H;
+      const double bottom = mc.height.bottom_m - 0.5 * res;
+      for (const auto& [rho, z] : *lines) {
+        if (rho <= d1 + res) continue;  // ends before (or at) the old obstacle
+        const double z_at = H + (z - H) * d1 / rho;
+        if (z_at >= bottom && z_at <= top) return false;
+      }
+      return true;
     };
     auto is_old_obstacle = [&](const MapCell& mc) {
       return mc.height.n > 0 && stereo_bayes_.Classify(mc.stereo) == CellClass::kObstacle;
@@ -211,12 +334,12 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
     if (mode == VisibilityMode::kRay) {
       bool any = false;
       bool all_below = true;
-      for (const auto& [c, t] : m.ray_cells) {
-        if (t >= free_end) continue;
-        const MapCell& mc = grid_.Get(c);
+      for (const RayCell& rc : m.ray_cells) {
+        if (rc.t >= rc.free_end) continue;
+        const MapCell& mc = grid_.Get(rc.cell);
         if (!is_old_obstacle(mc)) continue;
         any = true;
-        if (!below_line_of_sight(mc, t)) {
+        if (!below_line_of_sight(mc, rc.t)) {
           all_below = false;
           break;
         }
@@ -224,37 +347,30 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
       skip_free = any && all_below;
       if (skip_free) ++counters_.stereo_rays_skipped;
     }
-    for (const auto& [c, t] : m.ray_cells) {
-      if (t < free_end) {
+    for (const RayCell& rc : m.ray_cells) {
+      if (rc.t < rc.free_end) {
         if (skip_free) {
           ++counters_.stereo_cells_skipped;
           continue;
         }
         if (mode == VisibilityMode::kCell) {
-          const MapCell& mc = grid_.Get(c);
-          if (is_old_obstacle(mc) && below_line_of_sight(mc, t)) {
+          const MapCell& mc = grid_.Get(rc.cell);
+          if (is_old_obstacle(mc) && below_line_of_sight(mc, rc.t)) {
             ++counters_.stereo_cells_skipped;
             continue;
           }
         }
-        m.scratch.Mark(c, kFreeEvent);
-      } else if (occupied) {
-        m.scratch.Mark(c, kOccupiedEvent);
+        m.scratch.Mark(rc.cell, kFreeEvent);
+      } else if (rc.occupied) {
+        m.scratch.Mark(rc.cell, kOccupiedEvent, occupied_level);
       }
     }
-    if (!column.has_obstacle) {
-      // Beyond the floor evidence nothing was measured (a textureless object, perhaps).
-      ForEachWedgeCell(origin, bearing, width, options_.no_return_range_m, res,
-                       [&](const CellIndex& c, double t) {
-                         if (t > free_end) m.scratch.Mark(c, kNoMeasurement);
-                       });
-    }
   }
-  m.scratch.ForEach([&](const CellIndex& c, Event e) {
+  m.scratch.ForEach([&](const CellIndex& c, Event e, int level) {
     LayerCell& cell = grid_.Mutable(c).stereo;
     switch (e) {
       case kOccupiedEvent:
-        stereo_bayes_.Occupied(&cell);
+        stereo_bayes_.Occupied(&cell, level);
         break;
       case kFreeEvent:
         stereo_bayes_.Free(&cell);
@@ -278,27 +394,78 @@ void MapBuilder::InsertScan(const LaserRecord& scan, const Pose2& world_T_robot)
   m.scratch.Reset(WorldToCell(origin, res), m.scratch_radius);
   const double width = std::fabs(lrf.angle_increment_rad);
   const double hw = options_.lrf_range_halfwidth_m;
-  const size_t n = std::min(scan.ranges_m.size(), static_cast<size_t>(lrf.beams));
-  for (size_t i = 0; i < n; ++i) {
+  const int n = static_cast<int>(std::min(scan.ranges_m.size(), static_cast<size_t>(lrf.beams)));
+  m.spans.resize(n);
+  for (int i = 0; i < n; ++i) {
     const double r = scan.ranges_m[i];
-    const double bearing = world_T_lrf.theta + lrf.BeamBearing(static_cast<int>(i));
-    if (!lrf.IsReturn(r)) {
-      ForEachWedgeCell(origin, bearing, width, options_.no_return_range_m, res,
-                       [&](const CellIndex& c, double) { m.scratch.Mark(c, kNoMeasurement); });
-    } else if (r > options_.lrf_max_range_m) {
-      ForEachWedgeCell(origin, bearing, width, options_.lrf_max_range_m, res,
-                       [&](const CellIndex& c, double) { m.scratch.Mark(c, kFreeEvent); });
+    Span& span = m.spans[i];
+    span = Span{};
+    if (!lrf.IsReturn(r)) continue;
+    span.measured = true;
+    span.range = r;
+    span.same_surface = 0.1 + 0.1 * r;
+    if (r > options_.lrf_max_range_m) {
+      span.free_end = span.occ_start = span.occ_end = options_.lrf_max_range_m;  // clears only
     } else {
-      ForEachWedgeCell(origin, bearing, width, r + hw, res, [&](const CellIndex& c, double t) {
-        m.scratch.Mark(c, t < r - hw ? kFreeEvent : kOccupiedEvent);
-      });
+      span.occupied = true;
+      span.free_end = span.occ_start = r - hw;
+      span.occ_end = r + hw;
     }
   }
-  m.scratch.ForEach([&](const CellIndex& c, Event e) {
+  // Grazing incidence (beyond the paper): a beam that runs almost along the surface it hits
+  // passes within a cell of that surface long before the hit, through cells the surface
+  // partly fills. Where both neighbouring hits say the surface runs at a small angle alpha
+  // to the beam, the free part stops res / sin(alpha) short of the hit.
+  auto hit_point = [&](int i) {
+    const double b = lrf.BeamBearing(i);
+    return Eigen::Vector2d(scan.ranges_m[i] * std::cos(b), scan.ranges_m[i] * std::sin(b));
+  };
+  for (int i = 0; i < n; ++i) {
+    Span& span = m.spans[i];
+    if (!span.occupied) continue;
+    const Eigen::Vector2d p = hit_point(i);
+    const Eigen::Vector2d beam = p.normalized();
+    double sin_alpha = 1.0;  // the larger of the two neighbours' (the less grazing)
+    bool both = true;
+    double best = 0.0;
+    for (int j : {i - 1, i + 1}) {
+      if (j < 0 || j >= n || !m.spans[j].occupied) {
+        both = false;
+        break;
+      }
+      const Eigen::Vector2d along = (hit_point(j) - p).normalized();
+      best = std::max(best, std::fabs(beam.x() * along.y() - beam.y() * along.x()));
+    }
+    if (both) sin_alpha = std::max(best, 1e-3);
+    span.free_end = std::max(0.0, span.free_end - res / sin_alpha + res);
+  }
+  auto free_reach = [](const Span& s) { return s.occupied ? s.occ_end : s.free_end; };
+  auto count_reach = [&](const Span&) { return options_.no_return_range_m; };
+  const Span none;
+  for (int i = 0; i < n; ++i) {
+    const double bearing = world_T_lrf.theta + lrf.BeamBearing(i);
+    const Span& before = i > 0 ? m.spans[i - 1] : none;
+    const Span& after = i + 1 < n ? m.spans[i + 1] : none;
+    if (!m.spans[i].measured) {
+      ForEachWedgeCell(
+          origin, bearing, width, before, m.spans[i], after, res, count_reach,
+          [&](const CellIndex& c, double, const Span&) { m.scratch.Mark(c, kNoMeasurement); });
+      continue;
+    }
+    ForEachWedgeCell(origin, bearing, width, before, m.spans[i], after, res, free_reach,
+                     [&](const CellIndex& c, double t, const Span& s) {
+                       if (t < s.free_end) {
+                         m.scratch.Mark(c, kFreeEvent);
+                       } else if (s.occupied && t >= s.occ_start) {
+                         m.scratch.Mark(c, kOccupiedEvent);
+                       }
+                     });
+  }
+  m.scratch.ForEach([&](const CellIndex& c, Event e, int level) {
     LayerCell& cell = grid_.Mutable(c).lrf;
     switch (e) {
       case kOccupiedEvent:
-        lrf_bayes_.Occupied(&cell);
+        lrf_bayes_.Occupied(&cell, level);
         break;
       case kFreeEvent:
         lrf_bayes_.Free(&cell);
@@ -312,9 +479,36 @@ void MapBuilder::InsertScan(const LaserRecord& scan, const Pose2& world_T_robot)
   });
 }
 
-CellClass MapBuilder::StereoClass(const CellIndex& c) const {
-  return stereo_bayes_.Classify(grid_.Get(c).stereo);
+CellClass MapBuilder::StereoClassOf(const MapCell& mc) const {
+  const CellClass c = stereo_bayes_.Classify(mc.stereo);
+  // Beyond the paper (option stereo_min_height_observations): an obstacle the range
+  // intervals put in a cell where no 3D point ever landed often enough is the blur of an
+  // obstacle nearby, not an obstacle: the stereo layer leaves it undecided.
+  if (c == CellClass::kObstacle && mc.height.n < options_.stereo_min_height_observations) {
+    return CellClass::kUndecidedWithObservation;
+  }
+  return c;
 }
+
+bool MapBuilder::FreeOf(const MapCell& mc) const {
+  CellClass stereo = StereoClassOf(mc);
+  const CellClass lrf = lrf_bayes_.Classify(mc.lrf);
+  // Beyond the paper (option fusion_height_check): a stereo obstacle whose observed heights
+  // span the LRF's scan plane is one the LRF would see; where the LRF sees free space, it is
+  // the blur of the stereo's range intervals. Table tops, seats and low boxes, which the LRF
+  // cannot see, are not affected.
+  if (options_.fusion_height_check && stereo == CellClass::kObstacle && lrf == CellClass::kFree &&
+      mc.height.n > 0) {
+    const double plane = sensors_.lrf.mount.z;
+    const double margin = options_.grid.resolution_m;
+    if (mc.height.bottom_mean_m - margin <= plane && mc.height.mean_m >= plane + margin) {
+      stereo = CellClass::kUndecidedWithObservation;
+    }
+  }
+  return FusedFree(stereo, lrf, sensors_.has_stereo);
+}
+
+CellClass MapBuilder::StereoClass(const CellIndex& c) const { return StereoClassOf(grid_.Get(c)); }
 CellClass MapBuilder::LrfClass(const CellIndex& c) const {
   return lrf_bayes_.Classify(grid_.Get(c).lrf);
 }
@@ -327,8 +521,7 @@ double MapBuilder::LrfProbability(const CellIndex& c) const {
 
 bool MapBuilder::Free(const CellIndex& c) const {
   const MapCell& mc = grid_.Get(c);
-  return FusedFree(stereo_bayes_.Classify(mc.stereo), lrf_bayes_.Classify(mc.lrf),
-                   sensors_.has_stereo);
+  return FreeOf(mc);
 }
 
 bool MapBuilder::Observed(const CellIndex& c) const {
@@ -345,10 +538,7 @@ void MapBuilder::FreeSpaceBlock(const CellBox& block, std::vector<uint8_t>* out)
       const MapCell& mc = grid_.Get(c);
       uint8_t v = 205;
       if (mc.stereo.count > 0 || mc.lrf.count > 0) {
-        v = FusedFree(stereo_bayes_.Classify(mc.stereo), lrf_bayes_.Classify(mc.lrf),
-                      sensors_.has_stereo)
-                ? 254
-                : 0;
+        v = FreeOf(mc) ? 254 : 0;
       }
       (*out)[i++] = v;
     }

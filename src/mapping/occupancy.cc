@@ -20,14 +20,20 @@ const char* CellClassName(CellClass c) {
 
 BayesUpdater::BayesUpdater(const SensorModelOptions& model, const MappingOptions& options)
     : prior_(Logit(options.prior)),
-      hit_(static_cast<float>(std::log(model.p_detect_given_occupied / model.p_detect_given_free))),
       miss_(static_cast<float>(
           std::log((1.0 - model.p_detect_given_occupied) / (1.0 - model.p_detect_given_free)))),
       min_(Logit(options.clamp_min)),
       max_(Logit(options.clamp_max)),
       obstacle_(Logit(options.obstacle_threshold)),
       free_(Logit(options.free_threshold)),
-      threshold_(model.observation_threshold) {}
+      threshold_(model.observation_threshold) {
+  for (int level = 0; level <= kLevels; ++level) {
+    const double w = static_cast<double>(level) / kLevels;
+    const double p_occ = 0.5 + w * (model.p_detect_given_occupied - 0.5);
+    const double p_free = 0.5 + w * (model.p_detect_given_free - 0.5);
+    hit_[level] = static_cast<float>(std::log(p_occ / p_free));
+  }
+}
 
 void BayesUpdater::Add(LayerCell* cell, float delta) const {
   if (!cell->touched) {
@@ -38,7 +44,9 @@ void BayesUpdater::Add(LayerCell* cell, float delta) const {
   if (cell->count < UINT16_MAX) ++cell->count;
 }
 
-void BayesUpdater::Occupied(LayerCell* cell) const { Add(cell, hit_); }
+void BayesUpdater::Occupied(LayerCell* cell, int level) const {
+  Add(cell, hit_[std::clamp(level, 1, kLevels)]);
+}
 void BayesUpdater::Free(LayerCell* cell) const { Add(cell, miss_); }
 
 void BayesUpdater::NoMeasurement(LayerCell* cell) const {

@@ -79,8 +79,9 @@ class MapBuilder {
   size_t MemoryBytes() const { return grid_.MemoryBytes(); }
 
  private:
-  class Frame;  // per-observation event staging
   struct Impl;
+  CellClass StereoClassOf(const MapCell& cell) const;
+  bool FreeOf(const MapCell& cell) const;
 
   MappingOptions options_;
   SensorConfig sensors_;

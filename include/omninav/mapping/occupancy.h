@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -21,8 +22,16 @@ struct LayerCell {
 // The running mean and variance of the obstacle heights observed at a cell (Sec. III).
 struct HeightStats {
   float mean_m = 0.0f;
-  float m2 = 0.0f;  // sum of squared deviations (Welford)
+  float m2 = 0.0f;             // sum of squared deviations (Welford)
+  float bottom_m = 1e9f;       // the lowest obstacle voxel ever seen in the column (centre)
+  float bottom_mean_m = 0.0f;  // the mean of the observed bottoms
   uint16_t n = 0;
+  // One observation: the top of the obstacle in the cell, and its bottom.
+  void Add(double top, double bottom) {
+    bottom_m = std::min(bottom_m, static_cast<float>(bottom));
+    bottom_mean_m = static_cast<float>(bottom_mean_m + (bottom - bottom_mean_m) / (n + 1));
+    Add(top);
+  }
   void Add(double h) {
     ++n;
     const double delta = h - mean_m;
@@ -55,8 +64,11 @@ class BayesUpdater {
  public:
   BayesUpdater(const SensorModelOptions& model, const MappingOptions& options);
 
-  // Event O (an obstacle is detected at the cell): eq. (1).
-  void Occupied(LayerCell* cell) const;
+  // Event O (an obstacle is detected at the cell): eq. (1). `level` in 1..kLevels weakens
+  // the observation model towards uninformative (P(O|E) = P(O|not E) = 0.5) in proportion,
+  // for a detection spread over a wide range interval; kLevels is the paper's model.
+  static constexpr int kLevels = 16;
+  void Occupied(LayerCell* cell, int level = kLevels) const;
   // Event not-O (the cell is seen free): eq. (2).
   void Free(LayerCell* cell) const;
   // The direction had no range measurement: only the count grows.
@@ -69,8 +81,8 @@ class BayesUpdater {
   void Add(LayerCell* cell, float delta) const;
 
   float prior_;
-  float hit_;   // log(P(O|E) / P(O|not E))
-  float miss_;  // log((1 - P(O|E)) / (1 - P(O|not E)))
+  float hit_[kLevels + 1];  // log(P(O|E) / P(O|not E)), by level
+  float miss_;              // log((1 - P(O|E)) / (1 - P(O|not E)))
   float min_;
   float max_;
   float obstacle_;
