@@ -20,21 +20,21 @@ mapping:
   stereo_range_k: 2.0         # occupied interval from d -/+ k * disparity_sigma
   lrf_range_halfwidth_m: 0.05 # occupied interval R -/+ this (constant, footnote 1)
   floor_margin_m: 0.05        # stereo points below this height are floor
-  stereo_max_range_m: 5.0     # stereo clears free space out to this range (the 10 m window's half)
-  stereo_obstacle_range_m: 5.0  # and marks obstacles out to this one (costmap_2d's obstacle_range)
+  stereo_max_range_m: 4.5     # stereo clears free space out to this range (inside the 10 m window)
+  stereo_obstacle_range_m: 4.5  # and marks obstacles out to this one (costmap_2d's obstacle_range)
   floor_sigma_k: 3.0          # a pixel is floor when its disparity is within k sigma of the floor's
   stereo_min_support: 2       # obstacle points needed in a column's interval to accept R
   stereo_interval_pixels: 16  # beyond the paper: R's interval shrinks as 1/sqrt(min(pixels, this))
   stereo_interval_ref_m: 0.0  # beyond the paper: O over a wider interval is weaker (0 = off)
   stereo_min_height_observations: 0  # beyond the paper: a stereo obstacle needs this many 3D hits
   fusion_height_check: true   # beyond the paper: LRF free beats a stereo obstacle whose heights span its plane
+  fusion_support_share: 0.0   # ... or one with 3D points in fewer than this share of its detections (0 = off)
   lrf_max_range_m: 15.0       # LRF returns farther than this only clear space up to it
   floor_free_evidence: true   # beyond the paper: free floor seen beyond obstacles
   no_return_range_m: 5.0      # directions without a measurement count up to this range
-  visibility: ray             # Sec. III: off (previous method), ray (eq. 3), cell
+  visibility: cell            # Sec. III: off (previous method), ray (eq. 3), cell (per cell)
   visibility_sigma_factor: 2.0  # the 2.0 of eq. (3)
-  visibility_lines: all       # lowest: eq. (3) as in the paper; all: every line of sight vs the
-                              # obstacle's height extent from its OctoMap column (beyond the paper)
+  visibility_min_heights: 3   # height observations an old obstacle needs to take part in eq. (3)
 simulator:
   noise: true
   seed: 1

@@ -44,6 +44,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("stereo_interval_ref_m", &m->stereo_interval_ref_m);
   map.Get("stereo_min_height_observations", &m->stereo_min_height_observations);
   map.Get("fusion_height_check", &m->fusion_height_check);
+  map.Get("fusion_support_share", &m->fusion_support_share);
   map.Get("lrf_max_range_m", &m->lrf_max_range_m);
   map.Get("floor_free_evidence", &m->floor_free_evidence);
   map.Get("no_return_range_m", &m->no_return_range_m);
@@ -51,11 +52,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("visibility", &visibility);
   m->visibility = ParseVisibilityMode(visibility, map.file());
   map.Get("visibility_sigma_factor", &m->visibility_sigma_factor);
-  std::string lines = m->visibility_lines == VisibilityLines::kAll ? "all" : "lowest";
-  map.Get("visibility_lines", &lines);
-  if (lines != "all" && lines != "lowest")
-    map.Fail("visibility_lines", "'" + lines + "' is not one of lowest, all");
-  m->visibility_lines = lines == "all" ? VisibilityLines::kAll : VisibilityLines::kLowest;
+  map.Get("visibility_min_heights", &m->visibility_min_heights);
 
   map.CheckRange("prior", m->prior, 0.01, 0.99);
   map.CheckRange("free_threshold", m->free_threshold, 0.0, m->prior);
@@ -72,9 +69,11 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.CheckRange("stereo_interval_pixels", m->stereo_interval_pixels, 1, 1000);
   map.CheckRange("stereo_interval_ref_m", m->stereo_interval_ref_m, 0.0, 100.0);
   map.CheckRange("stereo_min_height_observations", m->stereo_min_height_observations, 0, 65535);
+  map.CheckRange("fusion_support_share", m->fusion_support_share, 0.0, 1.0);
   map.CheckRange("lrf_max_range_m", m->lrf_max_range_m, 0.5, 200.0);
   map.CheckRange("no_return_range_m", m->no_return_range_m, 0.0, 100.0);
   map.CheckRange("visibility_sigma_factor", m->visibility_sigma_factor, 0.0, 10.0);
+  map.CheckRange("visibility_min_heights", m->visibility_min_heights, 1, 65535);
   map.Finish();
 }
 
@@ -194,13 +193,13 @@ std::string ConfigToYaml(const Config& c) {
       << "  stereo_interval_ref_m: " << m.stereo_interval_ref_m << "\n"
       << "  stereo_min_height_observations: " << m.stereo_min_height_observations << "\n"
       << "  fusion_height_check: " << (m.fusion_height_check ? "true" : "false") << "\n"
+      << "  fusion_support_share: " << m.fusion_support_share << "\n"
       << "  lrf_max_range_m: " << m.lrf_max_range_m << "\n"
       << "  floor_free_evidence: " << (m.floor_free_evidence ? "true" : "false") << "\n"
       << "  no_return_range_m: " << m.no_return_range_m << "\n"
       << "  visibility: " << VisibilityModeName(m.visibility) << "\n"
       << "  visibility_sigma_factor: " << m.visibility_sigma_factor << "\n"
-      << "  visibility_lines: " << (m.visibility_lines == VisibilityLines::kAll ? "all" : "lowest")
-      << "\n";
+      << "  visibility_min_heights: " << m.visibility_min_heights << "\n";
   const SimulatorOptions& s = c.simulator;
   out << "simulator:\n"
       << "  noise: " << (s.noise ? "true" : "false") << "\n"

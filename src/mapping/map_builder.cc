@@ -227,21 +227,6 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
     grid_.Mutable(c).height.Add(extent.first, extent.second);
   }
 
-  // Every line of sight that reached something, per column: (rho, z) of its end.
-  const bool all_lines = options_.visibility_lines == VisibilityLines::kAll;
-  if (all_lines) {
-    m.sight.resize(sc.width);
-    for (auto& v : m.sight) v.clear();
-    for (size_t i = 0; i < m.points.cloud.size(); ++i) {
-      const float d = m.points.disparity_px[i];
-      if (stereo::ClassifyPixel(m.model, m.points.row[i], d, options_.floor_sigma_k) ==
-          stereo::PixelKind::kBelowFloor) {
-        continue;
-      }
-      m.sight[m.points.column[i]].emplace_back(static_cast<float>(fb / d), m.points.cloud[i].z);
-    }
-  }
-
   // Rays, one wedge per column (Sec. II-B.1), with the visibility check (Sec. III).
   const Eigen::Vector2d origin = world_T_robot * Eigen::Vector2d(sc.mount.x, sc.mount.y);
   m.scratch.Reset(WorldToCell(origin, res), m.scratch_radius);
@@ -310,32 +295,25 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
 
     // Eq. (3): an old obstacle at range d1 does not conflict with this observation when
     // mu + 2 sigma <= (h - H) d1 / d + H, i.e. it lies below the line of sight.
-    //
-    // Beyond the paper (visibility_lines: all): the old obstacle's observed extent, from
-    // the bottom of its OctoMap column to mu + 2 sigma, conflicts only with the lines of
-    // sight of this column that actually passed through it at d1 - so a table top is not
-    // erased by seeing the wall under it, which eq. (3) with the lowest line alone would do.
-    const std::vector<std::pair<float, float>>* lines = all_lines ? &m.sight[col] : nullptr;
     auto below_line_of_sight = [&](const MapCell& mc, double d1) {
-      const double top = mc.height.mean_m + k_sigma * mc.height.sigma();
-      if (lines == nullptr) return top <= (h - H) * d1 / d + H;
-      const double bottom = mc.height.bottom_m - 0.5 * res;
-      for (const auto& [rho, z] : *lines) {
-        if (rho <= d1 + res) continue;  // ends before (or at) the old obstacle
-        const double z_at = H + (z - H) * d1 / rho;
-        if (z_at >= bottom && z_at <= top) return false;
-      }
-      return true;
+      return mc.height.mean_m + k_sigma * mc.height.sigma() <= (h - H) * d1 / d + H;
     };
     auto is_old_obstacle = [&](const MapCell& mc) {
-      return mc.height.n > 0 && stereo_bayes_.Classify(mc.stereo) == CellClass::kObstacle;
+      // Recognised: an obstacle in the stereo layer whose height was measured often enough
+      // to be trusted (a single far, noisy view leaves blur that eq. (3) would mistake for an
+      // obstacle in front).
+      return mc.height.n >= options_.visibility_min_heights &&
+             stereo_bayes_.Classify(mc.stereo) == CellClass::kObstacle;
     };
     bool skip_free = false;
     if (mode == VisibilityMode::kRay) {
       bool any = false;
       bool all_below = true;
+      // Old obstacles within one interval width of R_min are this obstacle's own blur from
+      // earlier views, not obstacles in front of it.
+      const double blur = span.occupied ? span.occ_end - span.occ_start : 0.0;
       for (const RayCell& rc : m.ray_cells) {
-        if (rc.t >= rc.free_end) continue;
+        if (rc.t >= rc.free_end - blur) continue;
         const MapCell& mc = grid_.Get(rc.cell);
         if (!is_old_obstacle(mc)) continue;
         any = true;
@@ -497,11 +475,16 @@ bool MapBuilder::FreeOf(const MapCell& mc) const {
   // span the LRF's scan plane is one the LRF would see; where the LRF sees free space, it is
   // the blur of the stereo's range intervals. Table tops, seats and low boxes, which the LRF
   // cannot see, are not affected.
-  if (options_.fusion_height_check && stereo == CellClass::kObstacle && lrf == CellClass::kFree &&
-      mc.height.n > 0) {
+  // A stereo obstacle no 3D point ever landed in is the same blur.
+  if (options_.fusion_height_check && stereo == CellClass::kObstacle && lrf == CellClass::kFree) {
     const double plane = sensors_.lrf.mount.z;
     const double margin = options_.grid.resolution_m;
-    if (mc.height.bottom_mean_m - margin <= plane && mc.height.mean_m >= plane + margin) {
+    const bool spans_plane =
+        mc.height.bottom_mean_m - margin <= plane && mc.height.mean_m >= plane + margin;
+    // Few 3D points for many detections: the points that land here are the scatter of a
+    // surface nearby.
+    const bool scattered = mc.height.n < options_.fusion_support_share * mc.stereo.hits;
+    if (mc.height.n == 0 || spans_plane || scattered) {
       stereo = CellClass::kUndecidedWithObservation;
     }
   }

@@ -45,6 +45,7 @@ void BayesUpdater::Add(LayerCell* cell, float delta) const {
 }
 
 void BayesUpdater::Occupied(LayerCell* cell, int level) const {
+  if (cell->hits < UINT16_MAX) ++cell->hits;
   Add(cell, hit_[std::clamp(level, 1, kLevels)]);
 }
 void BayesUpdater::Free(LayerCell* cell) const { Add(cell, miss_); }

@@ -87,7 +87,9 @@ void ExtractColumns(const stereo::StereoPoints& points, const stereo::OmniStereo
       const auto [r_lo, r_hi] = model.RhoInterval(mean_d, k);
       out.has_obstacle = true;
       out.range_m = model.RhoFromDisparity(mean_d);
-      out.range_min_m = r_lo;
+      // Free space ends before the nearest supported point too: on a surface seen at a
+      // slant (a box top from above) the mean lies inside the object.
+      out.range_min_m = std::min(r_lo, static_cast<double>(p.rho));
       out.range_max_m = r_hi;
       out.height_m = lowest;
       break;

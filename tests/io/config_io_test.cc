@@ -38,7 +38,7 @@ TEST(ConfigIoTest, DefaultYamlHoldsThePapersValues) {
   EXPECT_DOUBLE_EQ(c.mapping.grid.resolution_m, 0.05);
   EXPECT_DOUBLE_EQ(c.mapping.stereo.p_detect_given_occupied, 0.7);
   EXPECT_DOUBLE_EQ(c.mapping.lrf.p_detect_given_free, 0.1);
-  EXPECT_EQ(c.mapping.visibility, VisibilityMode::kRay);
+  EXPECT_EQ(c.mapping.visibility, VisibilityMode::kCell);  // measured best (docs/design.md)
 }
 
 TEST(ConfigIoTest, DefaultYamlEqualsTheCompiledDefaults) {

@@ -22,9 +22,6 @@ struct SensorModelOptions {
 };
 
 enum class VisibilityMode { kOff, kRay, kCell };
-// Which lines of sight the visibility check tests: the paper's one line to the lowest point
-// at R against mu + 2 sigma (eq. 3), or every observed line against the obstacle's extent.
-enum class VisibilityLines { kLowest, kAll };
 
 struct MappingOptions {
   GridOptions grid;
@@ -38,20 +35,21 @@ struct MappingOptions {
   double stereo_range_k = 2.0;             // occupied interval from d -/+ k * disparity_sigma
   double lrf_range_halfwidth_m = 0.05;     // occupied interval R -/+ this (constant, footnote 1)
   double floor_margin_m = 0.05;            // stereo points below this height are floor
-  double stereo_max_range_m = 5.0;         // stereo clears free space out to this range
-  double stereo_obstacle_range_m = 5.0;    // and marks obstacles out to this one
+  double stereo_max_range_m = 4.5;         // stereo clears free space out to this range
+  double stereo_obstacle_range_m = 4.5;    // and marks obstacles out to this one
   double floor_sigma_k = 3.0;              // a pixel is floor within d_floor -/+ k * sigma
   int stereo_min_support = 2;              // obstacle points needed to accept a column's R
   int stereo_interval_pixels = 16;         // R's interval shrinks as 1/sqrt(min(pixels, this))
   double stereo_interval_ref_m = 0.0;      // O over a wider interval is weaker (0: the paper)
   int stereo_min_height_observations = 0;  // a stereo obstacle needs this many 3D hits
   bool fusion_height_check = true;         // LRF free beats a stereo obstacle spanning its plane
+  double fusion_support_share = 0.0;       // ... or one with 3D points in fewer of its detections
   double lrf_max_range_m = 15.0;           // LRF returns farther than this only clear space
   bool floor_free_evidence = true;         // beyond the paper: free floor seen past obstacles
   double no_return_range_m = 5.0;          // directions without a measurement count up to here
-  VisibilityMode visibility = VisibilityMode::kRay;  // Sec. III, eq. (3)
-  double visibility_sigma_factor = 2.0;              // the 2.0 of eq. (3)
-  VisibilityLines visibility_lines = VisibilityLines::kAll;
+  VisibilityMode visibility = VisibilityMode::kCell;  // Sec. III, eq. (3)
+  double visibility_sigma_factor = 2.0;               // the 2.0 of eq. (3)
+  int visibility_min_heights = 3;  // height observations an old obstacle needs to count
 };
 
 // The simulator's sensor rates and noise, beyond the geometry in sensors.yaml.

@@ -16,6 +16,7 @@ inline double FromLogit(double l) { return 1.0 / (1.0 + std::exp(-l)); }
 struct LayerCell {
   float log_odds = 0.0f;  // the prior 0.5 until first touched; see Layer::Value
   uint16_t count = 0;
+  uint16_t hits = 0;     // how many of the observations were event O
   bool touched = false;  // ever updated by Bayes' rule (count may grow without it)
 };
 
