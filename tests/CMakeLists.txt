@@ -41,3 +41,9 @@ add_dependencies(cli_test omninav)
 add_test(NAME package_consumer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(package_consumer PROPERTIES TIMEOUT 300)
+
+omninav_add_test(mapping/occupancy_test LIBS omninav::mapping)
+omninav_add_test(mapping/grid_test LIBS omninav::mapping)
+omninav_add_test(mapping/map_builder_test LIBS omninav::mapping)
+omninav_add_test(mapping/scenario_test LIBS omninav::mapping)
+omninav_add_test(mapping/map_export_test LIBS omninav::mapping omninav::viz pcl_io opencv_core opencv_imgcodecs)

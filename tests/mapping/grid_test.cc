@@ -1,0 +1,88 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "omninav/mapping/grid_ray.h"
+#include "omninav/mapping/tiled_grid.h"
+
+namespace omninav::mapping {
+namespace {
+
+std::vector<CellIndex> Cells(const Eigen::Vector2d& o, double angle, double range) {
+  std::vector<CellIndex> cells;
+  for (GridRayIterator it(o, {std::cos(angle), std::sin(angle)}, range, 0.05); !it.done();
+       it.Next()) {
+    cells.push_back(it.cell());
+  }
+  return cells;
+}
+
+TEST(GridRayIteratorTest, AxisAlignedRayEntersEachCellAtItsBoundary) {
+  GridRayIterator it({0.01, 0.02}, {1.0, 0.0}, 0.2, 0.05);
+  std::vector<double> enters;
+  std::vector<int> xs;
+  for (; !it.done(); it.Next()) {
+    EXPECT_EQ(it.cell().y, 0);
+    xs.push_back(it.cell().x);
+    enters.push_back(it.t_enter());
+  }
+  ASSERT_EQ(xs, (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_NEAR(enters[1], 0.04, 1e-12);
+  EXPECT_NEAR(enters[4], 0.19, 1e-12);
+}
+
+TEST(GridRayIteratorTest, DiagonalRayVisitsEveryCrossedCellInOrder) {
+  // From (0.01, 0.03) at 30 degrees for 0.2 m, ending at (0.183, 0.13). Boundary
+  // crossings: y = 0.05 at t = 0.04, x = 0.05 at 0.0462, x = 0.10 at 0.1039, y = 0.10 at
+  // 0.14, x = 0.15 at 0.1617.
+  const auto cells = Cells({0.01, 0.03}, M_PI / 6, 0.2);
+  const std::vector<CellIndex> expected = {{0, 0}, {0, 1}, {1, 1}, {2, 1}, {2, 2}, {3, 2}};
+  ASSERT_EQ(cells.size(), expected.size());
+  for (size_t i = 0; i < cells.size(); ++i) EXPECT_EQ(cells[i], expected[i]) << i;
+}
+
+TEST(GridRayIteratorTest, NegativeDirectionAndNegativeCells) {
+  const auto cells = Cells({0.01, 0.01}, M_PI, 0.12);  // ends at x = -0.11, in cell -3
+  ASSERT_EQ(cells.size(), 4u);
+  EXPECT_EQ(cells[0], (CellIndex{0, 0}));
+  EXPECT_EQ(cells[1], (CellIndex{-1, 0}));
+  EXPECT_EQ(cells[2], (CellIndex{-2, 0}));
+  EXPECT_EQ(cells[3], (CellIndex{-3, 0}));
+}
+
+TEST(TiledGridTest, SparseStorageWithNegativeIndices) {
+  TiledGrid<int> grid;
+  EXPECT_EQ(grid.Get({5, 5}), 0);
+  EXPECT_EQ(grid.tile_count(), 0u);
+  grid.Mutable({-1, -1}) = 7;
+  grid.Mutable({31, 31}) = 8;  // same 32x32 tile as (0, 0), another than (-1, -1)
+  grid.Mutable({0, 0}) = 9;
+  EXPECT_EQ(grid.Get({-1, -1}), 7);
+  EXPECT_EQ(grid.Get({31, 31}), 8);
+  EXPECT_EQ(grid.Get({0, 0}), 9);
+  EXPECT_EQ(grid.tile_count(), 2u);
+  const CellBox b = grid.Bounds();
+  EXPECT_EQ(b.min.x, -32);
+  EXPECT_EQ(b.max.x, 31);
+  grid.Mutable({1000, -1000}) = 1;  // far away: one more tile, not a dense block
+  EXPECT_EQ(grid.tile_count(), 3u);
+  grid.EraseTilesOutside({{-40, -40}, {40, 40}});
+  EXPECT_EQ(grid.tile_count(), 2u);
+  EXPECT_EQ(grid.Get({1000, -1000}), 0);
+  EXPECT_EQ(grid.Get({-1, -1}), 7);
+}
+
+TEST(WindowTest, RobotCentredWindowMovesByWholeCells) {
+  const CellBox a = WindowAround({1.0, 2.0}, 200, 0.05);
+  EXPECT_EQ(a.width(), 200);
+  EXPECT_EQ(a.min.x, 20 - 100);
+  EXPECT_EQ(a.min.y, 40 - 100);
+  const CellBox b = WindowAround({1.049, 2.0}, 200, 0.05);  // still in cell 20
+  EXPECT_EQ(b.min.x, a.min.x);
+  const CellBox c = WindowAround({1.051, 2.0}, 200, 0.05);  // one cell on
+  EXPECT_EQ(c.min.x, a.min.x + 1);
+}
+
+}  // namespace
+}  // namespace omninav::mapping

@@ -1,0 +1,127 @@
+#include "omninav/mapping/map_builder.h"
+
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
+
+#include <cmath>
+
+#include "helpers/test_helpers.h"
+#include "omninav/sim/ray_caster.h"
+#include "omninav/sim/sensor_simulators.h"
+
+namespace omninav::mapping {
+namespace {
+
+using omninav::testing::Box;
+
+// One LRF beam straight ahead from the centre of cell (0, 0).
+SensorConfig OneBeam() {
+  SensorConfig s;
+  s.has_stereo = false;
+  s.lrf.mount = Mount{0.0, 0.0, 0.35, 0.0};
+  s.lrf.angle_min_rad = 0.0;
+  s.lrf.beams = 1;
+  return s;
+}
+
+TEST(MapBuilderTest, OneLrfReturnMarksFreeThenOccupiedThenNothing) {
+  MapBuilder map(MappingOptions{}, OneBeam());
+  map.InsertScan(LaserRecord{0.0, {1.0}}, Pose2(0.025, 0.025, 0.0));
+  // Cell k along x has its mid-point at 0.05 k from the sensor: free before R - 0.05 = 0.95,
+  // occupied in [0.95, 1.05], untouched behind.
+  for (int k = 0; k <= 18; ++k) {
+    EXPECT_NEAR(map.LrfProbability({k, 0}), 0.1, 1e-6) << k;
+    EXPECT_EQ(map.LrfClass({k, 0}), CellClass::kFree) << k;  // 0.1 < 0.2 in one scan
+  }
+  for (int k = 19; k <= 21; ++k) EXPECT_NEAR(map.LrfProbability({k, 0}), 0.9, 1e-6) << k;
+  EXPECT_EQ(map.cell({22, 0}).lrf.count, 0);
+  EXPECT_EQ(map.cell({5, 1}).lrf.count, 0);  // beside the beam
+  // LRF-only: the free-space map is the LRF's.
+  EXPECT_TRUE(map.Free({10, 0}));
+  EXPECT_FALSE(map.Free({20, 0}));
+  EXPECT_FALSE(map.Observed({22, 0}));
+}
+
+TEST(MapBuilderTest, NoReturnCountsWithoutChangingProbability) {
+  MappingOptions o;
+  o.no_return_range_m = 1.0;
+  MapBuilder map(o, OneBeam());
+  map.InsertScan(LaserRecord{0.0, {0.0}}, Pose2(0.025, 0.025, 0.0));
+  map.InsertScan(LaserRecord{0.1, {NAN}}, Pose2(0.025, 0.025, 0.0));
+  EXPECT_EQ(map.cell({10, 0}).lrf.count, 2);
+  EXPECT_DOUBLE_EQ(map.LrfProbability({10, 0}), 0.5);
+  EXPECT_EQ(map.LrfClass({10, 0}), CellClass::kUndecidedWithObservation);  // 2 > 1
+  EXPECT_EQ(map.cell({25, 0}).lrf.count, 0);  // beyond no_return_range_m
+}
+
+// A noise-free stereo frame of a wall whose face is at x = 3 m.
+class StereoWallTest : public ::testing::Test {
+ protected:
+  StereoWallTest() {
+    world_.objects = {Box(3.05, 0.0, 0.1, 10.0, 0.0, 2.5)};
+    sensors_.lrf.beams = 181;
+  }
+  StereoRecord Frame() {
+    const sim::RayCaster caster(world_);
+    SimulatorOptions exact;
+    exact.noise = false;
+    sim::StereoSimulator sim(caster, sensors_.stereo, exact, 1);
+    return sim.Frame(0.0, Pose2(0.0, 0.0, 0.0));
+  }
+  sim::World world_;
+  SensorConfig sensors_;
+};
+
+TEST_F(StereoWallTest, FreeBeforeTheIntervalOccupiedInIt) {
+  MapBuilder map(MappingOptions{}, sensors_);
+  map.InsertStereo(Frame().disparity, Pose2(0.0, 0.0, 0.0));
+  // d = 15 / 3 = 5 px from many rows: R = 3 m, interval from 5 -/+ 2 * 0.3 / sqrt(16) px:
+  // [15 / 5.15, 15 / 4.85] = [2.913, 3.093].
+  EXPECT_NEAR(map.StereoProbability(WorldToCell({1.5, 0.01}, 0.05)), 0.3, 1e-6);
+  EXPECT_NEAR(map.StereoProbability(WorldToCell({2.875, 0.01}, 0.05)), 0.3, 1e-6);
+  EXPECT_NEAR(map.StereoProbability(WorldToCell({2.975, 0.01}, 0.05)), 0.7, 1e-6);
+  EXPECT_NEAR(map.StereoProbability(WorldToCell({3.025, 0.01}, 0.05)), 0.7, 1e-6);
+  EXPECT_EQ(map.cell(WorldToCell({3.125, 0.01}, 0.05)).stereo.hits, 0);
+  // Looking backwards the floor is seen from 2.45 m on (floor evidence): free out to the
+  // near end of the farthest floor point's interval, counted beyond.
+  EXPECT_NEAR(map.StereoProbability(WorldToCell({-2.0, 0.01}, 0.05)), 0.3, 1e-6);
+}
+
+TEST_F(StereoWallTest, HeightStatisticsComeFromTheOctomapColumn) {
+  MapBuilder map(MappingOptions{}, sensors_);
+  map.InsertStereo(Frame().disparity, Pose2(0.0, 0.0, 0.0));
+  map.Finish();
+  const CellIndex wall = WorldToCell({3.025, 0.01}, 0.05);
+  const HeightStats& h = map.cell(wall).height;
+  ASSERT_EQ(h.n, 1);
+  // The highest obstacle pixel below the robot's 1.1 m: row 23 at 1.075 m (voxel [1.05, 1.1]);
+  // the lowest told apart from the floor (3 sigma): row 40 at 0.225 m.
+  EXPECT_NEAR(h.mean_m, 1.075, 1e-6);
+  EXPECT_NEAR(h.bottom_m, 0.225, 1e-6);
+  // Every cell with heights agrees with its OctoMap column: the lowest occupied voxel is the
+  // bottom, the highest is the (single) top.
+  const octomap::OcTree& tree = map.octree();
+  int checked = 0;
+  const CellBox b = map.ExploredBounds();
+  for (int y = b.min.y; y <= b.max.y; ++y) {
+    for (int x = b.min.x; x <= b.max.x; ++x) {
+      const HeightStats& hs = map.cell({x, y}).height;
+      if (hs.n == 0) continue;
+      double lowest = 1e9, highest = -1e9;
+      for (double z = 0.025; z < 1.1; z += 0.05) {
+        const octomap::OcTreeNode* node = tree.search((x + 0.5) * 0.05, (y + 0.5) * 0.05, z);
+        if (node != nullptr && tree.isNodeOccupied(node)) {
+          lowest = std::min(lowest, z);
+          highest = std::max(highest, z);
+        }
+      }
+      EXPECT_NEAR(hs.bottom_m, lowest, 1e-4) << x << "," << y;
+      EXPECT_NEAR(hs.mean_m, highest, 1e-4) << x << "," << y;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 50);
+}
+
+}  // namespace
+}  // namespace omninav::mapping

@@ -1,0 +1,112 @@
+#include "omninav/mapping/occupancy.h"
+
+#include <gtest/gtest.h>
+
+namespace omninav::mapping {
+namespace {
+
+MappingOptions Paper() { return MappingOptions{}; }
+
+TEST(BayesUpdaterTest, StereoEventsFollowEquationsOneAndTwo) {
+  const MappingOptions o = Paper();
+  const BayesUpdater stereo(o.stereo, o);  // P(O|E) = 0.7, P(O|not E) = 0.3, prior 0.5
+  LayerCell cell;
+  EXPECT_DOUBLE_EQ(stereo.Probability(cell), 0.5);
+  stereo.Occupied(&cell);
+  // Eq. (1): 0.7 * 0.5 / (0.7 * 0.5 + 0.3 * 0.5) = 0.7
+  EXPECT_NEAR(stereo.Probability(cell), 0.7, 1e-6);
+  stereo.Occupied(&cell);
+  // 0.7 * 0.7 / (0.7 * 0.7 + 0.3 * 0.3) = 0.49 / 0.58
+  EXPECT_NEAR(stereo.Probability(cell), 0.49 / 0.58, 1e-6);
+  stereo.Free(&cell);
+  // Eq. (2) with P(not O|E) = 0.3, P(not O|not E) = 0.7 undoes one hit.
+  EXPECT_NEAR(stereo.Probability(cell), 0.7, 1e-6);
+  EXPECT_EQ(cell.count, 3);
+  EXPECT_EQ(cell.hits, 2);
+}
+
+TEST(BayesUpdaterTest, LrfModelAndClamping) {
+  const MappingOptions o = Paper();
+  const BayesUpdater lrf(o.lrf, o);  // 0.9 / 0.1
+  LayerCell cell;
+  lrf.Occupied(&cell);
+  EXPECT_NEAR(lrf.Probability(cell), 0.9, 1e-6);
+  for (int i = 0; i < 10; ++i) lrf.Occupied(&cell);
+  EXPECT_NEAR(lrf.Probability(cell), o.clamp_max, 1e-6);  // 0.98
+  LayerCell free;
+  for (int i = 0; i < 10; ++i) lrf.Free(&free);
+  EXPECT_NEAR(lrf.Probability(free), o.clamp_min, 1e-6);  // 0.02
+  // From the clamp a single hit brings it back to 0.02*9 / (0.02*9 + 0.98) = 0.155
+  lrf.Occupied(&free);
+  EXPECT_NEAR(lrf.Probability(free), 0.18 / 1.16, 1e-5);
+}
+
+TEST(BayesUpdaterTest, WeakenedDetectionMovesLess) {
+  const MappingOptions o = Paper();
+  const BayesUpdater stereo(o.stereo, o);
+  LayerCell cell;
+  stereo.Occupied(&cell, BayesUpdater::kLevels / 2);  // P(O|E) 0.6, P(O|not E) 0.4
+  EXPECT_NEAR(stereo.Probability(cell), 0.6, 1e-6);
+}
+
+TEST(BayesUpdaterTest, ClassifiesWithThePapersThresholdsAndCounts) {
+  const MappingOptions o = Paper();
+  const BayesUpdater stereo(o.stereo, o);
+  LayerCell cell;
+  EXPECT_EQ(stereo.Classify(cell), CellClass::kUndecidedWithoutObservation);
+  stereo.Occupied(&cell);  // exactly 0.7: not "larger than 0.7"
+  EXPECT_EQ(stereo.Classify(cell), CellClass::kUndecidedWithoutObservation);
+  stereo.Occupied(&cell);  // 0.845
+  EXPECT_EQ(stereo.Classify(cell), CellClass::kObstacle);
+  LayerCell f;
+  stereo.Free(&f);  // 0.3: undecided
+  EXPECT_EQ(stereo.Classify(f), CellClass::kUndecidedWithoutObservation);
+  stereo.Free(&f);  // 0.155 < 0.2
+  EXPECT_EQ(stereo.Classify(f), CellClass::kFree);
+  LayerCell dark;  // a textureless object: only "no measurement" counts
+  for (int i = 0; i < 5; ++i) stereo.NoMeasurement(&dark);
+  EXPECT_EQ(stereo.Classify(dark), CellClass::kUndecidedWithoutObservation);  // 5 is not > 5
+  stereo.NoMeasurement(&dark);
+  EXPECT_EQ(stereo.Classify(dark), CellClass::kUndecidedWithObservation);
+  EXPECT_DOUBLE_EQ(stereo.Probability(dark), 0.5);
+  const BayesUpdater lrf(o.lrf, o);
+  LayerCell once;
+  lrf.NoMeasurement(&once);
+  EXPECT_EQ(lrf.Classify(once), CellClass::kUndecidedWithoutObservation);  // 1 is not > 1
+  lrf.NoMeasurement(&once);
+  EXPECT_EQ(lrf.Classify(once), CellClass::kUndecidedWithObservation);
+}
+
+TEST(FusionTest, TheLogicalRulesOfSectionTwoB2) {
+  using C = CellClass;
+  const C all[] = {C::kUndecidedWithoutObservation, C::kUndecidedWithObservation, C::kFree,
+                   C::kObstacle};
+  int free_count = 0;
+  for (C s : all) {
+    for (C l : all) {
+      const bool expected = (s == C::kFree && l == C::kFree) ||
+                            (s == C::kFree && l == C::kUndecidedWithObservation) ||
+                            (l == C::kFree && s == C::kUndecidedWithObservation);
+      EXPECT_EQ(FusedFree(s, l), expected) << CellClassName(s) << " / " << CellClassName(l);
+      free_count += FusedFree(s, l);
+    }
+  }
+  EXPECT_EQ(free_count, 3);
+  EXPECT_TRUE(FusedFree(C::kObstacle, C::kFree, /*stereo_present=*/false));
+  EXPECT_FALSE(FusedFree(C::kFree, C::kUndecidedWithObservation, false));
+}
+
+TEST(HeightStatsTest, MeanVarianceAndBottom) {
+  HeightStats h;
+  h.Add(0.70, 0.60);
+  h.Add(0.72, 0.65);
+  h.Add(0.74, 0.55);
+  EXPECT_NEAR(h.mean_m, 0.72, 1e-6);
+  EXPECT_NEAR(h.variance(), 0.0004, 1e-8);  // sample variance of 0.70, 0.72, 0.74
+  EXPECT_NEAR(h.bottom_m, 0.55, 1e-6);
+  EXPECT_NEAR(h.bottom_mean_m, 0.60, 1e-6);
+  EXPECT_EQ(h.n, 3);
+}
+
+}  // namespace
+}  // namespace omninav::mapping
