@@ -8,3 +8,8 @@ omninav_set_warnings(bench_simulator)
 add_executable(map_accuracy map_accuracy.cc)
 target_link_libraries(map_accuracy PRIVATE omninav::mapping omninav::io omninav::viz)
 omninav_set_warnings(map_accuracy)
+
+add_executable(bench_map_update bench_map_update.cc)
+target_link_libraries(bench_map_update PRIVATE omninav::mapping omninav::sim)
+target_compile_definitions(bench_map_update PRIVATE OMNINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+omninav_set_warnings(bench_map_update)

@@ -1,0 +1,113 @@
+// One full map update per frame - reprojection, OctoMap columns, both layers, classification
+// and fusion of the 200 x 200 window - against OctoMap's own insertPointCloud (3D ray
+// casting) of the same cloud, side by side. A plain timing program: medians over frames of
+// the simulated lab, one core.
+//
+//   build/bench/bench_map_update [--frames N] [--rounds R]
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "omninav/mapping/map_builder.h"
+#include "omninav/sim/ray_caster.h"
+#include "omninav/sim/sensor_simulators.h"
+#include "omninav/sim/world_io.h"
+#include "omninav/stereo/disparity_cloud.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double Percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = 40;
+  int rounds = 3;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--frames")) frames = std::stoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--rounds")) rounds = std::stoi(argv[i + 1]);
+  }
+  using namespace omninav;
+  const sim::World world =
+      sim::LoadWorld(std::string(OMNINAV_SOURCE_DIR) + "/data/worlds/lab.yaml");
+  const sim::RayCaster caster(world);
+  const SensorConfig sensors;
+  const SimulatorOptions noisy;
+  sim::StereoSimulator stereo(caster, sensors.stereo, noisy, 1);
+  sim::LrfSimulator lrf(caster, sensors.lrf, noisy, 2);
+  // Poses across the room, 0.1 m apart, as at 10 Hz and 0.4 m/s... give or take.
+  std::vector<Pose2> poses;
+  std::vector<StereoRecord> images;
+  std::vector<LaserRecord> scans;
+  for (int i = 0; i < frames; ++i) {
+    poses.emplace_back(0.5 + 0.1 * i, -0.5 + 0.01 * i, 0.1);
+    images.push_back(stereo.Frame(0.1 * i, poses.back()));
+    scans.push_back(lrf.Scan(0.1 * i, poses.back()));
+  }
+
+  // omninav: every frame in full, timed frame by frame.
+  std::vector<double> ours_ms;
+  std::vector<uint8_t> window;
+  long points = 0;
+  for (int round = 0; round < rounds; ++round) {
+    mapping::MapBuilder map(MappingOptions{}, sensors);
+    for (int i = 0; i < frames; ++i) {
+      const auto t0 = Clock::now();
+      map.InsertStereo(images[i].disparity, poses[i]);
+      map.InsertScan(scans[i], poses[i]);
+      map.FreeSpaceBlock(map.Window(poses[i]), &window);
+      ours_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+    points = map.counters().stereo_points / frames;
+  }
+
+  // OctoMap's insertPointCloud of the same reprojected cloud, from the stereo viewpoint.
+  const stereo::OmniStereoModel model(sensors.stereo);
+  std::vector<double> octomap_ms;
+  for (int round = 0; round < rounds; ++round) {
+    octomap::OcTree tree(0.05);
+    stereo::StereoPoints pts;
+    pcl::PointCloud<pcl::PointXYZ> world_cloud;
+    for (int i = 0; i < frames; ++i) {
+      stereo::ReprojectDisparity(images[i].disparity, model, &pts);
+      stereo::RobotToWorld(pts.cloud, poses[i], &world_cloud);
+      octomap::Pointcloud cloud;
+      cloud.reserve(world_cloud.size());
+      for (const auto& p : world_cloud) cloud.push_back(p.x, p.y, p.z);
+      const octomap::point3d origin(static_cast<float>(poses[i].x),
+                                    static_cast<float>(poses[i].y),
+                                    static_cast<float>(sensors.stereo.mount.z));
+      const auto t0 = Clock::now();
+      tree.insertPointCloud(cloud, origin);
+      octomap_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+  }
+
+  const double ours = Median(ours_ms);
+  const double theirs = Median(octomap_ms);
+  std::printf("frames: %d x %d rounds of the lab, %ld stereo points per frame\n", frames, rounds,
+              points);
+  std::printf("%-44s %10s %10s\n", "per frame (one core)", "median ms", "p95 ms");
+  std::printf("%-44s %10.2f %10.2f\n", "omninav full update (stereo+LRF+fusion)", ours,
+              Percentile(ours_ms, 0.95));
+  std::printf("%-44s %10.2f %10.2f\n", "octomap insertPointCloud (same cloud)", theirs,
+              Percentile(octomap_ms, 0.95));
+  std::printf("ratio octomap / omninav: %.1fx (target: ours < 5 ms and >= 50x)\n", theirs / ours);
+  return 0;
+}
