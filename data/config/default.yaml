@@ -26,8 +26,10 @@ mapping:
   stereo_min_support: 2       # obstacle points needed in a column's interval to accept R
   stereo_interval_pixels: 16  # beyond the paper: R's interval shrinks as 1/sqrt(min(pixels, this))
   stereo_interval_ref_m: 0.0  # beyond the paper: O over a wider interval is weaker (0 = off)
+  stereo_snap_to_range: true  # beyond the paper: a column's surface pixels go into OctoMap at its R
   stereo_min_height_observations: 0  # beyond the paper: a stereo obstacle needs this many 3D hits
   fusion_height_check: true   # beyond the paper: LRF free beats a stereo obstacle whose heights span its plane
+  fusion_release_unsupported: false  # ... or one without any 3D point (releases table tops' far sides)
   fusion_support_share: 0.0   # ... or one with 3D points in fewer than this share of its detections (0 = off)
   lrf_max_range_m: 15.0       # LRF returns farther than this only clear space up to it
   floor_free_evidence: true   # beyond the paper: free floor seen beyond obstacles

@@ -42,9 +42,11 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("stereo_min_support", &m->stereo_min_support);
   map.Get("stereo_interval_pixels", &m->stereo_interval_pixels);
   map.Get("stereo_interval_ref_m", &m->stereo_interval_ref_m);
+  map.Get("stereo_snap_to_range", &m->stereo_snap_to_range);
   map.Get("stereo_min_height_observations", &m->stereo_min_height_observations);
   map.Get("fusion_height_check", &m->fusion_height_check);
   map.Get("fusion_support_share", &m->fusion_support_share);
+  map.Get("fusion_release_unsupported", &m->fusion_release_unsupported);
   map.Get("lrf_max_range_m", &m->lrf_max_range_m);
   map.Get("floor_free_evidence", &m->floor_free_evidence);
   map.Get("no_return_range_m", &m->no_return_range_m);
@@ -191,9 +193,12 @@ std::string ConfigToYaml(const Config& c) {
       << "  stereo_min_support: " << m.stereo_min_support << "\n"
       << "  stereo_interval_pixels: " << m.stereo_interval_pixels << "\n"
       << "  stereo_interval_ref_m: " << m.stereo_interval_ref_m << "\n"
+      << "  stereo_snap_to_range: " << (m.stereo_snap_to_range ? "true" : "false") << "\n"
       << "  stereo_min_height_observations: " << m.stereo_min_height_observations << "\n"
       << "  fusion_height_check: " << (m.fusion_height_check ? "true" : "false") << "\n"
       << "  fusion_support_share: " << m.fusion_support_share << "\n"
+      << "  fusion_release_unsupported: " << (m.fusion_release_unsupported ? "true" : "false")
+      << "\n"
       << "  lrf_max_range_m: " << m.lrf_max_range_m << "\n"
       << "  floor_free_evidence: " << (m.floor_free_evidence ? "true" : "false") << "\n"
       << "  no_return_range_m: " << m.no_return_range_m << "\n"

@@ -151,9 +151,17 @@ struct MapBuilder::Impl {
   EventScratch scratch;
   std::vector<RayCell> ray_cells;
   std::vector<Span> spans;
+  std::vector<uint8_t> insert;              // per point: goes into the OcTree
+  std::vector<std::vector<int>> by_column;  // obstacle point indices per column
   octomap::KeySet keys;
-  std::unordered_map<uint64_t, std::pair<float, float>> column_extent;  // top, bottom
-  std::vector<std::vector<std::pair<float, float>>> sight;              // per column: (rho, z) seen
+  struct ColumnExtent {
+    float top;
+    float bottom;
+    bool below_plane;  // a voxel just below the LRF's scan height
+    bool above_plane;  // and one just above: material across the scan plane
+  };
+  std::unordered_map<uint64_t, ColumnExtent> column_extent;
+  std::vector<std::vector<std::pair<float, float>>> sight;  // per column: (rho, z) seen
   int scratch_radius = 0;
 };
 
@@ -189,21 +197,78 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
   // 3D points: robot frame, then world frame.
   stereo::ReprojectDisparity(image, m.model, &m.points);
   counters_.stereo_points += static_cast<long>(m.points.cloud.size());
-  stereo::RobotToWorld(m.points.cloud, world_T_robot, &m.world_cloud);
   ExtractColumns(m.points, m.model, m.column_options, &m.columns);
-
-  // Obstacle points into the OcTree (endpoints only, deduplicated by voxel key), and the
-  // top of each cell's column this frame into the cell's height statistics.
-  m.keys.clear();
+  // Obstacle points: clearly above the floor, below the robot's height, within range.
   const double fb = sc.focal_px * sc.baseline_m;
-  for (size_t i = 0; i < m.world_cloud.size(); ++i) {
-    const pcl::PointXYZ& p = m.world_cloud[i];
-    if (p.z <= options_.floor_margin_m || p.z >= sensors_.robot.height_m) continue;
+  m.insert.assign(m.points.cloud.size(), 0);
+  for (auto& v : m.by_column) v.clear();
+  m.by_column.resize(sc.width);
+  for (size_t i = 0; i < m.points.cloud.size(); ++i) {
+    const float z = m.points.cloud[i].z;
+    if (z <= options_.floor_margin_m || z >= sensors_.robot.height_m) continue;
     if (fb / m.points.disparity_px[i] > options_.stereo_max_range_m) continue;
     if (stereo::ClassifyPixel(m.model, m.points.row[i], m.points.disparity_px[i],
                               options_.floor_sigma_k) != stereo::PixelKind::kAboveFloor) {
       continue;
     }
+    m.insert[i] = 1;
+    m.by_column[m.points.column[i]].push_back(static_cast<int>(i));
+  }
+  if (options_.stereo_snap_to_range) {
+    // Beyond the paper: the pixels of one surface in a column measure its range together,
+    // so each run of pixels within one range interval of its nearest is placed at the run's
+    // mean range, and a pixel with no other in its interval (a mismatch) is left out. Their
+    // own noisy ranges would scatter voxels - and heights - in front of and behind every
+    // surface, which the visibility check and the fusion would take for obstacles.
+    for (int col = 0; col < sc.width; ++col) {
+      std::vector<int>& idx = m.by_column[col];
+      std::sort(idx.begin(), idx.end(), [&](int a, int b) {
+        return m.points.disparity_px[a] > m.points.disparity_px[b];  // nearest first
+      });
+      for (size_t first = 0; first < idx.size();) {
+        const double far =
+            m.model.RhoInterval(m.points.disparity_px[idx[first]], options_.stereo_range_k).second;
+        size_t last = first;
+        double sum_d = 0.0;
+        while (last < idx.size() && fb / m.points.disparity_px[idx[last]] <= far) {
+          sum_d += m.points.disparity_px[idx[last]];
+          ++last;
+        }
+        const int n = static_cast<int>(last - first);
+        const float mean_d = static_cast<float>(sum_d / n);
+        // Only a surface that stands up (more height than depth among its pixels) is one
+        // range: a table top seen from above spreads over its depth for real.
+        float z_lo = 1e9f, z_hi = -1e9f;
+        for (size_t k = first; k < last; ++k) {
+          z_lo = std::min(z_lo, m.points.cloud[idx[k]].z);
+          z_hi = std::max(z_hi, m.points.cloud[idx[k]].z);
+        }
+        const double depth =
+            fb / m.points.disparity_px[idx[last - 1]] - fb / m.points.disparity_px[idx[first]];
+        const bool upright = z_hi - z_lo >= depth;
+        for (size_t k = first; k < last; ++k) {
+          const int i = idx[k];
+          if (n < options_.stereo_min_support) {
+            m.insert[i] = 0;
+            continue;
+          }
+          if (!upright) continue;
+          const Eigen::Vector3d p = m.model.Reproject(m.points.row[i], col, mean_d);
+          m.points.cloud[i] = pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                            static_cast<float>(p.z()));
+        }
+        first = last;
+      }
+    }
+  }
+  stereo::RobotToWorld(m.points.cloud, world_T_robot, &m.world_cloud);
+
+  // Obstacle points into the OcTree (endpoints only, deduplicated by voxel key), and the
+  // top and bottom of each cell's column this frame into the cell's height statistics.
+  m.keys.clear();
+  for (size_t i = 0; i < m.world_cloud.size(); ++i) {
+    if (!m.insert[i]) continue;
+    const pcl::PointXYZ& p = m.world_cloud[i];
     octomap::OcTreeKey key;
     if (octree_->coordToKeyChecked(p.x, p.y, p.z, key)) m.keys.insert(key);
   }
@@ -211,20 +276,29 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
   // Key k of an OcTree voxel spans [(k - 32768) res, (k - 32767) res): the same cells as
   // the 2D grid, so a voxel column is exactly one grid cell.
   constexpr int center = 32768;
+  const double plane = sensors_.lrf.mount.z;
   for (const octomap::OcTreeKey& key : m.keys) {
     octree_->updateNode(key, true, /*lazy_eval=*/true);
     const CellIndex c{static_cast<int>(key[0]) - center, static_cast<int>(key[1]) - center};
     const float z = static_cast<float>(octree_->keyToCoord(key[2]));
-    auto [it, inserted] = m.column_extent.emplace(CellKey(c), std::make_pair(z, z));
+    // The voxels just below and just above the LRF's scan height.
+    const bool below = z < plane && z > plane - res;
+    const bool above = z > plane && z < plane + res;
+    auto [it, inserted] =
+        m.column_extent.emplace(CellKey(c), Impl::ColumnExtent{z, z, below, above});
     if (!inserted) {
-      it->second.first = std::max(it->second.first, z);
-      it->second.second = std::min(it->second.second, z);
+      it->second.top = std::max(it->second.top, z);
+      it->second.bottom = std::min(it->second.bottom, z);
+      it->second.below_plane = it->second.below_plane || below;
+      it->second.above_plane = it->second.above_plane || above;
     }
   }
   counters_.obstacle_voxels_inserted += static_cast<long>(m.keys.size());
   for (const auto& [key, extent] : m.column_extent) {
     const CellIndex c{static_cast<int32_t>(key >> 32), static_cast<int32_t>(key & 0xffffffffu)};
-    grid_.Mutable(c).height.Add(extent.first, extent.second);
+    HeightStats& h = grid_.Mutable(c).height;
+    h.Add(extent.top, extent.bottom);
+    if (extent.below_plane && extent.above_plane && h.at_plane_n < UINT16_MAX) ++h.at_plane_n;
   }
 
   // Rays, one wedge per column (Sec. II-B.1), with the visibility check (Sec. III).
@@ -475,16 +549,16 @@ bool MapBuilder::FreeOf(const MapCell& mc) const {
   // span the LRF's scan plane is one the LRF would see; where the LRF sees free space, it is
   // the blur of the stereo's range intervals. Table tops, seats and low boxes, which the LRF
   // cannot see, are not affected.
-  // A stereo obstacle no 3D point ever landed in is the same blur.
+  // With fusion_release_unsupported, a stereo obstacle no 3D point ever landed in counts
+  // as the same blur (it also releases the far side of table tops: off by default).
   if (options_.fusion_height_check && stereo == CellClass::kObstacle && lrf == CellClass::kFree) {
-    const double plane = sensors_.lrf.mount.z;
-    const double margin = options_.grid.resolution_m;
-    const bool spans_plane =
-        mc.height.bottom_mean_m - margin <= plane && mc.height.mean_m >= plane + margin;
+    // Material at the LRF's height in most of the stereo's views of the cell: the LRF
+    // should see it too. (A chair seat or a table top above thin legs has none.)
+    const bool spans_plane = 2 * mc.height.at_plane_n > mc.height.n;
     // Few 3D points for many detections: the points that land here are the scatter of a
     // surface nearby.
     const bool scattered = mc.height.n < options_.fusion_support_share * mc.stereo.hits;
-    if (mc.height.n == 0 || spans_plane || scattered) {
+    if ((options_.fusion_release_unsupported && mc.height.n == 0) || spans_plane || scattered) {
       stereo = CellClass::kUndecidedWithObservation;
     }
   }

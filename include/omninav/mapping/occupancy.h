@@ -27,6 +27,7 @@ struct HeightStats {
   float bottom_m = 1e9f;       // the lowest obstacle voxel ever seen in the column (centre)
   float bottom_mean_m = 0.0f;  // the mean of the observed bottoms
   uint16_t n = 0;
+  uint16_t at_plane_n = 0;  // observations with voxels across the LRF's scan plane
   // One observation: the top of the obstacle in the cell, and its bottom.
   void Add(double top, double bottom) {
     bottom_m = std::min(bottom_m, static_cast<float>(bottom));
