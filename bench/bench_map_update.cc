@@ -3,7 +3,7 @@
 // casting) of the same cloud, side by side. A plain timing program: medians over frames of
 // the simulated lab, one core.
 //
-//   build/bench/bench_map_update [--frames N] [--rounds R]
+//   build/bench/bench_map_update [--frames N] [--rounds R] [--no-baseline]
 
 #include <octomap/OcTree.h>
 
@@ -39,6 +39,10 @@ double Percentile(std::vector<double> v, double q) {
 int main(int argc, char** argv) {
   int frames = 40;
   int rounds = 3;
+  bool baseline = true;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--no-baseline")) baseline = false;  // for profiling ours alone
+  }
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--frames")) frames = std::stoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--rounds")) rounds = std::stoi(argv[i + 1]);
@@ -80,7 +84,7 @@ int main(int argc, char** argv) {
   // OctoMap's insertPointCloud of the same reprojected cloud, from the stereo viewpoint.
   const stereo::OmniStereoModel model(sensors.stereo);
   std::vector<double> octomap_ms;
-  for (int round = 0; round < rounds; ++round) {
+  for (int round = 0; baseline && round < rounds; ++round) {
     octomap::OcTree tree(0.05);
     stereo::StereoPoints pts;
     pcl::PointCloud<pcl::PointXYZ> world_cloud;
@@ -100,6 +104,7 @@ int main(int argc, char** argv) {
   }
 
   const double ours = Median(ours_ms);
+  if (octomap_ms.empty()) octomap_ms.push_back(0.0);
   const double theirs = Median(octomap_ms);
   std::printf("frames: %d x %d rounds of the lab, %ld stereo points per frame\n", frames, rounds,
               points);
