@@ -236,16 +236,29 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
         }
         const int n = static_cast<int>(last - first);
         const float mean_d = static_cast<float>(sum_d / n);
-        // Only a surface that stands up (more height than depth among its pixels) is one
-        // range: a table top seen from above spreads over its depth for real.
+        // Only a surface that stands up is one range: a table top seen from above spreads
+        // over its depth for real, its range growing row by row. Upright: the depth change
+        // that a line fitted to range over row predicts across the run is less than the
+        // run's height.
         float z_lo = 1e9f, z_hi = -1e9f;
+        double sr = 0.0, srr = 0.0, sq = 0.0, srq = 0.0;
+        int row_lo = 1 << 30, row_hi = -1;
         for (size_t k = first; k < last; ++k) {
-          z_lo = std::min(z_lo, m.points.cloud[idx[k]].z);
-          z_hi = std::max(z_hi, m.points.cloud[idx[k]].z);
+          const int i = idx[k];
+          z_lo = std::min(z_lo, m.points.cloud[i].z);
+          z_hi = std::max(z_hi, m.points.cloud[i].z);
+          const double r = m.points.row[i];
+          const double q = fb / m.points.disparity_px[i];
+          sr += r;
+          srr += r * r;
+          sq += q;
+          srq += r * q;
+          row_lo = std::min(row_lo, static_cast<int>(r));
+          row_hi = std::max(row_hi, static_cast<int>(r));
         }
-        const double depth =
-            fb / m.points.disparity_px[idx[last - 1]] - fb / m.points.disparity_px[idx[first]];
-        const bool upright = z_hi - z_lo >= depth;
+        const double var_r = srr - sr * sr / n;
+        const double slope = var_r > 1e-9 ? (srq - sr * sq / n) / var_r : 0.0;
+        const bool upright = std::fabs(slope) * (row_hi - row_lo) <= z_hi - z_lo;
         for (size_t k = first; k < last; ++k) {
           const int i = idx[k];
           if (n < options_.stereo_min_support) {
