@@ -26,6 +26,8 @@ mapping:
   stereo_min_support: 2       # obstacle points needed in a column's interval to accept R
   stereo_interval_pixels: 16  # beyond the paper: R's interval shrinks as 1/sqrt(min(pixels, this))
   stereo_interval_ref_m: 0.0  # beyond the paper: O over a wider interval is weaker (0 = off)
+  lrf_resolves_stereo_range: true  # beyond the paper: a stereo obstacle seen down to the LRF plane
+                              # goes where the LRF layer has an obstacle inside its interval
   stereo_snap_to_range: true  # beyond the paper: a column's surface pixels go into OctoMap at its R
   stereo_min_height_observations: 0  # beyond the paper: a stereo obstacle needs this many 3D hits
   fusion_height_check: true   # beyond the paper: LRF free beats a stereo obstacle whose heights span its plane

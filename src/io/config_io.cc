@@ -43,6 +43,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("stereo_interval_pixels", &m->stereo_interval_pixels);
   map.Get("stereo_interval_ref_m", &m->stereo_interval_ref_m);
   map.Get("stereo_snap_to_range", &m->stereo_snap_to_range);
+  map.Get("lrf_resolves_stereo_range", &m->lrf_resolves_stereo_range);
   map.Get("stereo_min_height_observations", &m->stereo_min_height_observations);
   map.Get("fusion_height_check", &m->fusion_height_check);
   map.Get("fusion_support_share", &m->fusion_support_share);
@@ -194,6 +195,7 @@ std::string ConfigToYaml(const Config& c) {
       << "  stereo_interval_pixels: " << m.stereo_interval_pixels << "\n"
       << "  stereo_interval_ref_m: " << m.stereo_interval_ref_m << "\n"
       << "  stereo_snap_to_range: " << (m.stereo_snap_to_range ? "true" : "false") << "\n"
+      << "  lrf_resolves_stereo_range: " << (m.lrf_resolves_stereo_range ? "true" : "false") << "\n"
       << "  stereo_min_height_observations: " << m.stereo_min_height_observations << "\n"
       << "  fusion_height_check: " << (m.fusion_height_check ? "true" : "false") << "\n"
       << "  fusion_support_share: " << m.fusion_support_share << "\n"

@@ -322,6 +322,7 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
   const double k_sigma = options_.visibility_sigma_factor;
   const VisibilityMode mode = options_.visibility;
   // What each column says, as spans.
+  const double lrf_plane = sensors_.lrf.mount.z;
   m.spans.resize(sc.width);
   for (int col = 0; col < sc.width; ++col) {
     const StereoColumn& column = m.columns[col];
@@ -338,6 +339,26 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
       span.occ_end = span.occupied ? column.range_max_m : span.free_end;
       span.range = column.range_m;
       span.same_surface = column.range_max_m - column.range_min_m;
+      if (span.occupied && options_.lrf_resolves_stereo_range &&
+          column.height_m <= lrf_plane + res) {
+        // Beyond the paper: the stereo saw this obstacle down to the LRF's scan height, and
+        // the LRF layer has an obstacle inside its range interval: the same surface, whose
+        // range the LRF knows to a few centimetres. The stereo's detection is put there
+        // instead of over its whole interval.
+        const double bearing = world_T_robot.theta + m.model.ColumnBearing(col);
+        for (GridRayIterator it(origin, {std::cos(bearing), std::sin(bearing)}, column.range_max_m,
+                                res);
+             !it.done(); it.Next()) {
+          if (it.t_exit() < column.range_min_m) continue;
+          if (lrf_bayes_.Classify(grid_.Get(it.cell()).lrf) == CellClass::kObstacle) {
+            span.free_end = span.occ_start = std::max(span.free_end, it.t_enter() - res);
+            span.occ_end = std::min(span.occ_end, it.t_exit() + res);
+            span.range = it.t_mid();
+            ++counters_.stereo_ranges_from_lrf;
+            break;
+          }
+        }
+      }
     } else if (column.has_floor && options_.floor_free_evidence) {
       // Beyond the paper: with floor points only, free space reaches the farthest of them.
       span.measured = true;

@@ -41,6 +41,7 @@ struct MappingOptions {
   int stereo_min_support = 2;               // obstacle points needed to accept a column's R
   int stereo_interval_pixels = 16;          // R's interval shrinks as 1/sqrt(min(pixels, this))
   double stereo_interval_ref_m = 0.0;       // O over a wider interval is weaker (0: the paper)
+  bool lrf_resolves_stereo_range = true;    // stereo O at the LRF's obstacle in its interval
   bool stereo_snap_to_range = true;         // a column's surface pixels go into OctoMap at R
   int stereo_min_height_observations = 0;   // a stereo obstacle needs this many 3D hits
   bool fusion_height_check = true;          // LRF free beats a stereo obstacle spanning its plane

@@ -25,6 +25,7 @@ struct MapCounters {
   long obstacle_voxels_inserted = 0;  // per frame, after deduplication, summed
   long stereo_rays_skipped = 0;       // free updates left out by the visibility check (ray)
   long stereo_cells_skipped = 0;      // cells left out by the visibility check (cell, ray)
+  long stereo_ranges_from_lrf = 0;    // stereo detections placed at the LRF's range
 };
 
 // The map of Secs. II and III: one probabilistic occupancy layer per sensor on a
