@@ -403,8 +403,13 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
 
     // Eq. (3): an old obstacle at range d1 does not conflict with this observation when
     // mu + 2 sigma <= (h - H) d1 / d + H, i.e. it lies below the line of sight.
+    // An old obstacle no taller than the newly seen point (within its spread) is below the
+    // line of sight (the line descends from H > h to h); testing mu + 2 sigma against the line
+    // there would call the near half of a flat top, seen at a grazing angle from its far half, a
+    // conflict.
     auto below_line_of_sight = [&](const MapCell& mc, double d1) {
-      return mc.height.mean_m + k_sigma * mc.height.sigma() <= (h - H) * d1 / d + H;
+      return mc.height.mean_m + k_sigma * mc.height.sigma() <= (h - H) * d1 / d + H ||
+             mc.height.mean_m - k_sigma * mc.height.sigma() <= h + res;  // res: one voxel
     };
     auto is_old_obstacle = [&](const MapCell& mc) {
       // Recognised: an obstacle in the stereo layer whose height was measured often enough
@@ -417,11 +422,17 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
     if (mode == VisibilityMode::kRay) {
       bool any = false;
       bool all_below = true;
-      // Old obstacles within one interval width of R_min are this obstacle's own blur from
-      // earlier views, not obstacles in front of it.
-      const double blur = span.occupied ? span.occ_end - span.occ_start : 0.0;
+      // Old obstacles closer to R than one pixel's range uncertainty may be this obstacle
+      // itself, blurred by earlier views: not obstacles in front of it.
+      const double blur =
+          column.has_obstacle
+              ? column.range_m - m.model
+                                     .RhoInterval(m.model.DisparityFromRho(column.range_m),
+                                                  options_.stereo_range_k)
+                                     .first
+              : 0.0;
       for (const RayCell& rc : m.ray_cells) {
-        if (rc.t >= rc.free_end - blur) continue;
+        if (rc.t >= std::min(rc.free_end, span.range - blur)) continue;
         const MapCell& mc = grid_.Get(rc.cell);
         if (!is_old_obstacle(mc)) continue;
         any = true;

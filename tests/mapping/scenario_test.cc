@@ -160,8 +160,8 @@ TEST(ScenarioTest, LowBoxIsErasedWithoutTheVisibilityCheckAndKeptWithIt) {
   EXPECT_LT(stereo_obstacle[VisibilityMode::kOff], 0.05);
   EXPECT_LT(not_free[VisibilityMode::kOff], 0.05);
   // With the per-cell check it stays.
-  EXPECT_GT(stereo_obstacle[VisibilityMode::kCell], 0.7);
-  EXPECT_GT(not_free[VisibilityMode::kCell], 0.7);
+  EXPECT_GT(stereo_obstacle[VisibilityMode::kCell], 0.95);
+  EXPECT_GT(not_free[VisibilityMode::kCell], 0.95);
 }
 
 TEST(ScenarioTest, LabMapAccuracyForEveryVisibilityMode) {
@@ -178,7 +178,7 @@ TEST(ScenarioTest, LabMapAccuracyForEveryVisibilityMode) {
   }
   const MapAccuracy& def = Lab().at(MappingOptions{}.visibility).accuracy;
   EXPECT_LE(def.false_free_share(), 0.01);  // the issue's safety target
-  EXPECT_GE(def.free_coverage(), 0.75);     // the issue asks 0.85: not reached yet
+  EXPECT_GE(def.free_coverage(), 0.80);     // the issue asks 0.85: not reached yet
 }
 
 }  // namespace
