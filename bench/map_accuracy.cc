@@ -60,6 +60,8 @@ int main(int argc, char** argv) {
         map.Finish();
         const auto block = omninav::mapping::ExportBounds(map);
         omninav::mapping::WriteLayers(map, block, dir);
+        omninav::mapping::WriteOctree(map, dir + "/map.bt");
+        omninav::mapping::WriteObstacleCloud(map, dir + "/obstacles.pcd");
         omninav::viz::WritePanel(dir + "/panel.png", map, block, result.poses.poses().back().pose,
                                  &result.poses);
       }

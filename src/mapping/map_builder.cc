@@ -628,7 +628,7 @@ bool MapBuilder::Free(const CellIndex& c) const {
 
 bool MapBuilder::Observed(const CellIndex& c) const {
   const MapCell& mc = grid_.Get(c);
-  return mc.stereo.count > 0 || mc.lrf.count > 0;
+  return mc.stereo.touched || mc.lrf.touched;
 }
 
 void MapBuilder::FreeSpaceBlock(const CellBox& block, std::vector<uint8_t>* out) const {
@@ -639,7 +639,7 @@ void MapBuilder::FreeSpaceBlock(const CellBox& block, std::vector<uint8_t>* out)
       const CellIndex c{x, y};
       const MapCell& mc = grid_.Get(c);
       uint8_t v = 205;
-      if (mc.stereo.count > 0 || mc.lrf.count > 0) {
+      if (mc.stereo.touched || mc.lrf.touched) {
         v = FreeOf(mc) ? 254 : 0;
       }
       (*out)[i++] = v;

@@ -32,8 +32,8 @@ io::GrayMap Render(const MapBuilder& map, const CellBox& block, F&& value) {
   return img;
 }
 
-uint8_t ProbabilityValue(double p, uint16_t count) {
-  if (count == 0) return io::GrayMap::kUnknown;
+uint8_t ProbabilityValue(double p, bool touched) {
+  if (!touched) return io::GrayMap::kUnknown;
   return static_cast<uint8_t>(std::lround(254.0 * (1.0 - p)));
 }
 
@@ -58,13 +58,13 @@ io::GrayMap FreeSpaceImage(const MapBuilder& map, const CellBox& block) {
 
 io::GrayMap StereoImage(const MapBuilder& map, const CellBox& block) {
   return Render(map, block, [&](const CellIndex& c) {
-    return ProbabilityValue(map.StereoProbability(c), map.cell(c).stereo.count);
+    return ProbabilityValue(map.StereoProbability(c), map.cell(c).stereo.touched);
   });
 }
 
 io::GrayMap LrfImage(const MapBuilder& map, const CellBox& block) {
   return Render(map, block, [&](const CellIndex& c) {
-    return ProbabilityValue(map.LrfProbability(c), map.cell(c).lrf.count);
+    return ProbabilityValue(map.LrfProbability(c), map.cell(c).lrf.touched);
   });
 }
 

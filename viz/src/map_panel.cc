@@ -45,11 +45,11 @@ void WritePanel(const std::string& png_path, const mapping::MapBuilder& map,
       const mapping::CellIndex c{block.min.x + ix, block.min.y + iy};
       const mapping::MapCell& mc = map.cell(c);
       const int row = h - 1 - iy;
-      if (map.stereo_present() && mc.stereo.count > 0) {
+      if (map.stereo_present() && mc.stereo.touched) {
         panels[0].at<uint8_t>(row, ix) =
             static_cast<uint8_t>(std::lround(255.0 * map.StereoProbability(c)));
       }
-      if (mc.lrf.count > 0) {
+      if (mc.lrf.touched) {
         panels[1].at<uint8_t>(row, ix) =
             static_cast<uint8_t>(std::lround(255.0 * map.LrfProbability(c)));
       }

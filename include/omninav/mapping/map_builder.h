@@ -53,12 +53,13 @@ class MapBuilder {
   double LrfProbability(const CellIndex& c) const;
   // The fused free-space map (Sec. II-B.2).
   bool Free(const CellIndex& c) const;
-  // Whether either layer has counted an observation of the cell.
+  // Whether either layer has seen the cell (an O or not-O event; directions without a
+  // measurement only count, and do not make a cell known).
   bool Observed(const CellIndex& c) const;
   const MapCell& cell(const CellIndex& c) const { return grid_.Get(c); }
 
   // Fused free-space classes of a block, row-major from block.min, bottom row first:
-  // 254 free, 0 occupied, 205 never observed (map_server values).
+  // 254 free, 0 occupied, 205 never seen (map_server values).
   void FreeSpaceBlock(const CellBox& block, std::vector<uint8_t>* out) const;
 
   // The robot-centred navigation window (window_cells x window_cells) at a pose.
