@@ -10,26 +10,6 @@
 namespace omninav::io {
 namespace {
 
-struct BadRecord {
-  std::string what;
-};
-
-double Number(std::string_view field, const char* name, bool finite = true) {
-  double v = 0.0;
-  if (!ParseDouble(field, &v) || (finite && !std::isfinite(v))) {
-    throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not a finite number"};
-  }
-  return v;
-}
-
-size_t Count(std::string_view field, const char* name) {
-  long n = 0;
-  if (!ParseCount(field, &n) || n > 100000) {
-    throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not a valid count"};
-  }
-  return static_cast<size_t>(n);
-}
-
 void NeedFields(const std::vector<std::string_view>& f, size_t n, const char* type) {
   if (f.size() < n) {
     throw BadRecord{std::string("truncated ") + type + " record: " + std::to_string(f.size()) +
@@ -113,8 +93,8 @@ void CarmenReader::ParseLine(const std::string& line) {
   }
   if (type == "ODOM") {
     NeedFields(f, 8, "ODOM");
-    const double t = Number(f[7], "time");
-    const Pose2 pose{Number(f[1], "x"), Number(f[2], "y"), Number(f[3], "theta")};
+    const double t = FieldNumber(f[7], "time");
+    const Pose2 pose{FieldNumber(f[1], "x"), FieldNumber(f[2], "y"), FieldNumber(f[3], "theta")};
     const bool copies_scan_pose =
         last_scan_reference_ && std::fabs(pose.x - last_scan_reference_->x) < 1e-5 &&
         std::fabs(pose.y - last_scan_reference_->y) < 1e-5 &&
@@ -130,12 +110,13 @@ void CarmenReader::ParseLine(const std::string& line) {
   }
   if (type == "FLASER") {
     NeedFields(f, 2, "FLASER");
-    const size_t n = Count(f[1], "beam count");
+    const size_t n = FieldCount(f[1], "beam count");
     NeedFields(f, n + 9, "FLASER");
     std::vector<double> ranges(n);
-    for (size_t i = 0; i < n; ++i) ranges[i] = Number(f[2 + i], "range", false);
-    const Pose2 reference{Number(f[2 + n], "x"), Number(f[3 + n], "y"), Number(f[4 + n], "theta")};
-    const double t = Number(f[8 + n], "time");
+    for (size_t i = 0; i < n; ++i) ranges[i] = FieldNumber(f[2 + i], "range", false);
+    const Pose2 reference{FieldNumber(f[2 + n], "x"), FieldNumber(f[3 + n], "y"),
+                          FieldNumber(f[4 + n], "theta")};
+    const double t = FieldNumber(f[8 + n], "time");
     if (!lrf_known_) {
       sensors_.lrf.beams = static_cast<int>(n);
       const double inc = (n == 180 || n == 181) ? M_PI / 180.0 : M_PI / static_cast<double>(n);
@@ -151,26 +132,27 @@ void CarmenReader::ParseLine(const std::string& line) {
     //   m rem_1..rem_m laser_x laser_y laser_theta robot_x robot_y robot_theta tv rv
     //   forward_safety side_safety turn_axis t host logger_t
     NeedFields(f, 9, "ROBOTLASER1");
-    const size_t n = Count(f[8], "beam count");
+    const size_t n = FieldCount(f[8], "beam count");
     NeedFields(f, 10 + n, "ROBOTLASER1");
     std::vector<double> ranges(n);
-    for (size_t i = 0; i < n; ++i) ranges[i] = Number(f[9 + i], "range", false);
-    const size_t m = Count(f[9 + n], "remission count");
+    for (size_t i = 0; i < n; ++i) ranges[i] = FieldNumber(f[9 + i], "range", false);
+    const size_t m = FieldCount(f[9 + n], "remission count");
     const size_t base = 10 + n + m;
     NeedFields(f, base + 13, "ROBOTLASER1");
-    const Pose2 reference{Number(f[base + 3], "robot x"), Number(f[base + 4], "robot y"),
-                          Number(f[base + 5], "robot theta")};
-    const double t = Number(f[base + 11], "time");
+    const Pose2 reference{FieldNumber(f[base + 3], "robot x"), FieldNumber(f[base + 4], "robot y"),
+                          FieldNumber(f[base + 5], "robot theta")};
+    const double t = FieldNumber(f[base + 11], "time");
     if (!lrf_known_) {
       sensors_.lrf.beams = static_cast<int>(n);
       sensors_.lrf.angle_min_rad =
-          options_.carmen_angle_min_rad.value_or(Number(f[2], "start angle"));
+          options_.carmen_angle_min_rad.value_or(FieldNumber(f[2], "start angle"));
       sensors_.lrf.angle_increment_rad =
-          options_.carmen_angle_increment_rad.value_or(Number(f[4], "angular resolution"));
-      if (!options_.carmen_range_max_m) sensors_.lrf.range_max_m = Number(f[5], "max range");
+          options_.carmen_angle_increment_rad.value_or(FieldNumber(f[4], "angular resolution"));
+      if (!options_.carmen_range_max_m) sensors_.lrf.range_max_m = FieldNumber(f[5], "max range");
       // The laser's pose relative to the robot, from the first record.
-      const Pose2 world_T_laser{Number(f[base], "laser x"), Number(f[base + 1], "laser y"),
-                                Number(f[base + 2], "laser theta")};
+      const Pose2 world_T_laser{FieldNumber(f[base], "laser x"),
+                                FieldNumber(f[base + 1], "laser y"),
+                                FieldNumber(f[base + 2], "laser theta")};
       const Pose2 robot_T_laser = reference.inverse() * world_T_laser;
       sensors_.lrf.mount.x = robot_T_laser.x;
       sensors_.lrf.mount.y = robot_T_laser.y;

@@ -15,22 +15,6 @@ namespace fs = std::filesystem;
 namespace omninav::io {
 namespace {
 
-// Thrown inside the reader for a bad record; turned into an InputError or a skip.
-struct BadRecord {
-  std::string what;
-};
-
-double Number(std::string_view field, const char* name, bool finite = true) {
-  double v = 0.0;
-  if (!ParseDouble(field, &v)) {
-    throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not a number"};
-  }
-  if (finite && !std::isfinite(v)) {
-    throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not finite"};
-  }
-  return v;
-}
-
 void ExpectFields(const std::vector<std::string_view>& f, size_t n, const char* usage) {
   if (f.size() < n) {
     throw BadRecord{"truncated record: " + std::to_string(f.size()) + " fields, expected " +
@@ -43,7 +27,7 @@ void ExpectFields(const std::vector<std::string_view>& f, size_t n, const char* 
 }
 
 Pose2 PoseFields(const std::vector<std::string_view>& f) {
-  return {Number(f[2], "x"), Number(f[3], "y"), Number(f[4], "theta")};
+  return {FieldNumber(f[2], "x"), FieldNumber(f[3], "y"), FieldNumber(f[4], "theta")};
 }
 
 // A relative path that stays inside the log directory.
@@ -112,7 +96,7 @@ Record LogReader::ParseLine(const std::string& line) {
   if (f.empty()) throw BadRecord{"empty record"};
   const std::string_view type = f[0];
   if (f.size() < 2) throw BadRecord{"truncated record: no time after '" + std::string(type) + "'"};
-  const double t = Number(f[1], "time");
+  const double t = FieldNumber(f[1], "time");
   if (type == "ODOM") {
     ExpectFields(f, 5, "ODOM t x y theta");
     return OdomRecord{t, PoseFields(f)};
@@ -135,7 +119,7 @@ Record LogReader::ParseLine(const std::string& line) {
     LaserRecord scan{t, {}};
     scan.ranges_m.reserve(n);
     // NaN and inf are valid readings here: they mean "no return" (docs/formats.md).
-    for (long i = 0; i < n; ++i) scan.ranges_m.push_back(Number(f[3 + i], "range", false));
+    for (long i = 0; i < n; ++i) scan.ranges_m.push_back(FieldNumber(f[3 + i], "range", false));
     return scan;
   }
   if (type == "STEREO") {

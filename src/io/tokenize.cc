@@ -1,6 +1,7 @@
 #include "tokenize.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -42,6 +43,25 @@ bool ParseCount(std::string_view field, long* value) {
   }
   *value = v;
   return true;
+}
+
+double FieldNumber(std::string_view field, const char* name, bool finite) {
+  double v = 0.0;
+  if (!ParseDouble(field, &v)) {
+    throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not a number"};
+  }
+  if (finite && !std::isfinite(v)) {
+    throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not finite"};
+  }
+  return v;
+}
+
+size_t FieldCount(std::string_view field, const char* name, long max) {
+  long n = 0;
+  if (!ParseCount(field, &n) || n > max) {
+    throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not a valid count"};
+  }
+  return static_cast<size_t>(n);
 }
 
 }  // namespace omninav::io

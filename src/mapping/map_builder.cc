@@ -128,6 +128,27 @@ void ForEachWedgeCell(const Eigen::Vector2d& origin, double bearing, double widt
   }
 }
 
+// Applies one observation's staged events to one layer by Bayes' rule.
+void ApplyEvents(const EventScratch& scratch, const BayesUpdater& bayes, LayerCell MapCell::*layer,
+                 TiledGrid<MapCell>* grid) {
+  scratch.ForEach([&](const CellIndex& c, Event e, int level) {
+    LayerCell& cell = grid->Mutable(c).*layer;
+    switch (e) {
+      case kOccupiedEvent:
+        bayes.Occupied(&cell, level);
+        break;
+      case kFreeEvent:
+        bayes.Free(&cell);
+        break;
+      case kNoMeasurement:
+        bayes.NoMeasurement(&cell);
+        break;
+      case kNoEvent:
+        break;
+    }
+  });
+}
+
 struct RayCell {
   CellIndex cell;
   double t;
@@ -463,22 +484,7 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
       }
     }
   }
-  m.scratch.ForEach([&](const CellIndex& c, Event e, int level) {
-    LayerCell& cell = grid_.Mutable(c).stereo;
-    switch (e) {
-      case kOccupiedEvent:
-        stereo_bayes_.Occupied(&cell, level);
-        break;
-      case kFreeEvent:
-        stereo_bayes_.Free(&cell);
-        break;
-      case kNoMeasurement:
-        stereo_bayes_.NoMeasurement(&cell);
-        break;
-      case kNoEvent:
-        break;
-    }
-  });
+  ApplyEvents(m.scratch, stereo_bayes_, &MapCell::stereo, &grid_);
 }
 
 void MapBuilder::InsertScan(const LaserRecord& scan, const Pose2& world_T_robot) {
@@ -558,22 +564,7 @@ void MapBuilder::InsertScan(const LaserRecord& scan, const Pose2& world_T_robot)
                        }
                      });
   }
-  m.scratch.ForEach([&](const CellIndex& c, Event e, int level) {
-    LayerCell& cell = grid_.Mutable(c).lrf;
-    switch (e) {
-      case kOccupiedEvent:
-        lrf_bayes_.Occupied(&cell, level);
-        break;
-      case kFreeEvent:
-        lrf_bayes_.Free(&cell);
-        break;
-      case kNoMeasurement:
-        lrf_bayes_.NoMeasurement(&cell);
-        break;
-      case kNoEvent:
-        break;
-    }
-  });
+  ApplyEvents(m.scratch, lrf_bayes_, &MapCell::lrf, &grid_);
 }
 
 CellClass MapBuilder::StereoClassOf(const MapCell& mc) const {
