@@ -645,13 +645,31 @@ CellBox MapBuilder::Window(const Pose2& world_T_robot) const {
 
 void MapBuilder::ForgetOutside(const CellBox& keep) {
   grid_.EraseTilesOutside(keep);
+  // Rebuild the OcTree from the leaves inside the kept block (deleting nodes one by one
+  // from a lazily updated tree is not supported by OctoMap).
   const double res = options_.grid.resolution_m;
-  std::vector<octomap::OcTreeKey> outside;
-  for (auto it = octree_->begin_leafs(), end = octree_->end_leafs(); it != end; ++it) {
-    const CellIndex c = WorldToCell({it.getX(), it.getY()}, res);
-    if (!keep.Contains(c)) outside.push_back(it.getKey());
+  auto kept = std::make_unique<octomap::OcTree>(res);
+  const octomap::point3d min(static_cast<float>(keep.min.x * res),
+                             static_cast<float>(keep.min.y * res), -1000.0f);
+  const octomap::point3d max(static_cast<float>((keep.max.x + 1) * res),
+                             static_cast<float>((keep.max.y + 1) * res), 1000.0f);
+  for (auto it = octree_->begin_leafs_bbx(min, max), end = octree_->end_leafs_bbx(); it != end;
+       ++it) {
+    const double size = it.getSize();
+    const int n = static_cast<int>(std::lround(size / res));
+    const octomap::point3d c = it.getCoordinate();
+    // A pruned leaf stands for n^3 voxels.
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        for (int k = 0; k < n; ++k) {
+          const octomap::point3d p(static_cast<float>(c.x() - size / 2 + (a + 0.5) * res),
+                                   static_cast<float>(c.y() - size / 2 + (b + 0.5) * res),
+                                   static_cast<float>(c.z() - size / 2 + (k + 0.5) * res));
+          kept->setNodeValue(p, it->getLogOdds(), /*lazy_eval=*/true);
+        }
   }
-  for (const auto& key : outside) octree_->deleteNode(key);
+  kept->updateInnerOccupancy();
+  octree_ = std::move(kept);
 }
 
 void MapBuilder::Finish() {

@@ -125,3 +125,24 @@ TEST_F(StereoWallTest, HeightStatisticsComeFromTheOctomapColumn) {
 
 }  // namespace
 }  // namespace omninav::mapping
+
+namespace omninav::mapping {
+namespace {
+
+TEST_F(StereoWallTest, WindowModeForgetsWhatLiesOutside) {
+  MapBuilder map(MappingOptions{}, sensors_);
+  const StereoRecord frame = Frame();
+  map.InsertStereo(frame.disparity, Pose2(0.0, 0.0, 0.0));
+  const size_t before = map.MemoryBytes();
+  const size_t voxels_before = map.octree().getNumLeafNodes();
+  ASSERT_GT(before, 0u);
+  // Keep a 1 m square at the origin: the wall at 3 m and most of the floor go.
+  map.ForgetOutside({{-10, -10}, {10, 10}});
+  EXPECT_LT(map.MemoryBytes(), before / 4);
+  EXPECT_EQ(map.cell(WorldToCell({3.025, 0.01}, 0.05)).height.n, 0);
+  EXPECT_LT(map.octree().getNumLeafNodes(), voxels_before / 10);
+  EXPECT_EQ(map.octree().search(3.025, 0.025, 0.525), nullptr);
+}
+
+}  // namespace
+}  // namespace omninav::mapping
