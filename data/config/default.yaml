@@ -29,10 +29,7 @@ mapping:
   lrf_resolves_stereo_range: true  # beyond the paper: a stereo obstacle seen down to the LRF plane
                               # goes where the LRF layer has an obstacle inside its interval
   stereo_snap_to_range: true  # beyond the paper: a column's surface pixels go into OctoMap at its R
-  stereo_min_height_observations: 0  # beyond the paper: a stereo obstacle needs this many 3D hits
   fusion_height_check: true   # beyond the paper: LRF free beats a stereo obstacle whose heights span its plane
-  fusion_release_unsupported: false  # ... or one without any 3D point (releases table tops' far sides)
-  fusion_support_share: 0.0   # ... or one with 3D points in fewer than this share of its detections (0 = off)
   lrf_max_range_m: 15.0       # LRF returns farther than this only clear space up to it
   floor_free_evidence: true   # beyond the paper: free floor seen beyond obstacles
   no_return_range_m: 5.0      # directions without a measurement count up to this range

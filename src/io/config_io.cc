@@ -44,10 +44,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("stereo_interval_ref_m", &m->stereo_interval_ref_m);
   map.Get("stereo_snap_to_range", &m->stereo_snap_to_range);
   map.Get("lrf_resolves_stereo_range", &m->lrf_resolves_stereo_range);
-  map.Get("stereo_min_height_observations", &m->stereo_min_height_observations);
   map.Get("fusion_height_check", &m->fusion_height_check);
-  map.Get("fusion_support_share", &m->fusion_support_share);
-  map.Get("fusion_release_unsupported", &m->fusion_release_unsupported);
   map.Get("lrf_max_range_m", &m->lrf_max_range_m);
   map.Get("floor_free_evidence", &m->floor_free_evidence);
   map.Get("no_return_range_m", &m->no_return_range_m);
@@ -71,8 +68,6 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.CheckRange("stereo_min_support", m->stereo_min_support, 1, 1000);
   map.CheckRange("stereo_interval_pixels", m->stereo_interval_pixels, 1, 1000);
   map.CheckRange("stereo_interval_ref_m", m->stereo_interval_ref_m, 0.0, 100.0);
-  map.CheckRange("stereo_min_height_observations", m->stereo_min_height_observations, 0, 65535);
-  map.CheckRange("fusion_support_share", m->fusion_support_share, 0.0, 1.0);
   map.CheckRange("lrf_max_range_m", m->lrf_max_range_m, 0.5, 200.0);
   map.CheckRange("no_return_range_m", m->no_return_range_m, 0.0, 100.0);
   map.CheckRange("visibility_sigma_factor", m->visibility_sigma_factor, 0.0, 10.0);
@@ -196,11 +191,8 @@ std::string ConfigToYaml(const Config& c) {
       << "  stereo_interval_ref_m: " << m.stereo_interval_ref_m << "\n"
       << "  stereo_snap_to_range: " << (m.stereo_snap_to_range ? "true" : "false") << "\n"
       << "  lrf_resolves_stereo_range: " << (m.lrf_resolves_stereo_range ? "true" : "false") << "\n"
-      << "  stereo_min_height_observations: " << m.stereo_min_height_observations << "\n"
       << "  fusion_height_check: " << (m.fusion_height_check ? "true" : "false") << "\n"
-      << "  fusion_support_share: " << m.fusion_support_share << "\n"
-      << "  fusion_release_unsupported: " << (m.fusion_release_unsupported ? "true" : "false")
-      << "\n"
+
       << "  lrf_max_range_m: " << m.lrf_max_range_m << "\n"
       << "  floor_free_evidence: " << (m.floor_free_evidence ? "true" : "false") << "\n"
       << "  no_return_range_m: " << m.no_return_range_m << "\n"

@@ -567,41 +567,24 @@ void MapBuilder::InsertScan(const LaserRecord& scan, const Pose2& world_T_robot)
   ApplyEvents(m.scratch, lrf_bayes_, &MapCell::lrf, &grid_);
 }
 
-CellClass MapBuilder::StereoClassOf(const MapCell& mc) const {
-  const CellClass c = stereo_bayes_.Classify(mc.stereo);
-  // Beyond the paper (option stereo_min_height_observations): an obstacle the range
-  // intervals put in a cell where no 3D point ever landed often enough is the blur of an
-  // obstacle nearby, not an obstacle: the stereo layer leaves it undecided.
-  if (c == CellClass::kObstacle && mc.height.n < options_.stereo_min_height_observations) {
-    return CellClass::kUndecidedWithObservation;
-  }
-  return c;
-}
-
 bool MapBuilder::FreeOf(const MapCell& mc) const {
-  CellClass stereo = StereoClassOf(mc);
+  CellClass stereo = stereo_bayes_.Classify(mc.stereo);
   const CellClass lrf = lrf_bayes_.Classify(mc.lrf);
-  // Beyond the paper (option fusion_height_check): a stereo obstacle whose observed heights
-  // span the LRF's scan plane is one the LRF would see; where the LRF sees free space, it is
-  // the blur of the stereo's range intervals. Table tops, seats and low boxes, which the LRF
-  // cannot see, are not affected.
-  // With fusion_release_unsupported, a stereo obstacle no 3D point ever landed in counts
-  // as the same blur (it also releases the far side of table tops: off by default).
-  if (options_.fusion_height_check && stereo == CellClass::kObstacle && lrf == CellClass::kFree) {
-    // Material at the LRF's height in most of the stereo's views of the cell: the LRF
-    // should see it too. (A chair seat or a table top above thin legs has none.)
-    const bool spans_plane = 2 * mc.height.at_plane_n > mc.height.n;
-    // Few 3D points for many detections: the points that land here are the scatter of a
-    // surface nearby.
-    const bool scattered = mc.height.n < options_.fusion_support_share * mc.stereo.hits;
-    if ((options_.fusion_release_unsupported && mc.height.n == 0) || spans_plane || scattered) {
-      stereo = CellClass::kUndecidedWithObservation;
-    }
+  // Beyond the paper (option fusion_height_check): where the LRF sees free space, a stereo
+  // obstacle with material across the LRF's scan plane in most of the stereo's views of the
+  // cell is one the LRF would see: it is the blur of the stereo's range intervals. Table
+  // tops and seats above thin legs, and low boxes, which the LRF cannot see, are not
+  // affected.
+  if (options_.fusion_height_check && stereo == CellClass::kObstacle && lrf == CellClass::kFree &&
+      2 * mc.height.at_plane_n > mc.height.n) {
+    stereo = CellClass::kUndecidedWithObservation;
   }
   return FusedFree(stereo, lrf, sensors_.has_stereo);
 }
 
-CellClass MapBuilder::StereoClass(const CellIndex& c) const { return StereoClassOf(grid_.Get(c)); }
+CellClass MapBuilder::StereoClass(const CellIndex& c) const {
+  return stereo_bayes_.Classify(grid_.Get(c).stereo);
+}
 CellClass MapBuilder::LrfClass(const CellIndex& c) const {
   return lrf_bayes_.Classify(grid_.Get(c).lrf);
 }

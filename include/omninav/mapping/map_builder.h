@@ -82,7 +82,6 @@ class MapBuilder {
 
  private:
   struct Impl;
-  CellClass StereoClassOf(const MapCell& cell) const;
   bool FreeOf(const MapCell& cell) const;
 
   MappingOptions options_;
