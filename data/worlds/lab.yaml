@@ -39,5 +39,6 @@ objects:
   - {type: box, center: [19.000, 0.000], size: [0.100, 2.100], z: [0.00, 2.50], yaw: 0.000, textured: true}   # corridor: end wall
 robot:
   start: [0.0, 0.0, 0.0]
+  look_around: true               # one turn on the spot first: the LRF sees all round the start
   goal: [17.5, 0.0]
   path: [[1.0, -0.9], [3.0, -0.5], [4.2, 0.0], [5.8, 0.0], [7.0, 0.0], [10.0, 0.0], [17.0, 0.0]]

@@ -32,9 +32,13 @@ void ExtractColumns(const stereo::StereoPoints& points, const stereo::OmniStereo
     if (kind == stereo::PixelKind::kBelowFloor) continue;  // a mismatch
     if (kind == stereo::PixelKind::kFloor || z <= options.floor_margin_m) {
       if (rho > options.max_range_m) continue;
-      const double near = model.RhoInterval(d, options.range_k).first;
+      // Where a floor pixel lies follows from its row alone: the floor seen through the
+      // near edge of the pixel, half a row lower, is at H / -slope. (Its noisy disparity
+      // only told it is floor; the farthest of many noisy ranges would overshoot.)
+      const double slope = (model.config().v0_px - (points.row[i] + 0.5)) / model.config().focal_px;
+      if (slope >= 0.0) continue;
       out.has_floor = true;
-      out.floor_far_m = std::max(out.floor_far_m, near);
+      out.floor_far_m = std::max(out.floor_far_m, model.config().mount.z / -slope);
     } else if (z < options.robot_height_m) {
       per_column[col].push_back(
           {static_cast<float>(rho), static_cast<float>(z), static_cast<float>(d)});

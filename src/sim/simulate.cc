@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "omninav/core/errors.h"
 #include "omninav/io/atomic_output.h"
@@ -108,8 +109,18 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
   double t = 0.0;
   long step = 0;
   double next_progress = 0.0;
+  double turned = 0.0;
   while (true) {
-    const auto cmd = follower.Command(truth, options.step_s);
+    // A look-around first (robot.look_around): one full turn on the spot, so that the
+    // forward-looking LRF has seen all round the start before the robot drives off.
+    std::optional<Twist> cmd;
+    if (turned < world.look_around_rad) {
+      const double omega = options.max_turn_rate_rps;
+      cmd = Twist{0.0, omega};
+      turned += omega * options.step_s;
+    } else {
+      cmd = follower.Command(truth, options.step_s);
+    }
     if (!cmd) break;
     const double t_next = (step + 1) * options.step_s;
     if (t_next > options.max_duration_s) {

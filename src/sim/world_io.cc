@@ -69,6 +69,9 @@ World ReadWorld(const YAML::Node& root, const std::string& file) {
     robot.GetVector("start", 3, &start);
     if (!start.empty()) w.start = Pose2(start[0], start[1], start[2]);
     if (robot.Has("goal")) w.goal = Point(robot, "goal");
+    bool look_around = false;
+    robot.Get("look_around", &look_around);
+    w.look_around_rad = look_around ? 2.0 * M_PI : 0.0;
     YAML::Node path = robot.Raw("path");
     if (path.IsDefined()) {
       if (!path.IsSequence()) robot.Fail("path", "expected a list of [x, y] waypoints");

@@ -177,8 +177,8 @@ TEST(ScenarioTest, LabMapAccuracyForEveryVisibilityMode) {
     EXPECT_GT(a.truth_free_near_path, 20000);
   }
   const MapAccuracy& def = Lab().at(MappingOptions{}.visibility).accuracy;
-  EXPECT_LE(def.false_free_share(), 0.01);  // the issue's safety target
-  EXPECT_GE(def.free_coverage(), 0.80);     // the issue asks 0.85: not reached yet
+  EXPECT_LE(def.false_free_share(), 0.01);  // the issue's targets
+  EXPECT_GE(def.free_coverage(), 0.85);
 }
 
 }  // namespace

@@ -113,5 +113,29 @@ TEST(SimulateTest, OdometryDriftsVisiblyOverTheLabPath) {
   EXPECT_LT(r.odometry_error_m, 0.15 * r.path_length_m);
 }
 
+TEST(SimulateTest, LookAroundTurnsOnceOnTheSpotBeforeThePath) {
+  TempDir dir;
+  World w = ShortCorridor();
+  w.look_around_rad = 2 * M_PI;
+  SimulatorOptions exact;
+  exact.noise = false;
+  const SimulationResult r = SimulateLog(w, SensorConfig{}, exact, dir / "log", false);
+  io::LogReader reader(dir / "log");
+  double turned = 0.0, last_theta = 0.0, moved_at = -1.0;
+  bool first = true;
+  while (auto rec = reader.Next()) {
+    const auto* t = std::get_if<TruthRecord>(&*rec);
+    if (t == nullptr) continue;
+    if (!first) turned += std::fabs(NormalizeAngle(t->world_T_robot.theta - last_theta));
+    first = false;
+    last_theta = t->world_T_robot.theta;
+    if (moved_at < 0 && t->world_T_robot.translation().norm() > 0.01) moved_at = t->time_s;
+  }
+  // 2 pi at 0.8 rad/s: about 7.85 s on the spot, then the 3 m of the path.
+  EXPECT_NEAR(moved_at, 2 * M_PI / 0.8, 0.5);
+  EXPECT_GT(turned, 2 * M_PI - 0.05);
+  EXPECT_NEAR(r.path_length_m, 3.0, 0.15);
+}
+
 }  // namespace
 }  // namespace omninav::sim

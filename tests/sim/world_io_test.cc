@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "helpers/test_helpers.h"
@@ -36,6 +37,9 @@ TEST(WorldIoTest, ReadsTheDocumentedExample) {
   EXPECT_DOUBLE_EQ(w.goal->x(), 12.0);
   ASSERT_EQ(w.path.size(), 2u);
   EXPECT_DOUBLE_EQ(w.path[1].y(), 2.0);
+  EXPECT_DOUBLE_EQ(w.look_around_rad, 0.0);
+  const World turning = ParseWorld(std::string(kExample) + "  look_around: true\n", "lab.yaml");
+  EXPECT_NEAR(turning.look_around_rad, 2 * M_PI, 1e-12);
 }
 
 TEST(WorldIoTest, EveryBundledWorldLoads) {

@@ -22,7 +22,7 @@ struct StereoColumn {
   double range_max_m = 0.0;
   double height_m = 0.0;     // h: the lowest obstacle point within [R_min, R_max]
   bool has_floor = false;    // floor pixels were matched (stereo::ClassifyPixel)
-  double floor_far_m = 0.0;  // the near end of the farthest floor point's interval
+  double floor_far_m = 0.0;  // the near edge of the farthest floor pixel's footprint
 };
 
 struct ColumnOptions {

@@ -33,6 +33,7 @@ struct World {
   Pose2 start;                          // world_T_robot at t = 0
   std::optional<Eigen::Vector2d> goal;  // for navigation
   std::vector<Eigen::Vector2d> path;    // waypoints followed when recording a log
+  double look_around_rad = 0.0;  // robot.look_around: turn on the spot this much first
 
   // Axis-aligned bounds of every footprint, the start, the path and the goal.
   void Bounds(Eigen::Vector2d* min_xy, Eigen::Vector2d* max_xy) const;
