@@ -1,5 +1,5 @@
 # The settings that recorded data/sample/ (see data/sample/README.md): the defaults, with
-# stereo at 3 Hz so that the bundled log stays a few MB.
+# stereo at 2.5 Hz so that the bundled log stays a few MB.
 simulator:
   seed: 7
-  stereo_rate_hz: 3.0
+  stereo_rate_hz: 2.5

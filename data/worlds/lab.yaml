@@ -1,6 +1,7 @@
 # The paper's laboratory (Figs. 10 and 11): a room with tables (tops seen by stereo, thin
 # legs seen by the LRF), chairs, a blackout-curtain partition that stereo cannot match, and
-# a door into a long, plain corridor. Units: m, rad.
+# a door into a long, plain corridor. Thin objects (walls, the 5 cm curtain) are aligned with the
+# 5 cm grid, so that ground truth does not mark cells that are only half filled. Units: m, rad.
 name: lab
 objects:
   - {type: box, center: [3.000, -3.000], size: [8.100, 0.100], z: [0.00, 2.50], yaw: 0.000, textured: true}   # room: south wall
@@ -30,7 +31,7 @@ objects:
   - {type: cylinder, center: [4.680, -1.330], radius: 0.015, z: [0.00, 0.42], textured: true}   # leg
   - {type: cylinder, center: [4.680, -0.970], radius: 0.015, z: [0.00, 0.42], textured: true}   # leg
   - {type: box, center: [4.500, -0.960], size: [0.420, 0.040], z: [0.46, 0.90], yaw: 0.000, textured: true}   # backrest
-  - {type: box, center: [5.000, 1.750], size: [0.050, 2.500], z: [0.00, 2.50], yaw: 0.000, textured: false}   # blackout curtain partition, floor to ceiling (textureless)
+  - {type: box, center: [5.025, 1.750], size: [0.050, 2.500], z: [0.00, 2.50], yaw: 0.000, textured: false}   # blackout curtain partition, floor to ceiling (textureless)
   - {type: box, center: [0.000, -2.700], size: [1.000, 0.500], z: [0.00, 1.20], yaw: 0.000, textured: true}   # cabinet
   - {type: box, center: [-0.700, 2.400], size: [0.500, 1.000], z: [0.00, 0.75], yaw: 0.000, textured: true}   # low cabinet
   - {type: cylinder, center: [3.000, -2.500], radius: 0.150, z: [0.00, 1.00], textured: true}   # waste bin

@@ -117,8 +117,8 @@ TEST(ScenarioTest, TableTopForStereoLegsForTheLrfAndNoFreeSpaceUnderIt) {
 
 TEST(ScenarioTest, BlackoutCurtainIsUndecidedForStereoAndAnObstacleForTheLrf) {
   const MapBuilder& map = *Lab().at(VisibilityMode::kCell).map;
-  // The textureless partition at x = 5.0 m (5 cm thick), y from 0.5 to 3.0 m.
-  const double x0 = 4.95, x1 = 5.05, y0 = 0.6, y1 = 2.9;
+  // The textureless partition at x in [5.0, 5.05] m, y from 0.5 to 3.0 m.
+  const double x0 = 5.0, x1 = 5.05, y0 = 0.6, y1 = 2.9;
   // Along its length, row by row of its two cells: stereo leaves a cell of the row undecided
   // with observation, the LRF sees one as an obstacle, the free-space map has no gap.
   auto per_row = [&](const std::function<bool(const CellIndex&)>& pred) {
@@ -138,7 +138,7 @@ TEST(ScenarioTest, BlackoutCurtainIsUndecidedForStereoAndAnObstacleForTheLrf) {
       "curtain (rows along its length): stereo undecided with observation %.1f%%, LRF "
       "obstacle %.1f%%, free-space map not free %.1f%%; stereo free cells %.1f%%\n",
       100 * stereo_undecided, 100 * lrf_rows, 100 * not_free, 100 * stereo_free);
-  EXPECT_GT(stereo_undecided, 0.5);
+  EXPECT_GT(stereo_undecided, 0.9);
   EXPECT_GE(lrf_rows, 0.95);
   EXPECT_GE(not_free, 0.95);
 }
