@@ -36,6 +36,7 @@ mapping:
   visibility: cell            # Sec. III: off (previous method), ray (eq. 3), cell (per cell)
   visibility_sigma_factor: 2.0  # the 2.0 of eq. (3)
   visibility_min_heights: 3   # height observations an old obstacle needs to take part in eq. (3)
+  visibility_conflict_heights: 7  # ... and to make `ray` clear the whole ray when it fails it
 simulator:
   noise: true
   seed: 1

@@ -53,6 +53,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   m->visibility = ParseVisibilityMode(visibility, map.file());
   map.Get("visibility_sigma_factor", &m->visibility_sigma_factor);
   map.Get("visibility_min_heights", &m->visibility_min_heights);
+  map.Get("visibility_conflict_heights", &m->visibility_conflict_heights);
 
   map.CheckRange("prior", m->prior, 0.01, 0.99);
   map.CheckRange("free_threshold", m->free_threshold, 0.0, m->prior);
@@ -72,6 +73,8 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.CheckRange("no_return_range_m", m->no_return_range_m, 0.0, 100.0);
   map.CheckRange("visibility_sigma_factor", m->visibility_sigma_factor, 0.0, 10.0);
   map.CheckRange("visibility_min_heights", m->visibility_min_heights, 1, 65535);
+  map.CheckRange("visibility_conflict_heights", m->visibility_conflict_heights,
+                 m->visibility_min_heights, 65535);
   map.Finish();
 }
 
@@ -198,7 +201,8 @@ std::string ConfigToYaml(const Config& c) {
       << "  no_return_range_m: " << m.no_return_range_m << "\n"
       << "  visibility: " << VisibilityModeName(m.visibility) << "\n"
       << "  visibility_sigma_factor: " << m.visibility_sigma_factor << "\n"
-      << "  visibility_min_heights: " << m.visibility_min_heights << "\n";
+      << "  visibility_min_heights: " << m.visibility_min_heights << "\n"
+      << "  visibility_conflict_heights: " << m.visibility_conflict_heights << "\n";
   const SimulatorOptions& s = c.simulator;
   out << "simulator:\n"
       << "  noise: " << (s.noise ? "true" : "false") << "\n"

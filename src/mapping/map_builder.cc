@@ -456,8 +456,11 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
         if (rc.t >= std::min(rc.free_end, span.range - blur)) continue;
         const MapCell& mc = grid_.Get(rc.cell);
         if (!is_old_obstacle(mc)) continue;
-        any = true;
-        if (!below_line_of_sight(mc, rc.t)) {
+        if (below_line_of_sight(mc, rc.t)) {
+          any = true;
+        } else if (mc.height.n >= options_.visibility_conflict_heights) {
+          // Only an obstacle measured often enough overrules the others: a few heights may
+          // be the blur of an obstacle behind.
           all_below = false;
           break;
         }

@@ -159,9 +159,11 @@ TEST(ScenarioTest, LowBoxIsErasedWithoutTheVisibilityCheckAndKeptWithIt) {
   // Fig. 4: without the check the box fades from the stereo map once it leaves the view.
   EXPECT_LT(stereo_obstacle[VisibilityMode::kOff], 0.05);
   EXPECT_LT(not_free[VisibilityMode::kOff], 0.05);
-  // With the per-cell check it stays.
-  EXPECT_GT(stereo_obstacle[VisibilityMode::kCell], 0.95);
-  EXPECT_GT(not_free[VisibilityMode::kCell], 0.95);
+  // With the check, by ray (the paper) or by cell, it stays.
+  for (VisibilityMode mode : {VisibilityMode::kRay, VisibilityMode::kCell}) {
+    EXPECT_GT(stereo_obstacle[mode], 0.95) << io::VisibilityModeName(mode);
+    EXPECT_GT(not_free[mode], 0.95) << io::VisibilityModeName(mode);
+  }
 }
 
 TEST(ScenarioTest, LabMapAccuracyForEveryVisibilityMode) {

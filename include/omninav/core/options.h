@@ -49,7 +49,8 @@ struct MappingOptions {
   double no_return_range_m = 5.0;         // directions without a measurement count up to here
   VisibilityMode visibility = VisibilityMode::kCell;  // Sec. III, eq. (3)
   double visibility_sigma_factor = 2.0;               // the 2.0 of eq. (3)
-  int visibility_min_heights = 3;  // height observations an old obstacle needs to count
+  int visibility_min_heights = 3;       // height observations an old obstacle needs to count
+  int visibility_conflict_heights = 7;  // ... and to make `ray` update the whole ray
 };
 
 // The simulator's sensor rates and noise, beyond the geometry in sensors.yaml.
