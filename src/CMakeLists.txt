@@ -25,3 +25,7 @@ omninav_add_library(mapping
           mapping/log_mapper.cc mapping/map_evaluation.cc mapping/map_export.cc
   PUBLIC_DEPS omninav::core omninav::io omninav::stereo octomap octomath
   PRIVATE_DEPS pcl_io opencv_core opencv_imgcodecs)
+
+omninav_add_library(egomotion
+  SOURCES egomotion/point_alignment.cc egomotion/scan_features.cc
+  PUBLIC_DEPS omninav::core)
