@@ -13,3 +13,7 @@ add_executable(bench_map_update bench_map_update.cc)
 target_link_libraries(bench_map_update PRIVATE omninav::mapping omninav::sim)
 target_compile_definitions(bench_map_update PRIVATE OMNINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 omninav_set_warnings(bench_map_update)
+
+add_executable(egomotion_points egomotion_points.cc)
+target_link_libraries(egomotion_points PRIVATE omninav::egomotion omninav::io)
+omninav_set_warnings(egomotion_points)
