@@ -32,7 +32,7 @@ find_package(CLI11 REQUIRED)
 find_package(octomap REQUIRED)
 # Debian 12's VTK config fails on a missing MPI target; omninav uses no PCL visualization.
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK TRUE)
-find_package(PCL 1.12 REQUIRED COMPONENTS common io)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io registration kdtree search)
 
 # omninav_add_library(name SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...)
 # One target per module: headers in include/omninav/<module>/, sources in src/<module>/.

@@ -1,6 +1,7 @@
-// Point-feature ego-motion alone (Sec. IV-A) on a log with reference poses: for each pair of
-// consecutive scans, the motion of the two-pair search against the reference. A first
-// baseline for the ego-motion issue; the full estimator (lines, ICP cross-check) is to come.
+// Baselines for the ego-motion issue on a log with reference poses: for each pair of
+// consecutive scans, the motion from the point features alone (Sec. IV-A, two-pair search),
+// and from PCL ICP on the raw points started from identity and from odometry, against the
+// reference. Success = within 10 cm and 2 degrees.
 //
 //   build/bench/egomotion_points LOG    (Carmen log or log v1)
 
@@ -8,72 +9,126 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "omninav/core/errors.h"
+#include "omninav/core/trajectory.h"
+#include "omninav/egomotion/icp.h"
 #include "omninav/egomotion/scan_features.h"
 #include "omninav/io/record_source.h"
 
+namespace {
+
+using namespace omninav;
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+struct Scan {
+  LaserRecord record;
+  Pose2 reference;
+};
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  using namespace omninav;
   if (argc != 2) {
     std::fprintf(stderr, "usage: %s LOG\n", argv[0]);
     return 64;
   }
   try {
     auto source = io::OpenLog(argv[1]);
-    const LrfConfig& lrf = source->sensors().lrf;
+    const LrfConfig lrf = source->sensors().lrf;
     const Pose2 robot_T_lrf = lrf.mount.planar();
-    egomotion::Points2 prev_features;
-    Pose2 prev_ref;
-    bool have_prev = false, have_ref = false;
-    Pose2 ref;
-    std::vector<double> trans_err, rot_err, ms, counts;
-    int pairs = 0, matched = 0, success = 0;
+    std::vector<Scan> scans;
+    Trajectory odometry;
+    std::optional<Pose2> ref;
     while (auto r = source->Next()) {
-      if (const auto* t = std::get_if<TruthRecord>(&*r)) {
-        ref = t->world_T_robot;
-        have_ref = true;
-        continue;
+      if (const auto* t = std::get_if<TruthRecord>(&*r)) ref = t->world_T_robot;
+      if (const auto* o = std::get_if<OdomRecord>(&*r)) odometry.Add(o->time_s, o->odom_T_robot);
+      if (const auto* s = std::get_if<LaserRecord>(&*r); s != nullptr && ref) {
+        scans.push_back({*s, *ref});
       }
-      const auto* scan = std::get_if<LaserRecord>(&*r);
-      if (scan == nullptr || !have_ref) continue;
-      const auto t0 = std::chrono::steady_clock::now();
-      egomotion::Points2 features = egomotion::ExtractPointFeatures(*scan, lrf);
-      counts.push_back(static_cast<double>(features.size()));
-      if (have_prev) {
-        ++pairs;
-        const auto m = egomotion::MatchPoints(prev_features, features);
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                         .count());
-        if (m) {
-          ++matched;
-          // The reference motion of the LRF frame between the two scans.
-          const Pose2 truth = robot_T_lrf.inverse() * Between(prev_ref, ref) * robot_T_lrf;
-          const Pose2 err = Between(truth, m->prev_T_cur);
-          const double et = err.translation().norm();
-          const double er = std::fabs(err.theta);
-          trans_err.push_back(et);
-          rot_err.push_back(er);
-          success += et <= 0.10 && er <= 2.0 * M_PI / 180.0;
-        }
-      }
-      prev_features = std::move(features);
-      prev_ref = ref;
-      have_prev = true;
     }
-    auto median = [](std::vector<double> v) {
-      if (v.empty()) return 0.0;
-      std::sort(v.begin(), v.end());
-      return v[v.size() / 2];
+    auto in_lrf = [&](const Pose2& robot_motion) {
+      return robot_T_lrf.inverse() * robot_motion * robot_T_lrf;
     };
-    std::printf("%s: %d scan pairs, median %.0f point features per scan\n", argv[1], pairs,
-                median(counts));
-    std::printf("point matching found a motion for %d (%.1f%%); within 10 cm and 2 deg: %.1f%% of "
-                "all pairs\n",
-                matched, 100.0 * matched / std::max(1, pairs), 100.0 * success / std::max(1, pairs));
-    std::printf("median error of the matched: %.3f m, %.2f deg; median time per pair %.3f ms\n",
-                median(trans_err), median(rot_err) * 180.0 / M_PI, median(ms));
+    struct Method {
+      Method(std::string n, std::function<std::optional<Pose2>(size_t)> e)
+          : name(std::move(n)), estimate(std::move(e)) {}
+      std::string name;
+      std::function<std::optional<Pose2>(size_t)> estimate;
+      int success = 0;
+      int answered = 0;
+      std::vector<double> trans, rot, ms;
+    };
+    std::vector<egomotion::Points2> points(scans.size()), features(scans.size());
+    for (size_t i = 0; i < scans.size(); ++i) {
+      points[i] = egomotion::ScanToPoints(scans[i].record, lrf);
+      features[i] = egomotion::ExtractPointFeatures(scans[i].record, lrf);
+    }
+    auto odom_motion = [&](size_t i) -> std::optional<Pose2> {
+      const auto a = odometry.At(scans[i - 1].record.time_s);
+      const auto b = odometry.At(scans[i].record.time_s);
+      if (!a || !b) return std::nullopt;
+      return in_lrf(Between(*a, *b));
+    };
+    std::vector<Method> methods;
+    methods.emplace_back("point features (two-pair search)", [&](size_t i) -> std::optional<Pose2> {
+      const auto m = egomotion::MatchPoints(features[i - 1], features[i]);
+      if (!m) return std::nullopt;
+      return m->prev_T_cur;
+    });
+    methods.emplace_back("PCL ICP from identity (0.5 m)", [&](size_t i) -> std::optional<Pose2> {
+      egomotion::IcpOptions o;
+      o.max_correspondence_m = 0.5;
+      return egomotion::IcpAlign(points[i - 1], points[i], Pose2(), o).prev_T_cur;
+    });
+    methods.emplace_back("PCL ICP from odometry (0.2 m)", [&](size_t i) -> std::optional<Pose2> {
+      const auto guess = odom_motion(i);
+      if (!guess) return std::nullopt;
+      egomotion::IcpOptions o;
+      o.max_correspondence_m = 0.2;
+      return egomotion::IcpAlign(points[i - 1], points[i], *guess, o).prev_T_cur;
+    });
+    methods.emplace_back("odometry alone", odom_motion);
+    const size_t pairs = scans.size() > 0 ? scans.size() - 1 : 0;
+    for (Method& m : methods) {
+      for (size_t i = 1; i < scans.size(); ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto est = m.estimate(i);
+        m.ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count());
+        if (!est) continue;
+        ++m.answered;
+        const Pose2 truth = in_lrf(Between(scans[i - 1].reference, scans[i].reference));
+        const Pose2 err = Between(truth, *est);
+        const double et = err.translation().norm();
+        const double er = std::fabs(err.theta);
+        m.trans.push_back(et);
+        m.rot.push_back(er);
+        m.success += et <= 0.10 && er <= 2.0 * M_PI / 180.0;
+      }
+    }
+    std::vector<double> counts;
+    for (const auto& f : features) counts.push_back(static_cast<double>(f.size()));
+    std::printf("%s: %zu scan pairs, median %.0f point features per scan\n", argv[1], pairs,
+                Median(counts));
+    std::printf("%-36s %9s %9s %10s %10s %9s\n", "method", "answered", "success", "med err m",
+                "med err deg", "med ms");
+    for (const Method& m : methods) {
+      std::printf("%-36s %8.1f%% %8.1f%% %10.3f %10.2f %9.3f\n", m.name.c_str(),
+                  100.0 * m.answered / std::max<size_t>(1, pairs),
+                  100.0 * m.success / std::max<size_t>(1, pairs), Median(m.trans),
+                  Median(m.rot) * 180.0 / M_PI, Median(m.ms));
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "egomotion_points: %s\n", e.what());
     return 2;

@@ -27,5 +27,8 @@ omninav_add_library(mapping
   PRIVATE_DEPS pcl_io opencv_core opencv_imgcodecs)
 
 omninav_add_library(egomotion
-  SOURCES egomotion/point_alignment.cc egomotion/scan_features.cc
-  PUBLIC_DEPS omninav::core)
+  SOURCES egomotion/point_alignment.cc egomotion/scan_features.cc egomotion/icp.cc
+  PUBLIC_DEPS omninav::core
+  PRIVATE_DEPS pcl_common pcl_registration pcl_kdtree pcl_search)
+# GCC 12 reports a false -Warray-bounds inside Eigen's SSE code as PCL's ICP instantiates it.
+set_source_files_properties(egomotion/icp.cc PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)

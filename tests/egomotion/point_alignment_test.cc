@@ -6,6 +6,7 @@
 #include <random>
 
 #include "helpers/test_helpers.h"
+#include "omninav/egomotion/icp.h"
 #include "omninav/egomotion/scan_features.h"
 #include "omninav/sim/ray_caster.h"
 #include "omninav/sim/sensor_simulators.h"
@@ -104,6 +105,36 @@ TEST(ScanFeaturesTest, LegsInFrontOfAWallAreDistinctivePoints) {
     for (const auto& f : features) best = std::min(best, (f - leg).norm());
     EXPECT_LT(best, 0.04);  // the centroid of the returns lies on the leg's near side
   }
+}
+
+}  // namespace
+}  // namespace omninav::egomotion
+
+namespace omninav::egomotion {
+namespace {
+
+TEST(IcpTest, PclIcpRecoversASmallMotionBetweenSimulatedScans) {
+  // A room corner with a pillar: enough structure for ICP in both directions.
+  sim::World world;
+  world.objects = {omninav::testing::Box(4.05, 0.0, 0.1, 8.0, 0.0, 2.0),
+                   omninav::testing::Box(0.0, 3.05, 8.0, 0.1, 0.0, 2.0),
+                   omninav::testing::Cylinder(2.0, -1.0, 0.2, 0.0, 2.0)};
+  const sim::RayCaster caster(world);
+  LrfConfig lrf;
+  lrf.mount = Mount{0.0, 0.0, 0.35, 0.0};
+  SimulatorOptions exact;
+  exact.noise = false;
+  sim::LrfSimulator sim(caster, lrf, exact, 1);
+  const Pose2 a(0.0, 0.0, 0.0);
+  const Pose2 b(0.15, 0.05, 0.04);  // prev_T_cur = b (a is the identity)
+  const Points2 prev = ScanToPoints(sim.Scan(0.0, a), lrf);
+  const Points2 cur = ScanToPoints(sim.Scan(0.1, b), lrf);
+  const IcpResult r = IcpAlign(prev, cur, Pose2(), IcpOptions{});
+  EXPECT_TRUE(r.converged);
+  EXPECT_NEAR(r.prev_T_cur.x, 0.15, 0.01);
+  EXPECT_NEAR(r.prev_T_cur.y, 0.05, 0.01);
+  EXPECT_NEAR(r.prev_T_cur.theta, 0.04, 0.005);
+  EXPECT_LT(r.fitness, 0.001);
 }
 
 }  // namespace
