@@ -17,6 +17,7 @@
 #include "omninav/core/errors.h"
 #include "omninav/core/trajectory.h"
 #include "omninav/egomotion/icp.h"
+#include "omninav/egomotion/line_features.h"
 #include "omninav/egomotion/scan_features.h"
 #include "omninav/io/record_source.h"
 
@@ -69,9 +70,11 @@ int main(int argc, char** argv) {
       std::vector<double> trans, rot, ms;
     };
     std::vector<egomotion::Points2> points(scans.size()), features(scans.size());
+    std::vector<std::vector<egomotion::LineFeature>> lines(scans.size());
     for (size_t i = 0; i < scans.size(); ++i) {
       points[i] = egomotion::ScanToPoints(scans[i].record, lrf);
       features[i] = egomotion::ExtractPointFeatures(scans[i].record, lrf);
+      lines[i] = egomotion::ExtractLines(scans[i].record, lrf);
     }
     auto odom_motion = [&](size_t i) -> std::optional<Pose2> {
       const auto a = odometry.At(scans[i - 1].record.time_s);
@@ -85,6 +88,26 @@ int main(int argc, char** argv) {
       if (!m) return std::nullopt;
       return m->prev_T_cur;
     });
+    methods.emplace_back(
+        "points + lines (eq. 11, no odometry)", [&](size_t i) -> std::optional<Pose2> {
+          const auto m = egomotion::MatchPoints(features[i - 1], features[i]);
+          egomotion::Points2 p, c;
+          std::optional<double> rotation;
+          Pose2 guess;
+          if (m) {
+            for (const auto& [a, b] : m->pairs) {
+              p.push_back(features[i - 1][a]);
+              c.push_back(features[i][b]);
+            }
+            rotation = m->prev_T_cur.theta;
+            guess = m->prev_T_cur;
+          }
+          const auto pairs = egomotion::MatchLines(lines[i - 1], lines[i], guess);
+          const auto est =
+              egomotion::EstimateCombined(p, c, rotation, lines[i - 1], lines[i], pairs);
+          if (!est) return std::nullopt;
+          return est->prev_T_cur;
+        });
     methods.emplace_back("PCL ICP from identity (0.5 m)", [&](size_t i) -> std::optional<Pose2> {
       egomotion::IcpOptions o;
       o.max_correspondence_m = 0.5;
@@ -117,10 +140,11 @@ int main(int argc, char** argv) {
         m.success += et <= 0.10 && er <= 2.0 * M_PI / 180.0;
       }
     }
-    std::vector<double> counts;
+    std::vector<double> counts, line_counts;
     for (const auto& f : features) counts.push_back(static_cast<double>(f.size()));
-    std::printf("%s: %zu scan pairs, median %.0f point features per scan\n", argv[1], pairs,
-                Median(counts));
+    for (const auto& l : lines) line_counts.push_back(static_cast<double>(l.size()));
+    std::printf("%s: %zu scan pairs, median %.0f point features and %.0f lines per scan\n", argv[1],
+                pairs, Median(counts), Median(line_counts));
     std::printf("%-36s %9s %9s %10s %10s %9s\n", "method", "answered", "success", "med err m",
                 "med err deg", "med ms");
     for (const Method& m : methods) {

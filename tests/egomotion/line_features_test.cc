@@ -1,0 +1,112 @@
+#include "omninav/egomotion/line_features.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "helpers/test_helpers.h"
+#include "omninav/sim/ray_caster.h"
+#include "omninav/sim/sensor_simulators.h"
+
+namespace omninav::egomotion {
+namespace {
+
+using omninav::testing::Box;
+
+struct ScanPair {
+  std::vector<LineFeature> prev, cur;
+  LrfConfig lrf;
+};
+
+// Scans from the identity and from `b` (so prev_T_cur = b), noise as asked.
+ScanPair Scans(const sim::World& world, const Pose2& b, bool noise) {
+  const sim::RayCaster caster(world);
+  ScanPair s;
+  s.lrf.mount = Mount{0.0, 0.0, 0.35, 0.0};
+  SimulatorOptions o;
+  o.noise = noise;
+  sim::LrfSimulator sim(caster, s.lrf, o, 1);
+  s.prev = ExtractLines(sim.Scan(0.0, Pose2()), s.lrf);
+  s.cur = ExtractLines(sim.Scan(0.1, b), s.lrf);
+  return s;
+}
+
+// The end of a room: walls at x = 4, y = 3 and y = -3 meeting in corners (a free wall end
+// would add points of its end face).
+sim::World Corner() {
+  sim::World w;
+  w.objects = {Box(4.05, 0.0, 0.1, 6.2, 0.0, 2.0), Box(0.0, 3.05, 8.2, 0.1, 0.0, 2.0),
+               Box(0.0, -3.05, 8.2, 0.1, 0.0, 2.0)};
+  return w;
+}
+
+TEST(LineFeaturesTest, ThreeWallsGiveThreeLinesWithTheirEquations) {
+  const ScanPair s = Scans(Corner(), Pose2(), false);
+  ASSERT_EQ(s.prev.size(), 3u);
+  for (const LineFeature& l : s.prev) {
+    EXPECT_LT(l.rms_m, 1e-6);
+    // x = 4 (rho 4, phi 0), y = 3 (rho 3, phi pi/2) or y = -3 (rho 3, phi -pi/2).
+    if (std::fabs(l.phi) < 0.1) {
+      EXPECT_NEAR(l.rho, 4.0, 1e-6);
+    } else {
+      EXPECT_NEAR(std::fabs(l.phi), M_PI / 2, 1e-6);
+      EXPECT_NEAR(l.rho, 3.0, 1e-6);
+    }
+  }
+}
+
+TEST(LineFeaturesTest, LinesAloneRecoverTheMotionInARoomCorner) {
+  const Pose2 b(0.12, -0.08, 0.05);
+  const ScanPair s = Scans(Corner(), b, false);
+  const auto pairs = MatchLines(s.prev, s.cur, Pose2());
+  ASSERT_EQ(pairs.size(), 3u);
+  const auto est = EstimateCombined({}, {}, std::nullopt, s.prev, s.cur, pairs);
+  ASSERT_TRUE(est.has_value());
+  EXPECT_FALSE(est->degenerate);
+  EXPECT_NEAR(est->prev_T_cur.theta, 0.05, 1e-6);
+  EXPECT_NEAR(est->prev_T_cur.x, 0.12, 1e-6);
+  EXPECT_NEAR(est->prev_T_cur.y, -0.08, 1e-6);
+}
+
+TEST(LineFeaturesTest, ExactTranslationAgreesWithTheGridSearch) {
+  const Pose2 b(0.2, 0.1, -0.03);
+  const ScanPair s = Scans(Corner(), b, true);  // with range noise: a true least-squares case
+  const auto pairs = MatchLines(s.prev, s.cur, Pose2());
+  const auto est = EstimateCombined({}, {}, std::nullopt, s.prev, s.cur, pairs);
+  ASSERT_TRUE(est.has_value());
+  const double best = SumSquares({}, {}, s.prev, s.cur, pairs, est->prev_T_cur);
+  // The paper's search over the dX-dY space, 5 mm steps around the solution.
+  double grid_best = 1e300;
+  Eigen::Vector2d grid_arg(1e9, 1e9);
+  for (double dx = -0.1; dx <= 0.1 + 1e-9; dx += 0.005) {
+    for (double dy = -0.1; dy <= 0.1 + 1e-9; dy += 0.005) {
+      const Pose2 m(est->prev_T_cur.x + dx, est->prev_T_cur.y + dy, est->prev_T_cur.theta);
+      const double v = SumSquares({}, {}, s.prev, s.cur, pairs, m);
+      if (v < grid_best) {
+        grid_best = v;
+        grid_arg = {dx, dy};
+      }
+    }
+  }
+  EXPECT_GE(grid_best, best - 1e-12);  // nothing on the grid beats the exact solution
+  EXPECT_LT(grid_arg.norm(), 0.0051);  // and the grid's best is the step around it
+  EXPECT_NEAR(est->prev_T_cur.x, 0.2, 0.01);
+  EXPECT_NEAR(est->prev_T_cur.y, 0.1, 0.01);
+}
+
+TEST(LineFeaturesTest, ACorridorIsDegenerateAlongItsAxis) {
+  sim::World corridor;
+  corridor.objects = {Box(5.0, -1.05, 20.0, 0.1, 0.0, 2.0), Box(5.0, 1.05, 20.0, 0.1, 0.0, 2.0)};
+  const ScanPair s = Scans(corridor, Pose2(0.3, 0.02, 0.0), false);
+  const auto pairs = MatchLines(s.prev, s.cur, Pose2());
+  ASSERT_EQ(pairs.size(), 2u);
+  const auto est = EstimateCombined({}, {}, std::nullopt, s.prev, s.cur, pairs);
+  ASSERT_TRUE(est.has_value());
+  EXPECT_TRUE(est->degenerate);
+  EXPECT_NEAR(std::fabs(est->free_direction.x()), 1.0, 1e-6);  // along x, the corridor
+  EXPECT_NEAR(est->prev_T_cur.y, 0.02, 1e-6);                  // across it the motion is known
+  EXPECT_NEAR(est->prev_T_cur.x, 0.0, 1e-9);  // along it: left for odometry to fill in
+}
+
+}  // namespace
+}  // namespace omninav::egomotion
