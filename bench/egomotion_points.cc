@@ -16,6 +16,7 @@
 
 #include "omninav/core/errors.h"
 #include "omninav/core/trajectory.h"
+#include "omninav/egomotion/estimator.h"
 #include "omninav/egomotion/icp.h"
 #include "omninav/egomotion/line_features.h"
 #include "omninav/egomotion/scan_features.h"
@@ -108,6 +109,16 @@ int main(int argc, char** argv) {
           if (!est) return std::nullopt;
           return est->prev_T_cur;
         });
+    std::vector<egomotion::ScanFeatures> sf(scans.size());
+    for (size_t i = 0; i < scans.size(); ++i) {
+      sf[i] = egomotion::ScanFeatures{points[i], features[i], lines[i]};
+    }
+    methods.emplace_back("hybrid (features, then ICP, cross-checked)",
+                         [&](size_t i) -> std::optional<Pose2> {
+                           const auto e = egomotion::EstimateMotion(sf[i - 1], sf[i]);
+                           if (!e) return std::nullopt;
+                           return e->prev_T_cur;
+                         });
     methods.emplace_back("PCL ICP from identity (0.5 m)", [&](size_t i) -> std::optional<Pose2> {
       egomotion::IcpOptions o;
       o.max_correspondence_m = 0.5;
@@ -145,10 +156,10 @@ int main(int argc, char** argv) {
     for (const auto& l : lines) line_counts.push_back(static_cast<double>(l.size()));
     std::printf("%s: %zu scan pairs, median %.0f point features and %.0f lines per scan\n", argv[1],
                 pairs, Median(counts), Median(line_counts));
-    std::printf("%-36s %9s %9s %10s %10s %9s\n", "method", "answered", "success", "med err m",
+    std::printf("%-44s %9s %9s %10s %10s %9s\n", "method", "answered", "success", "med err m",
                 "med err deg", "med ms");
     for (const Method& m : methods) {
-      std::printf("%-36s %8.1f%% %8.1f%% %10.3f %10.2f %9.3f\n", m.name.c_str(),
+      std::printf("%-44s %8.1f%% %8.1f%% %10.3f %10.2f %9.3f\n", m.name.c_str(),
                   100.0 * m.answered / std::max<size_t>(1, pairs),
                   100.0 * m.success / std::max<size_t>(1, pairs), Median(m.trans),
                   Median(m.rot) * 180.0 / M_PI, Median(m.ms));

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "helpers/test_helpers.h"
+#include "omninav/egomotion/estimator.h"
 #include "omninav/sim/ray_caster.h"
 #include "omninav/sim/sensor_simulators.h"
 
@@ -106,6 +107,39 @@ TEST(LineFeaturesTest, ACorridorIsDegenerateAlongItsAxis) {
   EXPECT_NEAR(std::fabs(est->free_direction.x()), 1.0, 1e-6);  // along x, the corridor
   EXPECT_NEAR(est->prev_T_cur.y, 0.02, 1e-6);                  // across it the motion is known
   EXPECT_NEAR(est->prev_T_cur.x, 0.0, 1e-9);  // along it: left for odometry to fill in
+}
+
+}  // namespace
+}  // namespace omninav::egomotion
+
+namespace omninav::egomotion {
+namespace {
+
+TEST(EstimatorTest, EveryMethodRecoversASmallMotionInARoom) {
+  sim::World room = Corner();
+  room.objects.push_back(omninav::testing::Cylinder(2.0, 1.0, 0.03, 0.0, 0.7));  // legs
+  room.objects.push_back(omninav::testing::Cylinder(2.5, -1.2, 0.03, 0.0, 0.7));
+  room.objects.push_back(omninav::testing::Cylinder(1.4, -0.4, 0.03, 0.0, 0.7));
+  const sim::RayCaster caster(room);
+  LrfConfig lrf;
+  lrf.mount = Mount{0.0, 0.0, 0.35, 0.0};
+  SimulatorOptions noisy;  // 1 cm range noise
+  sim::LrfSimulator sim(caster, lrf, noisy, 4);
+  const Pose2 b(0.10, 0.04, 0.03);
+  EstimatorOptions o;
+  const ScanFeatures prev = ComputeFeatures(sim.Scan(0.0, Pose2()), lrf, o);
+  const ScanFeatures cur = ComputeFeatures(sim.Scan(0.1, b), lrf, o);
+  EXPECT_EQ(prev.distinct.size(), 3u);
+  EXPECT_GE(prev.lines.size(), 3u);  // the legs cut the walls into more runs
+  for (Method m : {Method::kFeatures, Method::kIcp, Method::kHybrid}) {
+    o.method = m;
+    const auto e = EstimateMotion(prev, cur, o);
+    ASSERT_TRUE(e.has_value()) << static_cast<int>(m);
+    EXPECT_NEAR(e->prev_T_cur.x, 0.10, 0.02) << e->source;
+    EXPECT_NEAR(e->prev_T_cur.y, 0.04, 0.02) << e->source;
+    EXPECT_NEAR(e->prev_T_cur.theta, 0.03, 0.005) << e->source;
+    EXPECT_LT(e->score, 0.001) << e->source;
+  }
 }
 
 }  // namespace
