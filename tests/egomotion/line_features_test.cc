@@ -144,3 +144,33 @@ TEST(EstimatorTest, EveryMethodRecoversASmallMotionInARoom) {
 
 }  // namespace
 }  // namespace omninav::egomotion
+
+namespace omninav::egomotion {
+namespace {
+
+TEST(EstimatorTest, PairsOfLinesFindALargeStepWithoutAGuess) {
+  // 0.6 m and 14 degrees between scans, as in the fhw log: too far for the centre-distance
+  // matching of lines from the identity, found by a pair of walls.
+  const sim::RayCaster caster(Corner());
+  LrfConfig lrf;
+  lrf.mount = Mount{0.0, 0.0, 0.35, 0.0};
+  SimulatorOptions noisy;
+  sim::LrfSimulator sim(caster, lrf, noisy, 5);
+  const Pose2 b(0.6, -0.3, 0.25);
+  EstimatorOptions o;
+  o.method = Method::kHybrid;
+  const ScanFeatures prev = ComputeFeatures(sim.Scan(0.0, Pose2()), lrf, o);
+  const ScanFeatures cur = ComputeFeatures(sim.Scan(0.1, b), lrf, o);
+  const auto e = EstimateMotion(prev, cur, o);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_NEAR(e->prev_T_cur.x, 0.6, 0.02) << e->source;
+  EXPECT_NEAR(e->prev_T_cur.y, -0.3, 0.02) << e->source;
+  EXPECT_NEAR(e->prev_T_cur.theta, 0.25, 0.005) << e->source;
+  o.line_pair_hypotheses = false;  // the paper's matching alone does not
+  o.method = Method::kFeatures;
+  const auto paper = EstimateMotion(prev, cur, o);
+  EXPECT_TRUE(!paper || (paper->prev_T_cur.translation() - b.translation()).norm() > 0.1);
+}
+
+}  // namespace
+}  // namespace omninav::egomotion

@@ -23,7 +23,8 @@ struct EstimatorOptions {
   IcpOptions icp{0.3, 50, 1e-8};
   double disagreement_m = 0.10;  // hybrid: features and ICP disagree beyond these
   double disagreement_rad = 2.0 * M_PI / 180.0;
-  double score_cutoff_m = 0.3;  // alignment score: mean squared nearest distance below this
+  double score_cutoff_m = 0.3;       // alignment score: mean squared nearest distance below this
+  bool line_pair_hypotheses = true;  // beyond the paper: motions from pairs of lines too
 };
 
 // What produced an estimate, for reports.
