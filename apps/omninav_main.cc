@@ -13,6 +13,8 @@
 #include <sstream>
 
 #include "omninav/core/errors.h"
+#include "omninav/egomotion/evaluation.h"
+#include "omninav/io/atomic_output.h"
 #include "omninav/io/config_io.h"
 #include "omninav/io/log_summary.h"
 #include "omninav/io/record_source.h"
@@ -85,6 +87,33 @@ int RunInfo(const std::string& log, bool skip_bad) {
   return kExitOk;
 }
 
+int RunEgomotion(const std::string& log, const std::string& out, const std::string& method,
+                 bool force, bool skip_bad, bool quiet) {
+  omninav::egomotion::EstimatorOptions options;
+  if (method == "features") {
+    options.method = omninav::egomotion::Method::kFeatures;
+  } else if (method == "icp") {
+    options.method = omninav::egomotion::Method::kIcp;
+  } else {
+    options.method = omninav::egomotion::Method::kHybrid;
+  }
+  omninav::io::ReadOptions read;
+  read.skip_bad = skip_bad;
+  read.load_images = false;  // the LRF alone
+  auto source = omninav::io::OpenLog(log, read);
+  omninav::io::StagedDirectory dir(out, force);
+  const auto summary =
+      omninav::egomotion::EvaluateLog(*source, options, dir.path(), [quiet](double t) {
+        ThrowIfStopped();
+        if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\rscan at %.1f s", t);
+      });
+  if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+  dir.Commit();
+  std::printf("%s (method %s) -> %s\n%s", log.c_str(), method.c_str(), out.c_str(),
+              omninav::egomotion::FormatSummary(summary).c_str());
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,6 +140,18 @@ int main(int argc, char** argv) {
   info->add_option("log", log, "Log v1 directory or Carmen log")->required();
   info->add_flag("--skip-bad", skip_bad, "Skip bad records (counted) instead of stopping");
 
+  std::string ego_log, ego_out, method = "hybrid";
+  bool ego_force = false, ego_skip_bad = false, ego_quiet = false;
+  CLI::App* ego =
+      app.add_subcommand("egomotion", "Scan-to-scan ego-motion from the LRF, evaluated");
+  ego->add_option("log", ego_log, "Log v1 directory or Carmen log")->required();
+  ego->add_option("-o,--output", ego_out, "Directory to create")->required();
+  ego->add_option("--method", method, "features, icp or hybrid (default)")
+      ->check(CLI::IsMember({"features", "icp", "hybrid"}));
+  ego->add_flag("--force", ego_force, "Replace the output directory if it exists");
+  ego->add_flag("--skip-bad", ego_skip_bad, "Skip bad records (counted) instead of stopping");
+  ego->add_flag("-q,--quiet", ego_quiet, "No progress on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -126,6 +167,7 @@ int main(int argc, char** argv) {
                          no_noise, force, quiet);
     }
     if (*info) return RunInfo(log, skip_bad);
+    if (*ego) return RunEgomotion(ego_log, ego_out, method, ego_force, ego_skip_bad, ego_quiet);
   } catch (const omninav::Interrupted&) {
     std::fprintf(stderr, "\nomninav: interrupted; nothing was written\n");
     return kExitInterrupted;

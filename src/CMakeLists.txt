@@ -28,8 +28,8 @@ omninav_add_library(mapping
 
 omninav_add_library(egomotion
   SOURCES egomotion/point_alignment.cc egomotion/scan_features.cc egomotion/icp.cc
-          egomotion/line_features.cc egomotion/estimator.cc
-  PUBLIC_DEPS omninav::core
+          egomotion/line_features.cc egomotion/estimator.cc egomotion/evaluation.cc
+  PUBLIC_DEPS omninav::core omninav::io
   PRIVATE_DEPS pcl_common pcl_registration pcl_kdtree pcl_search)
 # GCC 12 reports a false -Warray-bounds inside Eigen's SSE code as PCL's ICP instantiates it.
 set_source_files_properties(egomotion/icp.cc PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)

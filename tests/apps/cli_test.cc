@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "helpers/test_helpers.h"
@@ -95,6 +96,29 @@ TEST(CliTest, BundledSampleIsALabLogWithTruth) {
   ASSERT_EQ(RunCommand(Bin() + " info " + SourcePath("data/sample"), &out), 0) << out;
   EXPECT_NE(out.find("truth:     yes"), std::string::npos) << out;
   EXPECT_NE(out.find("STEREO"), std::string::npos);
+}
+
+TEST(CliTest, EgomotionOnTheSampleWritesPairsTrajectoriesAndASummary) {
+  TempDir dir;
+  std::string out;
+  ASSERT_EQ(RunCommand(Bin() + " egomotion " + SourcePath("data/sample") + " -o " + (dir / "ego") +
+                           " --method features -q",
+                       &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("success (within 10 cm and 2 deg): 100.0%"), std::string::npos) << out;
+  for (const char* f :
+       {"pairs.csv", "trajectory.tum", "odometry.tum", "reference.tum", "summary.txt"}) {
+    EXPECT_TRUE(fs::exists(dir / ("ego/" + std::string(f)))) << f;
+  }
+  // One CSV row per scan pair (the sample has 518 scans) under a header.
+  std::string csv = omninav::testing::ReadText(dir / "ego/pairs.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 518);
+  EXPECT_EQ(RunCommand(Bin() + " egomotion " + SourcePath("data/sample") + " -o " + (dir / "ego2") +
+                           " --method magic",
+                       &out),
+            64);
+  EXPECT_FALSE(fs::exists(dir / "ego2"));
 }
 
 }  // namespace

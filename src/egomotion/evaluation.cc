@@ -1,0 +1,143 @@
+#include "omninav/egomotion/evaluation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <sstream>
+
+#include "omninav/core/errors.h"
+#include "omninav/core/trajectory.h"
+#include "omninav/io/atomic_output.h"
+
+namespace fs = std::filesystem;
+
+namespace omninav::egomotion {
+namespace {
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
+}
+
+void TumLine(std::ostringstream& out, double t, const Pose2& p) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", t, p.x, p.y,
+                std::sin(p.theta / 2), std::cos(p.theta / 2));
+  out << buf;
+}
+
+}  // namespace
+
+EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& options,
+                              const std::string& out_dir,
+                              const std::function<void(double)>& progress) {
+  const LrfConfig lrf = source.sensors().lrf;
+  const Pose2 robot_T_lrf = lrf.mount.planar();
+  EvaluationSummary s;
+  std::ostringstream csv, est_tum, odom_tum, ref_tum;
+  csv << "t_prev,t,dx,dy,dtheta,ref_dx,ref_dy,ref_dtheta,err_m,err_deg,source,point_inliers,"
+         "line_pairs,degenerate,disagreement_m,disagreement_deg,ms\n";
+  std::optional<ScanFeatures> prev;
+  double prev_t = 0.0;
+  std::optional<Pose2> reference, prev_reference;
+  Pose2 estimate;  // accumulated, starting at the first reference pose (or the origin)
+  bool started = false;
+  std::vector<double> terr, rerr, ms;
+  while (auto r = source.Next()) {
+    if (const auto* t = std::get_if<TruthRecord>(&*r)) {
+      reference = t->world_T_robot;
+      TumLine(ref_tum, t->time_s, t->world_T_robot);
+      continue;
+    }
+    if (const auto* o = std::get_if<OdomRecord>(&*r)) {
+      TumLine(odom_tum, o->time_s, o->odom_T_robot);
+      continue;
+    }
+    const auto* scan = std::get_if<LaserRecord>(&*r);
+    if (scan == nullptr) continue;
+    if (progress) progress(scan->time_s);
+    ScanFeatures cur = ComputeFeatures(*scan, lrf, options);
+    if (!started) {
+      estimate = reference.value_or(Pose2());
+      started = true;
+      TumLine(est_tum, scan->time_s, estimate);
+    }
+    if (prev) {
+      ++s.pairs;
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto e = EstimateMotion(*prev, cur, options);
+      const double elapsed =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      ms.push_back(elapsed);
+      // The robot's motion from the LRF's.
+      const Pose2 lrf_motion = e ? e->prev_T_cur : Pose2();
+      const Pose2 robot_motion = robot_T_lrf * lrf_motion * robot_T_lrf.inverse();
+      estimate = estimate * robot_motion;
+      TumLine(est_tum, scan->time_s, estimate);
+      char row[512];
+      Pose2 ref_motion;
+      double err_m = NAN, err_deg = NAN;
+      if (reference && prev_reference) {
+        ref_motion = Between(*prev_reference, *reference);
+        const Pose2 err = Between(ref_motion, robot_motion);
+        err_m = err.translation().norm();
+        err_deg = std::fabs(err.theta) * 180.0 / M_PI;
+        ++s.with_reference;
+        s.success += err_m <= 0.10 && err_deg <= 2.0;
+        terr.push_back(err_m);
+        rerr.push_back(err_deg * M_PI / 180.0);
+        s.travelled_m += ref_motion.translation().norm();
+      }
+      if (e && e->degenerate) ++s.degenerate;
+      if (e && (e->disagreement_m > options.disagreement_m ||
+                e->disagreement_rad > options.disagreement_rad)) {
+        ++s.disagreements;
+      }
+      std::snprintf(
+          row, sizeof(row),
+          "%.6f,%.6f,%.5f,%.5f,%.6f,%.5f,%.5f,%.6f,%.5f,%.4f,%s,%d,%d,%d,%.4f,%.3f,%.3f\n", prev_t,
+          scan->time_s, robot_motion.x, robot_motion.y, robot_motion.theta, ref_motion.x,
+          ref_motion.y, ref_motion.theta, err_m, err_deg, e ? e->source.c_str() : "none",
+          e ? e->point_inliers : 0, e ? e->line_pairs : 0, e && e->degenerate ? 1 : 0,
+          e ? e->disagreement_m : 0.0, e ? e->disagreement_rad * 180.0 / M_PI : 0.0, elapsed);
+      csv << row;
+    }
+    prev = std::move(cur);
+    prev_t = scan->time_s;
+    prev_reference = reference;
+  }
+  if (reference) s.final_error_m = (estimate.translation() - reference->translation()).norm();
+  s.median_translation_error_m = Percentile(terr, 0.5);
+  s.median_rotation_error_rad = Percentile(rerr, 0.5);
+  s.median_ms = Percentile(ms, 0.5);
+  s.p95_ms = Percentile(ms, 0.95);
+  const fs::path dir(out_dir);
+  io::WriteFileAtomic((dir / "pairs.csv").string(), csv.str());
+  io::WriteFileAtomic((dir / "trajectory.tum").string(), est_tum.str());
+  io::WriteFileAtomic((dir / "odometry.tum").string(), odom_tum.str());
+  if (!ref_tum.str().empty()) io::WriteFileAtomic((dir / "reference.tum").string(), ref_tum.str());
+  io::WriteFileAtomic((dir / "summary.txt").string(), FormatSummary(s));
+  return s;
+}
+
+std::string FormatSummary(const EvaluationSummary& s) {
+  char buf[1024];
+  std::snprintf(buf, sizeof(buf),
+                "scan pairs: %ld (%ld with reference)\n"
+                "success (within 10 cm and 2 deg): %.1f%%\n"
+                "median error: %.3f m, %.2f deg\n"
+                "time per pair: median %.2f ms, 95th percentile %.2f ms\n"
+                "degenerate: %ld, features and ICP disagreed: %ld\n"
+                "reference path %.1f m, accumulated estimate ends %.2f m off (%.1f%%)\n",
+                s.pairs, s.with_reference, 100.0 * s.success_share(), s.median_translation_error_m,
+                s.median_rotation_error_rad * 180.0 / M_PI, s.median_ms, s.p95_ms, s.degenerate,
+                s.disagreements, s.travelled_m, s.final_error_m,
+                s.travelled_m > 0 ? 100.0 * s.final_error_m / s.travelled_m : 0.0);
+  return buf;
+}
+
+}  // namespace omninav::egomotion
