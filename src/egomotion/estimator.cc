@@ -145,9 +145,11 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
   const double icp_score =
       AlignmentScore(prev.points, cur.points, icp.prev_T_cur, options.score_cutoff_m);
   if (!features) {
-    e.prev_T_cur = icp.prev_T_cur;
+    e.prev_T_cur = options.method == Method::kHybrid
+                       ? RefinePointToLine(prev.points, cur.points, icp.prev_T_cur)
+                       : icp.prev_T_cur;
     e.source = "icp";
-    e.score = icp_score;
+    e.score = AlignmentScore(prev.points, cur.points, e.prev_T_cur, options.score_cutoff_m);
     return e;
   }
   const Pose2 d = Between(features->prev_T_cur, icp.prev_T_cur);
@@ -159,9 +161,10 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
       e.disagreement_m > options.disagreement_m || e.disagreement_rad > options.disagreement_rad;
   // ICP refines the feature estimate; where they disagree, the better aligned one is kept.
   if (!disagree || icp_score <= feature_score) {
-    e.prev_T_cur = icp.prev_T_cur;
+    // Point-to-point ICP over-rotates on sampled walls: the final refinement is point-to-line.
+    e.prev_T_cur = RefinePointToLine(prev.points, cur.points, icp.prev_T_cur);
     e.source = disagree ? "icp (features disagreed)" : "icp from features";
-    e.score = icp_score;
+    e.score = AlignmentScore(prev.points, cur.points, e.prev_T_cur, options.score_cutoff_m);
   } else {
     e.source = "features (icp disagreed)";
     e.score = feature_score;

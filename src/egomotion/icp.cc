@@ -5,7 +5,9 @@
 #include <pcl/registration/icp.h>
 #include <pcl/registration/transformation_estimation_2D.h>
 
+#include <Eigen/Cholesky>
 #include <cmath>
+#include <vector>
 
 namespace omninav::egomotion {
 namespace {
@@ -51,6 +53,55 @@ IcpResult IcpAlign(const Points2& prev, const Points2& cur, const Pose2& initial
   const Eigen::Matrix4f t = icp.getFinalTransformation();
   result.prev_T_cur = Pose2(t(0, 3), t(1, 3), std::atan2(t(1, 0), t(0, 0)));
   return result;
+}
+
+Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& start,
+                        double max_distance_m, int iterations) {
+  // Normals of the previous scan from its neighbouring points.
+  const size_t n = prev.size();
+  std::vector<Eigen::Vector2d> normals(n, Eigen::Vector2d::Zero());
+  std::vector<char> has_normal(n, 0);
+  for (size_t i = 1; i + 1 < n; ++i) {
+    const Eigen::Vector2d d = prev[i + 1] - prev[i - 1];
+    if (d.norm() > 0.3 || d.norm() < 1e-6) continue;
+    normals[i] = Eigen::Vector2d(-d.y(), d.x()).normalized();
+    has_normal[i] = 1;
+  }
+  Pose2 m = start;
+  const double d2max = max_distance_m * max_distance_m;
+  for (int it = 0; it < iterations; ++it) {
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    int used = 0;
+    const double c = std::cos(m.theta), s = std::sin(m.theta);
+    for (const auto& p : cur) {
+      const Eigen::Vector2d q = m * p;
+      size_t best = n;
+      double best_d2 = d2max;
+      for (size_t i = 0; i < n; ++i) {
+        const double e = (prev[i] - q).squaredNorm();
+        if (e < best_d2) {
+          best_d2 = e;
+          best = i;
+        }
+      }
+      if (best == n || !has_normal[best]) continue;
+      const Eigen::Vector2d& nr = normals[best];
+      const double r = nr.dot(q - prev[best]);
+      // d q / d theta = R' p.
+      const Eigen::Vector2d dq(-s * p.x() - c * p.y(), c * p.x() - s * p.y());
+      const Eigen::Vector3d J(nr.x(), nr.y(), nr.dot(dq));
+      A += J * J.transpose();
+      b -= J * r;
+      ++used;
+    }
+    if (used < 6) break;
+    const Eigen::Vector3d delta = A.ldlt().solve(b);
+    if (!delta.allFinite()) break;
+    m = Pose2(m.x + delta(0), m.y + delta(1), NormalizeAngle(m.theta + delta(2)));
+    if (delta.head<2>().norm() < 1e-6 && std::fabs(delta(2)) < 1e-7) break;
+  }
+  return m;
 }
 
 }  // namespace omninav::egomotion

@@ -174,3 +174,27 @@ TEST(EstimatorTest, PairsOfLinesFindALargeStepWithoutAGuess) {
 
 }  // namespace
 }  // namespace omninav::egomotion
+
+namespace omninav::egomotion {
+namespace {
+
+TEST(PointToLineTest, RecoversARotationOnTheSpot) {
+  // The look-around of the lab: 0.08 rad between scans about the robot's centre, the LRF
+  // 0.2 m ahead of it.
+  const sim::RayCaster caster(Corner());
+  LrfConfig lrf;
+  lrf.mount = Mount{0.2, 0.0, 0.35, 0.0};
+  SimulatorOptions exact;
+  exact.noise = false;
+  sim::LrfSimulator sim(caster, lrf, exact, 1);
+  const Points2 prev = ScanToPoints(sim.Scan(0.0, Pose2()), lrf);
+  const Points2 cur = ScanToPoints(sim.Scan(0.1, Pose2(0, 0, 0.08)), lrf);
+  const Pose2 truth = lrf.mount.planar().inverse() * Pose2(0, 0, 0.08) * lrf.mount.planar();
+  const Pose2 m = RefinePointToLine(prev, cur, Pose2());
+  EXPECT_NEAR(m.theta, truth.theta, 1e-3);
+  EXPECT_NEAR(m.x, truth.x, 0.005);
+  EXPECT_NEAR(m.y, truth.y, 0.005);
+}
+
+}  // namespace
+}  // namespace omninav::egomotion

@@ -22,4 +22,10 @@ struct IcpResult {
 IcpResult IcpAlign(const Points2& prev, const Points2& cur, const Pose2& initial,
                    const IcpOptions& options = {});
 
+// A 2D point-to-line ICP (Gauss-Newton on the distances of the current points to the lines
+// through their nearest previous point and its neighbours): unlike point-to-point ICP it does
+// not drag the samples along walls, which biases rotation. `prev` in scan order.
+Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& start,
+                        double max_distance_m = 0.2, int iterations = 15);
+
 }  // namespace omninav::egomotion
