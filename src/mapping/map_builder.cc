@@ -172,6 +172,7 @@ struct MapBuilder::Impl {
   EventScratch scratch;
   std::vector<RayCell> ray_cells;
   std::vector<Span> spans;
+  std::vector<uint8_t> kinds;               // per point: stereo::PixelKind
   std::vector<uint8_t> insert;              // per point: goes into the OcTree
   std::vector<std::vector<int>> by_column;  // obstacle point indices per column
   octomap::KeySet keys;
@@ -218,7 +219,7 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
   // 3D points: robot frame, then world frame.
   stereo::ReprojectDisparity(image, m.model, &m.points);
   counters_.stereo_points += static_cast<long>(m.points.cloud.size());
-  ExtractColumns(m.points, m.model, m.column_options, &m.columns);
+  ExtractColumns(m.points, m.model, m.column_options, &m.columns, &m.kinds);
   // Obstacle points: clearly above the floor, below the robot's height, within range.
   const double fb = sc.focal_px * sc.baseline_m;
   m.insert.assign(m.points.cloud.size(), 0);
@@ -228,10 +229,7 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
     const float z = m.points.cloud[i].z;
     if (z <= options_.floor_margin_m || z >= sensors_.robot.height_m) continue;
     if (fb / m.points.disparity_px[i] > options_.stereo_max_range_m) continue;
-    if (stereo::ClassifyPixel(m.model, m.points.row[i], m.points.disparity_px[i],
-                              options_.floor_sigma_k) != stereo::PixelKind::kAboveFloor) {
-      continue;
-    }
+    if (m.kinds[i] != static_cast<uint8_t>(stereo::PixelKind::kAboveFloor)) continue;
     m.insert[i] = 1;
     m.by_column[m.points.column[i]].push_back(static_cast<int>(i));
   }

@@ -8,8 +8,10 @@
 namespace omninav::mapping {
 
 void ExtractColumns(const stereo::StereoPoints& points, const stereo::OmniStereoModel& model,
-                    const ColumnOptions& options, std::vector<StereoColumn>* columns) {
+                    const ColumnOptions& options, std::vector<StereoColumn>* columns,
+                    std::vector<uint8_t>* kinds) {
   const int width = model.config().width;
+  if (kinds) kinds->assign(points.cloud.size(), 0);
   columns->assign(width, StereoColumn{});
   // Obstacle points per column as (rho, z), gathered first, then resolved per column.
   struct Point {
@@ -29,6 +31,7 @@ void ExtractColumns(const stereo::StereoPoints& points, const stereo::OmniStereo
     const double rho = model.RhoFromDisparity(d);
     const double z = points.cloud[i].z;
     const stereo::PixelKind kind = stereo::ClassifyPixel(model, points.row[i], d, options.floor_k);
+    if (kinds) (*kinds)[i] = static_cast<uint8_t>(kind);
     if (kind == stereo::PixelKind::kBelowFloor) continue;  // a mismatch
     if (kind == stereo::PixelKind::kFloor || z <= options.floor_margin_m) {
       if (rho > options.max_range_m) continue;

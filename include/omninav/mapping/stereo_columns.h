@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "omninav/core/options.h"
@@ -36,7 +37,10 @@ struct ColumnOptions {
 };
 
 // Summarises a reprojected frame column by column; `columns` gets model.width() entries.
+// `kinds`, when given, gets each point's stereo::PixelKind (as uint8_t), so that callers do
+// not classify the pixels again.
 void ExtractColumns(const stereo::StereoPoints& points, const stereo::OmniStereoModel& model,
-                    const ColumnOptions& options, std::vector<StereoColumn>* columns);
+                    const ColumnOptions& options, std::vector<StereoColumn>* columns,
+                    std::vector<uint8_t>* kinds = nullptr);
 
 }  // namespace omninav::mapping
