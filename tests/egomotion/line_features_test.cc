@@ -109,26 +109,25 @@ TEST(LineFeaturesTest, ACorridorIsDegenerateAlongItsAxis) {
   EXPECT_NEAR(est->prev_T_cur.x, 0.0, 1e-9);  // along it: left for odometry to fill in
 }
 
-}  // namespace
-}  // namespace omninav::egomotion
-
-namespace omninav::egomotion {
-namespace {
+// Features of two noisy scans (1 cm range noise) from the identity and from `b`.
+std::pair<ScanFeatures, ScanFeatures> NoisyFeatures(const sim::World& world, const Pose2& b,
+                                                    uint64_t seed, const EstimatorOptions& o) {
+  const sim::RayCaster caster(world);
+  LrfConfig lrf;
+  lrf.mount = Mount{0.0, 0.0, 0.35, 0.0};
+  sim::LrfSimulator sim(caster, lrf, SimulatorOptions{}, seed);
+  ScanFeatures prev = ComputeFeatures(sim.Scan(0.0, Pose2()), lrf, o);
+  ScanFeatures cur = ComputeFeatures(sim.Scan(0.1, b), lrf, o);
+  return {std::move(prev), std::move(cur)};
+}
 
 TEST(EstimatorTest, EveryMethodRecoversASmallMotionInARoom) {
   sim::World room = Corner();
   room.objects.push_back(omninav::testing::Cylinder(2.0, 1.0, 0.03, 0.0, 0.7));  // legs
   room.objects.push_back(omninav::testing::Cylinder(2.5, -1.2, 0.03, 0.0, 0.7));
   room.objects.push_back(omninav::testing::Cylinder(1.4, -0.4, 0.03, 0.0, 0.7));
-  const sim::RayCaster caster(room);
-  LrfConfig lrf;
-  lrf.mount = Mount{0.0, 0.0, 0.35, 0.0};
-  SimulatorOptions noisy;  // 1 cm range noise
-  sim::LrfSimulator sim(caster, lrf, noisy, 4);
-  const Pose2 b(0.10, 0.04, 0.03);
   EstimatorOptions o;
-  const ScanFeatures prev = ComputeFeatures(sim.Scan(0.0, Pose2()), lrf, o);
-  const ScanFeatures cur = ComputeFeatures(sim.Scan(0.1, b), lrf, o);
+  const auto [prev, cur] = NoisyFeatures(room, Pose2(0.10, 0.04, 0.03), 4, o);
   EXPECT_EQ(prev.distinct.size(), 3u);
   EXPECT_GE(prev.lines.size(), 3u);  // the legs cut the walls into more runs
   for (Method m : {Method::kFeatures, Method::kIcp, Method::kHybrid}) {
@@ -142,25 +141,13 @@ TEST(EstimatorTest, EveryMethodRecoversASmallMotionInARoom) {
   }
 }
 
-}  // namespace
-}  // namespace omninav::egomotion
-
-namespace omninav::egomotion {
-namespace {
-
 TEST(EstimatorTest, PairsOfLinesFindALargeStepWithoutAGuess) {
   // 0.6 m and 14 degrees between scans, as in the fhw log: too far for the centre-distance
   // matching of lines from the identity, found by a pair of walls.
-  const sim::RayCaster caster(Corner());
-  LrfConfig lrf;
-  lrf.mount = Mount{0.0, 0.0, 0.35, 0.0};
-  SimulatorOptions noisy;
-  sim::LrfSimulator sim(caster, lrf, noisy, 5);
   const Pose2 b(0.6, -0.3, 0.25);
   EstimatorOptions o;
   o.method = Method::kHybrid;
-  const ScanFeatures prev = ComputeFeatures(sim.Scan(0.0, Pose2()), lrf, o);
-  const ScanFeatures cur = ComputeFeatures(sim.Scan(0.1, b), lrf, o);
+  const auto [prev, cur] = NoisyFeatures(Corner(), b, 5, o);
   const auto e = EstimateMotion(prev, cur, o);
   ASSERT_TRUE(e.has_value());
   EXPECT_NEAR(e->prev_T_cur.x, 0.6, 0.02) << e->source;
@@ -171,12 +158,6 @@ TEST(EstimatorTest, PairsOfLinesFindALargeStepWithoutAGuess) {
   const auto paper = EstimateMotion(prev, cur, o);
   EXPECT_TRUE(!paper || (paper->prev_T_cur.translation() - b.translation()).norm() > 0.1);
 }
-
-}  // namespace
-}  // namespace omninav::egomotion
-
-namespace omninav::egomotion {
-namespace {
 
 TEST(PointToLineTest, RecoversARotationOnTheSpot) {
   // The look-around of the lab: 0.08 rad between scans about the robot's centre, the LRF

@@ -107,11 +107,6 @@ TEST(ScanFeaturesTest, LegsInFrontOfAWallAreDistinctivePoints) {
   }
 }
 
-}  // namespace
-}  // namespace omninav::egomotion
-
-namespace omninav::egomotion {
-namespace {
 
 TEST(IcpTest, PclIcpRecoversASmallMotionBetweenSimulatedScans) {
   // A room corner with a pillar: enough structure for ICP in both directions.
