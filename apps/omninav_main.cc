@@ -88,7 +88,7 @@ int RunInfo(const std::string& log, bool skip_bad) {
 }
 
 int RunEgomotion(const std::string& log, const std::string& out, const std::string& method,
-                 bool force, bool skip_bad, bool quiet) {
+                 const std::string& odom, bool force, bool skip_bad, bool quiet) {
   omninav::egomotion::EstimatorOptions options;
   if (method == "features") {
     options.method = omninav::egomotion::Method::kFeatures;
@@ -97,6 +97,8 @@ int RunEgomotion(const std::string& log, const std::string& out, const std::stri
   } else {
     options.method = omninav::egomotion::Method::kHybrid;
   }
+  options.odometry = odom == "fuse" ? omninav::egomotion::OdometryUse::kFuse
+                                    : omninav::egomotion::OdometryUse::kNone;
   omninav::io::ReadOptions read;
   read.skip_bad = skip_bad;
   read.load_images = false;  // the LRF alone
@@ -109,8 +111,8 @@ int RunEgomotion(const std::string& log, const std::string& out, const std::stri
       });
   if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
   dir.Commit();
-  std::printf("%s (method %s) -> %s\n%s", log.c_str(), method.c_str(), out.c_str(),
-              omninav::egomotion::FormatSummary(summary).c_str());
+  std::printf("%s (method %s, odometry %s) -> %s\n%s", log.c_str(), method.c_str(), odom.c_str(),
+              out.c_str(), omninav::egomotion::FormatSummary(summary).c_str());
   return kExitOk;
 }
 
@@ -140,7 +142,7 @@ int main(int argc, char** argv) {
   info->add_option("log", log, "Log v1 directory or Carmen log")->required();
   info->add_flag("--skip-bad", skip_bad, "Skip bad records (counted) instead of stopping");
 
-  std::string ego_log, ego_out, method = "hybrid";
+  std::string ego_log, ego_out, method = "hybrid", odom = "none";
   bool ego_force = false, ego_skip_bad = false, ego_quiet = false;
   CLI::App* ego =
       app.add_subcommand("egomotion", "Scan-to-scan ego-motion from the LRF, evaluated");
@@ -148,6 +150,8 @@ int main(int argc, char** argv) {
   ego->add_option("-o,--output", ego_out, "Directory to create")->required();
   ego->add_option("--method", method, "features, icp or hybrid (default)")
       ->check(CLI::IsMember({"features", "icp", "hybrid"}));
+  ego->add_option("--odom", odom, "Odometry: none (default, the paper's) or fuse")
+      ->check(CLI::IsMember({"none", "fuse"}));
   ego->add_flag("--force", ego_force, "Replace the output directory if it exists");
   ego->add_flag("--skip-bad", ego_skip_bad, "Skip bad records (counted) instead of stopping");
   ego->add_flag("-q,--quiet", ego_quiet, "No progress on stderr");
@@ -167,7 +171,8 @@ int main(int argc, char** argv) {
                          no_noise, force, quiet);
     }
     if (*info) return RunInfo(log, skip_bad);
-    if (*ego) return RunEgomotion(ego_log, ego_out, method, ego_force, ego_skip_bad, ego_quiet);
+    if (*ego)
+      return RunEgomotion(ego_log, ego_out, method, odom, ego_force, ego_skip_bad, ego_quiet);
   } catch (const omninav::Interrupted&) {
     std::fprintf(stderr, "\nomninav: interrupted; nothing was written\n");
     return kExitInterrupted;

@@ -17,3 +17,8 @@ omninav_set_warnings(bench_map_update)
 add_executable(egomotion_points egomotion_points.cc)
 target_link_libraries(egomotion_points PRIVATE omninav::egomotion omninav::io)
 omninav_set_warnings(egomotion_points)
+
+add_executable(bench_egomotion bench_egomotion.cc)
+target_link_libraries(bench_egomotion PRIVATE omninav::egomotion omninav::io)
+target_compile_definitions(bench_egomotion PRIVATE OMNINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+omninav_set_warnings(bench_egomotion)

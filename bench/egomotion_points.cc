@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
         });
     std::vector<egomotion::ScanFeatures> sf(scans.size());
     for (size_t i = 0; i < scans.size(); ++i) {
-      sf[i] = egomotion::ScanFeatures{points[i], features[i], lines[i]};
+      sf[i] = egomotion::ComputeFeatures(scans[i].record, lrf, {});
     }
     methods.emplace_back("hybrid (features, then ICP, cross-checked)",
                          [&](size_t i) -> std::optional<Pose2> {

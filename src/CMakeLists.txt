@@ -28,7 +28,8 @@ omninav_add_library(mapping
 
 omninav_add_library(egomotion
   SOURCES egomotion/point_alignment.cc egomotion/scan_features.cc egomotion/icp.cc
-          egomotion/line_features.cc egomotion/estimator.cc egomotion/evaluation.cc
+          egomotion/line_features.cc egomotion/correlative.cc egomotion/estimator.cc
+          egomotion/evaluation.cc
   PUBLIC_DEPS omninav::core omninav::io
   PRIVATE_DEPS pcl_common pcl_registration pcl_kdtree pcl_search)
 # GCC 12 reports a false -Warray-bounds inside Eigen's SSE code as PCL's ICP instantiates it.

@@ -16,6 +16,14 @@ Eigen::Vector2d Pose2::operator*(const Eigen::Vector2d& p_b) const {
   return {x + c * p_b.x() - s * p_b.y(), y + s * p_b.x() + c * p_b.y()};
 }
 
+Eigen::Matrix2d Pose2::rotation() const {
+  const double c = std::cos(theta);
+  const double s = std::sin(theta);
+  Eigen::Matrix2d r;
+  r << c, -s, s, c;
+  return r;
+}
+
 Pose2 Pose2::operator*(const Pose2& b_T_c) const {
   const Eigen::Vector2d t = (*this) * b_T_c.translation();
   return {t.x(), t.y(), NormalizeAngle(theta + b_T_c.theta)};

@@ -1,5 +1,7 @@
 #include "omninav/egomotion/estimator.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <cmath>
 
@@ -7,36 +9,30 @@ namespace omninav::egomotion {
 
 ScanFeatures ComputeFeatures(const LaserRecord& scan, const LrfConfig& lrf,
                              const EstimatorOptions& options) {
-  return {ScanToPoints(scan, lrf), ExtractPointFeatures(scan, lrf, options.points),
-          ExtractLines(scan, lrf, options.lines)};
-}
-
-double AlignmentScore(const Points2& prev, const Points2& cur, const Pose2& m, double cutoff_m,
-                      double* inlier_share) {
-  const double c2 = cutoff_m * cutoff_m;
-  double sum = 0.0;
-  int n = 0;
-  for (const auto& p : cur) {
-    const Eigen::Vector2d q = m * p;
-    double best = c2;
-    for (const auto& r : prev) best = std::min(best, (r - q).squaredNorm());
-    if (best < c2) {
-      sum += best;
-      ++n;
-    }
-  }
-  if (inlier_share) *inlier_share = cur.empty() ? 0.0 : static_cast<double>(n) / cur.size();
-  return n ? sum / n : c2;
+  ScanFeatures f;
+  f.points = ScanToPoints(scan, lrf);
+  f.sparse = ThinPoints(f.points, options.correlative);
+  f.distinct = ExtractPointFeatures(scan, lrf, options.points);
+  f.lines = ExtractLines(scan, lrf, options.lines);
+  f.grid = std::make_shared<const LikelihoodGrid>(f.points, options.correlative);
+  return f;
 }
 
 namespace {
 
+double Score(const ScanFeatures& prev, const ScanFeatures& cur, const Pose2& m) {
+  return prev.grid ? prev.grid->Score(cur.sparse, m) : 0.0;
+}
+
+// Sec. IV: the point features' two-pair search, the lines matched at its motion (or at the
+// odometry's when the points find none), and eq. (11).
 std::optional<EgoMotionEstimate> FromFeatures(const ScanFeatures& prev, const ScanFeatures& cur,
-                                              const EstimatorOptions& options) {
+                                              const EstimatorOptions& options,
+                                              const std::optional<Pose2>& odometry) {
   const auto m = MatchPoints(prev.distinct, cur.distinct, options.point_match);
   Points2 p, c;
   std::optional<double> rotation;
-  Pose2 guess;
+  Pose2 guess = odometry.value_or(Pose2());
   if (m) {
     for (const auto& [a, b] : m->pairs) {
       p.push_back(prev.distinct[a]);
@@ -46,7 +42,8 @@ std::optional<EgoMotionEstimate> FromFeatures(const ScanFeatures& prev, const Sc
     guess = m->prev_T_cur;
   }
   const auto pairs = MatchLines(prev.lines, cur.lines, guess, options.line_match);
-  const auto est = EstimateCombined(p, c, rotation, prev.lines, cur.lines, pairs);
+  const auto est =
+      EstimateCombined(p, c, rotation, prev.lines, cur.lines, pairs, options.degenerate_ratio);
   if (!est) return std::nullopt;
   EgoMotionEstimate e;
   e.prev_T_cur = est->prev_T_cur;
@@ -54,6 +51,14 @@ std::optional<EgoMotionEstimate> FromFeatures(const ScanFeatures& prev, const Sc
   e.point_inliers = static_cast<int>(p.size());
   e.line_pairs = static_cast<int>(pairs.size());
   e.degenerate = est->degenerate;
+  if (est->degenerate && odometry) {
+    // The direction eq. (11) leaves free, from odometry.
+    const Eigen::Vector2d v = est->free_direction;
+    const Eigen::Vector2d t = est->prev_T_cur.translation() +
+                              v * v.dot(odometry->translation() - est->prev_T_cur.translation());
+    e.prev_T_cur = Pose2(t.x(), t.y(), est->prev_T_cur.theta);
+    e.odometry_filled = true;
+  }
   return e;
 }
 
@@ -103,72 +108,162 @@ std::vector<Pose2> LinePairHypotheses(const std::vector<LineFeature>& prev,
   return out;
 }
 
+// The feature estimate: eq. (11)'s, or a line pair's when that aligns the scans better.
+std::optional<EgoMotionEstimate> FeatureEstimate(const ScanFeatures& prev, const ScanFeatures& cur,
+                                                 const EstimatorOptions& options,
+                                                 const std::optional<Pose2>& odometry) {
+  auto features = FromFeatures(prev, cur, options, odometry);
+  if (features) features->score = Score(prev, cur, features->prev_T_cur);
+  if (!options.line_pair_hypotheses) return features;
+  for (const Pose2& h : LinePairHypotheses(prev.lines, cur.lines)) {
+    const double score = Score(prev, cur, h);
+    if (!features || score > features->score + 0.02) {
+      EgoMotionEstimate e;
+      e.prev_T_cur = h;
+      e.source = "features (line pair)";
+      e.line_pairs = 2;
+      e.score = score;
+      features = e;
+    }
+  }
+  return features;
+}
+
+Pose2 Difference(const Pose2& a, const Pose2& b) { return Between(a, b); }
+
+// The odometry step's covariance over (x, y, theta), growing with the step.
+Eigen::Matrix3d OdometryCovariance(const Pose2& step, const OdometryNoise& n) {
+  const double d = step.translation().norm();
+  const double sxy = n.sigma_xy_min_m + n.sigma_xy_per_m * d;
+  const double sth = n.sigma_theta_min_rad + n.sigma_theta_per_rad * std::fabs(step.theta) +
+                     n.sigma_theta_per_m * d;
+  return Eigen::Vector3d(sxy * sxy, sxy * sxy, sth * sth).asDiagonal();
+}
+
+// A Kalman update of the odometry prediction by the scan estimate (covariance from the
+// point-to-line refinement's J^T J): a direction the scans do not fix keeps odometry's value.
+Pose2 Fuse(const Pose2& odometry, const Eigen::Matrix3d& odometry_cov, const Pose2& scan,
+           const Eigen::Matrix3d& scan_information) {
+  const Eigen::Matrix3d info_odom = odometry_cov.inverse();
+  const Eigen::Matrix3d info = info_odom + scan_information;
+  const Eigen::Vector3d innovation(scan.x - odometry.x, scan.y - odometry.y,
+                                   NormalizeAngle(scan.theta - odometry.theta));
+  const Eigen::Vector3d delta = info.ldlt().solve(scan_information * innovation);
+  return Pose2(odometry.x + delta(0), odometry.y + delta(1),
+               NormalizeAngle(odometry.theta + delta(2)));
+}
+
 }  // namespace
 
 std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const ScanFeatures& cur,
-                                                const EstimatorOptions& options) {
+                                                const EstimatorOptions& options,
+                                                const std::optional<Pose2>& odometry_in) {
+  const std::optional<Pose2> odometry =
+      options.odometry == OdometryUse::kFuse ? odometry_in : std::nullopt;
   std::optional<EgoMotionEstimate> features;
-  if (options.method != Method::kIcp) {
-    features = FromFeatures(prev, cur, options);
-    if (options.line_pair_hypotheses) {
-      // Keep the hypothesis - eq. (11)'s, or one from a pair of lines - that brings most of
-      // the current scan onto the previous one.
-      double best_share = -1.0;
-      if (features) {
-        AlignmentScore(prev.points, cur.points, features->prev_T_cur, options.score_cutoff_m,
-                       &best_share);
-      }
-      for (const Pose2& h : LinePairHypotheses(prev.lines, cur.lines)) {
-        double share = 0.0;
-        AlignmentScore(prev.points, cur.points, h, options.score_cutoff_m, &share);
-        if (share > best_share + 0.05) {
-          best_share = share;
-          EgoMotionEstimate e;
-          e.prev_T_cur = h;
-          e.source = "features (line pair)";
-          e.line_pairs = 2;
-          features = e;
-        }
-      }
-    }
-  }
+  if (options.method != Method::kIcp) features = FeatureEstimate(prev, cur, options, odometry);
   if (options.method == Method::kFeatures) {
-    if (features) {
-      features->score =
-          AlignmentScore(prev.points, cur.points, features->prev_T_cur, options.score_cutoff_m);
+    if (!features && odometry) {
+      EgoMotionEstimate e;
+      e.prev_T_cur = *odometry;
+      e.source = "odometry";
+      e.odometry_filled = true;
+      e.score = Score(prev, cur, e.prev_T_cur);
+      return e;
     }
     return features;
   }
-  const Pose2 start = features ? features->prev_T_cur : Pose2();
-  const IcpResult icp = IcpAlign(prev.points, cur.points, start, options.icp);
-  EgoMotionEstimate e = features.value_or(EgoMotionEstimate{});
-  const double icp_score =
-      AlignmentScore(prev.points, cur.points, icp.prev_T_cur, options.score_cutoff_m);
-  if (!features) {
-    e.prev_T_cur = options.method == Method::kHybrid
-                       ? RefinePointToLine(prev.points, cur.points, icp.prev_T_cur)
-                       : icp.prev_T_cur;
+  const Pose2 centre = odometry.value_or(Pose2());
+  if (options.method == Method::kIcp) {
+    const IcpResult icp = IcpAlign(prev.points, cur.points, centre, options.icp_alone);
+    EgoMotionEstimate e;
+    e.prev_T_cur = icp.prev_T_cur;
     e.source = "icp";
-    e.score = AlignmentScore(prev.points, cur.points, e.prev_T_cur, options.score_cutoff_m);
+    e.score = Score(prev, cur, e.prev_T_cur);
     return e;
   }
-  const Pose2 d = Between(features->prev_T_cur, icp.prev_T_cur);
-  e.disagreement_m = d.translation().norm();
-  e.disagreement_rad = std::fabs(d.theta);
-  const double feature_score =
-      AlignmentScore(prev.points, cur.points, features->prev_T_cur, options.score_cutoff_m);
-  const bool disagree =
-      e.disagreement_m > options.disagreement_m || e.disagreement_rad > options.disagreement_rad;
-  // ICP refines the feature estimate; where they disagree, the better aligned one is kept.
-  if (!disagree || icp_score <= feature_score) {
-    // Point-to-point ICP over-rotates on sampled walls: the final refinement is point-to-line.
-    e.prev_T_cur = RefinePointToLine(prev.points, cur.points, icp.prev_T_cur);
-    e.source = disagree ? "icp (features disagreed)" : "icp from features";
-    e.score = AlignmentScore(prev.points, cur.points, e.prev_T_cur, options.score_cutoff_m);
-  } else {
-    e.source = "features (icp disagreed)";
-    e.score = feature_score;
+  // Hybrid. The correlative search looks for anything better than the features' alignment
+  // within the window (round odometry when fused, else round no motion).
+  EgoMotionEstimate e = features.value_or(EgoMotionEstimate{});
+  Pose2 start = features ? features->prev_T_cur : centre;
+  std::string stage = features ? features->source : "no features";
+  double start_score = features ? features->score : Score(prev, cur, centre);
+  if (prev.grid && options.correlative_search && start_score < options.search_skip_score) {
+    const double window_m = odometry ? options.odometry_window_m : options.correlative.window_m;
+    const double window_rad =
+        odometry ? options.odometry_window_rad : options.correlative.window_rad;
+    if (const auto search =
+            CorrelativeMatch(*prev.grid, cur.sparse, centre, start_score, window_m, window_rad)) {
+      start = search->prev_T_cur;
+      start_score = Score(prev, cur, start);
+      stage = "correlative";
+      e.search_nodes = search->nodes;
+    }
   }
+  const IcpResult icp = IcpAlign(prev.points, cur.points, start, options.icp);
+  Eigen::Matrix3d hessian;
+  int used = 0;
+  // Point-to-point ICP over-rotates on sampled walls: the final refinement is point-to-line.
+  Pose2 result =
+      RefinePointToLine(prev.points, cur.points, icp.prev_T_cur, 0.2, 15, &hessian, &used);
+  double score = Score(prev, cur, result);
+  std::string source = "icp from " + stage;
+  if (score < start_score - 0.05) {
+    // ICP slid off what the search found (the lattice's score is within a cell of the truth's,
+    // so only a clear drop counts): refine the start itself, or keep it.
+    Eigen::Matrix3d h2;
+    int used2 = 0;
+    const Pose2 refined = RefinePointToLine(prev.points, cur.points, start, 0.2, 15, &h2, &used2);
+    const double refined_score = Score(prev, cur, refined);
+    if (refined_score >= start_score - 0.05) {
+      result = refined;
+      score = refined_score;
+      source = stage + " (icp slid off)";
+      hessian = h2;
+      used = used2;
+    } else {
+      result = start;
+      score = start_score;
+      source = stage;
+      hessian.setZero();
+      used = 0;
+    }
+  }
+  if (features) {
+    const Pose2 d = Difference(features->prev_T_cur, result);
+    e.disagreement_m = d.translation().norm();
+    e.disagreement_rad = std::fabs(d.theta);
+    const bool disagree =
+        e.disagreement_m > options.disagreement_m || e.disagreement_rad > options.disagreement_rad;
+    if (disagree && features->score > score) {
+      result = features->prev_T_cur;
+      score = features->score;
+      source = features->source + " (icp disagreed)";
+      hessian.setZero();
+      used = 0;
+    } else if (disagree) {
+      source += " (features disagreed)";
+    }
+  }
+  if (used > 0) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(hessian.topLeftCorner<2, 2>());
+    if (es.eigenvalues()(0) < options.degenerate_ratio * es.eigenvalues()(1)) e.degenerate = true;
+  }
+  if (odometry) {
+    const Eigen::Matrix3d information =
+        used > 0 ? Eigen::Matrix3d(hessian / (options.scan_sigma_m * options.scan_sigma_m))
+                 : Eigen::Matrix3d::Zero();
+    if (used > 0) {
+      result = Fuse(*odometry, OdometryCovariance(*odometry, options.odometry_noise), result,
+                    information);
+      source += " + odometry";
+      e.odometry_filled = e.degenerate;
+      score = Score(prev, cur, result);
+    }
+  }
+  e.prev_T_cur = result;
+  e.score = score;
+  e.source = source;
   return e;
 }
 

@@ -44,6 +44,7 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
   std::optional<ScanFeatures> prev;
   double prev_t = 0.0;
   std::optional<Pose2> reference, prev_reference;
+  std::optional<Pose2> odom, prev_odom;  // the latest odometry pose at each scan
   Pose2 estimate;  // accumulated, starting at the first reference pose (or the origin)
   bool started = false;
   std::vector<double> terr, rerr, ms;
@@ -55,6 +56,7 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
     }
     if (const auto* o = std::get_if<OdomRecord>(&*r)) {
       TumLine(odom_tum, o->time_s, o->odom_T_robot);
+      odom = o->odom_T_robot;
       continue;
     }
     const auto* scan = std::get_if<LaserRecord>(&*r);
@@ -69,7 +71,11 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
     if (prev) {
       ++s.pairs;
       const auto t0 = std::chrono::steady_clock::now();
-      const auto e = EstimateMotion(*prev, cur, options);
+      std::optional<Pose2> odom_motion;
+      if (odom && prev_odom) {
+        odom_motion = robot_T_lrf.inverse() * Between(*prev_odom, *odom) * robot_T_lrf;
+      }
+      const auto e = EstimateMotion(*prev, cur, options, odom_motion);
       const double elapsed =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       ms.push_back(elapsed);
@@ -109,6 +115,7 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
     prev = std::move(cur);
     prev_t = scan->time_s;
     prev_reference = reference;
+    prev_odom = odom;
   }
   if (reference) s.final_error_m = (estimate.translation() - reference->translation()).norm();
   s.median_translation_error_m = Percentile(terr, 0.5);

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <vector>
 
+#include "nearest_points.h"
+
 namespace omninav::egomotion {
 namespace {
 
@@ -56,36 +58,34 @@ IcpResult IcpAlign(const Points2& prev, const Points2& cur, const Pose2& initial
 }
 
 Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& start,
-                        double max_distance_m, int iterations) {
-  // Normals of the previous scan from its neighbouring points.
+                        double max_distance_m, int iterations, Eigen::Matrix3d* hessian,
+                        int* used_out) {
+  // Normals of the previous scan from its neighbouring points; their spacing grows with the
+  // range (a far wall, such as a corridor's end, is what fixes the motion along it).
   const size_t n = prev.size();
   std::vector<Eigen::Vector2d> normals(n, Eigen::Vector2d::Zero());
   std::vector<char> has_normal(n, 0);
   for (size_t i = 1; i + 1 < n; ++i) {
     const Eigen::Vector2d d = prev[i + 1] - prev[i - 1];
-    if (d.norm() > 0.3 || d.norm() < 1e-6) continue;
+    if (d.norm() > 0.3 + 0.06 * prev[i].norm() || d.norm() < 1e-6) continue;
     normals[i] = Eigen::Vector2d(-d.y(), d.x()).normalized();
     has_normal[i] = 1;
   }
+  const NearestPoints nearest(prev, max_distance_m);
   Pose2 m = start;
-  const double d2max = max_distance_m * max_distance_m;
+  if (hessian) hessian->setZero();
+  if (used_out) *used_out = 0;
   for (int it = 0; it < iterations; ++it) {
     Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
     Eigen::Vector3d b = Eigen::Vector3d::Zero();
     int used = 0;
     const double c = std::cos(m.theta), s = std::sin(m.theta);
+    const Eigen::Matrix2d R = m.rotation();
+    const Eigen::Vector2d t = m.translation();
     for (const auto& p : cur) {
-      const Eigen::Vector2d q = m * p;
-      size_t best = n;
-      double best_d2 = d2max;
-      for (size_t i = 0; i < n; ++i) {
-        const double e = (prev[i] - q).squaredNorm();
-        if (e < best_d2) {
-          best_d2 = e;
-          best = i;
-        }
-      }
-      if (best == n || !has_normal[best]) continue;
+      const Eigen::Vector2d q = R * p + t;
+      const int best = nearest.Nearest(q);
+      if (best < 0 || !has_normal[best]) continue;
       const Eigen::Vector2d& nr = normals[best];
       const double r = nr.dot(q - prev[best]);
       // d q / d theta = R' p.
@@ -96,7 +96,11 @@ Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& st
       ++used;
     }
     if (used < 6) break;
-    const Eigen::Vector3d delta = A.ldlt().solve(b);
+    if (hessian) *hessian = A;
+    if (used_out) *used_out = used;
+    // A little damping keeps a direction the scans do not fix (a corridor) from running off.
+    const Eigen::Matrix3d damped = A + 1e-4 * A.trace() * Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d delta = damped.ldlt().solve(b);
     if (!delta.allFinite()) break;
     m = Pose2(m.x + delta(0), m.y + delta(1), NormalizeAngle(m.theta + delta(2)));
     if (delta.head<2>().norm() < 1e-6 && std::fabs(delta(2)) < 1e-7) break;

@@ -137,7 +137,7 @@ TEST(EstimatorTest, EveryMethodRecoversASmallMotionInARoom) {
     EXPECT_NEAR(e->prev_T_cur.x, 0.10, 0.02) << e->source;
     EXPECT_NEAR(e->prev_T_cur.y, 0.04, 0.02) << e->source;
     EXPECT_NEAR(e->prev_T_cur.theta, 0.03, 0.005) << e->source;
-    EXPECT_LT(e->score, 0.001) << e->source;
+    EXPECT_GT(e->score, 0.9) << e->source;  // mean likelihood of the alignment
   }
 }
 

@@ -107,7 +107,6 @@ TEST(ScanFeaturesTest, LegsInFrontOfAWallAreDistinctivePoints) {
   }
 }
 
-
 TEST(IcpTest, PclIcpRecoversASmallMotionBetweenSimulatedScans) {
   // A room corner with a pillar: enough structure for ICP in both directions.
   sim::World world;

@@ -18,6 +18,8 @@ struct Pose2 {
   Pose2(double x_m, double y_m, double theta_rad) : x(x_m), y(y_m), theta(theta_rad) {}
 
   Eigen::Vector2d translation() const { return {x, y}; }
+  // The rotation matrix, for loops that map many points (operator* computes it per call).
+  Eigen::Matrix2d rotation() const;
   // Maps a point of frame b into frame a.
   Eigen::Vector2d operator*(const Eigen::Vector2d& p_b) const;
   // Composition a_T_c = a_T_b * b_T_c.

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <Eigen/Core>
+
 #include "omninav/core/pose2.h"
 #include "omninav/egomotion/point_alignment.h"
 
@@ -24,8 +26,12 @@ IcpResult IcpAlign(const Points2& prev, const Points2& cur, const Pose2& initial
 
 // A 2D point-to-line ICP (Gauss-Newton on the distances of the current points to the lines
 // through their nearest previous point and its neighbours): unlike point-to-point ICP it does
-// not drag the samples along walls, which biases rotation. `prev` in scan order.
+// not drag the samples along walls, which biases rotation. `prev` in scan order. `hessian`,
+// when given, receives J^T J of the last iteration over (x, y, theta): its inverse times the
+// range noise variance is the estimate's covariance, and a small eigenvalue a direction the
+// scans do not fix (a corridor). `used` receives the number of points that took part.
 Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& start,
-                        double max_distance_m = 0.2, int iterations = 15);
+                        double max_distance_m = 0.2, int iterations = 15,
+                        Eigen::Matrix3d* hessian = nullptr, int* used = nullptr);
 
 }  // namespace omninav::egomotion
