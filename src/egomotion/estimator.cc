@@ -245,21 +245,27 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
       source += " (features disagreed)";
     }
   }
+  // The scans' information over (x, y, theta), from the refinement; a translation direction
+  // they barely fix (a corridor) is degenerate, and its information - noise on nearly
+  // parallel normals - is dropped, so that a fusion takes odometry's value there.
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
   if (used > 0) {
+    information = hessian / (options.scan_sigma_m * options.scan_sigma_m);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(hessian.topLeftCorner<2, 2>());
-    if (es.eigenvalues()(0) < options.degenerate_ratio * es.eigenvalues()(1)) e.degenerate = true;
-  }
-  if (odometry) {
-    const Eigen::Matrix3d information =
-        used > 0 ? Eigen::Matrix3d(hessian / (options.scan_sigma_m * options.scan_sigma_m))
-                 : Eigen::Matrix3d::Zero();
-    if (used > 0) {
-      result = Fuse(*odometry, OdometryCovariance(*odometry, options.odometry_noise), result,
-                    information);
-      source += " + odometry";
-      e.odometry_filled = e.degenerate;
-      score = Score(prev, cur, result);
+    if (es.eigenvalues()(0) < options.degenerate_ratio * es.eigenvalues()(1)) {
+      e.degenerate = true;
+      const Eigen::Vector2d v = es.eigenvectors().col(0);
+      Eigen::Matrix3d keep = Eigen::Matrix3d::Identity();
+      keep.topLeftCorner<2, 2>() -= v * v.transpose();
+      information = keep * information * keep;
     }
+  }
+  if (odometry && used > 0) {
+    result =
+        Fuse(*odometry, OdometryCovariance(*odometry, options.odometry_noise), result, information);
+    source += " + odometry";
+    e.odometry_filled = e.degenerate;
+    score = Score(prev, cur, result);
   }
   e.prev_T_cur = result;
   e.score = score;

@@ -6,6 +6,7 @@
 #include <pcl/registration/transformation_estimation_2D.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <vector>
 
@@ -60,15 +61,35 @@ IcpResult IcpAlign(const Points2& prev, const Points2& cur, const Pose2& initial
 Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& start,
                         double max_distance_m, int iterations, Eigen::Matrix3d* hessian,
                         int* used_out) {
-  // Normals of the previous scan from its neighbouring points; their spacing grows with the
-  // range (a far wall, such as a corridor's end, is what fixes the motion along it).
+  // Normals of the previous scan: the principal direction of its neighbours in scan order
+  // within a radius that grows with the range (a far wall, such as a corridor's end, fixes the
+  // motion along it; near a wall the points are so dense that range noise would tilt a normal
+  // taken from the two next neighbours). Points without a straight neighbourhood get none.
   const size_t n = prev.size();
   std::vector<Eigen::Vector2d> normals(n, Eigen::Vector2d::Zero());
   std::vector<char> has_normal(n, 0);
-  for (size_t i = 1; i + 1 < n; ++i) {
-    const Eigen::Vector2d d = prev[i + 1] - prev[i - 1];
-    if (d.norm() > 0.3 + 0.06 * prev[i].norm() || d.norm() < 1e-6) continue;
-    normals[i] = Eigen::Vector2d(-d.y(), d.x()).normalized();
+  constexpr int kNeighbours = 5;
+  for (size_t i = 0; i < n; ++i) {
+    const double radius = 0.15 + 0.06 * prev[i].norm();
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    int count = 0;
+    const size_t lo = i >= kNeighbours ? i - kNeighbours : 0;
+    const size_t hi = std::min(n - 1, i + kNeighbours);
+    for (size_t j = lo; j <= hi; ++j) {
+      if ((prev[j] - prev[i]).norm() > radius) continue;
+      mean += prev[j];
+      ++count;
+    }
+    if (count < 3) continue;
+    mean /= count;
+    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+    for (size_t j = lo; j <= hi; ++j) {
+      if ((prev[j] - prev[i]).norm() > radius) continue;
+      cov += (prev[j] - mean) * (prev[j] - mean).transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
+    if (es.eigenvalues()(0) > 0.05 * es.eigenvalues()(1)) continue;  // a corner or clutter
+    normals[i] = es.eigenvectors().col(0);
     has_normal[i] = 1;
   }
   const NearestPoints nearest(prev, max_distance_m);

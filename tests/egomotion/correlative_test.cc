@@ -1,0 +1,155 @@
+#include "omninav/egomotion/correlative.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "egomotion/nearest_points.h"
+#include "helpers/test_helpers.h"
+#include "omninav/egomotion/estimator.h"
+#include "omninav/sim/ray_caster.h"
+#include "omninav/sim/sensor_simulators.h"
+
+namespace omninav::egomotion {
+namespace {
+
+using omninav::testing::Box;
+using omninav::testing::Cylinder;
+
+// A room with furniture: enough structure that every motion is observable.
+sim::World Room() {
+  sim::World w;
+  w.objects = {Box(4.05, 0.0, 0.1, 8.2, 0.0, 2.0), Box(-2.05, 0.0, 0.1, 8.2, 0.0, 2.0),
+               Box(1.0, 4.05, 6.2, 0.1, 0.0, 2.0), Box(1.0, -4.05, 6.2, 0.1, 0.0, 2.0),
+               Box(2.5, 2.0, 0.8, 0.5, 0.0, 1.0),  Box(-0.8, -2.6, 1.0, 0.6, 0.0, 1.0),
+               Cylinder(1.5, -1.0, 0.2, 0.0, 1.0), Cylinder(-1.0, 1.5, 0.03, 0.0, 0.7)};
+  return w;
+}
+
+// Noisy scans (1 cm) from `a` and from `b`, with their features.
+std::pair<ScanFeatures, ScanFeatures> Features(const sim::World& world, const Pose2& a,
+                                               const Pose2& b, const EstimatorOptions& o) {
+  const sim::RayCaster caster(world);
+  LrfConfig lrf;
+  lrf.mount = Mount{0.0, 0.0, 0.35, 0.0};
+  sim::LrfSimulator sim(caster, lrf, SimulatorOptions{}, 3);
+  ScanFeatures prev = ComputeFeatures(sim.Scan(0.0, a), lrf, o);
+  ScanFeatures cur = ComputeFeatures(sim.Scan(0.1, b), lrf, o);
+  return {std::move(prev), std::move(cur)};
+}
+
+TEST(NearestPointsTest, AgreesWithABruteForceSearch) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-5.0, 5.0);
+  Points2 points(400);
+  for (auto& p : points) p = {u(rng), u(rng)};
+  const double radius = 0.3;
+  const NearestPoints index(points, radius);
+  int found = 0;
+  for (int q = 0; q < 1000; ++q) {
+    const Eigen::Vector2d x(u(rng), u(rng));
+    int best = -1;
+    double best_d2 = radius * radius;
+    for (size_t i = 0; i < points.size(); ++i) {
+      const double d2 = (points[i] - x).squaredNorm();
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = static_cast<int>(i);
+      }
+    }
+    double d2 = 0.0;
+    ASSERT_EQ(index.Nearest(x, &d2), best) << q;
+    if (best >= 0) {
+      EXPECT_DOUBLE_EQ(d2, best_d2);
+      ++found;
+    }
+  }
+  EXPECT_GT(found, 300);  // the radius is large enough for the test to mean something
+}
+
+TEST(CorrelativeTest, BranchAndBoundFindsTheExhaustiveOptimum) {
+  EstimatorOptions o;
+  const Pose2 b(0.23, -0.17, 0.09);
+  const auto [prev, cur] = Features(Room(), Pose2(), b, o);
+  const LikelihoodGrid& grid = *prev.grid;
+  const double window_m = 0.4, window_rad = 8.0 * M_PI / 180.0;
+  const auto found = CorrelativeMatch(grid, cur.sparse, Pose2(), 0.0, window_m, window_rad);
+  ASSERT_TRUE(found.has_value());
+  // Every lattice pose of the window, each scored by a search of a window of one pose.
+  const double res = grid.options().resolution_m, step = grid.options().angular_step_rad;
+  const int n = static_cast<int>(std::ceil(window_m / res));
+  const int k = static_cast<int>(std::floor(window_rad / step));
+  double best = -1.0;
+  Pose2 best_pose;
+  for (int r = -k; r <= k; ++r) {
+    for (int x = -n; x <= n; ++x) {
+      for (int y = -n; y <= n; ++y) {
+        const Pose2 m(x * res, y * res, r * step);
+        const auto one = CorrelativeMatch(grid, cur.sparse, m, 0.0, 0.0, 0.0);
+        if (one && one->score > best) {
+          best = one->score;
+          best_pose = m;
+        }
+      }
+    }
+  }
+  EXPECT_NEAR(found->score, best, 1e-9);
+  EXPECT_LT(found->nodes, (2 * n + 1) * (2 * n + 1) * (2 * k + 1) / 4);  // it prunes
+  // And the optimum lies within a cell and an angular step of the motion.
+  EXPECT_NEAR(found->prev_T_cur.x, b.x, res);
+  EXPECT_NEAR(found->prev_T_cur.y, b.y, res);
+  EXPECT_NEAR(found->prev_T_cur.theta, b.theta, step);
+  EXPECT_NEAR(best_pose.theta, found->prev_T_cur.theta, step + 1e-9);
+}
+
+TEST(CorrelativeTest, TheHybridRecoversAStepTooLargeForIcp) {
+  // 1.2 m and 35 degrees between scans (fhw's largest steps): ICP from identity falls into a
+  // wrong minimum, the search does not.
+  const Pose2 b(1.2, 0.4, 35.0 * M_PI / 180.0);
+  EstimatorOptions o;
+  const auto [prev, cur] = Features(Room(), Pose2(), b, o);
+  const auto e = EstimateMotion(prev, cur, o);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_NEAR(e->prev_T_cur.x, b.x, 0.02) << e->source;
+  EXPECT_NEAR(e->prev_T_cur.y, b.y, 0.02) << e->source;
+  EXPECT_NEAR(e->prev_T_cur.theta, b.theta, 0.005) << e->source;
+  EXPECT_GT(e->score, 0.6);  // a step this large shows much of the room anew
+  o.method = Method::kIcp;
+  const auto icp = EstimateMotion(prev, cur, o);
+  ASSERT_TRUE(icp.has_value());
+  EXPECT_GT((icp->prev_T_cur.translation() - b.translation()).norm(), 0.1);
+  EXPECT_LT(icp->score, e->score);
+}
+
+TEST(FusionTest, OdometryFillsTheDirectionACorridorLeavesFree) {
+  // Walls 100 m long: no end in the LRF's range, the motion along them is unobservable.
+  sim::World corridor;
+  corridor.objects = {Box(0.0, -1.05, 100.0, 0.1, 0.0, 2.0), Box(0.0, 1.05, 100.0, 0.1, 0.0, 2.0)};
+  const Pose2 b(0.30, 0.02, 0.01);
+  EstimatorOptions o;
+  const auto [prev, cur] = Features(corridor, Pose2(), b, o);
+  const auto alone = EstimateMotion(prev, cur, o);
+  ASSERT_TRUE(alone.has_value());
+  EXPECT_TRUE(alone->degenerate) << alone->source;
+  EXPECT_FALSE(alone->odometry_filled);
+  EXPECT_NEAR(alone->prev_T_cur.y, b.y, 0.01);  // across the corridor the scans decide
+  // Odometry 4 cm long and 0.3 degrees off: along the corridor it decides.
+  const Pose2 odometry(0.34, 0.0, 0.01 + 0.005);
+  o.odometry = OdometryUse::kFuse;
+  const auto fused = EstimateMotion(prev, cur, o, odometry);
+  ASSERT_TRUE(fused.has_value());
+  EXPECT_TRUE(fused->degenerate);
+  EXPECT_TRUE(fused->odometry_filled) << fused->source;
+  EXPECT_NEAR(fused->prev_T_cur.x, odometry.x, 0.01) << fused->source;
+  EXPECT_NEAR(fused->prev_T_cur.y, b.y, 0.01);
+  EXPECT_NEAR(fused->prev_T_cur.theta, b.theta, 0.003);  // the walls fix the heading
+  // With the option off, the same odometry is not used.
+  o.odometry = OdometryUse::kNone;
+  const auto ignored = EstimateMotion(prev, cur, o, odometry);
+  ASSERT_TRUE(ignored.has_value());
+  EXPECT_FALSE(ignored->odometry_filled);
+}
+
+}  // namespace
+}  // namespace omninav::egomotion
