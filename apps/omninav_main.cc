@@ -88,7 +88,7 @@ int RunInfo(const std::string& log, bool skip_bad) {
 }
 
 int RunEgomotion(const std::string& log, const std::string& out, const std::string& method,
-                 const std::string& odom, bool force, bool skip_bad, bool quiet) {
+                 const std::string& odom, bool baselines, bool force, bool skip_bad, bool quiet) {
   omninav::egomotion::EstimatorOptions options;
   if (method == "features") {
     options.method = omninav::egomotion::Method::kFeatures;
@@ -104,12 +104,26 @@ int RunEgomotion(const std::string& log, const std::string& out, const std::stri
   read.load_images = false;  // the LRF alone
   auto source = omninav::io::OpenLog(log, read);
   omninav::io::StagedDirectory dir(out, force);
-  const auto summary =
-      omninav::egomotion::EvaluateLog(*source, options, dir.path(), [quiet](double t) {
+  omninav::egomotion::EvaluationTrajectories trajectories;
+  const auto summary = omninav::egomotion::EvaluateLog(
+      *source, options, dir.path(),
+      [quiet](double t) {
         ThrowIfStopped();
         if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\rscan at %.1f s", t);
-      });
+      },
+      baselines, &trajectories);
   if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+  // Fig. 9: the three trajectories.
+  std::vector<omninav::viz::DrawnTrajectory> drawn;
+  if (!trajectories.reference.empty()) {
+    drawn.push_back({&trajectories.reference, {0, 150, 0}, "reference"});
+  }
+  if (!trajectories.odometry.empty()) {
+    drawn.push_back({&trajectories.odometry, {220, 40, 40}, "odometry"});
+  }
+  drawn.push_back({&trajectories.estimate, {30, 60, 220}, "ego-motion (" + method + ")"});
+  omninav::viz::WriteTrajectoryPlot((std::filesystem::path(dir.path()) / "trajectory.png").string(),
+                                    drawn);
   dir.Commit();
   std::printf("%s (method %s, odometry %s) -> %s\n%s", log.c_str(), method.c_str(), odom.c_str(),
               out.c_str(), omninav::egomotion::FormatSummary(summary).c_str());
@@ -143,7 +157,7 @@ int main(int argc, char** argv) {
   info->add_flag("--skip-bad", skip_bad, "Skip bad records (counted) instead of stopping");
 
   std::string ego_log, ego_out, method = "hybrid", odom = "none";
-  bool ego_force = false, ego_skip_bad = false, ego_quiet = false;
+  bool ego_force = false, ego_skip_bad = false, ego_quiet = false, no_baselines = false;
   CLI::App* ego =
       app.add_subcommand("egomotion", "Scan-to-scan ego-motion from the LRF, evaluated");
   ego->add_option("log", ego_log, "Log v1 directory or Carmen log")->required();
@@ -152,6 +166,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"features", "icp", "hybrid"}));
   ego->add_option("--odom", odom, "Odometry: none (default, the paper's) or fuse")
       ->check(CLI::IsMember({"none", "fuse"}));
+  ego->add_flag("--no-baselines", no_baselines, "Skip the PCL ICP baselines (half the time)");
   ego->add_flag("--force", ego_force, "Replace the output directory if it exists");
   ego->add_flag("--skip-bad", ego_skip_bad, "Skip bad records (counted) instead of stopping");
   ego->add_flag("-q,--quiet", ego_quiet, "No progress on stderr");
@@ -172,7 +187,8 @@ int main(int argc, char** argv) {
     }
     if (*info) return RunInfo(log, skip_bad);
     if (*ego)
-      return RunEgomotion(ego_log, ego_out, method, odom, ego_force, ego_skip_bad, ego_quiet);
+      return RunEgomotion(ego_log, ego_out, method, odom, !no_baselines, ego_force, ego_skip_bad,
+                          ego_quiet);
   } catch (const omninav::Interrupted&) {
     std::fprintf(stderr, "\nomninav: interrupted; nothing was written\n");
     return kExitInterrupted;

@@ -34,7 +34,7 @@ omninav_add_test(sim/truth_map_test)
 omninav_add_test(sim/sensor_simulators_test)
 omninav_add_test(sim/simulate_test)
 omninav_add_test(stereo/omni_stereo_model_test LIBS omninav::stereo omninav::sim)
-omninav_add_test(apps/cli_test)
+omninav_add_test(apps/cli_test LIBS opencv_core opencv_imgcodecs)
 add_dependencies(cli_test omninav)
 
 # Another CMake project can find_package(omninav) from an installed tree.

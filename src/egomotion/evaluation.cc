@@ -10,6 +10,7 @@
 
 #include "omninav/core/errors.h"
 #include "omninav/core/trajectory.h"
+#include "omninav/egomotion/icp.h"
 #include "omninav/io/atomic_output.h"
 
 namespace fs = std::filesystem;
@@ -34,13 +35,21 @@ void TumLine(std::ostringstream& out, double t, const Pose2& p) {
 
 EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& options,
                               const std::string& out_dir,
-                              const std::function<void(double)>& progress) {
+                              const std::function<void(double)>& progress, bool baselines,
+                              EvaluationTrajectories* trajectories) {
+  auto within = [](const Pose2& truth, const Pose2& estimate) {
+    const Pose2 err = Between(truth, estimate);
+    return err.translation().norm() <= 0.10 && std::fabs(err.theta) <= 2.0 * M_PI / 180.0;
+  };
+  std::optional<Pose2> odom_start;  // odometry at the first scan, for the plot
+  Pose2 plot_start;
   const LrfConfig lrf = source.sensors().lrf;
   const Pose2 robot_T_lrf = lrf.mount.planar();
   EvaluationSummary s;
   std::ostringstream csv, est_tum, odom_tum, ref_tum;
   csv << "t_prev,t,dx,dy,dtheta,ref_dx,ref_dy,ref_dtheta,err_m,err_deg,source,point_inliers,"
-         "line_pairs,degenerate,disagreement_m,disagreement_deg,ms\n";
+         "line_pairs,degenerate,odometry_filled,disagreement_m,disagreement_deg,score,ms,"
+         "icp_identity_ok,icp_odometry_ok,odometry_ok\n";
   std::optional<ScanFeatures> prev;
   double prev_t = 0.0;
   std::optional<Pose2> reference, prev_reference;
@@ -65,8 +74,16 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
     ScanFeatures cur = ComputeFeatures(*scan, lrf, options);
     if (!started) {
       estimate = reference.value_or(Pose2());
+      plot_start = estimate;
       started = true;
       TumLine(est_tum, scan->time_s, estimate);
+      odom_start = odom;
+    }
+    if (trajectories) {
+      if (reference) trajectories->reference.Add(scan->time_s, *reference);
+      if (odom && odom_start) {
+        trajectories->odometry.Add(scan->time_s, plot_start * Between(*odom_start, *odom));
+      }
     }
     if (prev) {
       ++s.pairs;
@@ -84,7 +101,29 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
       const Pose2 robot_motion = robot_T_lrf * lrf_motion * robot_T_lrf.inverse();
       estimate = estimate * robot_motion;
       TumLine(est_tum, scan->time_s, estimate);
-      char row[512];
+      if (trajectories) trajectories->estimate.Add(scan->time_s, estimate);
+      // The baselines, on the same pair, in the LRF frame.
+      std::optional<bool> icp_identity_ok, icp_odometry_ok, odometry_ok;
+      const bool have_reference = reference && prev_reference;
+      const Pose2 ref_lrf = have_reference ? robot_T_lrf.inverse() *
+                                                 Between(*prev_reference, *reference) * robot_T_lrf
+                                           : Pose2();
+      if (baselines && have_reference) {
+        IcpOptions o{0.5, 50, 1e-8};
+        icp_identity_ok =
+            within(ref_lrf, IcpAlign(prev->points, cur.points, Pose2(), o).prev_T_cur);
+        if (odom_motion) {
+          o.max_correspondence_m = 0.2;
+          icp_odometry_ok =
+              within(ref_lrf, IcpAlign(prev->points, cur.points, *odom_motion, o).prev_T_cur);
+        }
+      }
+      if (have_reference && odom_motion) odometry_ok = within(ref_lrf, *odom_motion);
+      s.icp_identity_success += icp_identity_ok.value_or(false);
+      s.icp_odometry_success += icp_odometry_ok.value_or(false);
+      s.odometry_success += odometry_ok.value_or(false);
+      s.with_odometry += have_reference && odom_motion;
+      char row[768];
       Pose2 ref_motion;
       double err_m = NAN, err_deg = NAN;
       if (reference && prev_reference) {
@@ -103,13 +142,17 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
                 e->disagreement_rad > options.disagreement_rad)) {
         ++s.disagreements;
       }
+      auto flag = [](const std::optional<bool>& b) { return b ? (*b ? "1" : "0") : ""; };
       std::snprintf(
           row, sizeof(row),
-          "%.6f,%.6f,%.5f,%.5f,%.6f,%.5f,%.5f,%.6f,%.5f,%.4f,%s,%d,%d,%d,%.4f,%.3f,%.3f\n", prev_t,
-          scan->time_s, robot_motion.x, robot_motion.y, robot_motion.theta, ref_motion.x,
+          "%.6f,%.6f,%.5f,%.5f,%.6f,%.5f,%.5f,%.6f,%.5f,%.4f,%s,%d,%d,%d,%d,%.4f,%.3f,%.4f,"
+          "%.3f,%s,%s,%s\n",
+          prev_t, scan->time_s, robot_motion.x, robot_motion.y, robot_motion.theta, ref_motion.x,
           ref_motion.y, ref_motion.theta, err_m, err_deg, e ? e->source.c_str() : "none",
           e ? e->point_inliers : 0, e ? e->line_pairs : 0, e && e->degenerate ? 1 : 0,
-          e ? e->disagreement_m : 0.0, e ? e->disagreement_rad * 180.0 / M_PI : 0.0, elapsed);
+          e && e->odometry_filled ? 1 : 0, e ? e->disagreement_m : 0.0,
+          e ? e->disagreement_rad * 180.0 / M_PI : 0.0, e ? e->score : 0.0, elapsed,
+          flag(icp_identity_ok), flag(icp_odometry_ok), flag(odometry_ok));
       csv << row;
     }
     prev = std::move(cur);
@@ -132,18 +175,24 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
 }
 
 std::string FormatSummary(const EvaluationSummary& s) {
-  char buf[1024];
+  auto pct = [](long n, long of) { return of > 0 ? 100.0 * n / of : 0.0; };
+  char buf[1536];
   std::snprintf(buf, sizeof(buf),
                 "scan pairs: %ld (%ld with reference)\n"
                 "success (within 10 cm and 2 deg): %.1f%%\n"
                 "median error: %.3f m, %.2f deg\n"
                 "time per pair: median %.2f ms, 95th percentile %.2f ms\n"
                 "degenerate: %ld, features and ICP disagreed: %ld\n"
-                "reference path %.1f m, accumulated estimate ends %.2f m off (%.1f%%)\n",
+                "reference path %.1f m, accumulated estimate ends %.2f m off (%.1f%%)\n"
+                "baselines on the same pairs: PCL ICP from identity (0.5 m) %.1f%%, "
+                "from odometry (0.2 m) %.1f%%, odometry alone %.1f%%\n",
                 s.pairs, s.with_reference, 100.0 * s.success_share(), s.median_translation_error_m,
                 s.median_rotation_error_rad * 180.0 / M_PI, s.median_ms, s.p95_ms, s.degenerate,
                 s.disagreements, s.travelled_m, s.final_error_m,
-                s.travelled_m > 0 ? 100.0 * s.final_error_m / s.travelled_m : 0.0);
+                s.travelled_m > 0 ? 100.0 * s.final_error_m / s.travelled_m : 0.0,
+                pct(s.icp_identity_success, s.with_reference),
+                pct(s.icp_odometry_success, s.with_odometry),
+                pct(s.odometry_success, s.with_odometry));
   return buf;
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <algorithm>
 #include <filesystem>
 
@@ -107,10 +109,35 @@ TEST(CliTest, EgomotionOnTheSampleWritesPairsTrajectoriesAndASummary) {
             0)
       << out;
   EXPECT_NE(out.find("success (within 10 cm and 2 deg): 100.0%"), std::string::npos) << out;
-  for (const char* f :
-       {"pairs.csv", "trajectory.tum", "odometry.tum", "reference.tum", "summary.txt"}) {
+  for (const char* f : {"pairs.csv", "trajectory.tum", "odometry.tum", "reference.tum",
+                        "summary.txt", "trajectory.png"}) {
     EXPECT_TRUE(fs::exists(dir / ("ego/" + std::string(f)))) << f;
   }
+  // The baselines ran on the same pairs: PCL ICP from identity, from odometry, odometry.
+  EXPECT_NE(out.find("PCL ICP from identity (0.5 m) 100.0%, from odometry (0.2 m) 100.0%"),
+            std::string::npos)
+      << out;
+  // Fig. 9: a white plot with the three trajectories in their colours.
+  const cv::Mat plot = cv::imread(dir / "ego/trajectory.png", cv::IMREAD_COLOR);
+  ASSERT_FALSE(plot.empty());
+  EXPECT_EQ(plot.cols, 900);
+  int estimate_px = 0, reference_px = 0;
+  for (int v = 0; v < plot.rows; ++v) {
+    for (int u = 0; u < plot.cols; ++u) {
+      const cv::Vec3b p = plot.at<cv::Vec3b>(v, u);  // BGR
+      estimate_px += p[0] > 180 && p[1] < 100 && p[2] < 80;
+      reference_px += p[1] > 120 && p[0] < 60 && p[2] < 60;
+    }
+  }
+  EXPECT_GT(estimate_px, 300);
+  EXPECT_GT(reference_px, 50);  // mostly under the estimate, which is drawn last
+  ASSERT_EQ(RunCommand(Bin() + " egomotion " + SourcePath("data/sample") + " -o " +
+                           (dir / "fused") + " --odom fuse --no-baselines -q",
+                       &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("odometry fuse"), std::string::npos) << out;
+  EXPECT_NE(out.find("success (within 10 cm and 2 deg): 100.0%"), std::string::npos) << out;
   // One CSV row per scan pair (the sample has 518 scans) under a header.
   std::string csv = omninav::testing::ReadText(dir / "ego/pairs.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 518);

@@ -3,6 +3,7 @@
 #include <functional>
 #include <string>
 
+#include "omninav/core/trajectory.h"
 #include "omninav/egomotion/estimator.h"
 #include "omninav/io/record_source.h"
 
@@ -18,6 +19,12 @@ struct EvaluationSummary {
   double p95_ms = 0.0;
   long degenerate = 0;
   long disagreements = 0;
+  // Baselines on the same pairs: PCL ICP alone from identity (0.5 m correspondences) and
+  // from odometry (0.2 m), and odometry alone (success counts; odometry ones need odometry).
+  long icp_identity_success = 0;
+  long icp_odometry_success = 0;
+  long odometry_success = 0;
+  long with_odometry = 0;
   double travelled_m = 0.0;    // along the reference
   double final_error_m = 0.0;  // accumulated estimate vs reference, at the end
   double success_share() const { return with_reference ? double(success) / with_reference : 0.0; }
@@ -28,9 +35,18 @@ struct EvaluationSummary {
 // source, inliers, degeneracy, disagreement, ms), trajectory.tum, odometry.tum and, when the
 // log has reference poses, reference.tum (TUM: t x y z qx qy qz qw). `progress` is called
 // with each scan's time (may throw Interrupted).
+// The trajectories at the scans, for a plot: the accumulated estimate (from the first
+// reference pose, or the origin), odometry moved to the same start, and the reference.
+struct EvaluationTrajectories {
+  Trajectory estimate, odometry, reference;
+};
+
+// `baselines`: also run the PCL ICP baselines (about doubles the time).
 EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& options,
                               const std::string& out_dir,
-                              const std::function<void(double)>& progress = {});
+                              const std::function<void(double)>& progress = {},
+                              bool baselines = true,
+                              EvaluationTrajectories* trajectories = nullptr);
 
 std::string FormatSummary(const EvaluationSummary& s);
 

@@ -21,6 +21,12 @@ struct DrawnTrajectory {
 void WriteMapPicture(const std::string& png_path, const io::GrayMap& map,
                      const std::vector<DrawnTrajectory>& trajectories, int scale = 2);
 
+// A plot of trajectories in the plane, as the paper's Fig. 9: white background, a metric grid
+// with labelled lines, equal scales, a legend; `width_px` wide, the height following the
+// trajectories' extent. Written as a PNG atomically. Throws IoError.
+void WriteTrajectoryPlot(const std::string& png_path,
+                         const std::vector<DrawnTrajectory>& trajectories, int width_px = 900);
+
 // For a simulated log: its truth map with the true and the odometry trajectories, written
 // to `png_path`. Throws like io::OpenLog.
 void WriteLogPreview(const std::string& log_dir, const std::string& png_path);
