@@ -200,12 +200,14 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
       e.search_nodes = search->nodes;
     }
   }
-  const IcpResult icp = IcpAlign(prev.points, cur.points, start, options.icp);
+  // The cross-check runs on the current scan's thinned points: it starts near the answer, and
+  // the point-to-line refinement after it uses them all.
+  const IcpResult icp = IcpAlign(prev.points, cur.sparse, start, options.icp);
   Eigen::Matrix3d hessian;
   int used = 0;
   // Point-to-point ICP over-rotates on sampled walls: the final refinement is point-to-line.
-  Pose2 result =
-      RefinePointToLine(prev.points, cur.points, icp.prev_T_cur, 0.2, 15, &hessian, &used);
+  Pose2 result = RefinePointToLine(prev.points, cur.points, icp.prev_T_cur, options.point_to_line,
+                                   &hessian, &used);
   double score = Score(prev, cur, result);
   std::string source = "icp from " + stage;
   if (score < start_score - 0.05) {
@@ -213,7 +215,8 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
     // so only a clear drop counts): refine the start itself, or keep it.
     Eigen::Matrix3d h2;
     int used2 = 0;
-    const Pose2 refined = RefinePointToLine(prev.points, cur.points, start, 0.2, 15, &h2, &used2);
+    const Pose2 refined =
+        RefinePointToLine(prev.points, cur.points, start, options.point_to_line, &h2, &used2);
     const double refined_score = Score(prev, cur, refined);
     if (refined_score >= start_score - 0.05) {
       result = refined;

@@ -59,7 +59,7 @@ IcpResult IcpAlign(const Points2& prev, const Points2& cur, const Pose2& initial
 }
 
 Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& start,
-                        double max_distance_m, int iterations, Eigen::Matrix3d* hessian,
+                        const PointToLineOptions& options, Eigen::Matrix3d* hessian,
                         int* used_out) {
   // Normals of the previous scan: the principal direction of its neighbours in scan order
   // within a radius that grows with the range (a far wall, such as a corridor's end, fixes the
@@ -92,11 +92,11 @@ Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& st
     normals[i] = es.eigenvectors().col(0);
     has_normal[i] = 1;
   }
-  const NearestPoints nearest(prev, max_distance_m);
+  const NearestPoints nearest(prev, options.max_distance_m);
   Pose2 m = start;
   if (hessian) hessian->setZero();
   if (used_out) *used_out = 0;
-  for (int it = 0; it < iterations; ++it) {
+  for (int it = 0; it < options.iterations; ++it) {
     Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
     Eigen::Vector3d b = Eigen::Vector3d::Zero();
     int used = 0;
@@ -112,8 +112,9 @@ Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& st
       // d q / d theta = R' p.
       const Eigen::Vector2d dq(-s * p.x() - c * p.y(), c * p.x() - s * p.y());
       const Eigen::Vector3d J(nr.x(), nr.y(), nr.dot(dq));
-      A += J * J.transpose();
-      b -= J * r;
+      const double w = 1.0 / (1.0 + (r / options.cauchy_m) * (r / options.cauchy_m));
+      A += w * J * J.transpose();
+      b -= w * J * r;
       ++used;
     }
     if (used < 6) break;

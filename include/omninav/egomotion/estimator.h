@@ -47,6 +47,7 @@ struct EstimatorOptions {
   // Hybrid: a feature estimate aligning this well (mean likelihood) needs no search.
   double search_skip_score = 0.9;
   CorrelativeOptions correlative;
+  PointToLineOptions point_to_line;
   bool correlative_search = true;  // hybrid: the search may overrule the features
   // With odometry the search window shrinks round it to these half-widths.
   double odometry_window_m = 0.5;
