@@ -48,7 +48,8 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
   EvaluationSummary s;
   std::ostringstream csv, est_tum, odom_tum, ref_tum;
   csv << "t_prev,t,dx,dy,dtheta,ref_dx,ref_dy,ref_dtheta,err_m,err_deg,source,point_inliers,"
-         "line_pairs,degenerate,odometry_filled,disagreement_m,disagreement_deg,score,ms,"
+         "line_pairs,degenerate,odometry_filled,disagreement_m,disagreement_deg,score,"
+         "reference_score,ms,"
          "icp_identity_ok,icp_odometry_ok,odometry_ok\n";
   std::optional<ScanFeatures> prev;
   double prev_t = 0.0;
@@ -125,14 +126,20 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
       s.with_odometry += have_reference && odom_motion;
       char row[768];
       Pose2 ref_motion;
-      double err_m = NAN, err_deg = NAN;
+      double err_m = NAN, err_deg = NAN, ref_score = NAN;
       if (reference && prev_reference) {
         ref_motion = Between(*prev_reference, *reference);
         const Pose2 err = Between(ref_motion, robot_motion);
         err_m = err.translation().norm();
         err_deg = std::fabs(err.theta) * 180.0 / M_PI;
         ++s.with_reference;
-        s.success += err_m <= 0.10 && err_deg <= 2.0;
+        const bool ok = err_m <= 0.10 && err_deg <= 2.0;
+        s.success += ok;
+        if (!ok && e && prev->grid) {
+          const Pose2 ref_lrf = robot_T_lrf.inverse() * ref_motion * robot_T_lrf;
+          ref_score = prev->grid->Score(cur.sparse, ref_lrf);
+          s.misses_aligning_better += e->score > ref_score;
+        }
         terr.push_back(err_m);
         rerr.push_back(err_deg * M_PI / 180.0);
         s.travelled_m += ref_motion.translation().norm();
@@ -145,13 +152,13 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
       auto flag = [](const std::optional<bool>& b) { return b ? (*b ? "1" : "0") : ""; };
       std::snprintf(
           row, sizeof(row),
-          "%.6f,%.6f,%.5f,%.5f,%.6f,%.5f,%.5f,%.6f,%.5f,%.4f,%s,%d,%d,%d,%d,%.4f,%.3f,%.4f,"
+          "%.6f,%.6f,%.5f,%.5f,%.6f,%.5f,%.5f,%.6f,%.5f,%.4f,%s,%d,%d,%d,%d,%.4f,%.3f,%.4f,%.4f,"
           "%.3f,%s,%s,%s\n",
           prev_t, scan->time_s, robot_motion.x, robot_motion.y, robot_motion.theta, ref_motion.x,
           ref_motion.y, ref_motion.theta, err_m, err_deg, e ? e->source.c_str() : "none",
           e ? e->point_inliers : 0, e ? e->line_pairs : 0, e && e->degenerate ? 1 : 0,
           e && e->odometry_filled ? 1 : 0, e ? e->disagreement_m : 0.0,
-          e ? e->disagreement_rad * 180.0 / M_PI : 0.0, e ? e->score : 0.0, elapsed,
+          e ? e->disagreement_rad * 180.0 / M_PI : 0.0, e ? e->score : 0.0, ref_score, elapsed,
           flag(icp_identity_ok), flag(icp_odometry_ok), flag(odometry_ok));
       csv << row;
     }
@@ -179,17 +186,18 @@ std::string FormatSummary(const EvaluationSummary& s) {
   char buf[1536];
   std::snprintf(buf, sizeof(buf),
                 "scan pairs: %ld (%ld with reference)\n"
-                "success (within 10 cm and 2 deg): %.1f%%\n"
+                "success (within 10 cm and 2 deg): %.1f%% (misses aligning the scans better than "
+                "the reference: %ld)\n"
                 "median error: %.3f m, %.2f deg\n"
                 "time per pair: median %.2f ms, 95th percentile %.2f ms\n"
                 "degenerate: %ld, features and ICP disagreed: %ld\n"
                 "reference path %.1f m, accumulated estimate ends %.2f m off (%.1f%%)\n"
                 "baselines on the same pairs: PCL ICP from identity (0.5 m) %.1f%%, "
                 "from odometry (0.2 m) %.1f%%, odometry alone %.1f%%\n",
-                s.pairs, s.with_reference, 100.0 * s.success_share(), s.median_translation_error_m,
-                s.median_rotation_error_rad * 180.0 / M_PI, s.median_ms, s.p95_ms, s.degenerate,
-                s.disagreements, s.travelled_m, s.final_error_m,
-                s.travelled_m > 0 ? 100.0 * s.final_error_m / s.travelled_m : 0.0,
+                s.pairs, s.with_reference, 100.0 * s.success_share(), s.misses_aligning_better,
+                s.median_translation_error_m, s.median_rotation_error_rad * 180.0 / M_PI,
+                s.median_ms, s.p95_ms, s.degenerate, s.disagreements, s.travelled_m,
+                s.final_error_m, s.travelled_m > 0 ? 100.0 * s.final_error_m / s.travelled_m : 0.0,
                 pct(s.icp_identity_success, s.with_reference),
                 pct(s.icp_odometry_success, s.with_odometry),
                 pct(s.odometry_success, s.with_odometry));

@@ -2,14 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
 
 #include "egomotion/nearest_points.h"
 #include "helpers/test_helpers.h"
 #include "omninav/egomotion/estimator.h"
 #include "omninav/sim/ray_caster.h"
 #include "omninav/sim/sensor_simulators.h"
+#include "omninav/sim/world_io.h"
 
 namespace omninav::egomotion {
 namespace {
@@ -149,6 +152,70 @@ TEST(FusionTest, OdometryFillsTheDirectionACorridorLeavesFree) {
   const auto ignored = EstimateMotion(prev, cur, o, odometry);
   ASSERT_TRUE(ignored.has_value());
   EXPECT_FALSE(ignored->odometry_filled);
+}
+
+}  // namespace
+}  // namespace omninav::egomotion
+
+namespace omninav::egomotion {
+namespace {
+
+// The distance from a world point to the nearest object's outline (box sides, cylinder
+// surface) among the objects the LRF plane (z = 0.35 m) cuts.
+double DistanceToObjects(const sim::World& world, const Eigen::Vector2d& p, int* cylinder) {
+  double best = 1e9;
+  *cylinder = -1;
+  for (size_t i = 0; i < world.objects.size(); ++i) {
+    const sim::WorldObject& o = world.objects[i];
+    if (o.z_min_m > 0.35 || o.z_max_m < 0.35) continue;
+    double d;
+    if (o.type == sim::WorldObject::Type::kCylinder) {
+      d = std::fabs((p - o.center).norm() - o.radius_m);
+    } else {
+      const std::vector<Eigen::Vector2d> c = sim::BoxCorners(o);
+      d = 1e9;
+      for (size_t k = 0; k < c.size(); ++k) {
+        const Eigen::Vector2d a = c[k], b = c[(k + 1) % c.size()];
+        const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+        d = std::min(d, (a + t * (b - a) - p).norm());
+      }
+    }
+    if (d < best) {
+      best = d;
+      *cylinder = o.type == sim::WorldObject::Type::kCylinder ? static_cast<int>(i) : -1;
+    }
+  }
+  return best;
+}
+
+TEST(BundledWorldFeaturesTest, LegsAndWallsOfTheLabAreWhereTheSimulatorPutThem) {
+  const sim::World lab = sim::LoadWorld(omninav::testing::SourcePath("data/worlds/lab.yaml"));
+  const sim::RayCaster caster(lab);
+  LrfConfig lrf;
+  lrf.mount = Mount{0.2, 0.0, 0.35, 0.0};
+  sim::LrfSimulator sim(caster, lrf, SimulatorOptions{}, 2);
+  // In the room between the tables, facing table A's legs and chair A's (north-west).
+  const Pose2 world_T_robot(3.2, 0.2, 2.3);
+  const Pose2 world_T_lrf = world_T_robot * lrf.mount.planar();
+  const EstimatorOptions o;
+  const ScanFeatures f = ComputeFeatures(sim.Scan(0.0, world_T_robot), lrf, o);
+  ASSERT_GE(f.distinct.size(), 6u);  // 7 of the legs in view stand clear of what is behind
+  std::set<int> legs;
+  for (const auto& p : f.distinct) {
+    int cylinder = -1;
+    // A leg's centroid of returns lies on its near face, within its 2 cm radius of the axis.
+    EXPECT_LT(DistanceToObjects(lab, world_T_lrf * p, &cylinder), 0.03);
+    EXPECT_GE(cylinder, 0) << "a distinctive point off every leg";
+    legs.insert(cylinder);
+  }
+  EXPECT_EQ(legs.size(), f.distinct.size());  // each on its own leg, none twice
+  ASSERT_GE(f.lines.size(), 4u);
+  for (const LineFeature& l : f.lines) {
+    int cylinder = -1;
+    EXPECT_LT(DistanceToObjects(lab, world_T_lrf * l.center, &cylinder), 0.03);
+    EXPECT_EQ(cylinder, -1) << "a line on a leg";
+    EXPECT_LT(l.rms_m, 0.02);
+  }
 }
 
 }  // namespace
