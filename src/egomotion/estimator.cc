@@ -14,6 +14,10 @@ ScanFeatures ComputeFeatures(const LaserRecord& scan, const LrfConfig& lrf,
   f.sparse = ThinPoints(f.points, options.correlative);
   f.distinct = ExtractPointFeatures(scan, lrf, options.points);
   f.lines = ExtractLines(scan, lrf, options.lines);
+  if (options.corner_points) {
+    const Points2 corners = ExtractCorners(f.lines, options.corners);
+    f.distinct.insert(f.distinct.end(), corners.begin(), corners.end());
+  }
   f.grid = std::make_shared<const LikelihoodGrid>(f.points, options.correlative);
   return f;
 }

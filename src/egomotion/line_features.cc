@@ -1,6 +1,7 @@
 #include "omninav/egomotion/line_features.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <cmath>
 
 #include "omninav/egomotion/scan_features.h"
@@ -109,6 +110,28 @@ std::vector<LineFeature> ExtractLines(const LaserRecord& scan, const LrfConfig& 
     lines.push_back(std::move(line));
   }
   return lines;
+}
+
+Points2 ExtractCorners(const std::vector<LineFeature>& lines, const CornerOptions& options) {
+  Points2 corners;
+  const double min_angle = options.min_angle_deg * M_PI / 180.0;
+  for (size_t i = 0; i + 1 < lines.size(); ++i) {
+    const LineFeature& a = lines[i];
+    const LineFeature& b = lines[i + 1];
+    if ((a.last - b.first).norm() > options.max_gap_m) continue;
+    const double angle = std::fabs(DirectionDifference(LineDirection(a.phi), LineDirection(b.phi)));
+    if (angle < min_angle) continue;
+    // n_a . x = rho_a and n_b . x = rho_b.
+    Eigen::Matrix2d A;
+    A.row(0) = Normal(a.phi).transpose();
+    A.row(1) = Normal(b.phi).transpose();
+    const Eigen::Vector2d x = A.inverse() * Eigen::Vector2d(a.rho, b.rho);
+    if ((x - a.last).norm() > options.max_reach_m || (x - b.first).norm() > options.max_reach_m) {
+      continue;
+    }
+    corners.push_back(x);
+  }
+  return corners;
 }
 
 std::vector<std::pair<int, int>> MatchLines(const std::vector<LineFeature>& prev,

@@ -199,16 +199,21 @@ TEST(BundledWorldFeaturesTest, LegsAndWallsOfTheLabAreWhereTheSimulatorPutThem) 
   const Pose2 world_T_lrf = world_T_robot * lrf.mount.planar();
   const EstimatorOptions o;
   const ScanFeatures f = ComputeFeatures(sim.Scan(0.0, world_T_robot), lrf, o);
-  ASSERT_GE(f.distinct.size(), 6u);  // 7 of the legs in view stand clear of what is behind
+  ASSERT_GE(f.distinct.size(), 6u);
   std::set<int> legs;
+  int on_legs = 0;
   for (const auto& p : f.distinct) {
     int cylinder = -1;
-    // A leg's centroid of returns lies on its near face, within its 2 cm radius of the axis.
+    // A leg's centroid of returns lies on its near face, within its 2 cm radius of the axis;
+    // a corner on the walls' outline.
     EXPECT_LT(DistanceToObjects(lab, world_T_lrf * p, &cylinder), 0.03);
-    EXPECT_GE(cylinder, 0) << "a distinctive point off every leg";
-    legs.insert(cylinder);
+    if (cylinder >= 0) {
+      legs.insert(cylinder);
+      ++on_legs;
+    }
   }
-  EXPECT_EQ(legs.size(), f.distinct.size());  // each on its own leg, none twice
+  EXPECT_GE(on_legs, 6);  // 7 of the legs in view stand clear of what is behind them
+  EXPECT_EQ(static_cast<int>(legs.size()), on_legs);  // each on its own leg, none twice
   ASSERT_GE(f.lines.size(), 4u);
   for (const LineFeature& l : f.lines) {
     int cylinder = -1;

@@ -128,8 +128,8 @@ TEST(EstimatorTest, EveryMethodRecoversASmallMotionInARoom) {
   room.objects.push_back(omninav::testing::Cylinder(1.4, -0.4, 0.03, 0.0, 0.7));
   EstimatorOptions o;
   const auto [prev, cur] = NoisyFeatures(room, Pose2(0.10, 0.04, 0.03), 4, o);
-  EXPECT_EQ(prev.distinct.size(), 3u);
-  EXPECT_GE(prev.lines.size(), 3u);  // the legs cut the walls into more runs
+  EXPECT_EQ(prev.distinct.size(), 5u);  // three legs and the two corners of the room
+  EXPECT_GE(prev.lines.size(), 3u);     // the legs cut the walls into more runs
   for (Method m : {Method::kFeatures, Method::kIcp, Method::kHybrid}) {
     o.method = m;
     const auto e = EstimateMotion(prev, cur, o);
@@ -175,6 +175,35 @@ TEST(PointToLineTest, RecoversARotationOnTheSpot) {
   EXPECT_NEAR(m.theta, truth.theta, 1e-3);
   EXPECT_NEAR(m.x, truth.x, 0.005);
   EXPECT_NEAR(m.y, truth.y, 0.005);
+}
+
+}  // namespace
+}  // namespace omninav::egomotion
+
+namespace omninav::egomotion {
+namespace {
+
+TEST(CornerTest, TheRoomsTwoCornersWhereItsWallsMeet) {
+  // Inner faces x = 4 and y = +-3: corners at (4, 3) and (4, -3), seen from 0.3 m off centre.
+  const ScanPair s = Scans(Corner(), Pose2(0.3, 0.2, 0.1), true);
+  const Points2 corners = ExtractCorners(s.cur);
+  ASSERT_EQ(corners.size(), 2u);
+  const Pose2 world_T_lrf(0.3, 0.2, 0.1);
+  for (const auto& c : corners) {
+    const Eigen::Vector2d w = world_T_lrf * c;
+    EXPECT_NEAR(w.x(), 4.0, 0.02);
+    EXPECT_NEAR(std::fabs(w.y()), 3.0, 0.02);
+  }
+  EXPECT_GT((corners[0] - corners[1]).norm(), 5.0);  // one at each end of the far wall
+}
+
+TEST(CornerTest, AnOcclusionEdgeIsNoCorner) {
+  // A wall end standing in front of a farther wall: the near wall's end is a range jump.
+  sim::World w;
+  w.objects = {Box(4.05, 0.0, 0.1, 10.0, 0.0, 2.0), Box(2.0, 1.5, 0.1, 3.0, 0.0, 2.0)};
+  const ScanPair s = Scans(w, Pose2(), false);
+  EXPECT_GE(s.prev.size(), 2u);
+  EXPECT_TRUE(ExtractCorners(s.prev).empty());
 }
 
 }  // namespace

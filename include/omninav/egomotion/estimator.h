@@ -39,6 +39,8 @@ struct EstimatorOptions {
   PointFeatureOptions points;
   PointMatchOptions point_match;
   LineOptions lines;
+  CornerOptions corners;
+  bool corner_points = true;  // corners join the legs as point features
   LineMatchOptions line_match;
   // The cross-check's ICP starts near the answer and is refined point-to-line after it.
   IcpOptions icp{0.3, 20, 1e-6};
@@ -80,7 +82,7 @@ struct EgoMotionEstimate {
 struct ScanFeatures {
   Points2 points;
   Points2 sparse;
-  Points2 distinct;
+  Points2 distinct;  // point features: legs, then corners
   std::vector<LineFeature> lines;
   std::shared_ptr<const LikelihoodGrid> grid;
 };

@@ -36,6 +36,17 @@ struct LineOptions {
 std::vector<LineFeature> ExtractLines(const LaserRecord& scan, const LrfConfig& lrf,
                                       const LineOptions& options = {});
 
+struct CornerOptions {
+  double min_angle_deg = 30.0;  // between the two lines' directions
+  double max_gap_m = 0.30;      // between one line's last point and the next one's first
+  double max_reach_m = 0.25;    // from the intersection to either end point
+};
+
+// Corners (Sec. IV-A: where two fitted lines meet): consecutive lines in scan order whose end
+// points are close and whose directions differ, as the intersection of their equations.
+// Occlusion edges are not corners: a line ending at a range jump has no neighbour there.
+Points2 ExtractCorners(const std::vector<LineFeature>& lines, const CornerOptions& options = {});
+
 struct LineMatchOptions {
   double max_center_distance_m = 0.5;  // after applying the motion guess
   double max_direction_deg = 10.0;
