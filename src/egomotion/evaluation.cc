@@ -138,7 +138,7 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
         if (!ok && e && prev->grid) {
           const Pose2 ref_lrf = robot_T_lrf.inverse() * ref_motion * robot_T_lrf;
           ref_score = prev->grid->Score(cur.sparse, ref_lrf);
-          s.misses_aligning_better += e->score > ref_score;
+          s.misses_reference_aligns_better += ref_score > e->score;
         }
         terr.push_back(err_m);
         rerr.push_back(err_deg * M_PI / 180.0);
@@ -184,23 +184,22 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
 std::string FormatSummary(const EvaluationSummary& s) {
   auto pct = [](long n, long of) { return of > 0 ? 100.0 * n / of : 0.0; };
   char buf[1536];
-  std::snprintf(buf, sizeof(buf),
-                "scan pairs: %ld (%ld with reference)\n"
-                "success (within 10 cm and 2 deg): %.1f%% (misses aligning the scans better than "
-                "the reference: %ld)\n"
-                "median error: %.3f m, %.2f deg\n"
-                "time per pair: median %.2f ms, 95th percentile %.2f ms\n"
-                "degenerate: %ld, features and ICP disagreed: %ld\n"
-                "reference path %.1f m, accumulated estimate ends %.2f m off (%.1f%%)\n"
-                "baselines on the same pairs: PCL ICP from identity (0.5 m) %.1f%%, "
-                "from odometry (0.2 m) %.1f%%, odometry alone %.1f%%\n",
-                s.pairs, s.with_reference, 100.0 * s.success_share(), s.misses_aligning_better,
-                s.median_translation_error_m, s.median_rotation_error_rad * 180.0 / M_PI,
-                s.median_ms, s.p95_ms, s.degenerate, s.disagreements, s.travelled_m,
-                s.final_error_m, s.travelled_m > 0 ? 100.0 * s.final_error_m / s.travelled_m : 0.0,
-                pct(s.icp_identity_success, s.with_reference),
-                pct(s.icp_odometry_success, s.with_odometry),
-                pct(s.odometry_success, s.with_odometry));
+  std::snprintf(
+      buf, sizeof(buf),
+      "scan pairs: %ld (%ld with reference)\n"
+      "success (within 10 cm and 2 deg): %.1f%% (misses the reference aligns better: %ld)\n"
+      "median error: %.3f m, %.2f deg\n"
+      "time per pair: median %.2f ms, 95th percentile %.2f ms\n"
+      "degenerate: %ld, features and ICP disagreed: %ld\n"
+      "reference path %.1f m, accumulated estimate ends %.2f m off (%.1f%%)\n"
+      "baselines on the same pairs: PCL ICP from identity (0.5 m) %.1f%%, "
+      "from odometry (0.2 m) %.1f%%, odometry alone %.1f%%\n",
+      s.pairs, s.with_reference, 100.0 * s.success_share(), s.misses_reference_aligns_better,
+      s.median_translation_error_m, s.median_rotation_error_rad * 180.0 / M_PI, s.median_ms,
+      s.p95_ms, s.degenerate, s.disagreements, s.travelled_m, s.final_error_m,
+      s.travelled_m > 0 ? 100.0 * s.final_error_m / s.travelled_m : 0.0,
+      pct(s.icp_identity_success, s.with_reference), pct(s.icp_odometry_success, s.with_odometry),
+      pct(s.odometry_success, s.with_odometry));
   return buf;
 }
 

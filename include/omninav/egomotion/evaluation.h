@@ -13,9 +13,10 @@ struct EvaluationSummary {
   long pairs = 0;
   long with_reference = 0;
   long success = 0;  // within 10 cm and 2 degrees of the reference motion
-  // Misses whose estimate aligns the two scans better (mean likelihood) than the reference
-  // motion does: there the reference, not the estimate, is the likelier to be off.
-  long misses_aligning_better = 0;
+  // Misses where the reference motion aligns the two scans better (mean likelihood) than the
+  // estimate: the estimate is in a wrong basin. The other misses sit at an alignment optimum
+  // the reference does not reach - the scans alone cannot tell which of the two is off.
+  long misses_reference_aligns_better = 0;
   double median_translation_error_m = 0.0;
   double median_rotation_error_rad = 0.0;
   double median_ms = 0.0;
