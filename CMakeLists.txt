@@ -30,6 +30,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(ZLIB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(octomap REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 # Debian 12's VTK config fails on a missing MPI target; omninav uses no PCL visualization.
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK TRUE)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io registration kdtree search)

@@ -1,4 +1,14 @@
+# The pipelines behind the subcommands (build; navigate later): not installed, the CLI is
+# their user.
+add_library(omninav_pipeline STATIC ${PROJECT_SOURCE_DIR}/src/pipeline/build.cc)
+add_library(omninav::pipeline ALIAS omninav_pipeline)
+target_include_directories(omninav_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(omninav_pipeline PUBLIC omninav::mapping omninav::egomotion omninav::io
+  PRIVATE omninav::viz nlohmann_json::nlohmann_json)
+omninav_set_warnings(omninav_pipeline)
+
 add_executable(omninav omninav_main.cc)
-target_link_libraries(omninav PRIVATE omninav::core omninav::io omninav::sim omninav::viz omninav::egomotion CLI11::CLI11)
+target_link_libraries(omninav PRIVATE omninav::core omninav::io omninav::sim omninav::viz
+  omninav::egomotion omninav::pipeline CLI11::CLI11)
 omninav_set_warnings(omninav)
 install(TARGETS omninav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -19,6 +19,7 @@
 #include "omninav/io/log_summary.h"
 #include "omninav/io/record_source.h"
 #include "omninav/io/sensor_config_io.h"
+#include "omninav/pipeline/build.h"
 #include "omninav/sim/simulate.h"
 #include "omninav/sim/world_io.h"
 #include "omninav/viz/map_picture.h"
@@ -130,6 +131,54 @@ int RunEgomotion(const std::string& log, const std::string& out, const std::stri
   return kExitOk;
 }
 
+struct BuildArgs {
+  std::string log, out, config, pose = "egomotion", visibility;
+  double from = -1e300, to = 1e300;
+  bool window = false, force = false, skip_bad = false, quiet = false;
+};
+
+int RunBuild(const BuildArgs& a) {
+  omninav::pipeline::BuildOptions o;
+  o.config_path = a.config;
+  o.pose = a.pose == "truth"      ? omninav::mapping::PoseSource::kTruth
+           : a.pose == "odometry" ? omninav::mapping::PoseSource::kOdometry
+                                  : omninav::mapping::PoseSource::kEgomotion;
+  if (!a.visibility.empty()) {
+    o.visibility = omninav::io::ParseVisibilityMode(a.visibility, "--visibility");
+  }
+  o.from_s = a.from;
+  o.to_s = a.to;
+  o.window = a.window;
+  o.force = a.force;
+  o.skip_bad = a.skip_bad;
+  o.stop = [] { return g_stop.load(); };
+  const bool tty = isatty(STDERR_FILENO);
+  if (!a.quiet) {
+    o.progress = [tty](const omninav::pipeline::BuildProgress& p) {
+      if (tty) {
+        // A bar: frames done, frames per second, time left.
+        const int width = 30;
+        const int filled = static_cast<int>(p.fraction * width);
+        std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  %ld frames  %.0f/s  %.0f s left ", filled,
+                     "##############################", width - filled, "", 100.0 * p.fraction,
+                     p.frames, p.frames_per_s, p.eta_s);
+      } else {
+        std::fprintf(stderr, "build: %.0f%%, %ld frames, %.0f frames/s, %.0f s left\n",
+                     100.0 * p.fraction, p.frames, p.frames_per_s, p.eta_s);
+      }
+    };
+  }
+  const auto summary = omninav::pipeline::BuildMaps(a.log, a.out, o);
+  if (!a.quiet && tty) std::fprintf(stderr, "\n");
+  std::fputs(omninav::pipeline::FormatBuildSummary(summary).c_str(), stdout);
+  if (summary.partial) {
+    std::fprintf(stderr, "omninav: interrupted; the maps built so far are in %s (partial)\n",
+                 a.out.c_str());
+    return kExitInterrupted;
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -171,6 +220,23 @@ int main(int argc, char** argv) {
   ego->add_flag("--skip-bad", ego_skip_bad, "Skip bad records (counted) instead of stopping");
   ego->add_flag("-q,--quiet", ego_quiet, "No progress on stderr");
 
+  BuildArgs build_args;
+  CLI::App* build =
+      app.add_subcommand("build", "Maps from a log: OctoMap, PCD, map_server, pictures");
+  build->add_option("log", build_args.log, "Log v1 directory or Carmen log")->required();
+  build->add_option("-o,--output", build_args.out, "Directory to create")->required();
+  build->add_option("--config", build_args.config, "Configuration YAML (mapping section)");
+  build->add_option("--pose", build_args.pose, "egomotion (default), odometry or truth")
+      ->check(CLI::IsMember({"egomotion", "odometry", "truth"}));
+  build->add_option("--visibility", build_args.visibility, "off, ray or cell (default: config)")
+      ->check(CLI::IsMember({"off", "ray", "cell"}));
+  build->add_option("--from", build_args.from, "Map records from this time (s)");
+  build->add_option("--to", build_args.to, "Map records up to this time (s)");
+  build->add_flag("--window", build_args.window, "Export the final 200x200 robot window only");
+  build->add_flag("--force", build_args.force, "Replace the output directory if it exists");
+  build->add_flag("--skip-bad", build_args.skip_bad, "Skip bad records (counted in the report)");
+  build->add_flag("-q,--quiet", build_args.quiet, "No progress on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -186,6 +252,7 @@ int main(int argc, char** argv) {
                          no_noise, force, quiet);
     }
     if (*info) return RunInfo(log, skip_bad);
+    if (*build) return RunBuild(build_args);
     if (*ego)
       return RunEgomotion(ego_log, ego_out, method, odom, !no_baselines, ego_force, ego_skip_bad,
                           ego_quiet);

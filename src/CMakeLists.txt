@@ -5,7 +5,7 @@ omninav_add_library(core
 omninav_add_library(io
   SOURCES io/yaml_reader.cc io/line_reader.cc io/tokenize.cc io/config_io.cc io/sensor_config_io.cc io/disparity_png.cc
           io/log_reader.cc io/log_writer.cc io/carmen_reader.cc io/record_source.cc
-          io/atomic_output.cc io/map_server.cc io/log_summary.cc
+          io/atomic_output.cc io/map_server.cc io/log_summary.cc io/tum.cc
   PUBLIC_DEPS omninav::core
   PRIVATE_DEPS yaml-cpp opencv_core opencv_imgcodecs ZLIB::ZLIB)
 
@@ -20,17 +20,17 @@ omninav_add_library(sim
   PUBLIC_DEPS omninav::core omninav::io omninav::stereo
   PRIVATE_DEPS yaml-cpp)
 
-omninav_add_library(mapping
-  SOURCES mapping/occupancy.cc mapping/stereo_columns.cc mapping/map_builder.cc
-          mapping/log_mapper.cc mapping/map_evaluation.cc mapping/map_export.cc
-  PUBLIC_DEPS omninav::core omninav::io omninav::stereo octomap octomath
-  PRIVATE_DEPS pcl_io opencv_core opencv_imgcodecs)
-
 omninav_add_library(egomotion
   SOURCES egomotion/point_alignment.cc egomotion/scan_features.cc egomotion/icp.cc
           egomotion/line_features.cc egomotion/correlative.cc egomotion/estimator.cc
-          egomotion/evaluation.cc
+          egomotion/evaluation.cc egomotion/tracker.cc
   PUBLIC_DEPS omninav::core omninav::io
   PRIVATE_DEPS pcl_common pcl_registration pcl_kdtree pcl_search)
 # GCC 12 reports a false -Warray-bounds inside Eigen's SSE code as PCL's ICP instantiates it.
 set_source_files_properties(egomotion/icp.cc PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
+
+omninav_add_library(mapping
+  SOURCES mapping/occupancy.cc mapping/stereo_columns.cc mapping/map_builder.cc
+          mapping/log_mapper.cc mapping/map_evaluation.cc mapping/map_export.cc
+  PUBLIC_DEPS omninav::core omninav::io omninav::stereo omninav::egomotion octomap octomath
+  PRIVATE_DEPS pcl_io opencv_core opencv_imgcodecs)

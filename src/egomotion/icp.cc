@@ -1,5 +1,6 @@
 #include "omninav/egomotion/icp.h"
 
+#include <pcl/console/print.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/icp.h>
@@ -31,6 +32,12 @@ IcpResult IcpAlign(const Points2& prev, const Points2& cur, const Pose2& initial
   IcpResult result;
   result.prev_T_cur = initial;
   if (prev.size() < 3 || cur.size() < 3) return result;
+  // Too few correspondences is an answer here (the result keeps the start), not a warning.
+  static const bool quiet = [] {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    return true;
+  }();
+  (void)quiet;
   pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
   icp.setTransformationEstimation(
       pcl::make_shared<

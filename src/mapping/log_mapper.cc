@@ -1,6 +1,10 @@
 #include "omninav/mapping/log_mapper.h"
 
+#include <chrono>
 #include <deque>
+#include <optional>
+
+#include "omninav/egomotion/tracker.h"
 
 namespace omninav::mapping {
 
@@ -10,6 +14,8 @@ const char* PoseSourceName(PoseSource source) {
       return "truth";
     case PoseSource::kOdometry:
       return "odometry";
+    case PoseSource::kEgomotion:
+      return "egomotion";
   }
   return "?";
 }
@@ -17,15 +23,26 @@ const char* PoseSourceName(PoseSource source) {
 MapLogResult MapLog(io::RecordSource& source, MapBuilder* builder, const MapLogOptions& options) {
   MapLogResult result;
   std::deque<Record> pending;  // observations waiting for a pose after their time
-  Trajectory& poses = options.pose_source == PoseSource::kTruth ? result.truth : result.odometry;
+  Trajectory egomotion_poses;
+  Trajectory& poses = options.pose_source == PoseSource::kTruth      ? result.truth
+                      : options.pose_source == PoseSource::kOdometry ? result.odometry
+                                                                     : egomotion_poses;
+  std::optional<egomotion::EgoMotionTracker> tracker;
+  using Clock = std::chrono::steady_clock;
+  auto ms_since = [](Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  };
 
   auto insert = [&](const Record& r, const Pose2& pose) {
+    const auto t0 = Clock::now();
     if (const auto* scan = std::get_if<LaserRecord>(&r)) {
       builder->InsertScan(*scan, pose);
       ++result.lrf_scans;
+      result.lrf_ms.push_back(ms_since(t0));
     } else if (const auto* st = std::get_if<StereoRecord>(&r)) {
       builder->InsertStereo(st->disparity, pose);
       ++result.stereo_frames;
+      result.stereo_ms.push_back(ms_since(t0));
     }
     if (options.progress) options.progress(RecordTime(r));
   };
@@ -47,13 +64,44 @@ MapLogResult MapLog(io::RecordSource& source, MapBuilder* builder, const MapLogO
     }
   };
 
-  while (auto record = source.Next()) {
+  while (true) {
+    if (options.stop && options.stop()) {
+      result.stopped = true;
+      break;
+    }
+    auto record = source.Next();
+    if (!record) break;
     const double t = RecordTime(*record);
     if (const auto* odom = std::get_if<OdomRecord>(&*record)) {
       result.odometry.Add(t, odom->odom_T_robot);
     } else if (const auto* truth = std::get_if<TruthRecord>(&*record)) {
       result.truth.Add(t, truth->world_T_robot);
     } else if (t >= options.from_s && t <= options.to_s) {
+      if (const auto* scan = std::get_if<LaserRecord>(&*record);
+          scan != nullptr && options.pose_source == PoseSource::kEgomotion) {
+        if (!tracker) {
+          tracker.emplace(builder->sensors().lrf, options.egomotion,
+                          result.truth.empty() ? Pose2() : result.truth.poses().back().pose);
+        }
+        std::optional<Pose2> odom;
+        if (!result.odometry.empty()) odom = result.odometry.poses().back().pose;
+        const auto t0 = Clock::now();
+        const auto e = tracker->AddScan(*scan, odom);
+        if (tracker->scans() > 1) {
+          result.egomotion_ms.push_back(ms_since(t0));
+          ++result.egomotion_pairs;
+          result.egomotion_failed += !e;
+          if (e) {
+            result.egomotion_degenerate += e->degenerate;
+            result.egomotion_disagreements +=
+                e->disagreement_m > options.egomotion.disagreement_m ||
+                e->disagreement_rad > options.egomotion.disagreement_rad;
+          }
+        }
+        if (egomotion_poses.empty() || t > egomotion_poses.poses().back().time_s) {
+          egomotion_poses.Add(t, tracker->world_T_robot());
+        }
+      }
       pending.push_back(std::move(*record));
     }
     flush(false);

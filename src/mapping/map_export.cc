@@ -1,5 +1,8 @@
 #include "omninav/mapping/map_export.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <octomap/OcTree.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_cloud.h>
@@ -70,7 +73,20 @@ io::GrayMap LrfImage(const MapBuilder& map, const CellBox& block) {
 
 void WriteOctree(const MapBuilder& map, const std::string& path) {
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  if (!const_cast<octomap::OcTree&>(map.octree()).writeBinaryConst(tmp)) {
+  // Debian's OctoMap is built with its debug messages on: writing prints " done." on
+  // stderr, in the middle of the tool's progress. Silence stderr for the call.
+  std::fflush(stderr);
+  const int saved = ::dup(STDERR_FILENO);
+  const int null = ::open("/dev/null", O_WRONLY);
+  if (null >= 0) ::dup2(null, STDERR_FILENO);
+  const bool ok = const_cast<octomap::OcTree&>(map.octree()).writeBinaryConst(tmp);
+  std::fflush(stderr);
+  if (saved >= 0) {
+    ::dup2(saved, STDERR_FILENO);
+    ::close(saved);
+  }
+  if (null >= 0) ::close(null);
+  if (!ok) {
     std::remove(tmp.c_str());
     throw IoError(path, "cannot write the OcTree");
   }
@@ -112,8 +128,9 @@ void WriteObstacleCloud(const MapBuilder& map, const std::string& path) {
 void WriteLayers(const MapBuilder& map, const CellBox& block, const std::string& dir) {
   const fs::path d(dir);
   io::WriteMapServer((d / "freespace").string(), FreeSpaceImage(map, block));
-  io::WriteMapServer((d / "stereo").string(), StereoImage(map, block));
   io::WriteMapServer((d / "lrf").string(), LrfImage(map, block));
+  if (!map.stereo_present()) return;  // an LRF-only log: no stereo layer, no heights
+  io::WriteMapServer((d / "stereo").string(), StereoImage(map, block));
 
   // Height mean, 16-bit millimetres (0 = nothing observed), row 0 = top like the PGMs.
   const double res = map.options().grid.resolution_m;

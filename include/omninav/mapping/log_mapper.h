@@ -2,38 +2,51 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "omninav/core/trajectory.h"
+#include "omninav/egomotion/estimator.h"
 #include "omninav/io/record_source.h"
 #include "omninav/mapping/map_builder.h"
 
 namespace omninav::mapping {
 
-// Where the sensor poses come from. (Ego-motion joins in the ego-motion issue.)
-enum class PoseSource { kTruth, kOdometry };
+// Where the sensor poses come from: the log's TRUTH records (a Carmen log's corrected
+// poses), its odometry, or ego-motion from the LRF (the paper's choice).
+enum class PoseSource { kTruth, kOdometry, kEgomotion };
 
 const char* PoseSourceName(PoseSource source);
 
 struct MapLogOptions {
   PoseSource pose_source = PoseSource::kTruth;
-  double from_s = -1e300;  // records outside [from_s, to_s] are not mapped
+  egomotion::EstimatorOptions egomotion;  // for PoseSource::kEgomotion
+  double from_s = -1e300;                 // records outside [from_s, to_s] are not mapped
   double to_s = 1e300;
   // Called after each mapped observation with its time; may throw Interrupted.
   std::function<void(double)> progress;
+  // Checked before each record: true stops the run cleanly (what was read is mapped and the
+  // result says `stopped`), e.g. on Ctrl-C.
+  std::function<bool()> stop;
 };
 
 struct MapLogResult {
   long stereo_frames = 0;
   long lrf_scans = 0;
   long without_pose = 0;  // observations outside the pose source's time span
+  bool stopped = false;   // options.stop asked to end before the log did
   Trajectory poses;       // the pose source's trajectory (robot in world)
   Trajectory truth;       // TRUTH records, when the log has them
   Trajectory odometry;    // ODOM records
+  // Time per observation, milliseconds: stereo and LRF map updates, and ego-motion per scan.
+  std::vector<double> stereo_ms, lrf_ms, egomotion_ms;
+  long egomotion_pairs = 0, egomotion_degenerate = 0, egomotion_disagreements = 0,
+       egomotion_failed = 0;
 };
 
 // Streams a log into `builder`: each LASER and STEREO record is inserted at the robot pose
 // interpolated from the pose source at its time (the record waits until a pose at or after
-// its time has been read). Throws what the source throws.
+// its time has been read). Ego-motion starts at the first TRUTH pose read before the first
+// scan (else the origin) and gives a pose at every scan. Throws what the source throws.
 MapLogResult MapLog(io::RecordSource& source, MapBuilder* builder, const MapLogOptions& options);
 
 }  // namespace omninav::mapping

@@ -25,7 +25,8 @@ void WriteOctree(const MapBuilder& map, const std::string& path);
 // frame) as a binary compressed PCD, atomically. Throws IoError.
 void WriteObstacleCloud(const MapBuilder& map, const std::string& path);
 // Writes <dir>/freespace, stereo and lrf .pgm/.yaml (map_server) and height_mean.png + .yaml
-// (16-bit, millimetres; 0 = no height observed) for `block`. Throws IoError.
+// (16-bit, millimetres; 0 = no height observed) for `block`; without stereo (an LRF-only
+// log) only freespace and lrf. Throws IoError.
 void WriteLayers(const MapBuilder& map, const CellBox& block, const std::string& dir);
 
 }  // namespace omninav::mapping

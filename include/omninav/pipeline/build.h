@@ -1,0 +1,54 @@
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "omninav/core/options.h"
+#include "omninav/mapping/log_mapper.h"
+
+namespace omninav::pipeline {
+
+struct BuildProgress {
+  double fraction = 0.0;  // of the log's time span mapped so far
+  long frames = 0;        // observations mapped (LRF scans and stereo frames)
+  double frames_per_s = 0.0;
+  double eta_s = 0.0;
+};
+
+struct BuildOptions {
+  std::string config_path;  // configuration YAML; empty: the defaults
+  mapping::PoseSource pose = mapping::PoseSource::kEgomotion;
+  std::optional<VisibilityMode> visibility;  // overrides the configuration's
+  double from_s = -1e300;
+  double to_s = 1e300;
+  bool window = false;  // export the final robot-centred window only
+  bool force = false;   // replace OUT
+  bool skip_bad = false;
+  std::function<void(const BuildProgress&)> progress;  // about twice a second
+  std::function<bool()> stop;                          // true: stop, write what was built
+};
+
+// What the command prints at the end; the whole report is OUT/report.json.
+struct BuildSummary {
+  std::string out_dir;
+  bool partial = false;  // stopped before the end of the log
+  bool lrf_only = false;
+  long lrf_scans = 0, stereo_frames = 0, skipped_records = 0;
+  double log_duration_s = 0.0, wall_s = 0.0;
+  double median_frame_ms = 0.0, p95_frame_ms = 0.0;       // map update + ego-motion per observation
+  std::optional<double> false_free_share, free_coverage;  // when the log has a truth map
+  std::optional<double> egomotion_success, end_error_m, travelled_m;  // when it has truth
+};
+
+// `omninav build`: maps a log v1 or a Carmen log with the chosen pose source into OUT
+// (written in a staging directory and renamed into place: OUT appears whole or not at all):
+// map.bt, obstacles.pcd, freespace/stereo/lrf .pgm/.yaml, height_mean.png/.yaml, panel.png,
+// trajectory.png, trajectory.tum, odometry.tum, reference.tum (with truth) and report.json
+// (docs/formats.md). Throws InputError / IoError with the file and line; a stop request
+// still writes everything, marked partial.
+BuildSummary BuildMaps(const std::string& log, const std::string& out, const BuildOptions& options);
+
+std::string FormatBuildSummary(const BuildSummary& summary);
+
+}  // namespace omninav::pipeline

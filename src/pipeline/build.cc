@@ -1,0 +1,310 @@
+#include "omninav/pipeline/build.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "omninav/core/errors.h"
+#include "omninav/io/atomic_output.h"
+#include "omninav/io/config_io.h"
+#include "omninav/io/log_summary.h"
+#include "omninav/io/map_server.h"
+#include "omninav/io/record_source.h"
+#include "omninav/io/sensor_config_io.h"
+#include "omninav/io/tum.h"
+#include "omninav/mapping/map_evaluation.h"
+#include "omninav/mapping/map_export.h"
+#include "omninav/viz/map_panel.h"
+#include "omninav/viz/map_picture.h"
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace omninav::pipeline {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
+}
+
+json Timing(const std::vector<double>& ms) {
+  return {
+      {"count", ms.size()}, {"median_ms", Percentile(ms, 0.5)}, {"p95_ms", Percentile(ms, 0.95)}};
+}
+
+long StreamCount(const io::LogSummary& s, const std::string& type) {
+  for (const auto& stream : s.streams) {
+    if (stream.type == type) return stream.count;
+  }
+  return 0;
+}
+
+// Odometry moved so that it starts where `start` does, for the plot.
+Trajectory Aligned(const Trajectory& odometry, const Pose2& start) {
+  Trajectory out;
+  if (odometry.empty()) return out;
+  const Pose2 first = odometry.poses().front().pose;
+  for (const StampedPose& sp : odometry.poses()) {
+    out.Add(sp.time_s, start * Between(first, sp.pose));
+  }
+  return out;
+}
+
+}  // namespace
+
+BuildSummary BuildMaps(const std::string& log, const std::string& out,
+                       const BuildOptions& options) {
+  const auto wall0 = Clock::now();
+  Config config;
+  if (!options.config_path.empty()) config = io::LoadConfig(options.config_path);
+  if (options.visibility) config.mapping.visibility = *options.visibility;
+
+  io::ReadOptions read;
+  read.skip_bad = options.skip_bad;
+  // A first pass without images: the time span for the progress, and what the log holds.
+  read.load_images = false;
+  io::LogSummary contents;
+  {
+    auto first = io::OpenLog(log, read);
+    contents = io::SummarizeLog(*first);
+  }
+  if (StreamCount(contents, "LASER") == 0) {
+    throw InputError(log, "has no LASER records: the LRF is needed (ego-motion, LRF layer)");
+  }
+  const bool has_truth = contents.has_truth;
+  if (options.pose == mapping::PoseSource::kTruth && !has_truth) {
+    throw InputError(log, "has no TRUTH records (or corrected poses) for --pose truth");
+  }
+  if (options.pose == mapping::PoseSource::kOdometry && StreamCount(contents, "ODOM") == 0) {
+    throw InputError(log, "has no ODOM records for --pose odometry");
+  }
+
+  io::StagedDirectory dir(out, options.force);
+  const fs::path d(dir.path());
+  read.load_images = true;
+  auto source = io::OpenLog(log, read);
+  mapping::MapBuilder map(config.mapping, source->sensors());
+
+  double t_first = 1e300, t_last = -1e300;
+  for (const auto& s : contents.streams) {
+    if (s.count == 0) continue;
+    t_first = std::min(t_first, s.first_time_s);
+    t_last = std::max(t_last, s.last_time_s);
+  }
+  t_first = std::max(t_first, options.from_s);
+  t_last = std::min(t_last, options.to_s);
+  const double span = std::max(1e-9, t_last - t_first);
+  long frames = 0;
+  auto last_report = Clock::now();
+  mapping::MapLogOptions run;
+  run.pose_source = options.pose;
+  run.from_s = options.from_s;
+  run.to_s = options.to_s;
+  run.stop = options.stop;
+  run.progress = [&](double t) {
+    ++frames;
+    if (!options.progress) return;
+    const auto now = Clock::now();
+    if (now - last_report < std::chrono::milliseconds(500)) return;
+    last_report = now;
+    BuildProgress p;
+    p.fraction = std::clamp((t - t_first) / span, 0.0, 1.0);
+    p.frames = frames;
+    const double elapsed = std::chrono::duration<double>(now - wall0).count();
+    p.frames_per_s = elapsed > 0 ? frames / elapsed : 0.0;
+    p.eta_s = p.fraction > 0 ? elapsed * (1.0 - p.fraction) / p.fraction : 0.0;
+    options.progress(p);
+  };
+  const mapping::MapLogResult result = mapping::MapLog(*source, &map, run);
+  if (result.lrf_scans == 0 && result.stereo_frames == 0) {
+    throw InputError(log, "nothing to map between --from and --to (or no poses for it)");
+  }
+  map.Finish();
+
+  // Maps.
+  const Trajectory& poses = result.poses;
+  const Pose2 final_pose = poses.empty() ? Pose2() : poses.poses().back().pose;
+  const mapping::CellBox block =
+      options.window ? map.Window(final_pose) : mapping::ExportBounds(map);
+  mapping::WriteLayers(map, block, d.string());
+  mapping::WriteOctree(map, (d / "map.bt").string());
+  mapping::WriteObstacleCloud(map, (d / "obstacles.pcd").string());
+  viz::WritePanel((d / "panel.png").string(), map, block, final_pose, &poses);
+
+  // Trajectories.
+  io::WriteTum((d / "trajectory.tum").string(), poses);
+  io::WriteTum((d / "odometry.tum").string(), result.odometry);
+  if (!result.truth.empty()) io::WriteTum((d / "reference.tum").string(), result.truth);
+  const Pose2 start = poses.empty() ? Pose2() : poses.poses().front().pose;
+  const Trajectory odometry_plot = Aligned(result.odometry, start);
+  std::vector<viz::DrawnTrajectory> drawn;
+  if (!result.truth.empty()) drawn.push_back({&result.truth, {0, 150, 0}, "truth / reference"});
+  if (!odometry_plot.empty()) drawn.push_back({&odometry_plot, {220, 40, 40}, "odometry"});
+  drawn.push_back({&poses,
+                   {30, 60, 220},
+                   std::string("map poses (") + mapping::PoseSourceName(options.pose) + ")"});
+  viz::WriteTrajectoryPlot((d / "trajectory.png").string(), drawn);
+
+  BuildSummary s;
+  s.out_dir = out;
+  s.partial = result.stopped;
+  s.lrf_only = !map.stereo_present();
+  s.lrf_scans = result.lrf_scans;
+  s.stereo_frames = result.stereo_frames;
+  s.skipped_records = source->skipped_count();
+  s.log_duration_s =
+      poses.empty() ? 0.0 : poses.poses().back().time_s - poses.poses().front().time_s;
+
+  // Per observation: its map update, plus ego-motion for the scans.
+  std::vector<double> frame_ms = result.stereo_ms;
+  for (size_t i = 0; i < result.lrf_ms.size(); ++i) {
+    frame_ms.push_back(result.lrf_ms[i] + (i > 0 && i - 1 < result.egomotion_ms.size()
+                                               ? result.egomotion_ms[i - 1]
+                                               : 0.0));
+  }
+  s.median_frame_ms = Percentile(frame_ms, 0.5);
+  s.p95_frame_ms = Percentile(frame_ms, 0.95);
+
+  json report;
+  report["omninav"] = "0.1.0";
+  report["partial"] = s.partial;
+  report["inputs"] = {{"log", log},
+                      {"format", source->format()},
+                      {"config_file", options.config_path},
+                      {"pose_source", mapping::PoseSourceName(options.pose)},
+                      {"from_s", options.from_s > -1e299 ? json(options.from_s) : json()},
+                      {"to_s", options.to_s < 1e299 ? json(options.to_s) : json()},
+                      {"window", options.window},
+                      {"skip_bad", options.skip_bad}};
+  report["config_effective_yaml"] = io::ConfigToYaml(config);
+  report["sensors_yaml"] = io::SensorConfigToYaml(source->sensors());
+  report["lrf_only"] = s.lrf_only;
+  if (s.lrf_only) {
+    report["notes"] = json::array(
+        {"no stereo in this log: the stereo layer and heights are absent, the free-space map "
+         "is the LRF layer's"});
+  }
+  json skipped = json::array();
+  for (const auto& r : source->skipped())
+    skipped.push_back({{"line", r.line}, {"reason", r.reason}});
+  report["counts"] = {{"lrf_scans", result.lrf_scans},
+                      {"stereo_frames", result.stereo_frames},
+                      {"without_pose", result.without_pose},
+                      {"skipped_records", source->skipped_count()},
+                      {"skipped_examples", skipped},
+                      {"obstacle_voxels_inserted", map.counters().obstacle_voxels_inserted},
+                      {"stereo_cells_skipped_by_visibility", map.counters().stereo_cells_skipped},
+                      {"map_cells_exported", block.width() * block.height()}};
+  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+  s.wall_s = wall;
+  report["timings"] = {{"stereo_update", Timing(result.stereo_ms)},
+                       {"lrf_update", Timing(result.lrf_ms)},
+                       {"egomotion", Timing(result.egomotion_ms)},
+                       {"per_observation", Timing(frame_ms)},
+                       {"wall_s", wall},
+                       {"log_duration_s", s.log_duration_s},
+                       {"faster_than_real_time", wall > 0 ? s.log_duration_s / wall : 0.0}};
+  if (options.pose == mapping::PoseSource::kEgomotion) {
+    report["egomotion"] = {{"pairs", result.egomotion_pairs},
+                           {"failed", result.egomotion_failed},
+                           {"degenerate", result.egomotion_degenerate},
+                           {"features_icp_disagreed", result.egomotion_disagreements}};
+  }
+  // Against truth (or a Carmen log's corrected poses): the pose source's errors, scan to scan
+  // (success = within 10 cm and 2 degrees) and accumulated.
+  if (!result.truth.empty() && options.pose != mapping::PoseSource::kTruth && poses.size() > 1) {
+    long pairs = 0, success = 0;
+    std::vector<double> terr, rerr;
+    const auto& p = poses.poses();
+    for (size_t i = 1; i < p.size(); ++i) {
+      const auto a = result.truth.At(p[i - 1].time_s), b = result.truth.At(p[i].time_s);
+      if (!a || !b) continue;
+      const Pose2 err = Between(Between(*a, *b), Between(p[i - 1].pose, p[i].pose));
+      ++pairs;
+      terr.push_back(err.translation().norm());
+      rerr.push_back(std::fabs(err.theta) * 180.0 / M_PI);
+      success += terr.back() <= 0.10 && rerr.back() <= 2.0;
+    }
+    double travelled = 0.0;
+    std::optional<double> end_error;
+    if (const auto end = result.truth.At(p.back().time_s)) {
+      end_error = (end->translation() - p.back().pose.translation()).norm();
+    }
+    for (size_t i = 1; i < p.size(); ++i) {
+      const auto a = result.truth.At(p[i - 1].time_s), b = result.truth.At(p[i].time_s);
+      if (a && b) travelled += (b->translation() - a->translation()).norm();
+    }
+    if (pairs > 0) s.egomotion_success = static_cast<double>(success) / pairs;
+    s.end_error_m = end_error;
+    s.travelled_m = travelled;
+    report["pose_errors"] = {{"pairs", pairs},
+                             {"success_share", pairs ? static_cast<double>(success) / pairs : 0.0},
+                             {"median_translation_error_m", Percentile(terr, 0.5)},
+                             {"median_rotation_error_deg", Percentile(rerr, 0.5)},
+                             {"travelled_m", travelled},
+                             {"end_error_m", end_error ? json(*end_error) : json()}};
+  }
+  // Map accuracy against the simulator's truth map, when the log has one.
+  const fs::path truth_map = fs::path(log) / "truth" / "occupancy.yaml";
+  if (fs::is_directory(log) && fs::exists(truth_map) && !result.truth.empty()) {
+    const io::GrayMap truth = io::ReadMapServer(truth_map.string());
+    const mapping::MapAccuracy acc = mapping::EvaluateMap(map, truth, result.truth);
+    s.false_free_share = acc.false_free_share();
+    s.free_coverage = acc.free_coverage();
+    report["map_accuracy"] = {{"truth_occupied_observed", acc.truth_occupied_observed},
+                              {"false_free", acc.false_free},
+                              {"false_free_share", acc.false_free_share()},
+                              {"truth_free_near_path", acc.truth_free_near_path},
+                              {"free_near_path", acc.free_near_path},
+                              {"free_coverage", acc.free_coverage()}};
+  }
+  io::WriteFileAtomic((d / "report.json").string(), report.dump(2) + "\n");
+  dir.Commit();
+  return s;
+}
+
+std::string FormatBuildSummary(const BuildSummary& s) {
+  std::string out;
+  char line[256];
+  auto add = [&](const char* name, const std::string& value) {
+    std::snprintf(line, sizeof(line), "  %-26s %s\n", name, value.c_str());
+    out += line;
+  };
+  auto num = [](const char* fmt, double v) {
+    char b[64];
+    std::snprintf(b, sizeof(b), fmt, v);
+    return std::string(b);
+  };
+  out += s.partial ? "partial maps (stopped before the end of the log) in " + s.out_dir + "\n"
+                   : "maps in " + s.out_dir + "\n";
+  add("LRF scans / stereo frames", std::to_string(s.lrf_scans) + " / " +
+                                       std::to_string(s.stereo_frames) +
+                                       (s.lrf_only ? " (LRF only)" : ""));
+  if (s.skipped_records > 0) add("records skipped", std::to_string(s.skipped_records));
+  add("per observation",
+      num("median %.2f ms", s.median_frame_ms) + num(", 95th percentile %.2f ms", s.p95_frame_ms));
+  add("throughput", num("%.1f s of log in ", s.log_duration_s) + num("%.1f s wall", s.wall_s) +
+                        num(" (%.0fx real time)", s.wall_s > 0 ? s.log_duration_s / s.wall_s : 0));
+  if (s.false_free_share) {
+    add("false-free / coverage",
+        num("%.3f%%", 100.0 * *s.false_free_share) + num(" / %.2f%%", 100.0 * *s.free_coverage));
+  }
+  if (s.egomotion_success) {
+    add("pose pairs within 10cm/2deg", num("%.1f%%", 100.0 * *s.egomotion_success));
+  }
+  if (s.end_error_m && s.travelled_m && *s.travelled_m > 0) {
+    add("end error", num("%.2f m", *s.end_error_m) + num(" over %.1f m", *s.travelled_m) +
+                         num(" (%.1f%%)", 100.0 * *s.end_error_m / *s.travelled_m));
+  }
+  return out;
+}
+
+}  // namespace omninav::pipeline
