@@ -35,6 +35,9 @@ omninav_add_test(sim/sensor_simulators_test)
 omninav_add_test(sim/simulate_test)
 omninav_add_test(stereo/omni_stereo_model_test LIBS omninav::stereo omninav::sim)
 omninav_add_test(apps/cli_test LIBS opencv_core opencv_imgcodecs)
+omninav_add_test(apps/build_test LIBS octomap octomath pcl_io pcl_common opencv_core opencv_imgcodecs
+  nlohmann_json::nlohmann_json)
+add_dependencies(build_test omninav)
 add_dependencies(cli_test omninav)
 
 # Another CMake project can find_package(omninav) from an installed tree.

@@ -1,0 +1,235 @@
+// `omninav build` end to end: every output opens with its own library, the pose sources
+// compare as they should, bad input leaves nothing behind, Ctrl-C keeps a partial map.
+
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+
+#include "helpers/test_helpers.h"
+#include "omninav/io/map_server.h"
+
+namespace omninav {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using omninav::testing::ReadText;
+using omninav::testing::RunCommand;
+using omninav::testing::SourcePath;
+using omninav::testing::TempDir;
+using omninav::testing::WriteText;
+
+std::string Bin() { return OMNINAV_BINARY; }
+
+json Report(const std::string& dir) { return json::parse(ReadText(dir + "/report.json")); }
+
+// Nothing in `parent` but what was there: no staging directory left behind.
+size_t Entries(const std::string& parent) {
+  return static_cast<size_t>(std::distance(fs::directory_iterator(parent), {}));
+}
+
+// A copy of the bundled sample that a test may spoil.
+std::string CopySample(const TempDir& dir) {
+  const std::string copy = dir / "log";
+  fs::copy(SourcePath("data/sample"), copy, fs::copy_options::recursive);
+  return copy;
+}
+
+TEST(BuildTest, TheSampleGivesEveryOutputAndEachOpensWithItsLibrary) {
+  TempDir dir;
+  std::string out;
+  ASSERT_EQ(
+      RunCommand(Bin() + " build " + SourcePath("data/sample") + " -o " + (dir / "maps"), &out), 0)
+      << out;
+  EXPECT_NE(out.find("maps in " + (dir / "maps")), std::string::npos) << out;
+  EXPECT_NE(out.find("real time"), std::string::npos) << out;  // throughput in the summary
+  EXPECT_EQ(out.find(" done."), std::string::npos) << out;     // OctoMap's chatter silenced
+  const std::string m = dir / "maps";
+  // OctoMap: a tree at the map's 5 cm with occupied leaves.
+  octomap::OcTree tree(m + "/map.bt");
+  EXPECT_DOUBLE_EQ(tree.getResolution(), 0.05);
+  long occupied = 0;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it)
+    occupied += tree.isNodeOccupied(*it);
+  EXPECT_GT(occupied, 1000);
+  // PCL: the obstacle cloud.
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  ASSERT_EQ(pcl::io::loadPCDFile(m + "/obstacles.pcd", cloud), 0);
+  // Every point of the cloud is the centre of an occupied voxel of the tree.
+  ASSERT_GT(cloud.size(), 1000u);
+  long in_occupied = 0;
+  for (size_t i = 0; i < cloud.size(); i += 97) {
+    const auto* node = tree.search(cloud[i].x, cloud[i].y, cloud[i].z);
+    in_occupied += node != nullptr && tree.isNodeOccupied(node);
+  }
+  EXPECT_EQ(in_occupied, static_cast<long>((cloud.size() + 96) / 97));
+  // map_server: PGM + YAML, values 254 / 0 / 205, the same grid for every layer.
+  for (const char* layer : {"freespace", "stereo", "lrf"}) {
+    const io::GrayMap g = io::ReadMapServer(m + "/" + layer + ".yaml");
+    EXPECT_DOUBLE_EQ(g.resolution_m, 0.05) << layer;
+    EXPECT_GT(g.width, 200) << layer;
+    const cv::Mat pgm = cv::imread(m + "/" + layer + ".pgm", cv::IMREAD_UNCHANGED);
+    ASSERT_FALSE(pgm.empty()) << layer;
+    EXPECT_EQ(pgm.type(), CV_8UC1);
+    EXPECT_EQ(pgm.cols, g.width);
+  }
+  const cv::Mat free_pgm = cv::imread(m + "/freespace.pgm", cv::IMREAD_UNCHANGED);
+  std::set<int> values;
+  for (int v = 0; v < free_pgm.rows; ++v) {
+    for (int u = 0; u < free_pgm.cols; ++u) values.insert(free_pgm.at<uint8_t>(v, u));
+  }
+  EXPECT_EQ(values, (std::set<int>{0, 205, 254}));
+  const std::string yaml = ReadText(m + "/freespace.yaml");
+  for (const char* key : {"image: freespace.pgm", "resolution:", "origin:", "negate: 0",
+                          "occupied_thresh:", "free_thresh:"}) {
+    EXPECT_NE(yaml.find(key), std::string::npos) << key << "\n" << yaml;
+  }
+  const cv::Mat heights = cv::imread(m + "/height_mean.png", cv::IMREAD_UNCHANGED);
+  EXPECT_EQ(heights.type(), CV_16UC1);
+  double hmax = 0;
+  cv::minMaxLoc(heights, nullptr, &hmax);
+  EXPECT_GT(hmax, 500);  // walls and cabinets: mean heights above half a metre, in mm
+  for (const char* png : {"panel.png", "trajectory.png"}) {
+    EXPECT_FALSE(cv::imread(m + "/" + png).empty()) << png;
+  }
+  // TUM: one line per scan for the poses, per ODOM / TRUTH record for the others.
+  const std::string tum = ReadText(m + "/trajectory.tum");
+  EXPECT_EQ(std::count(tum.begin(), tum.end(), '\n'), 518);
+  EXPECT_TRUE(fs::exists(m + "/odometry.tum"));
+  EXPECT_TRUE(fs::exists(m + "/reference.tum"));
+  // The report: inputs, counts, timings, ego-motion and map accuracy.
+  const json r = Report(m);
+  EXPECT_FALSE(r["partial"].get<bool>());
+  EXPECT_EQ(r["inputs"]["pose_source"], "egomotion");
+  EXPECT_EQ(r["counts"]["lrf_scans"].get<long>(), 518);
+  EXPECT_EQ(r["counts"]["stereo_frames"].get<long>(), 130);
+  EXPECT_NE(r["config_effective_yaml"].get<std::string>().find("visibility: cell"),
+            std::string::npos);
+  EXPECT_GT(r["timings"]["stereo_update"]["median_ms"].get<double>(), 0.0);
+  EXPECT_GT(r["timings"]["faster_than_real_time"].get<double>(), 20.0);
+  EXPECT_EQ(r["egomotion"]["pairs"].get<long>(), 517);
+  EXPECT_DOUBLE_EQ(r["pose_errors"]["success_share"].get<double>(), 1.0);
+  EXPECT_LT(r["pose_errors"]["end_error_m"].get<double>(), 0.02 * 17.1);
+  EXPECT_GT(r["map_accuracy"]["free_coverage"].get<double>(), 0.8);
+}
+
+TEST(BuildTest, EgoMotionCostsAgainstTruthAndBeatsOdometry) {
+  TempDir dir;
+  std::string out;
+  double false_free[3];
+  const char* sources[3] = {"truth", "egomotion", "odometry"};
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_EQ(RunCommand(Bin() + " build " + SourcePath("data/sample") + " -q -o " +
+                             (dir / sources[i]) + " --pose " + sources[i],
+                         &out),
+              0)
+        << out;
+    false_free[i] = Report(dir / sources[i])["map_accuracy"]["false_free_share"].get<double>();
+  }
+  EXPECT_LT(false_free[0], 0.01);  // truth poses: the mapping issue's figure
+  EXPECT_LT(false_free[0], false_free[1]);
+  EXPECT_LT(false_free[1], false_free[2]);  // ego-motion beats raw odometry
+  EXPECT_GT(false_free[2], 0.2);            // odometry drift smears the walls
+}
+
+TEST(BuildTest, BadInputIsExitTwoWithOneLineAndNoOutput) {
+  TempDir dir;
+  std::string out;
+  auto expect_refused = [&](const std::string& log, const std::string& out_dir,
+                            const std::string& message) {
+    const size_t before = Entries(fs::path(out_dir).parent_path().string());
+    EXPECT_EQ(RunCommand(Bin() + " build " + log + " -q -o " + out_dir, &out), 2) << out;
+    EXPECT_NE(out.find(message), std::string::npos) << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+    EXPECT_FALSE(fs::exists(out_dir));
+    EXPECT_EQ(Entries(fs::path(out_dir).parent_path().string()), before) << "left behind";
+  };
+  expect_refused(dir / "nowhere", dir / "a", dir / "nowhere");
+  // A log with no LRF records.
+  const std::string log = CopySample(dir);
+  std::string text = ReadText(log + "/log.tsv");
+  std::string kept;
+  for (size_t pos = 0; pos < text.size();) {
+    const size_t end = text.find('\n', pos);
+    const std::string line = text.substr(pos, end - pos + 1);
+    if (line.rfind("LASER", 0) != 0) kept += line;
+    pos = end + 1;
+  }
+  WriteText(log + "/log.tsv", kept);
+  expect_refused(log, dir / "b", "has no LASER records");
+  WriteText(log + "/log.tsv", text);
+  // A sensors.yaml with a wrong key.
+  const std::string sensors = ReadText(log + "/sensors.yaml");
+  WriteText(log + "/sensors.yaml", sensors + "shutter: 3\n");
+  expect_refused(log, dir / "c", "unknown key 'shutter'");
+  WriteText(log + "/sensors.yaml", sensors);
+  // A corrupt disparity PNG.
+  WriteText(log + "/stereo/000003.png", "not a PNG at all");
+  expect_refused(log, dir / "d", "000003.png");
+  fs::copy_file(SourcePath("data/sample/stereo/000003.png"), log + "/stereo/000003.png",
+                fs::copy_options::overwrite_existing);
+  // An output that cannot be made: its parent is a file.
+  WriteText(dir / "file", "x");
+  EXPECT_EQ(RunCommand(Bin() + " build " + log + " -q -o " + (dir / "file") + "/maps", &out), 2)
+      << out;
+  EXPECT_FALSE(fs::exists(dir / "file/maps"));
+  // An existing output without --force: untouched.
+  fs::create_directory(dir / "kept");
+  EXPECT_EQ(RunCommand(Bin() + " build " + log + " -q -o " + (dir / "kept"), &out), 2) << out;
+  EXPECT_NE(out.find("already exists"), std::string::npos) << out;
+  EXPECT_TRUE(fs::is_empty(dir / "kept"));
+}
+
+TEST(BuildTest, CtrlCWritesThePartialMapsMarkedPartial) {
+  TempDir dir;
+  const std::string maps = dir / "maps";
+  int err[2];
+  ASSERT_EQ(pipe(err), 0);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    dup2(err[1], STDERR_FILENO);
+    close(err[0]);
+    const std::string log = SourcePath("data/sample");
+    execl(OMNINAV_BINARY, "omninav", "build", log.c_str(), "-o", maps.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(err[1]);
+  // Progress lines come twice a second (stderr is no terminal): interrupt after the first.
+  std::string seen;
+  char buf[256];
+  ssize_t n;
+  while (seen.find("build:") == std::string::npos && (n = read(err[0], buf, sizeof(buf))) > 0) {
+    seen.append(buf, static_cast<size_t>(n));
+  }
+  kill(pid, SIGINT);
+  while ((n = read(err[0], buf, sizeof(buf))) > 0) seen.append(buf, static_cast<size_t>(n));
+  close(err[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << seen;
+  EXPECT_NE(seen.find("partial"), std::string::npos) << seen;
+  const json r = Report(maps);
+  EXPECT_TRUE(r["partial"].get<bool>());
+  const long scans = r["counts"]["lrf_scans"].get<long>();
+  EXPECT_GT(scans, 0);
+  EXPECT_LT(scans, 518);
+  octomap::OcTree tree(maps + "/map.bt");  // the maps so far, whole
+  EXPECT_GT(tree.size(), 0u);
+  EXPECT_FALSE(cv::imread(maps + "/freespace.pgm", cv::IMREAD_UNCHANGED).empty());
+}
+
+}  // namespace
+}  // namespace omninav
