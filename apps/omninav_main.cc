@@ -134,7 +134,7 @@ int RunEgomotion(const std::string& log, const std::string& out, const std::stri
 struct BuildArgs {
   std::string log, out, config, pose = "egomotion", visibility;
   double from = -1e300, to = 1e300;
-  bool window = false, force = false, skip_bad = false, quiet = false;
+  bool window = false, save_clouds = false, force = false, skip_bad = false, quiet = false;
 };
 
 int RunBuild(const BuildArgs& a) {
@@ -149,6 +149,7 @@ int RunBuild(const BuildArgs& a) {
   o.from_s = a.from;
   o.to_s = a.to;
   o.window = a.window;
+  o.save_clouds = a.save_clouds;
   o.force = a.force;
   o.skip_bad = a.skip_bad;
   o.stop = [] { return g_stop.load(); };
@@ -233,6 +234,8 @@ int main(int argc, char** argv) {
   build->add_option("--from", build_args.from, "Map records from this time (s)");
   build->add_option("--to", build_args.to, "Map records up to this time (s)");
   build->add_flag("--window", build_args.window, "Export the final 200x200 robot window only");
+  build->add_flag("--save-clouds", build_args.save_clouds,
+                  "Also write each stereo frame's cloud (world frame) under OUT/clouds/");
   build->add_flag("--force", build_args.force, "Replace the output directory if it exists");
   build->add_flag("--skip-bad", build_args.skip_bad, "Skip bad records (counted in the report)");
   build->add_flag("-q,--quiet", build_args.quiet, "No progress on stderr");

@@ -43,6 +43,7 @@ MapLogResult MapLog(io::RecordSource& source, MapBuilder* builder, const MapLogO
       builder->InsertStereo(st->disparity, pose);
       ++result.stereo_frames;
       result.stereo_ms.push_back(ms_since(t0));
+      if (options.on_stereo) options.on_stereo(*st, pose);
     }
     if (options.progress) options.progress(RecordTime(r));
   };

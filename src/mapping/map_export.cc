@@ -16,6 +16,7 @@
 
 #include "omninav/core/errors.h"
 #include "omninav/io/atomic_output.h"
+#include "omninav/stereo/disparity_cloud.h"
 
 namespace fs = std::filesystem;
 
@@ -93,6 +94,35 @@ void WriteOctree(const MapBuilder& map, const std::string& path) {
   MoveIntoPlace(tmp, path);
 }
 
+namespace {
+
+void SaveCloud(pcl::PointCloud<pcl::PointXYZ>* cloud, const std::string& path) {
+  cloud->width = static_cast<uint32_t>(cloud->size());
+  cloud->height = 1;
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  if (cloud->empty() || pcl::io::savePCDFileBinaryCompressed(tmp, *cloud) != 0) {
+    // PCL refuses to write an empty cloud in binary form; an ASCII header with no points is
+    // still a valid PCD.
+    if (!cloud->empty() || pcl::io::savePCDFileASCII(tmp, *cloud) != 0) {
+      std::remove(tmp.c_str());
+      throw IoError(path, "cannot write the PCD");
+    }
+  }
+  MoveIntoPlace(tmp, path);
+}
+
+}  // namespace
+
+void WriteFrameCloud(const SensorConfig& sensors, const DisparityImage& image,
+                     const Pose2& world_T_robot, const std::string& path) {
+  const stereo::OmniStereoModel model(sensors.stereo);
+  stereo::StereoPoints points;
+  stereo::ReprojectDisparity(image, model, &points);
+  pcl::PointCloud<pcl::PointXYZ> world;
+  stereo::RobotToWorld(points.cloud, world_T_robot, &world);
+  SaveCloud(&world, path);
+}
+
 void WriteObstacleCloud(const MapBuilder& map, const std::string& path) {
   pcl::PointCloud<pcl::PointXYZ> cloud;
   const octomap::OcTree& tree = map.octree();
@@ -111,18 +141,7 @@ void WriteObstacleCloud(const MapBuilder& map, const std::string& path) {
                                         static_cast<float>(c.z() - size / 2 + (k + 0.5) * res)));
         }
   }
-  cloud.width = static_cast<uint32_t>(cloud.size());
-  cloud.height = 1;
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  if (cloud.empty() || pcl::io::savePCDFileBinaryCompressed(tmp, cloud) != 0) {
-    // PCL refuses to write an empty cloud in binary form; an ASCII header with no points is
-    // still a valid PCD.
-    if (!cloud.empty() || pcl::io::savePCDFileASCII(tmp, cloud) != 0) {
-      std::remove(tmp.c_str());
-      throw IoError(path, "cannot write the PCD");
-    }
-  }
-  MoveIntoPlace(tmp, path);
+  SaveCloud(&cloud, path);
 }
 
 void WriteLayers(const MapBuilder& map, const CellBox& block, const std::string& dir) {

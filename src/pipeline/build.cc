@@ -109,6 +109,21 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   run.from_s = options.from_s;
   run.to_s = options.to_s;
   run.stop = options.stop;
+  std::string frames_tsv =
+      "# file time_s x_m y_m theta_rad (the robot pose the frame was mapped at)\n";
+  long cloud_index = 0;
+  if (options.save_clouds) {
+    fs::create_directories(d / "clouds");
+    run.on_stereo = [&](const StereoRecord& st, const Pose2& pose) {
+      char name[32], row[160];
+      std::snprintf(name, sizeof(name), "%06ld.pcd", cloud_index++);
+      mapping::WriteFrameCloud(source->sensors(), st.disparity, pose,
+                               (d / "clouds" / name).string());
+      std::snprintf(row, sizeof(row), "%s %.6f %.6f %.6f %.6f\n", name, st.time_s, pose.x, pose.y,
+                    pose.theta);
+      frames_tsv += row;
+    };
+  }
   run.progress = [&](double t) {
     ++frames;
     if (!options.progress) return;
@@ -183,6 +198,7 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
                       {"from_s", options.from_s > -1e299 ? json(options.from_s) : json()},
                       {"to_s", options.to_s < 1e299 ? json(options.to_s) : json()},
                       {"window", options.window},
+                      {"save_clouds", options.save_clouds},
                       {"skip_bad", options.skip_bad}};
   report["config_effective_yaml"] = io::ConfigToYaml(config);
   report["sensors_yaml"] = io::SensorConfigToYaml(source->sensors());
@@ -266,6 +282,7 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
                               {"free_near_path", acc.free_near_path},
                               {"free_coverage", acc.free_coverage()}};
   }
+  if (options.save_clouds) io::WriteFileAtomic((d / "clouds" / "frames.tsv").string(), frames_tsv);
   io::WriteFileAtomic((d / "report.json").string(), report.dump(2) + "\n");
   dir.Commit();
   return s;

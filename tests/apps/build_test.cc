@@ -14,6 +14,8 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
+#include <sstream>
+#include <vector>
 
 #include "helpers/test_helpers.h"
 #include "omninav/io/map_server.h"
@@ -140,6 +142,42 @@ TEST(BuildTest, EgoMotionCostsAgainstTruthAndBeatsOdometry) {
   EXPECT_LT(false_free[0], false_free[1]);
   EXPECT_LT(false_free[1], false_free[2]);  // ego-motion beats raw odometry
   EXPECT_GT(false_free[2], 0.2);            // odometry drift smears the walls
+}
+
+TEST(BuildTest, WindowAndFrameClouds) {
+  TempDir dir;
+  std::string out;
+  const std::string m = dir / "maps";
+  ASSERT_EQ(RunCommand(Bin() + " build " + SourcePath("data/sample") +
+                           " -q --window --save-clouds" + " --pose truth -o " + m,
+                       &out),
+            0)
+      << out;
+  // The final robot-centred 200 x 200 window, round the robot's last cell.
+  const io::GrayMap g = io::ReadMapServer(m + "/freespace.yaml");
+  EXPECT_EQ(g.width, 200);
+  EXPECT_EQ(g.height, 200);
+  const json r = Report(m);
+  const std::vector<double> last = [&] {
+    const std::string tum = ReadText(m + "/trajectory.tum");
+    const size_t start = tum.rfind('\n', tum.size() - 2) + 1;
+    std::istringstream in(tum.substr(start));
+    double t, x, y;
+    in >> t >> x >> y;
+    return std::vector<double>{x, y};
+  }();
+  EXPECT_NEAR(g.origin_x_m + 100 * g.resolution_m, last[0], 0.1);
+  EXPECT_NEAR(g.origin_y_m + 100 * g.resolution_m, last[1], 0.1);
+  // One world-frame cloud per stereo frame, listed with its pose.
+  const std::string frames = ReadText(m + "/clouds/frames.tsv");
+  EXPECT_EQ(std::count(frames.begin(), frames.end(), '\n'), 1 + 130);
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  ASSERT_EQ(pcl::io::loadPCDFile(m + "/clouds/000064.pcd", cloud), 0);
+  EXPECT_GT(cloud.size(), 5000u);  // 82% of the 360 x 50 pixels match in the lab
+  float zmax = -1e9f;
+  for (const auto& p : cloud) zmax = std::max(zmax, p.z);
+  EXPECT_GT(zmax, 1.0f);  // walls above the camera's horizon
+  EXPECT_TRUE(r["inputs"]["save_clouds"].get<bool>());
 }
 
 TEST(BuildTest, BadInputIsExitTwoWithOneLineAndNoOutput) {

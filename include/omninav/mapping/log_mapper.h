@@ -27,6 +27,8 @@ struct MapLogOptions {
   // Checked before each record: true stops the run cleanly (what was read is mapped and the
   // result says `stopped`), e.g. on Ctrl-C.
   std::function<bool()> stop;
+  // Called after each stereo frame is mapped, with the pose it was mapped at.
+  std::function<void(const StereoRecord&, const Pose2&)> on_stereo;
 };
 
 struct MapLogResult {

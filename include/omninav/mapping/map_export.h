@@ -24,6 +24,10 @@ void WriteOctree(const MapBuilder& map, const std::string& path);
 // Writes the occupied voxel centres of the OcTree (the accumulated obstacle cloud, world
 // frame) as a binary compressed PCD, atomically. Throws IoError.
 void WriteObstacleCloud(const MapBuilder& map, const std::string& path);
+// Writes one stereo frame's reprojected cloud (every matched pixel, Sec. II-A) in the world
+// frame at robot pose world_T_robot as a binary compressed PCD, atomically. Throws IoError.
+void WriteFrameCloud(const SensorConfig& sensors, const DisparityImage& image,
+                     const Pose2& world_T_robot, const std::string& path);
 // Writes <dir>/freespace, stereo and lrf .pgm/.yaml (map_server) and height_mean.png + .yaml
 // (16-bit, millimetres; 0 = no height observed) for `block`; without stereo (an LRF-only
 // log) only freespace and lrf. Throws IoError.

@@ -22,8 +22,9 @@ struct BuildOptions {
   std::optional<VisibilityMode> visibility;  // overrides the configuration's
   double from_s = -1e300;
   double to_s = 1e300;
-  bool window = false;  // export the final robot-centred window only
-  bool force = false;   // replace OUT
+  bool window = false;       // export the final robot-centred window only
+  bool force = false;        // replace OUT
+  bool save_clouds = false;  // each stereo frame's world-frame cloud under OUT/clouds/
   bool skip_bad = false;
   std::function<void(const BuildProgress&)> progress;  // about twice a second
   std::function<bool()> stop;                          // true: stop, write what was built
