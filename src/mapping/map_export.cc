@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <octomap/OcTree.h>
+#include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -97,6 +98,8 @@ void WriteOctree(const MapBuilder& map, const std::string& path) {
 namespace {
 
 void SaveCloud(pcl::PointCloud<pcl::PointXYZ>* cloud, const std::string& path) {
+  // An empty cloud (an LRF-only log has no obstacle voxels) is an answer, not a warning.
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   cloud->width = static_cast<uint32_t>(cloud->size());
   cloud->height = 1;
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
