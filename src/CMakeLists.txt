@@ -34,3 +34,7 @@ omninav_add_library(mapping
           mapping/log_mapper.cc mapping/map_evaluation.cc mapping/map_export.cc
   PUBLIC_DEPS omninav::core omninav::io omninav::stereo omninav::egomotion octomap octomath
   PRIVATE_DEPS pcl_io opencv_core opencv_imgcodecs)
+
+omninav_add_library(planning
+  SOURCES planning/clearance_map.cc planning/two_arc_planner.cc
+  PUBLIC_DEPS omninav::core omninav::io)

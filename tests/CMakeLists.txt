@@ -53,3 +53,4 @@ omninav_add_test(mapping/map_export_test LIBS omninav::mapping omninav::viz pcl_
 omninav_add_test(egomotion/point_alignment_test LIBS omninav::egomotion)
 omninav_add_test(egomotion/line_features_test LIBS omninav::egomotion)
 omninav_add_test(egomotion/correlative_test LIBS omninav::egomotion)
+omninav_add_test(planning/two_arc_planner_test LIBS omninav::planning)

@@ -1,0 +1,97 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "omninav/core/pose2.h"
+#include "omninav/planning/clearance_map.h"
+
+namespace omninav::planning {
+
+// The robot and its limits as planning and speed control need them.
+struct RobotLimits {
+  double radius_m = 0.30;
+  double margin_m = 0.10;  // kept free beyond the radius
+  double max_speed_mps = 0.6;
+  double max_omega_radps = 1.0;
+  double max_accel_mps2 = 0.5;
+  double max_decel_mps2 = 0.5;       // the stopping law uses this
+  double max_curvature_per_m = 2.0;  // 0.5 m turning radius
+};
+
+// Sec. V and its reference [12]: candidate paths of up to two circular arcs from the robot's
+// pose, curvature and length of each sampled within the limits.
+struct PlannerOptions {
+  int curvature_samples = 13;  // per arc, symmetric, including straight
+  std::vector<double> first_lengths{0.4, 0.8, 1.2, 1.8};
+  std::vector<double> second_lengths{0.0, 0.6, 1.2, 1.8};
+  double sample_step_m = 0.05;  // footprint checks along the path
+  double min_length_m = 0.4;    // a shorter path is no plan
+  // cost = w_goal * distance left to the (sub)goal + w_length * length
+  //        - w_clearance * min(clearance beyond the footprint, clearance_cap_m)
+  double w_goal = 1.0;
+  double w_length = 0.1;
+  double w_clearance = 0.5;
+  double clearance_cap_m = 0.5;
+};
+
+struct Arc {
+  double curvature_per_m = 0.0;  // positive: to the left
+  double length_m = 0.0;
+};
+
+struct PlannedPath {
+  Arc first, second;
+  std::vector<Pose2> samples;  // world poses every sample_step_m, from the start
+  double length_m = 0.0;
+  double clearance_m = 0.0;  // smallest clearance of the footprint's centre along the path
+  double cost = 0.0;
+  Eigen::Vector2d subgoal{0.0, 0.0};  // the goal, or its direction at the map's edge
+};
+
+// The poses along two arcs from `start`, every `step_m` (start included).
+std::vector<Pose2> SampleArcs(const Pose2& start, const Arc& first, const Arc& second,
+                              double step_m);
+
+// The goal if it lies inside the map, else the point towards it where the straight line
+// from the robot leaves the map (less a margin).
+Eigen::Vector2d Subgoal(const ClearanceMap& map, const Pose2& world_T_robot,
+                        const Eigen::Vector2d& goal, double margin_m);
+
+// The best admissible path - the footprint (radius + margin) in free cells all along it -
+// or std::nullopt when there is none.
+std::optional<PlannedPath> PlanTwoArcs(const ClearanceMap& map, const Pose2& world_T_robot,
+                                       const Eigen::Vector2d& goal, const RobotLimits& robot,
+                                       const PlannerOptions& options = {});
+
+// How far the footprint stays free along the path and then on along its last arc, up to
+// `max_m`: the distance the speed law may use.
+double FreeDistance(const ClearanceMap& map, const PlannedPath& path, const RobotLimits& robot,
+                    double max_m = 3.0, double step_m = 0.05);
+
+// Adaptive speed (Sec. V): the command for the next `dt_s`.
+struct SpeedInputs {
+  double free_distance_m = 0.0;  // along the chosen path to its end or first blocked sample
+  double curvature_per_m = 0.0;  // of the path's first arc
+  double current_speed_mps = 0.0;
+  double unknown_distance_m = 1e9;  // from the path to the nearest never-observed cell
+  bool egomotion_doubtful = false;  // degenerate, or features and ICP disagreed
+  double dt_s = 0.1;
+};
+struct SpeedOptions {
+  double slow_near_unknown_m = 0.6;  // within this of undecided cells: half speed
+  double doubtful_factor = 0.5;
+};
+struct Command {
+  double v_mps = 0.0;
+  double omega_radps = 0.0;
+};
+// Never faster than stopping within the free distance (v^2 <= 2 a_dec d), slower near
+// undecided cells and when ego-motion is in doubt, within the speed, angular speed and
+// acceleration limits; omega = v * curvature.
+Command SpeedCommand(const SpeedInputs& in, const RobotLimits& robot,
+                     const SpeedOptions& options = {});
+
+}  // namespace omninav::planning

@@ -1,0 +1,83 @@
+#include "omninav/planning/clearance_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace omninav::planning {
+namespace {
+
+// Chamfer distance transform (weights 3 orthogonal, 4 diagonal), in cells, of the cells
+// where `source` is true; the map's border counts as a source just outside.
+std::vector<float> Chamfer(const std::vector<char>& source, int w, int h) {
+  const float inf = 1e9f;
+  std::vector<float> d(static_cast<size_t>(w) * h, inf);
+  auto at = [&](int x, int y) -> float& { return d[static_cast<size_t>(y) * w + x]; };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (source[static_cast<size_t>(y) * w + x]) {
+        at(x, y) = 0.0f;
+      } else {
+        // Distance to the outside: one step past the border.
+        at(x, y) = 3.0f * static_cast<float>(1 + std::min({x, y, w - 1 - x, h - 1 - y}));
+      }
+    }
+  }
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      float v = at(x, y);
+      if (x > 0) v = std::min(v, at(x - 1, y) + 3.0f);
+      if (y > 0) v = std::min(v, at(x, y - 1) + 3.0f);
+      if (x > 0 && y > 0) v = std::min(v, at(x - 1, y - 1) + 4.0f);
+      if (x + 1 < w && y > 0) v = std::min(v, at(x + 1, y - 1) + 4.0f);
+      at(x, y) = v;
+    }
+  }
+  for (int y = h - 1; y >= 0; --y) {
+    for (int x = w - 1; x >= 0; --x) {
+      float v = at(x, y);
+      if (x + 1 < w) v = std::min(v, at(x + 1, y) + 3.0f);
+      if (y + 1 < h) v = std::min(v, at(x, y + 1) + 3.0f);
+      if (x + 1 < w && y + 1 < h) v = std::min(v, at(x + 1, y + 1) + 4.0f);
+      if (x > 0 && y + 1 < h) v = std::min(v, at(x - 1, y + 1) + 4.0f);
+      at(x, y) = v;
+    }
+  }
+  for (float& v : d) v /= 3.0f;
+  return d;
+}
+
+}  // namespace
+
+ClearanceMap::ClearanceMap(const io::GrayMap& free_space) : map_(free_space) {
+  const int w = map_.width, h = map_.height;
+  std::vector<char> blocked(static_cast<size_t>(w) * h), unknown(static_cast<size_t>(w) * h);
+  for (int iy = 0; iy < h; ++iy) {
+    for (int ix = 0; ix < w; ++ix) {
+      const uint8_t v = map_.cell(ix, iy);
+      blocked[static_cast<size_t>(iy) * w + ix] = v != io::GrayMap::kFree;
+      unknown[static_cast<size_t>(iy) * w + ix] = v == io::GrayMap::kUnknown;
+    }
+  }
+  clearance_m_ = Chamfer(blocked, w, h);
+  unknown_m_ = Chamfer(unknown, w, h);
+  for (float& v : clearance_m_) v *= static_cast<float>(map_.resolution_m);
+  for (float& v : unknown_m_) v *= static_cast<float>(map_.resolution_m);
+}
+
+bool ClearanceMap::Inside(const Eigen::Vector2d& p) const {
+  const double u = (p.x() - map_.origin_x_m) / map_.resolution_m;
+  const double v = (p.y() - map_.origin_y_m) / map_.resolution_m;
+  return u >= 0 && v >= 0 && u < map_.width && v < map_.height;
+}
+
+double ClearanceMap::Lookup(const std::vector<float>& field, const Eigen::Vector2d& p) const {
+  if (!Inside(p)) return 0.0;
+  const int ix = static_cast<int>((p.x() - map_.origin_x_m) / map_.resolution_m);
+  const int iy = static_cast<int>((p.y() - map_.origin_y_m) / map_.resolution_m);
+  return field[static_cast<size_t>(iy) * map_.width + ix];
+}
+
+double ClearanceMap::Clearance(const Eigen::Vector2d& p) const { return Lookup(clearance_m_, p); }
+double ClearanceMap::ToUnknown(const Eigen::Vector2d& p) const { return Lookup(unknown_m_, p); }
+
+}  // namespace omninav::planning

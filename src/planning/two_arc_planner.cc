@@ -1,0 +1,129 @@
+#include "omninav/planning/two_arc_planner.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace omninav::planning {
+namespace {
+
+// The pose after driving `s` metres along an arc of curvature k from `p`.
+Pose2 Advance(const Pose2& p, double k, double s) {
+  if (std::fabs(k) < 1e-9) {
+    return Pose2(p.x + s * std::cos(p.theta), p.y + s * std::sin(p.theta), p.theta);
+  }
+  const double th = p.theta + k * s;
+  return Pose2(p.x + (std::sin(th) - std::sin(p.theta)) / k,
+               p.y - (std::cos(th) - std::cos(p.theta)) / k, NormalizeAngle(th));
+}
+
+}  // namespace
+
+std::vector<Pose2> SampleArcs(const Pose2& start, const Arc& first, const Arc& second,
+                              double step_m) {
+  std::vector<Pose2> out{start};
+  for (const Arc* arc : {&first, &second}) {
+    const Pose2 from = out.back();
+    const int n = static_cast<int>(std::ceil(arc->length_m / step_m - 1e-9));
+    for (int i = 1; i <= n; ++i) {
+      out.push_back(Advance(from, arc->curvature_per_m, std::min(arc->length_m, i * step_m)));
+    }
+  }
+  return out;
+}
+
+Eigen::Vector2d Subgoal(const ClearanceMap& map, const Pose2& world_T_robot,
+                        const Eigen::Vector2d& goal, double margin_m) {
+  if (map.Inside(goal)) return goal;
+  const Eigen::Vector2d from = world_T_robot.translation();
+  const Eigen::Vector2d dir = (goal - from).normalized();
+  // Walk towards the goal until the map's edge (less the margin).
+  double s = 0.0;
+  const double step = map.map().resolution_m;
+  while (map.Inside(from + (s + step + margin_m) * dir) && s < (goal - from).norm()) s += step;
+  return from + s * dir;
+}
+
+std::optional<PlannedPath> PlanTwoArcs(const ClearanceMap& map, const Pose2& world_T_robot,
+                                       const Eigen::Vector2d& goal, const RobotLimits& robot,
+                                       const PlannerOptions& options) {
+  const double need = robot.radius_m + robot.margin_m;
+  const Eigen::Vector2d subgoal = Subgoal(map, world_T_robot, goal, need);
+  std::vector<double> curvatures;
+  const int n = std::max(1, options.curvature_samples);
+  for (int i = 0; i < n; ++i) {
+    curvatures.push_back(n == 1 ? 0.0 : robot.max_curvature_per_m * (2.0 * i / (n - 1) - 1.0));
+  }
+  std::optional<PlannedPath> best;
+  for (double k1 : curvatures) {
+    for (double l1 : options.first_lengths) {
+      for (double k2 : curvatures) {
+        for (double l2 : options.second_lengths) {
+          if (l2 == 0.0 && k2 != curvatures[n / 2]) continue;  // one straight-less first arc
+          if (l1 + l2 < options.min_length_m) continue;
+          const Arc a{k1, l1}, b{k2, l2};
+          const std::vector<Pose2> samples = SampleArcs(world_T_robot, a, b, options.sample_step_m);
+          double clearance = 1e9;
+          bool admissible = true;
+          for (const Pose2& p : samples) {
+            const double c = map.Clearance(p.translation());
+            clearance = std::min(clearance, c);
+            if (c < need) {
+              admissible = false;
+              break;
+            }
+          }
+          if (!admissible) continue;
+          const double left = (samples.back().translation() - subgoal).norm();
+          const double cost =
+              options.w_goal * left + options.w_length * (l1 + l2) -
+              options.w_clearance * std::min(clearance - need, options.clearance_cap_m);
+          if (!best || cost < best->cost) {
+            best = PlannedPath{a, b, samples, l1 + l2, clearance, cost, subgoal};
+          }
+        }
+      }
+    }
+  }
+  return best;
+}
+
+double FreeDistance(const ClearanceMap& map, const PlannedPath& path, const RobotLimits& robot,
+                    double max_m, double step_m) {
+  const double need = robot.radius_m + robot.margin_m;
+  double s = 0.0;
+  for (size_t i = 1; i < path.samples.size(); ++i) {
+    if (map.Clearance(path.samples[i].translation()) < need) return s;
+    s += (path.samples[i].translation() - path.samples[i - 1].translation()).norm();
+    if (s >= max_m) return max_m;
+  }
+  const double k =
+      path.second.length_m > 0 ? path.second.curvature_per_m : path.first.curvature_per_m;
+  Pose2 p = path.samples.back();
+  while (s < max_m) {
+    p = Advance(p, k, step_m);
+    if (map.Clearance(p.translation()) < need) break;
+    s += step_m;
+  }
+  return std::min(s, max_m);
+}
+
+Command SpeedCommand(const SpeedInputs& in, const RobotLimits& robot, const SpeedOptions& options) {
+  double v = std::min(robot.max_speed_mps,
+                      std::sqrt(2.0 * robot.max_decel_mps2 * std::max(0.0, in.free_distance_m)));
+  if (in.unknown_distance_m < options.slow_near_unknown_m) v *= 0.5;
+  if (in.egomotion_doubtful) v *= options.doubtful_factor;
+  // Acceleration and deceleration limits over the next step.
+  v = std::min(v, in.current_speed_mps + robot.max_accel_mps2 * in.dt_s);
+  // Braking harder than the limit would be needed only if the law above was violated before;
+  // stopping within the free distance takes precedence.
+  v = std::max(0.0, v);
+  double omega = v * in.curvature_per_m;
+  if (std::fabs(omega) > robot.max_omega_radps) {
+    const double scale = robot.max_omega_radps / std::fabs(omega);
+    v *= scale;
+    omega *= scale;
+  }
+  return {v, omega};
+}
+
+}  // namespace omninav::planning

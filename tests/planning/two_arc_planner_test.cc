@@ -1,0 +1,143 @@
+#include "omninav/planning/two_arc_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace omninav::planning {
+namespace {
+
+// A 10 m x 10 m free-space map at 5 cm round the origin, all free, with walls drawn in.
+io::GrayMap OpenMap() { return io::GrayMap(200, 200, 0.05, -5.0, -5.0, io::GrayMap::kFree); }
+void Wall(io::GrayMap* m, double x0, double y0, double x1, double y1) {
+  for (int iy = 0; iy < m->height; ++iy) {
+    for (int ix = 0; ix < m->width; ++ix) {
+      const double x = m->origin_x_m + (ix + 0.5) * m->resolution_m;
+      const double y = m->origin_y_m + (iy + 0.5) * m->resolution_m;
+      if (x >= x0 && x <= x1 && y >= y0 && y <= y1) m->cell(ix, iy) = io::GrayMap::kOccupied;
+    }
+  }
+}
+
+TEST(ClearanceMapTest, DistancesToAWallAndToTheUnknown) {
+  io::GrayMap m = OpenMap();
+  Wall(&m, 2.0, -5.0, 2.1, 5.0);
+  for (int ix = 0; ix < 200; ++ix) m.cell(ix, 199) = io::GrayMap::kUnknown;  // top row
+  const ClearanceMap c(m);
+  EXPECT_NEAR(c.Clearance({0.0, 0.0}), 2.0, 0.06);  // to the wall's first cell centre
+  EXPECT_NEAR(c.Clearance({1.5, 0.0}), 0.5, 0.04);
+  EXPECT_EQ(c.Clearance({2.05, 0.0}), 0.0);
+  EXPECT_NEAR(c.ToUnknown({0.0, 4.0}), 0.95, 0.06);
+  EXPECT_EQ(c.Clearance({9.0, 0.0}), 0.0);  // off the map
+}
+
+TEST(SampleArcsTest, AQuarterCircleEndsWhereGeometrySays) {
+  const auto s = SampleArcs(Pose2(), Arc{1.0, M_PI / 2}, Arc{0.0, 1.0}, 0.05);
+  const Pose2 corner = SampleArcs(Pose2(), Arc{1.0, M_PI / 2}, Arc{}, 0.05).back();
+  EXPECT_NEAR(corner.x, 1.0, 1e-9);
+  EXPECT_NEAR(corner.y, 1.0, 1e-9);
+  EXPECT_NEAR(corner.theta, M_PI / 2, 1e-9);
+  EXPECT_NEAR(s.back().x, 1.0, 1e-9);  // then 1 m straight on, north
+  EXPECT_NEAR(s.back().y, 2.0, 1e-9);
+}
+
+// Drives the robot with the planner and the speed law for `seconds` (perfect motion).
+struct Drive {
+  Pose2 pose;
+  double v = 0.0;
+  double min_clearance = 1e9;
+  bool stuck = false;
+};
+Drive DriveTowards(const io::GrayMap& m, Pose2 pose, const Eigen::Vector2d& goal, double seconds) {
+  const ClearanceMap c(m);
+  const RobotLimits robot;
+  Drive d;
+  d.pose = pose;
+  const double dt = 0.1;
+  for (double t = 0; t < seconds; t += dt) {
+    d.min_clearance = std::min(d.min_clearance, c.Clearance(d.pose.translation()));
+    if ((d.pose.translation() - goal).norm() < 0.3) break;
+    const auto path = PlanTwoArcs(c, d.pose, goal, robot);
+    if (!path) {
+      d.stuck = true;
+      d.v = 0.0;
+      break;
+    }
+    SpeedInputs in;
+    in.free_distance_m = FreeDistance(c, *path, robot);
+    in.curvature_per_m = path->first.curvature_per_m;
+    in.current_speed_mps = d.v;
+    in.dt_s = dt;
+    const Command cmd = SpeedCommand(in, robot);
+    d.v = cmd.v_mps;
+    // Unicycle step.
+    const double th = d.pose.theta + cmd.omega_radps * dt;
+    d.pose = Pose2(d.pose.x + cmd.v_mps * dt * std::cos(d.pose.theta + cmd.omega_radps * dt / 2),
+                   d.pose.y + cmd.v_mps * dt * std::sin(d.pose.theta + cmd.omega_radps * dt / 2),
+                   NormalizeAngle(th));
+  }
+  return d;
+}
+
+TEST(PlannerTest, AWallAheadStopsTheRobotBeforeIt) {
+  // A dead end: a corridor 1.2 m wide closed 2.5 m ahead, the goal behind the end wall.
+  io::GrayMap m = OpenMap();
+  Wall(&m, -5.0, 0.6, 5.0, 0.7);
+  Wall(&m, -5.0, -0.7, 5.0, -0.6);
+  Wall(&m, 2.5, -5.0, 2.6, 5.0);
+  const Drive d = DriveTowards(m, Pose2(0.0, 0.0, 0.0), {4.0, 0.0}, 20.0);
+  EXPECT_LT(d.v, 0.02);                            // stopped
+  EXPECT_GT(d.pose.x, 1.5);                        // having come close
+  EXPECT_LT(d.pose.x, 2.5 - 0.30);                 // but not into the wall
+  EXPECT_GE(d.min_clearance, 0.30 + 0.10 - 0.05);  // footprint and margin kept all the way
+}
+
+TEST(PlannerTest, AGapInAWallIsPassedThrough) {
+  // A wall across at x = 1.5 with a 1.2 m gap at y = 1.0 .. 2.2; the goal beyond it.
+  io::GrayMap m = OpenMap();
+  Wall(&m, 1.5, -5.0, 1.6, 1.0);
+  Wall(&m, 1.5, 2.2, 1.6, 5.0);
+  const Drive d = DriveTowards(m, Pose2(0.0, 0.0, 0.0), {3.5, 0.0}, 40.0);
+  EXPECT_FALSE(d.stuck);
+  EXPECT_LT((d.pose.translation() - Eigen::Vector2d(3.5, 0.0)).norm(), 0.3);
+  EXPECT_GE(d.min_clearance, 0.30 + 0.10 - 0.05);
+}
+
+TEST(PlannerTest, NoGapNoAdmissiblePath) {
+  // Boxed in: 0.9 m wide and 0.9 m long, too tight for any path of the minimum length.
+  io::GrayMap m = OpenMap();
+  Wall(&m, -0.55, -0.55, 0.55, -0.45);
+  Wall(&m, -0.55, 0.45, 0.55, 0.55);
+  Wall(&m, -0.55, -0.55, -0.45, 0.55);
+  Wall(&m, 0.45, -0.55, 0.55, 0.55);
+  const ClearanceMap c(m);
+  EXPECT_FALSE(PlanTwoArcs(c, Pose2(), {3.0, 0.0}, RobotLimits{}).has_value());
+}
+
+TEST(SpeedTest, TheStoppingLawAndTheLimits) {
+  const RobotLimits robot;  // 0.6 m/s, a_dec 0.5 m/s^2, a 0.5 m/s^2, 1 rad/s
+  SpeedInputs in;
+  in.current_speed_mps = 0.6;
+  in.free_distance_m = 0.16;  // v^2 <= 2 * 0.5 * 0.16: 0.4 m/s
+  EXPECT_NEAR(SpeedCommand(in, robot).v_mps, 0.4, 1e-9);
+  in.free_distance_m = 5.0;
+  EXPECT_NEAR(SpeedCommand(in, robot).v_mps, 0.6, 1e-9);  // the speed limit
+  in.current_speed_mps = 0.0;
+  EXPECT_NEAR(SpeedCommand(in, robot).v_mps, 0.05, 1e-9);  // 0.5 m/s^2 over 0.1 s
+  in.current_speed_mps = 0.6;
+  in.unknown_distance_m = 0.3;
+  EXPECT_NEAR(SpeedCommand(in, robot).v_mps, 0.3, 1e-9);  // near undecided cells
+  in.unknown_distance_m = 1e9;
+  in.egomotion_doubtful = true;
+  EXPECT_NEAR(SpeedCommand(in, robot).v_mps, 0.3, 1e-9);
+  in.egomotion_doubtful = false;
+  in.curvature_per_m = 2.0;  // 0.6 m/s would turn at 1.2 rad/s: both scaled to 1 rad/s
+  const Command c = SpeedCommand(in, robot);
+  EXPECT_NEAR(c.omega_radps, 1.0, 1e-9);
+  EXPECT_NEAR(c.v_mps, 0.5, 1e-9);
+  in.free_distance_m = 0.0;
+  EXPECT_EQ(SpeedCommand(in, robot).v_mps, 0.0);
+}
+
+}  // namespace
+}  // namespace omninav::planning
