@@ -9,6 +9,6 @@ omninav_set_warnings(omninav_pipeline)
 
 add_executable(omninav omninav_main.cc)
 target_link_libraries(omninav PRIVATE omninav::core omninav::io omninav::sim omninav::viz
-  omninav::egomotion omninav::pipeline CLI11::CLI11)
+  omninav::egomotion omninav::pipeline omninav::nav nlohmann_json::nlohmann_json CLI11::CLI11)
 omninav_set_warnings(omninav)
 install(TARGETS omninav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

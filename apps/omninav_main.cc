@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "omninav/core/errors.h"
@@ -19,6 +20,7 @@
 #include "omninav/io/log_summary.h"
 #include "omninav/io/record_source.h"
 #include "omninav/io/sensor_config_io.h"
+#include "omninav/nav/navigate.h"
 #include "omninav/pipeline/build.h"
 #include "omninav/sim/simulate.h"
 #include "omninav/sim/world_io.h"
@@ -180,6 +182,77 @@ int RunBuild(const BuildArgs& a) {
   return kExitOk;
 }
 
+struct NavArgs {
+  std::string world, goal, pose = "egomotion", visibility, record, report, config;
+  uint64_t seed = 1;
+  double time_limit = 180.0;
+  bool force = false, quiet = false;
+};
+
+int RunNavigate(const NavArgs& a) {
+  const omninav::sim::World world = omninav::sim::LoadWorld(a.world);
+  omninav::Config config;
+  if (!a.config.empty()) config = omninav::io::LoadConfig(a.config);
+  omninav::nav::NavOptions o;
+  o.mapping = config.mapping;
+  o.simulator = config.simulator;
+  if (!a.visibility.empty()) {
+    o.mapping.visibility = omninav::io::ParseVisibilityMode(a.visibility, "--visibility");
+  }
+  o.seed = a.seed;
+  o.simulator.seed = a.seed;
+  o.time_limit_s = a.time_limit;
+  o.pose = a.pose == "truth"      ? omninav::nav::NavPose::kTruth
+           : a.pose == "odometry" ? omninav::nav::NavPose::kOdometry
+                                  : omninav::nav::NavPose::kEgomotion;
+  if (!a.goal.empty()) {
+    double x = 0, y = 0;
+    char comma = 0;
+    std::istringstream in(a.goal);
+    if (!(in >> x >> comma >> y) || comma != ',') {
+      throw omninav::InputError("--goal", "'" + a.goal + "' is not X,Y");
+    }
+    o.goal = {x, y};
+  } else if (world.goal) {
+    o.goal = *world.goal;
+  } else {
+    throw omninav::InputError(a.world, "the world has no robot.goal; give --goal X,Y");
+  }
+  o.record_dir = a.record;
+  o.overwrite = a.force;
+  o.progress = [quiet = a.quiet](double t) {
+    ThrowIfStopped();
+    if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\rsimulated %.1f s", t);
+  };
+  omninav::SensorConfig sensors;
+  const auto r = omninav::nav::Navigate(world, sensors, o);
+  if (!a.quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+  std::vector<double> ms = r.cycle_ms;
+  std::sort(ms.begin(), ms.end());
+  const double median = ms.empty() ? 0.0 : ms[ms.size() / 2];
+  std::printf(
+      "%s: %s after %.1f s, path %.2f m, minimum clearance %.3f m, %ld cycles "
+      "(median %.2f ms)\n",
+      world.name.c_str(), r.outcome.c_str(), r.time_s, r.path_length_m, r.min_clearance_m, r.cycles,
+      median);
+  if (!a.report.empty()) {
+    nlohmann::json j = {{"world", world.name},
+                        {"seed", a.seed},
+                        {"pose_source", a.pose},
+                        {"visibility", omninav::io::VisibilityModeName(o.mapping.visibility)},
+                        {"goal", {o.goal.x(), o.goal.y()}},
+                        {"outcome", r.outcome},
+                        {"time_s", r.time_s},
+                        {"path_length_m", r.path_length_m},
+                        {"min_clearance_m", r.min_clearance_m},
+                        {"final_xy", {r.final_xy.x(), r.final_xy.y()}},
+                        {"cycles", r.cycles},
+                        {"cycle_median_ms", median}};
+    omninav::io::WriteFileAtomic(a.report, j.dump(2) + "\n");
+  }
+  return r.outcome == "reached" ? kExitOk : 3;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -240,6 +313,23 @@ int main(int argc, char** argv) {
   build->add_flag("--skip-bad", build_args.skip_bad, "Skip bad records (counted in the report)");
   build->add_flag("-q,--quiet", build_args.quiet, "No progress on stderr");
 
+  NavArgs nav_args;
+  CLI::App* navigate = app.add_subcommand(
+      "navigate", "Closed loop in a simulated world: map, ego-motion, plan, drive to the goal");
+  navigate->add_option("--world", nav_args.world, "World YAML")->required();
+  navigate->add_option("--goal", nav_args.goal, "X,Y (default: the world's robot.goal)");
+  navigate->add_option("--seed", nav_args.seed, "Random seed (default 1)");
+  navigate->add_option("--pose", nav_args.pose, "egomotion (default), odometry or truth")
+      ->check(CLI::IsMember({"egomotion", "odometry", "truth"}));
+  navigate->add_option("--visibility", nav_args.visibility, "off, ray or cell (default: config)")
+      ->check(CLI::IsMember({"off", "ray", "cell"}));
+  navigate->add_option("--config", nav_args.config, "Configuration YAML");
+  navigate->add_option("--time-limit", nav_args.time_limit, "Simulated seconds (default 180)");
+  navigate->add_option("--record", nav_args.record, "Write the run as a log v1 directory");
+  navigate->add_option("--report", nav_args.report, "Write the outcome as JSON");
+  navigate->add_flag("--force", nav_args.force, "Replace the --record directory if it exists");
+  navigate->add_flag("-q,--quiet", nav_args.quiet, "No progress on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -256,6 +346,7 @@ int main(int argc, char** argv) {
     }
     if (*info) return RunInfo(log, skip_bad);
     if (*build) return RunBuild(build_args);
+    if (*navigate) return RunNavigate(nav_args);
     if (*ego)
       return RunEgomotion(ego_log, ego_out, method, odom, !no_baselines, ego_force, ego_skip_bad,
                           ego_quiet);

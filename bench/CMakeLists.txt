@@ -22,3 +22,7 @@ add_executable(bench_egomotion bench_egomotion.cc)
 target_link_libraries(bench_egomotion PRIVATE omninav::egomotion omninav::io)
 target_compile_definitions(bench_egomotion PRIVATE OMNINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 omninav_set_warnings(bench_egomotion)
+
+add_executable(navigate_eval navigate_eval.cc)
+target_link_libraries(navigate_eval PRIVATE omninav::nav omninav::io)
+omninav_set_warnings(navigate_eval)

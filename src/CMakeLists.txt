@@ -38,3 +38,7 @@ omninav_add_library(mapping
 omninav_add_library(planning
   SOURCES planning/clearance_map.cc planning/two_arc_planner.cc
   PUBLIC_DEPS omninav::core omninav::io)
+
+omninav_add_library(nav
+  SOURCES nav/navigate.cc
+  PUBLIC_DEPS omninav::core omninav::sim omninav::mapping omninav::egomotion omninav::planning)

@@ -1,0 +1,82 @@
+// The navigation issue's closed-loop figures: for each world and seed, the simulated robot
+// drives to the world's goal with ego-motion poses; prints each outcome and the share that
+// reached the goal, collided, timed out or found it unreachable, and the cycle times.
+//
+//   build/bench/navigate_eval WORLD.yaml... [--seeds N] [--first-seed K] [--visibility M]
+//                             [--pose egomotion|odometry|truth]
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "omninav/io/config_io.h"
+#include "omninav/nav/navigate.h"
+#include "omninav/sim/world_io.h"
+
+int main(int argc, char** argv) {
+  using namespace omninav;
+  std::vector<std::string> worlds;
+  int seeds = 20, first = 1;
+  std::string visibility, pose = "egomotion";
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) {
+      seeds = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--first-seed") && i + 1 < argc) {
+      first = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--visibility") && i + 1 < argc) {
+      visibility = argv[++i];
+    } else if (!std::strcmp(argv[i], "--pose") && i + 1 < argc) {
+      pose = argv[++i];
+    } else {
+      worlds.push_back(argv[i]);
+    }
+  }
+  if (worlds.empty()) {
+    std::fprintf(stderr, "usage: %s WORLD.yaml... [--seeds N] [--visibility M] [--pose P]\n",
+                 argv[0]);
+    return 64;
+  }
+  try {
+    for (const std::string& path : worlds) {
+      const sim::World world = sim::LoadWorld(path);
+      std::map<std::string, int> outcomes;
+      std::vector<double> cycle_ms, stereo_ms;
+      double min_clearance = 1e9;
+      for (int seed = first; seed < first + seeds; ++seed) {
+        nav::NavOptions o;
+        o.goal = world.goal.value_or(Eigen::Vector2d(0, 0));
+        o.seed = static_cast<uint64_t>(seed);
+        o.simulator.seed = o.seed;
+        if (!visibility.empty()) o.mapping.visibility = io::ParseVisibilityMode(visibility, "arg");
+        o.pose = pose == "truth"      ? nav::NavPose::kTruth
+                 : pose == "odometry" ? nav::NavPose::kOdometry
+                                      : nav::NavPose::kEgomotion;
+        const nav::NavResult r = nav::Navigate(world, SensorConfig{}, o);
+        ++outcomes[r.outcome];
+        cycle_ms.insert(cycle_ms.end(), r.cycle_ms.begin(), r.cycle_ms.end());
+        stereo_ms.insert(stereo_ms.end(), r.stereo_ms.begin(), r.stereo_ms.end());
+        min_clearance = std::min(min_clearance, r.min_clearance_m);
+        std::printf("%s seed %2d: %-11s %6.1f s %6.2f m, min clearance %.3f m, end (%.2f, %.2f)\n",
+                    world.name.c_str(), seed, r.outcome.c_str(), r.time_s, r.path_length_m,
+                    r.min_clearance_m, r.final_xy.x(), r.final_xy.y());
+        std::fflush(stdout);
+      }
+      std::sort(cycle_ms.begin(), cycle_ms.end());
+      std::sort(stereo_ms.begin(), stereo_ms.end());
+      auto med = [](const std::vector<double>& v) { return v.empty() ? 0.0 : v[v.size() / 2]; };
+      std::printf("== %s (%s poses, visibility %s): ", world.name.c_str(), pose.c_str(),
+                  visibility.empty() ? "cell" : visibility.c_str());
+      for (const auto& [k, n] : outcomes) std::printf("%s %d/%d  ", k.c_str(), n, seeds);
+      std::printf("min clearance %.3f m; LRF cycle median %.2f ms, stereo update median %.2f ms\n",
+                  min_clearance, med(cycle_ms), med(stereo_ms));
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "navigate_eval: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,64 @@
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "omninav/core/options.h"
+#include "omninav/core/sensor_config.h"
+#include "omninav/egomotion/estimator.h"
+#include "omninav/planning/two_arc_planner.h"
+#include "omninav/sim/world.h"
+
+namespace omninav::nav {
+
+// Where the navigation loop takes the robot's pose from: ego-motion (the paper's default),
+// odometry, or the simulator's truth (an upper bound).
+enum class NavPose { kEgomotion, kOdometry, kTruth };
+
+struct NavOptions {
+  Eigen::Vector2d goal{0.0, 0.0};
+  uint64_t seed = 1;
+  NavPose pose = NavPose::kEgomotion;
+  MappingOptions mapping;
+  SimulatorOptions simulator;  // sensor rates, noise, odometry drift
+  planning::RobotLimits limits;
+  planning::PlannerOptions planner;
+  egomotion::EstimatorOptions egomotion;
+  double goal_tolerance_m = 0.3;
+  double time_limit_s = 180.0;
+  // Without a path (turning on the spot to look around), or without getting 0.1 m nearer the
+  // goal, for this long: unreachable.
+  double look_around_timeout_s = 30.0;
+  double look_around_rate_radps = 0.5;
+  std::string record_dir;  // when set, the run is written as a log v1 there
+  bool overwrite = false;
+  // After each planning cycle (one per LRF scan): may throw Interrupted.
+  std::function<void(double)> progress;
+};
+
+struct NavResult {
+  std::string outcome;  // reached, collision, timeout, unreachable
+  double time_s = 0.0;
+  double path_length_m = 0.0;
+  double min_clearance_m = 1e9;  // footprint to the nearest object below the robot's height
+  Eigen::Vector2d final_xy{0.0, 0.0};
+  long cycles = 0;
+  std::vector<double> cycle_ms;  // map update + ego-motion + planning, per LRF scan
+  std::vector<double> stereo_ms;
+};
+
+// The distance from a point to the nearest object the robot could hit (any part below its
+// height), in the plane: objects entirely above the robot do not count.
+double DistanceToObstacles(const sim::World& world, const Eigen::Vector2d& xy,
+                           double robot_height_m);
+
+// Runs the robot in the simulated world under the planner until the goal (within
+// goal_tolerance_m of the truth), a collision (the footprint meets an object below the
+// robot's height), no path for look_around_timeout_s, or the time limit.
+NavResult Navigate(const sim::World& world, const SensorConfig& sensors, const NavOptions& options);
+
+}  // namespace omninav::nav
