@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -25,6 +26,7 @@
 #include "omninav/sim/simulate.h"
 #include "omninav/sim/world_io.h"
 #include "omninav/viz/map_picture.h"
+#include "omninav/viz/nav_view.h"
 
 namespace {
 
@@ -183,7 +185,9 @@ int RunBuild(const BuildArgs& a) {
 }
 
 struct NavArgs {
-  std::string world, goal, pose = "egomotion", visibility, record, report, config;
+  std::string world, goal, pose = "egomotion", visibility, record, report, config, video,
+                           screenshot;
+  bool view = false;
   uint64_t seed = 1;
   double time_limit = 180.0;
   bool force = false, quiet = false;
@@ -224,8 +228,17 @@ int RunNavigate(const NavArgs& a) {
     ThrowIfStopped();
     if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\rsimulated %.1f s", t);
   };
+  std::unique_ptr<omninav::viz::NavView> view;
+  if (a.view || !a.video.empty() || !a.screenshot.empty()) {
+    view = std::make_unique<omninav::viz::NavView>(a.view, a.video);
+    o.on_cycle = [&view](const omninav::nav::CycleView& c) {
+      view->Frame(*c.map, c.window, c.world_T_robot, c.path, c.goal, c.v_mps, c.omega_radps,
+                  c.time_s);
+    };
+  }
   omninav::SensorConfig sensors;
   const auto r = omninav::nav::Navigate(world, sensors, o);
+  if (view && !a.screenshot.empty()) view->SaveLast(a.screenshot);
   if (!a.quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
   std::vector<double> ms = r.cycle_ms;
   std::sort(ms.begin(), ms.end());
@@ -327,6 +340,9 @@ int main(int argc, char** argv) {
   navigate->add_option("--time-limit", nav_args.time_limit, "Simulated seconds (default 180)");
   navigate->add_option("--record", nav_args.record, "Write the run as a log v1 directory");
   navigate->add_option("--report", nav_args.report, "Write the outcome as JSON");
+  navigate->add_flag("--view", nav_args.view, "Live window: layers, free space, robot, path, goal");
+  navigate->add_option("--video", nav_args.video, "Write the live view's frames (MJPG AVI)");
+  navigate->add_option("--screenshot", nav_args.screenshot, "Save the last view frame as PNG");
   navigate->add_flag("--force", nav_args.force, "Replace the --record directory if it exists");
   navigate->add_flag("-q,--quiet", nav_args.quiet, "No progress on stderr");
 

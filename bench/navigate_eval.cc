@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     for (const std::string& path : worlds) {
       const sim::World world = sim::LoadWorld(path);
       std::map<std::string, int> outcomes;
-      std::vector<double> cycle_ms, stereo_ms;
+      std::vector<double> cycle_ms, stereo_ms, full_ms;
       double min_clearance = 1e9;
       for (int seed = first; seed < first + seeds; ++seed) {
         nav::NavOptions o;
@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
         ++outcomes[r.outcome];
         cycle_ms.insert(cycle_ms.end(), r.cycle_ms.begin(), r.cycle_ms.end());
         stereo_ms.insert(stereo_ms.end(), r.stereo_ms.begin(), r.stereo_ms.end());
+        full_ms.insert(full_ms.end(), r.full_cycle_ms.begin(), r.full_cycle_ms.end());
         min_clearance = std::min(min_clearance, r.min_clearance_m);
         std::printf("%s seed %2d: %-11s %6.1f s %6.2f m, min clearance %.3f m, end (%.2f, %.2f)\n",
                     world.name.c_str(), seed, r.outcome.c_str(), r.time_s, r.path_length_m,
@@ -67,12 +68,16 @@ int main(int argc, char** argv) {
       }
       std::sort(cycle_ms.begin(), cycle_ms.end());
       std::sort(stereo_ms.begin(), stereo_ms.end());
+      std::sort(full_ms.begin(), full_ms.end());
       auto med = [](const std::vector<double>& v) { return v.empty() ? 0.0 : v[v.size() / 2]; };
       std::printf("== %s (%s poses, visibility %s): ", world.name.c_str(), pose.c_str(),
                   visibility.empty() ? "cell" : visibility.c_str());
       for (const auto& [k, n] : outcomes) std::printf("%s %d/%d  ", k.c_str(), n, seeds);
-      std::printf("min clearance %.3f m; LRF cycle median %.2f ms, stereo update median %.2f ms\n",
-                  min_clearance, med(cycle_ms), med(stereo_ms));
+      std::printf(
+          "min clearance %.3f m; per cycle median: LRF (ego-motion, LRF update, planning) %.2f "
+          "ms, stereo update %.2f ms, full cycle %.2f ms (p95 %.2f ms)\n",
+          min_clearance, med(cycle_ms), med(stereo_ms), med(full_ms),
+          full_ms.empty() ? 0.0 : full_ms[full_ms.size() * 95 / 100]);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "navigate_eval: %s\n", e.what());

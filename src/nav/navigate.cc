@@ -86,6 +86,7 @@ NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
   bool egomotion_doubtful = false;
   double no_path_since = -1.0;
   double best_to_goal = 1e300, best_since = 0.0;
+  double stereo_since_cycle = 0.0;
   long next_odom = 0, next_lrf = 0, next_stereo = 0;
   long step = 0;
   for (;; ++step) {
@@ -109,6 +110,7 @@ NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
       map.InsertStereo(frame.disparity, at);
       result.stereo_ms.push_back(
           std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      stereo_since_cycle += result.stereo_ms.back();
       if (writer) writer->Write(frame);
     }
     if (t + 1e-9 >= so.lrf_time_offset_s + next_lrf / so.lrf_rate_hz) {
@@ -187,6 +189,23 @@ NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
       ++result.cycles;
       result.cycle_ms.push_back(
           std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      result.full_cycle_ms.push_back(result.cycle_ms.back() + stereo_since_cycle);
+      stereo_since_cycle = 0.0;
+      // The view is drawn outside the cycle's timing.
+      if (options.on_cycle) {
+        CycleView view;
+        view.map = &map;
+        view.window = map.Window(estimate);
+        view.world_T_robot = estimate;
+        if (path) {
+          for (const Pose2& p : path->samples) view.path.push_back(p.translation());
+        }
+        view.goal = options.goal;
+        view.v_mps = cmd.v_mps;
+        view.omega_radps = cmd.omega_rps;
+        view.time_s = t;
+        options.on_cycle(view);
+      }
       if (options.progress) options.progress(t);
     }
     // Outcomes, judged on the truth.

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "omninav/io/atomic_output.h"
+#include "panel_render.h"
 
 namespace omninav::viz {
 namespace {
@@ -32,9 +33,9 @@ void DrawRobot(cv::Mat& img, const Pose2& pose, const mapping::CellBox& block, d
 
 }  // namespace
 
-void WritePanel(const std::string& png_path, const mapping::MapBuilder& map,
-                const mapping::CellBox& block, const Pose2& world_T_robot,
-                const Trajectory* trajectory, int scale) {
+cv::Mat RenderPanel(const mapping::MapBuilder& map, const mapping::CellBox& block,
+                    const Pose2& world_T_robot, const Trajectory* trajectory, int scale,
+                    const std::vector<Eigen::Vector2d>* path, const Eigen::Vector2d* goal) {
   const double res = map.options().grid.resolution_m;
   const int w = block.width();
   const int h = block.height();
@@ -77,7 +78,26 @@ void WritePanel(const std::string& png_path, const mapping::MapBuilder& map,
     }
     cv::polylines(body, pts, false, cv::Scalar(220, 120, 0), 1, cv::LINE_AA);
   }
-  for (int k = 0; k < 3; ++k) DrawRobot(body, world_T_robot, block, res, scale, k * (pw + kGap));
+  for (int k = 0; k < 3; ++k) {
+    const int x0 = k * (pw + kGap);
+    if (path != nullptr && path->size() >= 2) {
+      std::vector<cv::Point> pts;
+      for (const auto& p : *path) pts.push_back(ToPixel(p, block, res, scale, x0));
+      cv::polylines(body, pts, false, cv::Scalar(0, 200, 0), 2, cv::LINE_AA);
+    }
+    if (goal != nullptr) {
+      cv::drawMarker(body, ToPixel(*goal, block, res, scale, x0), cv::Scalar(0, 140, 255),
+                     cv::MARKER_STAR, 14, 2, cv::LINE_AA);
+    }
+    DrawRobot(body, world_T_robot, block, res, scale, x0);
+  }
+  return img;
+}
+
+void WritePanel(const std::string& png_path, const mapping::MapBuilder& map,
+                const mapping::CellBox& block, const Pose2& world_T_robot,
+                const Trajectory* trajectory, int scale) {
+  const cv::Mat img = RenderPanel(map, block, world_T_robot, trajectory, scale, nullptr, nullptr);
   std::vector<uint8_t> png;
   cv::imencode(".png", img, png);
   io::WriteFileAtomic(png_path, std::string(png.begin(), png.end()));

@@ -10,6 +10,7 @@
 #include "omninav/core/options.h"
 #include "omninav/core/sensor_config.h"
 #include "omninav/egomotion/estimator.h"
+#include "omninav/mapping/map_builder.h"
 #include "omninav/planning/two_arc_planner.h"
 #include "omninav/sim/world.h"
 
@@ -18,6 +19,16 @@ namespace omninav::nav {
 // Where the navigation loop takes the robot's pose from: ego-motion (the paper's default),
 // odometry, or the simulator's truth (an upper bound).
 enum class NavPose { kEgomotion, kOdometry, kTruth };
+
+// What one planning cycle saw and chose, for a live view.
+struct CycleView {
+  const mapping::MapBuilder* map = nullptr;
+  mapping::CellBox window;
+  Pose2 world_T_robot;                // the robot's own estimate
+  std::vector<Eigen::Vector2d> path;  // the chosen path (empty: none)
+  Eigen::Vector2d goal{0.0, 0.0};
+  double v_mps = 0.0, omega_radps = 0.0, time_s = 0.0;
+};
 
 struct NavOptions {
   Eigen::Vector2d goal{0.0, 0.0};
@@ -38,6 +49,7 @@ struct NavOptions {
   bool overwrite = false;
   // After each planning cycle (one per LRF scan): may throw Interrupted.
   std::function<void(double)> progress;
+  std::function<void(const CycleView&)> on_cycle;  // after each planning cycle
 };
 
 struct NavResult {
@@ -47,8 +59,11 @@ struct NavResult {
   double min_clearance_m = 1e9;  // footprint to the nearest object below the robot's height
   Eigen::Vector2d final_xy{0.0, 0.0};
   long cycles = 0;
-  std::vector<double> cycle_ms;  // map update + ego-motion + planning, per LRF scan
-  std::vector<double> stereo_ms;
+  std::vector<double> cycle_ms;   // LRF map update + ego-motion + planning, per LRF scan
+  std::vector<double> stereo_ms;  // stereo map update, per frame
+  // One full cycle: an LRF cycle plus the stereo updates since the previous one (at equal
+  // rates, one frame): what the loop must keep below the sensors' period.
+  std::vector<double> full_cycle_ms;
 };
 
 // The distance from a point to the nearest object the robot could hit (any part below its

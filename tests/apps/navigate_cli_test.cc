@@ -1,0 +1,101 @@
+// `omninav navigate` end to end: the outcome report, the recorded log that `build` accepts,
+// the video, and the live window under Xvfb (a screenshot of the display must show the maps).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "helpers/test_helpers.h"
+
+namespace omninav {
+namespace {
+
+namespace fs = std::filesystem;
+using omninav::testing::ReadText;
+using omninav::testing::RunCommand;
+using omninav::testing::SourcePath;
+using omninav::testing::TempDir;
+
+std::string Bin() { return OMNINAV_BINARY; }
+
+// Pixels of the view's colours: the robot (red), the path (green), free space (white).
+struct Colours {
+  long red = 0, green = 0, white = 0;
+};
+Colours Count(const cv::Mat& img) {
+  Colours c;
+  for (int v = 0; v < img.rows; ++v) {
+    for (int u = 0; u < img.cols; ++u) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(v, u);  // BGR
+      c.red += p[2] > 200 && p[1] < 60 && p[0] < 60;
+      c.green += p[1] > 150 && p[0] < 80 && p[2] < 80;
+      c.white += p[0] > 245 && p[1] > 245 && p[2] > 245;
+    }
+  }
+  return c;
+}
+
+TEST(NavigateCliTest, ReportRecordVideoAndTheRecordedLogBuilds) {
+  TempDir dir;
+  std::string out;
+  ASSERT_EQ(
+      RunCommand(Bin() + " navigate --world " + SourcePath("data/worlds/low_before_tall.yaml") +
+                     " --seed 3 -q --report " + (dir / "r.json") + " --record " + (dir / "run") +
+                     " --video " + (dir / "v.avi"),
+                 &out),
+      0)
+      << out;
+  const auto r = nlohmann::json::parse(ReadText(dir / "r.json"));
+  EXPECT_EQ(r["outcome"], "reached");
+  EXPECT_GT(r["time_s"].get<double>(), 5.0);
+  EXPECT_GT(r["path_length_m"].get<double>(), 5.5);
+  EXPECT_GT(r["min_clearance_m"].get<double>(), 0.0);
+  // The video: one frame per planning cycle, each showing the maps.
+  cv::VideoCapture video(dir / "v.avi");
+  ASSERT_TRUE(video.isOpened());
+  long frames = 0;
+  cv::Mat frame, last;
+  while (video.read(frame)) {
+    ++frames;
+    last = frame.clone();
+  }
+  EXPECT_EQ(frames, r["cycles"].get<long>());
+  const Colours c = Count(last);
+  EXPECT_GT(c.red, 20);
+  EXPECT_GT(c.white, 5000);
+  // The recorded run is a log v1 that `build` maps.
+  ASSERT_EQ(RunCommand(Bin() + " build " + (dir / "run") + " -q -o " + (dir / "maps"), &out), 0)
+      << out;
+  EXPECT_TRUE(fs::exists(dir / "maps/freespace.pgm"));
+  // Exit status 3 when the goal is not reached (here: too little time).
+  EXPECT_EQ(
+      RunCommand(Bin() + " navigate --world " + SourcePath("data/worlds/low_before_tall.yaml") +
+                     " -q --time-limit 2 --report " + (dir / "t.json"),
+                 &out),
+      3)
+      << out;
+  EXPECT_EQ(nlohmann::json::parse(ReadText(dir / "t.json"))["outcome"], "timeout");
+}
+
+TEST(NavigateCliTest, TheLiveWindowShowsTheMapsUnderXvfb) {
+  TempDir dir;
+  std::string out;
+  // The window is on an Xvfb display; the screenshot is taken while the robot drives.
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1400x700x24' sh -c '" + Bin() +
+                          " navigate --world " + SourcePath("data/worlds/low_before_tall.yaml") +
+                          " --view -q & pid=$!; sleep 2; " + "import -window root " +
+                          (dir / "shot.png") + "; wait $pid'";
+  ASSERT_EQ(RunCommand(cmd, &out), 0) << out;
+  const cv::Mat shot = cv::imread(dir / "shot.png", cv::IMREAD_COLOR);
+  ASSERT_FALSE(shot.empty()) << out;
+  const Colours c = Count(shot);
+  EXPECT_GT(c.red, 3 * 20);    // the robot on each of the three panels
+  EXPECT_GT(c.green, 3 * 20);  // and the chosen path
+  EXPECT_GT(c.white, 20000);   // free space seen so far
+}
+
+}  // namespace
+}  // namespace omninav
