@@ -18,10 +18,12 @@
 #include "omninav/egomotion/evaluation.h"
 #include "omninav/io/atomic_output.h"
 #include "omninav/io/config_io.h"
+#include "omninav/io/live_input.h"
 #include "omninav/io/log_summary.h"
 #include "omninav/io/record_source.h"
 #include "omninav/io/sensor_config_io.h"
 #include "omninav/nav/navigate.h"
+#include "omninav/nav/navigator.h"
 #include "omninav/pipeline/build.h"
 #include "omninav/sim/simulate.h"
 #include "omninav/sim/world_io.h"
@@ -186,14 +188,84 @@ int RunBuild(const BuildArgs& a) {
 
 struct NavArgs {
   std::string world, goal, pose = "egomotion", visibility, record, report, config, video,
-                           screenshot;
+      screenshot, input, input_dir = ".", sensors, start;
   bool view = false;
   uint64_t seed = 1;
   double time_limit = 180.0;
   bool force = false, quiet = false;
 };
 
+Eigen::Vector2d ParsePoint(const std::string& text, const char* what) {
+  double x = 0, y = 0;
+  char comma = 0;
+  std::istringstream in(text);
+  if (!(in >> x >> comma >> y) || comma != ',') {
+    throw omninav::InputError(what, "'" + text + "' is not X,Y");
+  }
+  return {x, y};
+}
+
+// Live mode: log v1 records in (stdin or a file/FIFO), "CMD t v omega" lines out after each
+// LRF scan (docs/formats.md, "Live protocol").
+int RunLive(const NavArgs& a) {
+  if (a.goal.empty()) throw omninav::InputError("--goal", "live mode needs --goal X,Y");
+  omninav::Config config;
+  if (!a.config.empty()) config = omninav::io::LoadConfig(a.config);
+  omninav::nav::NavOptions o;
+  o.mapping = config.mapping;
+  o.simulator = config.simulator;
+  if (!a.visibility.empty()) {
+    o.mapping.visibility = omninav::io::ParseVisibilityMode(a.visibility, "--visibility");
+  }
+  o.goal = ParsePoint(a.goal, "--goal");
+  o.pose =
+      a.pose == "odometry" ? omninav::nav::NavPose::kOdometry : omninav::nav::NavPose::kEgomotion;
+  omninav::SensorConfig sensors;
+  if (!a.sensors.empty()) sensors = omninav::io::LoadSensorConfig(a.sensors);
+  omninav::Pose2 start;
+  if (!a.start.empty()) {
+    double x = 0, y = 0, th = 0;
+    char c1 = 0, c2 = 0;
+    std::istringstream in(a.start);
+    if (!(in >> x >> c1 >> y >> c2 >> th) || c1 != ',' || c2 != ',') {
+      throw omninav::InputError("--start", "'" + a.start + "' is not X,Y,THETA");
+    }
+    start = omninav::Pose2(x, y, th);
+  }
+  std::ifstream file;
+  if (a.input != "-") {
+    file.open(a.input);
+    if (!file) throw omninav::IoError(a.input, "cannot open for reading");
+  }
+  std::istream& in = a.input == "-" ? std::cin : file;
+  omninav::io::LiveInput live(in, sensors, a.input_dir, a.input == "-" ? "stdin" : a.input);
+  omninav::nav::Navigator robot(sensors, o, start);
+  long cycles = 0;
+  bool unreachable = false;
+  while (auto r = live.Next()) {
+    ThrowIfStopped();
+    if (const auto* odom = std::get_if<omninav::OdomRecord>(&*r)) robot.AddOdometry(*odom);
+    if (const auto* st = std::get_if<omninav::StereoRecord>(&*r)) robot.AddStereo(*st);
+    if (const auto* scan = std::get_if<omninav::LaserRecord>(&*r)) {
+      const auto c = robot.AddScan(*scan);
+      std::printf("CMD %.6f %.4f %.4f\n", scan->time_s, c.command.v_mps, c.command.omega_radps);
+      std::fflush(stdout);
+      ++cycles;
+      unreachable = unreachable || c.unreachable;
+    }
+  }
+  const omninav::Pose2 end = robot.Estimate();
+  const double to_goal = (end.translation() - o.goal).norm();
+  if (!a.quiet) {
+    std::fprintf(stderr, "live: %ld cycles, estimate (%.2f, %.2f), %.2f m from the goal%s\n",
+                 cycles, end.x, end.y, to_goal, unreachable ? " (reported unreachable)" : "");
+  }
+  return kExitOk;
+}
+
 int RunNavigate(const NavArgs& a) {
+  if (!a.input.empty()) return RunLive(a);
+  if (a.world.empty()) throw omninav::InputError("--world", "give --world WORLD (or --input)");
   const omninav::sim::World world = omninav::sim::LoadWorld(a.world);
   omninav::Config config;
   if (!a.config.empty()) config = omninav::io::LoadConfig(a.config);
@@ -210,13 +282,7 @@ int RunNavigate(const NavArgs& a) {
            : a.pose == "odometry" ? omninav::nav::NavPose::kOdometry
                                   : omninav::nav::NavPose::kEgomotion;
   if (!a.goal.empty()) {
-    double x = 0, y = 0;
-    char comma = 0;
-    std::istringstream in(a.goal);
-    if (!(in >> x >> comma >> y) || comma != ',') {
-      throw omninav::InputError("--goal", "'" + a.goal + "' is not X,Y");
-    }
-    o.goal = {x, y};
+    o.goal = ParsePoint(a.goal, "--goal");
   } else if (world.goal) {
     o.goal = *world.goal;
   } else {
@@ -329,7 +395,13 @@ int main(int argc, char** argv) {
   NavArgs nav_args;
   CLI::App* navigate = app.add_subcommand(
       "navigate", "Closed loop in a simulated world: map, ego-motion, plan, drive to the goal");
-  navigate->add_option("--world", nav_args.world, "World YAML")->required();
+  navigate->add_option("--world", nav_args.world, "World YAML (simulated closed loop)");
+  navigate->add_option("--input", nav_args.input,
+                       "Live: read log v1 records from - (stdin) or a file/FIFO, write CMD lines");
+  navigate->add_option("--input-dir", nav_args.input_dir,
+                       "Live: where STEREO paths are relative to");
+  navigate->add_option("--sensors", nav_args.sensors, "Live: sensors.yaml (default: built in)");
+  navigate->add_option("--start", nav_args.start, "Live: the start pose X,Y,THETA (default 0,0,0)");
   navigate->add_option("--goal", nav_args.goal, "X,Y (default: the world's robot.goal)");
   navigate->add_option("--seed", nav_args.seed, "Random seed (default 1)");
   navigate->add_option("--pose", nav_args.pose, "egomotion (default), odometry or truth")

@@ -5,7 +5,7 @@ omninav_add_library(core
 omninav_add_library(io
   SOURCES io/yaml_reader.cc io/line_reader.cc io/tokenize.cc io/config_io.cc io/sensor_config_io.cc io/disparity_png.cc
           io/log_reader.cc io/log_writer.cc io/carmen_reader.cc io/record_source.cc
-          io/atomic_output.cc io/map_server.cc io/log_summary.cc io/tum.cc
+          io/atomic_output.cc io/map_server.cc io/log_summary.cc io/tum.cc io/live_input.cc
   PUBLIC_DEPS omninav::core
   PRIVATE_DEPS yaml-cpp opencv_core opencv_imgcodecs ZLIB::ZLIB)
 
@@ -40,5 +40,5 @@ omninav_add_library(planning
   PUBLIC_DEPS omninav::core omninav::io)
 
 omninav_add_library(nav
-  SOURCES nav/navigate.cc
+  SOURCES nav/navigate.cc nav/navigator.cc
   PUBLIC_DEPS omninav::core omninav::sim omninav::mapping omninav::egomotion omninav::planning)

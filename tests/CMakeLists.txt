@@ -38,7 +38,7 @@ omninav_add_test(apps/cli_test LIBS opencv_core opencv_imgcodecs)
 omninav_add_test(apps/build_test LIBS octomap octomath pcl_io pcl_common opencv_core opencv_imgcodecs
   nlohmann_json::nlohmann_json)
 add_dependencies(build_test omninav)
-omninav_add_test(apps/navigate_cli_test LIBS opencv_core opencv_imgcodecs opencv_videoio
+omninav_add_test(apps/navigate_cli_test LIBS omninav::io opencv_core opencv_imgcodecs opencv_videoio
   nlohmann_json::nlohmann_json)
 add_dependencies(navigate_cli_test omninav)
 add_dependencies(cli_test omninav)

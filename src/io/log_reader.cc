@@ -1,5 +1,7 @@
 #include "omninav/io/log_reader.h"
 
+#include "record_line.h"
+
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -91,7 +93,8 @@ std::optional<Record> LogReader::Next() {
   return std::nullopt;
 }
 
-Record LogReader::ParseLine(const std::string& line) {
+Record ParseRecordLine(const std::string& line, const SensorConfig& sensors, const std::string& dir,
+                       bool load_images) {
   const std::vector<std::string_view> f = SplitFields(line);
   if (f.empty()) throw BadRecord{"empty record"};
   const std::string_view type = f[0];
@@ -111,9 +114,9 @@ Record LogReader::ParseLine(const std::string& line) {
     if (!ParseCount(f[2], &n)) {
       throw BadRecord{"beam count '" + std::string(f[2]) + "' is not a whole number"};
     }
-    if (n != sensors_.lrf.beams) {
+    if (n != sensors.lrf.beams) {
       throw BadRecord{"wrong beam count " + std::to_string(n) + ": sensors.yaml says " +
-                      std::to_string(sensors_.lrf.beams)};
+                      std::to_string(sensors.lrf.beams)};
     }
     ExpectFields(f, static_cast<size_t>(n) + 3, "LASER t n r_1 ... r_n");
     LaserRecord scan{t, {}};
@@ -125,17 +128,21 @@ Record LogReader::ParseLine(const std::string& line) {
   if (type == "STEREO") {
     ExpectFields(f, 3, "STEREO t path");
     StereoRecord st{t, std::string(f[2]), {}};
-    if (!sensors_.has_stereo) throw BadRecord{"STEREO record but sensors.yaml has no stereo"};
+    if (!sensors.has_stereo) throw BadRecord{"STEREO record but sensors.yaml has no stereo"};
     if (!IsSafeRelativePath(st.path)) {
       throw BadRecord{"path '" + st.path + "' leaves the log directory"};
     }
-    if (options_.load_images) {
-      st.disparity = ReadDisparityPng((fs::path(dir_) / st.path).string(), sensors_.stereo.width,
-                                      sensors_.stereo.height);
+    if (load_images) {
+      st.disparity = ReadDisparityPng((fs::path(dir) / st.path).string(), sensors.stereo.width,
+                                      sensors.stereo.height);
     }
     return st;
   }
   throw BadRecord{"unknown record type '" + std::string(type) + "'"};
+}
+
+Record LogReader::ParseLine(const std::string& line) {
+  return ParseRecordLine(line, sensors_, dir_, options_.load_images);
 }
 
 }  // namespace omninav::io

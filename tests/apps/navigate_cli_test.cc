@@ -3,12 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <sstream>
 
 #include "helpers/test_helpers.h"
+#include "omninav/io/live_input.h"
 
 namespace omninav {
 namespace {
@@ -78,6 +81,65 @@ TEST(NavigateCliTest, ReportRecordVideoAndTheRecordedLogBuilds) {
       3)
       << out;
   EXPECT_EQ(nlohmann::json::parse(ReadText(dir / "t.json"))["outcome"], "timeout");
+}
+
+TEST(NavigateCliTest, LiveInputFromARecordedLogGivesACommandPerScan) {
+  TempDir dir;
+  std::string out;
+  // The sample's records on stdin, two STEREO frames inline as base64 PNGs.
+  const std::string sample = SourcePath("data/sample");
+  std::istringstream log(ReadText(sample + "/log.tsv"));
+  std::string line, stream;
+  int inlined = 0;
+  while (std::getline(log, line)) {
+    if (line.rfind("STEREO", 0) == 0 && inlined < 2) {
+      std::istringstream f(line);
+      std::string type, t, path;
+      f >> type >> t >> path;
+      line = "STEREO " + t + " base64:" + io::EncodeBase64(ReadText(sample + "/" + path));
+      ++inlined;
+    }
+    stream += line + "\n";
+  }
+  omninav::testing::WriteText(dir / "in.tsv", stream);
+  ASSERT_EQ(RunCommand("cat " + (dir / "in.tsv") + " | " + Bin() + " navigate --input - -q" +
+                           " --input-dir " + sample + " --sensors " + sample + "/sensors.yaml" +
+                           " --goal 17.5,0 > " + (dir / "cmd.txt"),
+                       &out),
+            0)
+      << out;
+  std::istringstream cmds(ReadText(dir / "cmd.txt"));
+  long n = 0, corridor = 0, driving = 0;
+  double last_t = -1;
+  while (std::getline(cmds, line)) {
+    std::istringstream f(line);
+    std::string tag;
+    double t, v, w;
+    ASSERT_TRUE(static_cast<bool>(f >> tag >> t >> v >> w)) << line;
+    EXPECT_EQ(tag, "CMD");
+    EXPECT_GT(t, last_t);
+    last_t = t;
+    EXPECT_GE(v, 0.0);
+    EXPECT_LE(v, 0.6 + 1e-9);
+    EXPECT_LE(std::fabs(w), 1.0 + 1e-9);
+    ++n;
+    // In the corridor (30-45 s) the way to the goal is straight on: drive, hardly turn.
+    if (t > 30 && t < 45) {
+      ++corridor;
+      driving += v > 0.25 && std::fabs(w) < 0.2;  // 0.3 m/s at least: half speed when in doubt
+    }
+  }
+  EXPECT_EQ(n, 518);  // one per LASER record
+  EXPECT_GT(corridor, 140);
+  EXPECT_GT(driving, corridor * 95 / 100);
+  // A bad record: exit 2, naming stdin and its line.
+  omninav::testing::WriteText(dir / "bad.tsv", "ODOM 0 0 0 0\nLASER 0.1 3 1 2 3\n");
+  EXPECT_EQ(
+      RunCommand("cat " + (dir / "bad.tsv") + " | " + Bin() + " navigate --input - -q --goal 1,0",
+                 &out),
+      2);
+  EXPECT_NE(out.find("stdin:2"), std::string::npos) << out;
+  EXPECT_NE(out.find("wrong beam count 3"), std::string::npos) << out;
 }
 
 TEST(NavigateCliTest, TheLiveWindowShowsTheMapsUnderXvfb) {

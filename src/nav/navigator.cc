@@ -1,0 +1,115 @@
+#include "omninav/nav/navigator.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "omninav/mapping/map_export.h"
+#include "omninav/planning/clearance_map.h"
+
+namespace omninav::nav {
+
+Navigator::Navigator(const SensorConfig& sensors, const NavOptions& options,
+                     const Pose2& world_T_start)
+    : sensors_(sensors),
+      options_(options),
+      start_(world_T_start),
+      map_(options.mapping, sensors),
+      tracker_(sensors.lrf, options.egomotion, world_T_start),
+      estimate_(world_T_start) {}
+
+void Navigator::AddOdometry(const OdomRecord& odom) {
+  if (!first_odom_) {
+    first_odom_ = odom.odom_T_robot;
+    odom_at_estimate_ = odom.odom_T_robot;
+  }
+  odom_ = odom.odom_T_robot;
+}
+
+Pose2 Navigator::Estimate() const {
+  if (!odom_) return estimate_;
+  return estimate_ * Between(odom_at_estimate_, *odom_);
+}
+
+double Navigator::AddStereo(const StereoRecord& frame, const std::optional<Pose2>& truth) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Pose2 at = options_.pose == NavPose::kTruth && truth ? *truth : Estimate();
+  map_.InsertStereo(frame.disparity, at);
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose2>& truth) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double t = scan.time_s;
+  CycleResult out;
+  const auto e = tracker_.AddScan(scan, odom_);
+  switch (options_.pose) {
+    case NavPose::kEgomotion:
+      estimate_ = tracker_.world_T_robot();
+      break;
+    case NavPose::kOdometry:
+      estimate_ = odom_ && first_odom_ ? start_ * Between(*first_odom_, *odom_) : start_;
+      break;
+    case NavPose::kTruth:
+      estimate_ = truth.value_or(estimate_);
+      break;
+  }
+  if (odom_) odom_at_estimate_ = *odom_;
+  const bool doubtful =
+      e && (e->degenerate || e->disagreement_m > options_.egomotion.disagreement_m ||
+            e->disagreement_rad > options_.egomotion.disagreement_rad);
+  map_.InsertScan(scan, estimate_);
+  // Plan on the robot-centred window of the free-space map.
+  io::GrayMap free_space = mapping::FreeSpaceImage(map_, map_.Window(estimate_));
+  // The robot stands on its own footprint: free, whatever the map says of it (the sensors do
+  // not see under the robot, or right behind it) - else no path could start.
+  const double own = options_.limits.radius_m + options_.limits.margin_m + 0.05;
+  const double res = free_space.resolution_m;
+  const int cx = static_cast<int>((estimate_.x - free_space.origin_x_m) / res);
+  const int cy = static_cast<int>((estimate_.y - free_space.origin_y_m) / res);
+  const int r = static_cast<int>(own / res) + 1;
+  for (int iy = std::max(0, cy - r); iy <= std::min(free_space.height - 1, cy + r); ++iy) {
+    for (int ix = std::max(0, cx - r); ix <= std::min(free_space.width - 1, cx + r); ++ix) {
+      const Eigen::Vector2d c(free_space.origin_x_m + (ix + 0.5) * res,
+                              free_space.origin_y_m + (iy + 0.5) * res);
+      if ((c - estimate_.translation()).norm() <= own) free_space.cell(ix, iy) = io::GrayMap::kFree;
+    }
+  }
+  const planning::ClearanceMap clearance(free_space);
+  const auto path =
+      planning::PlanTwoArcs(clearance, estimate_, options_.goal, options_.limits, options_.planner);
+  // Progress towards the goal: none for look_around_timeout_s (boxed in, or circling in front
+  // of a wall) is unreachable, as is no path at all for that long.
+  const double to_goal = (estimate_.translation() - options_.goal).norm();
+  if (best_since_ < 0 || to_goal < best_to_goal_ - 0.1) {
+    best_to_goal_ = to_goal;
+    best_since_ = t;
+  } else if (t - best_since_ > options_.look_around_timeout_s) {
+    out.unreachable = true;
+  }
+  if (path) {
+    no_path_since_ = -1.0;
+    planning::SpeedInputs in;
+    in.free_distance_m = planning::FreeDistance(clearance, *path, options_.limits);
+    in.curvature_per_m = path->first.curvature_per_m;
+    in.current_speed_mps = current_v_;
+    for (const Pose2& p : path->samples) {
+      in.unknown_distance_m = std::min(in.unknown_distance_m, clearance.ToUnknown(p.translation()));
+      out.path.push_back(p.translation());
+    }
+    in.egomotion_doubtful = options_.pose == NavPose::kEgomotion && doubtful;
+    in.dt_s = 1.0 / options_.simulator.lrf_rate_hz;
+    out.command = planning::SpeedCommand(in, options_.limits);
+    out.has_path = true;
+  } else {
+    // No admissible path: stop and look around.
+    if (no_path_since_ < 0) no_path_since_ = t;
+    out.command = {0.0, options_.look_around_rate_radps};
+    if (t - no_path_since_ > options_.look_around_timeout_s) out.unreachable = true;
+  }
+  current_v_ = out.command.v_mps;
+  out.world_T_robot = estimate_;
+  out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace omninav::nav
