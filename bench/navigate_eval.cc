@@ -3,13 +3,14 @@
 // reached the goal, collided, timed out or found it unreachable, and the cycle times.
 //
 //   build/bench/navigate_eval WORLD.yaml... [--seeds N] [--first-seed K] [--visibility M]
-//                             [--pose egomotion|odometry|truth]
+//                             [--pose egomotion|odometry|truth] [--goal X,Y]
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> worlds;
   int seeds = 20, first = 1;
   std::string visibility, pose = "egomotion";
+  std::optional<Eigen::Vector2d> goal;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) {
       seeds = std::atoi(argv[++i]);
@@ -31,6 +33,13 @@ int main(int argc, char** argv) {
       visibility = argv[++i];
     } else if (!std::strcmp(argv[i], "--pose") && i + 1 < argc) {
       pose = argv[++i];
+    } else if (!std::strcmp(argv[i], "--goal") && i + 1 < argc) {
+      double x = 0, y = 0;
+      if (std::sscanf(argv[++i], "%lf,%lf", &x, &y) != 2) {
+        std::fprintf(stderr, "--goal: '%s' is not X,Y\n", argv[i]);
+        return 64;
+      }
+      goal = Eigen::Vector2d(x, y);
     } else {
       worlds.push_back(argv[i]);
     }
@@ -48,7 +57,7 @@ int main(int argc, char** argv) {
       double min_clearance = 1e9;
       for (int seed = first; seed < first + seeds; ++seed) {
         nav::NavOptions o;
-        o.goal = world.goal.value_or(Eigen::Vector2d(0, 0));
+        o.goal = goal ? *goal : world.goal.value_or(Eigen::Vector2d(0, 0));
         o.seed = static_cast<uint64_t>(seed);
         o.simulator.seed = o.seed;
         if (!visibility.empty()) o.mapping.visibility = io::ParseVisibilityMode(visibility, "arg");

@@ -53,13 +53,22 @@ std::optional<PlannedPath> PlanTwoArcs(const ClearanceMap& map, const Pose2& wor
   for (int i = 0; i < n; ++i) {
     curvatures.push_back(n == 1 ? 0.0 : robot.max_curvature_per_m * (2.0 * i / (n - 1) - 1.0));
   }
+  // Near the goal, shorter paths too: else the robot circles round a goal closer than the
+  // shortest candidate.
+  std::vector<double> first_lengths = options.first_lengths;
+  double min_length = options.min_length_m;
+  const double to_goal = (subgoal - world_T_robot.translation()).norm();
+  if (to_goal < 1.5 * options.min_length_m) {
+    first_lengths.push_back(to_goal);
+    min_length = std::min(min_length, to_goal);
+  }
   std::optional<PlannedPath> best;
   for (double k1 : curvatures) {
-    for (double l1 : options.first_lengths) {
+    for (double l1 : first_lengths) {
       for (double k2 : curvatures) {
         for (double l2 : options.second_lengths) {
           if (l2 == 0.0 && k2 != curvatures[n / 2]) continue;  // one straight-less first arc
-          if (l1 + l2 < options.min_length_m) continue;
+          if (l1 + l2 < min_length - 1e-9) continue;
           const Arc a{k1, l1}, b{k2, l2};
           const std::vector<Pose2> samples = SampleArcs(world_T_robot, a, b, options.sample_step_m);
           double clearance = 1e9;
