@@ -188,7 +188,7 @@ int RunBuild(const BuildArgs& a) {
 
 struct NavArgs {
   std::string world, goal, pose = "egomotion", visibility, record, report, config, video,
-      screenshot, input, input_dir = ".", sensors, start;
+                           screenshot, input, input_dir = ".", sensors, start;
   bool view = false;
   uint64_t seed = 1;
   double time_limit = 180.0;
@@ -332,6 +332,14 @@ int RunNavigate(const NavArgs& a) {
   return r.outcome == "reached" ? kExitOk : 3;
 }
 
+// --pose and --visibility, as `build` and `navigate` share them.
+void AddPoseAndVisibility(CLI::App* app, std::string* pose, std::string* visibility) {
+  app->add_option("--pose", *pose, "egomotion (default), odometry or truth")
+      ->check(CLI::IsMember({"egomotion", "odometry", "truth"}));
+  app->add_option("--visibility", *visibility, "off, ray or cell (default: config)")
+      ->check(CLI::IsMember({"off", "ray", "cell"}));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -379,10 +387,7 @@ int main(int argc, char** argv) {
   build->add_option("log", build_args.log, "Log v1 directory or Carmen log")->required();
   build->add_option("-o,--output", build_args.out, "Directory to create")->required();
   build->add_option("--config", build_args.config, "Configuration YAML (mapping section)");
-  build->add_option("--pose", build_args.pose, "egomotion (default), odometry or truth")
-      ->check(CLI::IsMember({"egomotion", "odometry", "truth"}));
-  build->add_option("--visibility", build_args.visibility, "off, ray or cell (default: config)")
-      ->check(CLI::IsMember({"off", "ray", "cell"}));
+  AddPoseAndVisibility(build, &build_args.pose, &build_args.visibility);
   build->add_option("--from", build_args.from, "Map records from this time (s)");
   build->add_option("--to", build_args.to, "Map records up to this time (s)");
   build->add_flag("--window", build_args.window, "Export the final 200x200 robot window only");
@@ -404,10 +409,7 @@ int main(int argc, char** argv) {
   navigate->add_option("--start", nav_args.start, "Live: the start pose X,Y,THETA (default 0,0,0)");
   navigate->add_option("--goal", nav_args.goal, "X,Y (default: the world's robot.goal)");
   navigate->add_option("--seed", nav_args.seed, "Random seed (default 1)");
-  navigate->add_option("--pose", nav_args.pose, "egomotion (default), odometry or truth")
-      ->check(CLI::IsMember({"egomotion", "odometry", "truth"}));
-  navigate->add_option("--visibility", nav_args.visibility, "off, ray or cell (default: config)")
-      ->check(CLI::IsMember({"off", "ray", "cell"}));
+  AddPoseAndVisibility(navigate, &nav_args.pose, &nav_args.visibility);
   navigate->add_option("--config", nav_args.config, "Configuration YAML");
   navigate->add_option("--time-limit", nav_args.time_limit, "Simulated seconds (default 180)");
   navigate->add_option("--record", nav_args.record, "Write the run as a log v1 directory");

@@ -55,15 +55,7 @@ bool CarmenReader::ReadRecordLine() {
   return true;
 }
 
-void CarmenReader::CheckTime(double t) {
-  if (t < last_time_s_) {
-    std::ostringstream msg;
-    msg.precision(10);
-    msg << "time " << t << " goes backwards (the previous record is at " << last_time_s_ << ")";
-    throw BadRecord{msg.str()};
-  }
-  last_time_s_ = t;
-}
+void CarmenReader::CheckTime(double t) { CheckTimeOrder(t, &last_time_s_); }
 
 void CarmenReader::AddScan(double t, std::vector<double> ranges, const Pose2& reference) {
   if (static_cast<int>(ranges.size()) != sensors_.lrf.beams) {

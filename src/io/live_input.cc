@@ -91,13 +91,7 @@ std::optional<Record> LiveInput::Next() {
         r = ParseRecordLine(line, sensors_, base_dir_, true);
       }
       const double t = RecordTime(r);
-      if (t < last_time_s_) {
-        std::ostringstream msg;
-        msg.precision(10);
-        msg << "time " << t << " goes backwards (the previous record is at " << last_time_s_ << ")";
-        throw BadRecord{msg.str()};
-      }
-      last_time_s_ = t;
+      CheckTimeOrder(t, &last_time_s_);
       return r;
     } catch (const BadRecord& bad) {
       throw InputError(name_, line_, bad.what);

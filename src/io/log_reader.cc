@@ -67,13 +67,7 @@ std::optional<Record> LogReader::Next() {
       if (first == std::string::npos || line[first] == '#') continue;
       Record r = ParseLine(line);
       const double t = RecordTime(r);
-      if (t < last_time_s_) {
-        std::ostringstream msg;
-        msg.precision(10);
-        msg << "time " << t << " goes backwards (the previous record is at " << last_time_s_ << ")";
-        throw BadRecord{msg.str()};
-      }
-      last_time_s_ = t;
+      CheckTimeOrder(t, &last_time_s_);
       return r;
     } catch (const BadRecord& bad) {
       if (!options_.skip_bad) throw InputError(tsv_path_, lines_->line_number(), bad.what);

@@ -1,5 +1,7 @@
 #include "tokenize.h"
 
+#include <sstream>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -62,6 +64,16 @@ size_t FieldCount(std::string_view field, const char* name, long max) {
     throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not a valid count"};
   }
   return static_cast<size_t>(n);
+}
+
+void CheckTimeOrder(double t, double* last_time_s) {
+  if (t < *last_time_s) {
+    std::ostringstream msg;
+    msg.precision(10);
+    msg << "time " << t << " goes backwards (the previous record is at " << *last_time_s << ")";
+    throw BadRecord{msg.str()};
+  }
+  *last_time_s = t;
 }
 
 }  // namespace omninav::io

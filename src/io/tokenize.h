@@ -25,6 +25,10 @@ struct BadRecord {
 // The field as a number, or BadRecord naming `name` and the field: "y 'abc' is not a
 // number", "time 'nan' is not finite" (unless `finite` is false: nan and inf pass).
 double FieldNumber(std::string_view field, const char* name, bool finite = true);
+// Records come in time order: BadRecord when `t` is earlier than *last_time_s, else
+// *last_time_s = t.
+void CheckTimeOrder(double t, double* last_time_s);
+
 // The field as a count of at most `max`, or BadRecord.
 size_t FieldCount(std::string_view field, const char* name, long max = 100000);
 
