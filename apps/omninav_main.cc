@@ -205,10 +205,8 @@ Eigen::Vector2d ParsePoint(const std::string& text, const char* what) {
   return {x, y};
 }
 
-// Live mode: log v1 records in (stdin or a file/FIFO), "CMD t v omega" lines out after each
-// LRF scan (docs/formats.md, "Live protocol").
-int RunLive(const NavArgs& a) {
-  if (a.goal.empty()) throw omninav::InputError("--goal", "live mode needs --goal X,Y");
+// The options both modes share: configuration, visibility, pose source.
+omninav::nav::NavOptions NavOptionsFrom(const NavArgs& a) {
   omninav::Config config;
   if (!a.config.empty()) config = omninav::io::LoadConfig(a.config);
   omninav::nav::NavOptions o;
@@ -217,9 +215,19 @@ int RunLive(const NavArgs& a) {
   if (!a.visibility.empty()) {
     o.mapping.visibility = omninav::io::ParseVisibilityMode(a.visibility, "--visibility");
   }
+  o.pose = a.pose == "truth"      ? omninav::nav::NavPose::kTruth
+           : a.pose == "odometry" ? omninav::nav::NavPose::kOdometry
+                                  : omninav::nav::NavPose::kEgomotion;
+  return o;
+}
+
+// Live mode: log v1 records in (stdin or a file/FIFO), "CMD t v omega" lines out after each
+// LRF scan (docs/formats.md, "Live protocol").
+int RunLive(const NavArgs& a) {
+  if (a.goal.empty()) throw omninav::InputError("--goal", "live mode needs --goal X,Y");
+  if (a.pose == "truth") throw omninav::InputError("--pose", "live mode has no truth");
+  omninav::nav::NavOptions o = NavOptionsFrom(a);
   o.goal = ParsePoint(a.goal, "--goal");
-  o.pose =
-      a.pose == "odometry" ? omninav::nav::NavPose::kOdometry : omninav::nav::NavPose::kEgomotion;
   omninav::SensorConfig sensors;
   if (!a.sensors.empty()) sensors = omninav::io::LoadSensorConfig(a.sensors);
   omninav::Pose2 start;
@@ -267,20 +275,10 @@ int RunNavigate(const NavArgs& a) {
   if (!a.input.empty()) return RunLive(a);
   if (a.world.empty()) throw omninav::InputError("--world", "give --world WORLD (or --input)");
   const omninav::sim::World world = omninav::sim::LoadWorld(a.world);
-  omninav::Config config;
-  if (!a.config.empty()) config = omninav::io::LoadConfig(a.config);
-  omninav::nav::NavOptions o;
-  o.mapping = config.mapping;
-  o.simulator = config.simulator;
-  if (!a.visibility.empty()) {
-    o.mapping.visibility = omninav::io::ParseVisibilityMode(a.visibility, "--visibility");
-  }
+  omninav::nav::NavOptions o = NavOptionsFrom(a);
   o.seed = a.seed;
   o.simulator.seed = a.seed;
   o.time_limit_s = a.time_limit;
-  o.pose = a.pose == "truth"      ? omninav::nav::NavPose::kTruth
-           : a.pose == "odometry" ? omninav::nav::NavPose::kOdometry
-                                  : omninav::nav::NavPose::kEgomotion;
   if (!a.goal.empty()) {
     o.goal = ParsePoint(a.goal, "--goal");
   } else if (world.goal) {
