@@ -189,7 +189,7 @@ int RunBuild(const BuildArgs& a) {
 struct NavArgs {
   std::string world, goal, pose = "egomotion", visibility, record, report, config, video,
                            screenshot, input, input_dir = ".", sensors, start;
-  bool view = false;
+  bool view = false, realtime = false;
   uint64_t seed = 1;
   double time_limit = 180.0;
   bool force = false, quiet = false;
@@ -288,6 +288,7 @@ int RunNavigate(const NavArgs& a) {
   }
   o.record_dir = a.record;
   o.overwrite = a.force;
+  o.realtime = a.realtime;
   o.progress = [quiet = a.quiet](double t) {
     ThrowIfStopped();
     if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\rsimulated %.1f s", t);
@@ -412,6 +413,7 @@ int main(int argc, char** argv) {
   navigate->add_option("--time-limit", nav_args.time_limit, "Simulated seconds (default 180)");
   navigate->add_option("--record", nav_args.record, "Write the run as a log v1 directory");
   navigate->add_option("--report", nav_args.report, "Write the outcome as JSON");
+  navigate->add_flag("--realtime", nav_args.realtime, "Run the simulation at wall-clock speed");
   navigate->add_flag("--view", nav_args.view, "Live window: layers, free space, robot, path, goal");
   navigate->add_option("--video", nav_args.video, "Write the live view's frames (MJPG AVI)");
   navigate->add_option("--screenshot", nav_args.screenshot, "Save the last view frame as PNG");

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <thread>
 
 #include "omninav/io/atomic_output.h"
 #include "omninav/io/log_writer.h"
@@ -75,6 +76,7 @@ NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
 
   NavResult result;
   const double dt = so.step_s;
+  const auto wall0 = Clock::now();
   Pose2 truth = world.start;
   sim::Twist cmd;
   double stereo_since_cycle = 0.0;
@@ -137,6 +139,11 @@ NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
     if (!result.outcome.empty()) {
       result.time_s = t;
       break;
+    }
+    if (options.realtime) {
+      const auto due =
+          wall0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t));
+      std::this_thread::sleep_until(due);
     }
     // Physics.
     const Pose2 next = sim::IntegrateUnicycle(truth, cmd, dt);

@@ -45,6 +45,7 @@ struct NavOptions {
   // goal, for this long: unreachable.
   double look_around_timeout_s = 30.0;
   double look_around_rate_radps = 0.5;
+  bool realtime = false;   // pace the simulation to the wall clock (for watching --view)
   std::string record_dir;  // when set, the run is written as a log v1 there
   bool overwrite = false;
   // After each planning cycle (one per LRF scan): may throw Interrupted.
