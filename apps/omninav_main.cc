@@ -188,7 +188,7 @@ int RunBuild(const BuildArgs& a) {
 
 struct NavArgs {
   std::string world, goal, pose = "egomotion", visibility, record, report, config, video,
-                           screenshot, input, input_dir = ".", sensors, start;
+                           screenshot, input, input_dir = ".", sensors, start, odom = "fuse";
   bool view = false, realtime = false;
   uint64_t seed = 1;
   double time_limit = 180.0;
@@ -218,6 +218,8 @@ omninav::nav::NavOptions NavOptionsFrom(const NavArgs& a) {
   o.pose = a.pose == "truth"      ? omninav::nav::NavPose::kTruth
            : a.pose == "odometry" ? omninav::nav::NavPose::kOdometry
                                   : omninav::nav::NavPose::kEgomotion;
+  o.egomotion.odometry = a.odom == "none" ? omninav::egomotion::OdometryUse::kNone
+                                          : omninav::egomotion::OdometryUse::kFuse;
   return o;
 }
 
@@ -413,6 +415,10 @@ int main(int argc, char** argv) {
   navigate->add_option("--time-limit", nav_args.time_limit, "Simulated seconds (default 180)");
   navigate->add_option("--record", nav_args.record, "Write the run as a log v1 directory");
   navigate->add_option("--report", nav_args.report, "Write the outcome as JSON");
+  navigate
+      ->add_option("--odom", nav_args.odom,
+                   "Ego-motion and odometry: fuse (default) or none (scans alone)")
+      ->check(CLI::IsMember({"none", "fuse"}));
   navigate->add_flag("--realtime", nav_args.realtime, "Run the simulation at wall-clock speed");
   navigate->add_flag("--view", nav_args.view, "Live window: layers, free space, robot, path, goal");
   navigate->add_option("--video", nav_args.video, "Write the live view's frames (MJPG AVI)");

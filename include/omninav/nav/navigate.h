@@ -38,7 +38,13 @@ struct NavOptions {
   SimulatorOptions simulator;  // sensor rates, noise, odometry drift
   planning::RobotLimits limits;
   planning::PlannerOptions planner;
-  egomotion::EstimatorOptions egomotion;
+  // A robot has its odometry: ego-motion fuses it (and takes it along a corridor's
+  // unobservable direction) unless told otherwise.
+  egomotion::EstimatorOptions egomotion = [] {
+    egomotion::EstimatorOptions e;
+    e.odometry = egomotion::OdometryUse::kFuse;
+    return e;
+  }();
   double goal_tolerance_m = 0.3;
   double time_limit_s = 180.0;
   // Without a path (turning on the spot to look around), or without getting 0.1 m nearer the
