@@ -145,12 +145,14 @@ TEST(NavigateCliTest, LiveInputFromARecordedLogGivesACommandPerScan) {
 TEST(NavigateCliTest, TheLiveWindowShowsTheMapsUnderXvfb) {
   TempDir dir;
   std::string out;
-  // The window is on an Xvfb display; the screenshot is taken while the robot drives.
-  const std::string cmd = "xvfb-run -a -s '-screen 0 1400x700x24' sh -c '" + Bin() +
-                          " navigate --world " + SourcePath("data/worlds/low_before_tall.yaml") +
-                          " --view -q & pid=$!; sleep 2; " + "import -window root " +
-                          (dir / "shot.png") + "; wait $pid'";
-  ASSERT_EQ(RunCommand(cmd, &out), 0) << out;
+  // The window is on an Xvfb display; paced to the wall clock (--realtime) the run lasts 8 s
+  // and the screenshot is taken at 5 s, while the robot drives. It ends by the time limit
+  // (exit 3), not at the goal.
+  const std::string cmd =
+      "xvfb-run -a -s '-screen 0 1400x700x24' sh -c '" + Bin() + " navigate --world " +
+      SourcePath("data/worlds/low_before_tall.yaml") + " --view --realtime --time-limit 8 -q & " +
+      "pid=$!; sleep 5; import -window root " + (dir / "shot.png") + "; wait $pid'";
+  EXPECT_EQ(RunCommand(cmd, &out), 3) << out;
   const cv::Mat shot = cv::imread(dir / "shot.png", cv::IMREAD_COLOR);
   ASSERT_FALSE(shot.empty()) << out;
   const Colours c = Count(shot);
