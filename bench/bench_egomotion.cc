@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "omninav/core/errors.h"
+#include "omninav/core/statistics.h"
 #include "omninav/egomotion/estimator.h"
 #include "omninav/egomotion/icp.h"
 #include "omninav/egomotion/scan_features.h"
@@ -25,12 +26,6 @@ namespace {
 
 using namespace omninav;
 using Clock = std::chrono::steady_clock;
-
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
-}
 
 }  // namespace
 

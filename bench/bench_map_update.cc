@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "omninav/core/statistics.h"
 #include "omninav/mapping/map_builder.h"
 #include "omninav/sim/ray_caster.h"
 #include "omninav/sim/sensor_simulators.h"
@@ -27,11 +28,6 @@ using Clock = std::chrono::steady_clock;
 double Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
-}
-
-double Percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
 }
 
 }  // namespace
@@ -94,8 +90,7 @@ int main(int argc, char** argv) {
       octomap::Pointcloud cloud;
       cloud.reserve(world_cloud.size());
       for (const auto& p : world_cloud) cloud.push_back(p.x, p.y, p.z);
-      const octomap::point3d origin(static_cast<float>(poses[i].x),
-                                    static_cast<float>(poses[i].y),
+      const octomap::point3d origin(static_cast<float>(poses[i].x), static_cast<float>(poses[i].y),
                                     static_cast<float>(sensors.stereo.mount.z));
       const auto t0 = Clock::now();
       tree.insertPointCloud(cloud, origin);

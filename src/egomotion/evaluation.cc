@@ -1,4 +1,5 @@
 #include "omninav/egomotion/evaluation.h"
+#include "omninav/core/statistics.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,26 +13,11 @@
 #include "omninav/core/trajectory.h"
 #include "omninav/egomotion/icp.h"
 #include "omninav/io/atomic_output.h"
+#include "omninav/io/tum.h"
 
 namespace fs = std::filesystem;
 
 namespace omninav::egomotion {
-namespace {
-
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
-}
-
-void TumLine(std::ostringstream& out, double t, const Pose2& p) {
-  char buf[160];
-  std::snprintf(buf, sizeof(buf), "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", t, p.x, p.y,
-                std::sin(p.theta / 2), std::cos(p.theta / 2));
-  out << buf;
-}
-
-}  // namespace
 
 EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& options,
                               const std::string& out_dir,
@@ -46,7 +32,8 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
   const LrfConfig lrf = source.sensors().lrf;
   const Pose2 robot_T_lrf = lrf.mount.planar();
   EvaluationSummary s;
-  std::ostringstream csv, est_tum, odom_tum, ref_tum;
+  std::ostringstream csv;
+  Trajectory est_tum, odom_tum, ref_tum;  // written in the TUM format at the end
   csv << "t_prev,t,dx,dy,dtheta,ref_dx,ref_dy,ref_dtheta,err_m,err_deg,source,point_inliers,"
          "line_pairs,degenerate,odometry_filled,disagreement_m,disagreement_deg,score,"
          "reference_score,ms,"
@@ -61,11 +48,11 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
   while (auto r = source.Next()) {
     if (const auto* t = std::get_if<TruthRecord>(&*r)) {
       reference = t->world_T_robot;
-      TumLine(ref_tum, t->time_s, t->world_T_robot);
+      ref_tum.Add(t->time_s, t->world_T_robot);
       continue;
     }
     if (const auto* o = std::get_if<OdomRecord>(&*r)) {
-      TumLine(odom_tum, o->time_s, o->odom_T_robot);
+      odom_tum.Add(o->time_s, o->odom_T_robot);
       odom = o->odom_T_robot;
       continue;
     }
@@ -77,7 +64,7 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
       estimate = reference.value_or(Pose2());
       plot_start = estimate;
       started = true;
-      TumLine(est_tum, scan->time_s, estimate);
+      est_tum.Add(scan->time_s, estimate);
       odom_start = odom;
     }
     if (trajectories) {
@@ -101,7 +88,7 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
       const Pose2 lrf_motion = e ? e->prev_T_cur : Pose2();
       const Pose2 robot_motion = robot_T_lrf * lrf_motion * robot_T_lrf.inverse();
       estimate = estimate * robot_motion;
-      TumLine(est_tum, scan->time_s, estimate);
+      est_tum.Add(scan->time_s, estimate);
       if (trajectories) trajectories->estimate.Add(scan->time_s, estimate);
       // The baselines, on the same pair, in the LRF frame.
       std::optional<bool> icp_identity_ok, icp_odometry_ok, odometry_ok;
@@ -174,9 +161,9 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
   s.p95_ms = Percentile(ms, 0.95);
   const fs::path dir(out_dir);
   io::WriteFileAtomic((dir / "pairs.csv").string(), csv.str());
-  io::WriteFileAtomic((dir / "trajectory.tum").string(), est_tum.str());
-  io::WriteFileAtomic((dir / "odometry.tum").string(), odom_tum.str());
-  if (!ref_tum.str().empty()) io::WriteFileAtomic((dir / "reference.tum").string(), ref_tum.str());
+  io::WriteTum((dir / "trajectory.tum").string(), est_tum);
+  io::WriteTum((dir / "odometry.tum").string(), odom_tum);
+  if (!ref_tum.empty()) io::WriteTum((dir / "reference.tum").string(), ref_tum);
   io::WriteFileAtomic((dir / "summary.txt").string(), FormatSummary(s));
   return s;
 }

@@ -1,4 +1,5 @@
 #include "omninav/pipeline/build.h"
+#include "omninav/core/statistics.h"
 
 #include <algorithm>
 #include <chrono>
@@ -28,12 +29,6 @@ namespace omninav::pipeline {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
-}
 
 json Timing(const std::vector<double>& ms) {
   return {
