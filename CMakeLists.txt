@@ -12,6 +12,13 @@ endif()
 option(OMNINAV_BUILD_TESTS "Build the unit tests" ON)
 option(OMNINAV_BUILD_BENCH "Build the benchmarks" ON)
 option(OMNINAV_WERROR "Treat compiler warnings as errors" ON)
+option(OMNINAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(OMNINAV_SANITIZE)
+  # Every target, tests included: a report stops the test that triggered it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

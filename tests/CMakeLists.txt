@@ -43,10 +43,13 @@ omninav_add_test(apps/navigate_cli_test LIBS omninav::io opencv_core opencv_imgc
 add_dependencies(navigate_cli_test omninav)
 add_dependencies(cli_test omninav)
 
-# Another CMake project can find_package(omninav) from an installed tree.
-add_test(NAME package_consumer
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(package_consumer PROPERTIES TIMEOUT 300)
+# Another CMake project can find_package(omninav) from an installed tree. (Not in the
+# sanitizer build: the consumer would need the sanitizer runtime; packaging is no memory test.)
+if(NOT OMNINAV_SANITIZE)
+  add_test(NAME package_consumer
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package_consumer PROPERTIES TIMEOUT 300)
+endif()
 
 omninav_add_test(mapping/occupancy_test LIBS omninav::mapping)
 omninav_add_test(mapping/grid_test LIBS omninav::mapping)
