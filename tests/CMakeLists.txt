@@ -41,6 +41,8 @@ add_dependencies(build_test omninav)
 omninav_add_test(apps/navigate_cli_test LIBS omninav::io opencv_core opencv_imgcodecs opencv_videoio
   nlohmann_json::nlohmann_json)
 add_dependencies(navigate_cli_test omninav)
+omninav_add_test(apps/interrupt_test LIBS omninav::io nlohmann_json::nlohmann_json)
+add_dependencies(interrupt_test omninav)
 add_dependencies(cli_test omninav)
 
 # Another CMake project can find_package(omninav) from an installed tree. (Not in the

@@ -135,6 +135,7 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   };
   const mapping::MapLogResult result = mapping::MapLog(*source, &map, run);
   if (result.lrf_scans == 0 && result.stereo_frames == 0) {
+    if (result.stopped) throw Interrupted();  // stopped before anything was mapped: no output
     throw InputError(log, "nothing to map between --from and --to (or no poses for it)");
   }
   map.Finish();
