@@ -205,6 +205,8 @@ TEST(BuildTest, BadInputIsExitTwoWithOneLineAndNoOutput) {
   }
   WriteText(log + "/log.tsv", kept);
   expect_refused(log, dir / "b", "has no LASER records");
+  WriteText(log + "/log.tsv", "");  // an empty log
+  expect_refused(log, dir / "b2", "has no LASER records");
   WriteText(log + "/log.tsv", text);
   // A sensors.yaml with a wrong key.
   const std::string sensors = ReadText(log + "/sensors.yaml");

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
+#include <thread>
 
 #include "helpers/test_helpers.h"
 #include "omninav/core/errors.h"
@@ -176,6 +179,45 @@ TEST_F(MalformedLogTest, AnOverlongLineIsRejectedWithoutReadingItIntoMemory) {
   const std::string what = ReadAll(body, &line);
   EXPECT_NE(what.find("longer than 1 MiB"), std::string::npos) << what;
   EXPECT_EQ(line, 2);
+}
+
+TEST_F(MalformedLogTest, AnEmptyLogAndAnHoursLongGapReadThrough) {
+  // Documented behaviour: an empty log.tsv is a log with no records (commands that need
+  // records say so); times must not go backwards, but a gap of hours is no error.
+  EXPECT_EQ(ReadAll(""), "");
+  EXPECT_EQ(ReadAll("ODOM 0.1 0 0 0\nODOM 7200.1 1 0 0\nLASER 7200.2 3 1 2 3\n"), "");
+  LogReader reader(dir_.path());
+  ASSERT_TRUE(reader.Next().has_value());
+  const auto r = reader.Next();
+  ASSERT_TRUE(r.has_value());
+  EXPECT_DOUBLE_EQ(RecordTime(*r), 7200.1);
+}
+
+TEST_F(MalformedLogTest, ATwoGigabyteLineStreamsThroughWithoutBeingHeld) {
+  // log.tsv is a FIFO fed 2 GiB of digits on one line: the reader skips the line while it
+  // streams past (memory stays at its 1 MiB cap) and goes on with the next record.
+  const std::string fifo = dir_ / "log.tsv";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([fifo] {
+    FILE* f = std::fopen(fifo.c_str(), "w");
+    if (!f) return;
+    std::fputs("ODOM 0.1 0 0 0\nLASER 0.2 3 ", f);
+    const std::string chunk(1 << 20, '1');
+    for (int i = 0; i < 2048; ++i) std::fwrite(chunk.data(), 1, chunk.size(), f);
+    std::fputs("\nODOM 0.3 0 0 0\n", f);
+    std::fclose(f);
+  });
+  ReadOptions options;
+  options.skip_bad = true;
+  LogReader reader(dir_.path(), options);
+  int good = 0;
+  while (reader.Next()) ++good;
+  writer.join();
+  EXPECT_EQ(good, 2);
+  ASSERT_EQ(reader.skipped_count(), 1);
+  EXPECT_EQ(reader.skipped()[0].line, 2);
+  EXPECT_NE(reader.skipped()[0].reason.find("longer than 1 MiB"), std::string::npos);
 }
 
 }  // namespace
