@@ -17,6 +17,7 @@
 #include "omninav/core/errors.h"
 #include "omninav/core/trajectory.h"
 #include "omninav/egomotion/estimator.h"
+#include "omninav/egomotion/evaluation.h"
 #include "omninav/egomotion/icp.h"
 #include "omninav/egomotion/line_features.h"
 #include "omninav/egomotion/scan_features.h"
@@ -148,7 +149,7 @@ int main(int argc, char** argv) {
         const double er = std::fabs(err.theta);
         m.trans.push_back(et);
         m.rot.push_back(er);
-        m.success += et <= 0.10 && er <= 2.0 * M_PI / 180.0;
+        m.success += egomotion::WithinSuccess(err);
       }
     }
     std::vector<double> counts, line_counts;

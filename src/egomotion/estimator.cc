@@ -133,8 +133,6 @@ std::optional<EgoMotionEstimate> FeatureEstimate(const ScanFeatures& prev, const
   return features;
 }
 
-Pose2 Difference(const Pose2& a, const Pose2& b) { return Between(a, b); }
-
 // The odometry step's covariance over (x, y, theta), growing with the step.
 Eigen::Matrix3d OdometryCovariance(const Pose2& step, const OdometryNoise& n) {
   const double d = step.translation().norm();
@@ -237,7 +235,7 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
     }
   }
   if (features) {
-    const Pose2 d = Difference(features->prev_T_cur, result);
+    const Pose2 d = Between(features->prev_T_cur, result);
     e.disagreement_m = d.translation().norm();
     e.disagreement_rad = std::fabs(d.theta);
     const bool disagree =

@@ -24,8 +24,7 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
                               const std::function<void(double)>& progress, bool baselines,
                               EvaluationTrajectories* trajectories) {
   auto within = [](const Pose2& truth, const Pose2& estimate) {
-    const Pose2 err = Between(truth, estimate);
-    return err.translation().norm() <= 0.10 && std::fabs(err.theta) <= 2.0 * M_PI / 180.0;
+    return WithinSuccess(Between(truth, estimate));
   };
   std::optional<Pose2> odom_start;  // odometry at the first scan, for the plot
   Pose2 plot_start;
@@ -120,7 +119,7 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
         err_m = err.translation().norm();
         err_deg = std::fabs(err.theta) * 180.0 / M_PI;
         ++s.with_reference;
-        const bool ok = err_m <= 0.10 && err_deg <= 2.0;
+        const bool ok = WithinSuccess(err);
         s.success += ok;
         if (!ok && e && prev->grid) {
           const Pose2 ref_lrf = robot_T_lrf.inverse() * ref_motion * robot_T_lrf;

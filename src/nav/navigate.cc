@@ -8,11 +8,8 @@
 
 #include "omninav/io/atomic_output.h"
 #include "omninav/io/log_writer.h"
-#include "omninav/mapping/map_builder.h"
-#include "omninav/mapping/map_export.h"
 #include "omninav/nav/navigator.h"
-#include "omninav/planning/clearance_map.h"
-#include "omninav/sim/path_follower.h"
+#include "omninav/sim/path_follower.h"  // IntegrateUnicycle
 #include "omninav/sim/ray_caster.h"
 #include "omninav/sim/sensor_simulators.h"
 

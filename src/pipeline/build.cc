@@ -1,5 +1,6 @@
 #include "omninav/pipeline/build.h"
 #include "omninav/core/statistics.h"
+#include "omninav/egomotion/evaluation.h"
 
 #include <algorithm>
 #include <chrono>
@@ -243,7 +244,7 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
       ++pairs;
       terr.push_back(err.translation().norm());
       rerr.push_back(std::fabs(err.theta) * 180.0 / M_PI);
-      success += terr.back() <= 0.10 && rerr.back() <= 2.0;
+      success += egomotion::WithinSuccess(err);
     }
     double travelled = 0.0;
     std::optional<double> end_error;

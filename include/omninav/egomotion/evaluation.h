@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <string>
 
@@ -8,6 +9,12 @@
 #include "omninav/io/record_source.h"
 
 namespace omninav::egomotion {
+
+// The success criterion of every ego-motion figure: an estimate's error against the
+// reference motion (Between(reference, estimate)) within 10 cm and 2 degrees.
+inline bool WithinSuccess(const Pose2& error) {
+  return error.translation().norm() <= 0.10 && std::fabs(error.theta) <= 2.0 * M_PI / 180.0;
+}
 
 struct EvaluationSummary {
   long pairs = 0;
