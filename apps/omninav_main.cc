@@ -13,6 +13,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "omninav/core/errors.h"
 #include "omninav/egomotion/evaluation.h"
@@ -55,12 +56,13 @@ std::string ReadText(const std::string& path) {
 
 int RunSimulate(const std::string& world_path, const std::string& out, uint64_t seed,
                 bool seed_given, const std::string& config_path, const std::string& sensors_path,
-                bool no_noise, bool force, bool quiet) {
+                bool no_noise, const std::vector<std::string>& faults, bool force, bool quiet) {
   omninav::Config config;
   if (!config_path.empty()) config = omninav::io::LoadConfig(config_path);
   omninav::SimulatorOptions options = config.simulator;
   if (seed_given) options.seed = seed;
   if (no_noise) options.noise = false;
+  for (const std::string& f : faults) omninav::sim::ApplyFaultPreset(f, &options.faults);
   omninav::SensorConfig sensors;
   if (!sensors_path.empty()) sensors = omninav::io::LoadSensorConfig(sensors_path);
   const std::string world_text = ReadText(world_path);
@@ -82,6 +84,13 @@ int RunSimulate(const std::string& world_path, const std::string& out, uint64_t 
       result.laser_records, result.stereo_records, result.truth_records,
       100.0 * result.stereo_match_share, result.odometry_error_m,
       result.odometry_heading_error_rad * 180.0 / M_PI);
+  if (options.faults.any()) {
+    std::printf(
+        "faults injected: %ld LRF scans dropped, %ld stereo frames blacked out, "
+        "left wheel stuck for %.1f s, time stamp jitter %.3f s (1-sigma)\n",
+        result.faults.lrf_scans_dropped, result.faults.stereo_frames_blacked_out,
+        result.faults.stuck_wheel_s, options.faults.timestamp_jitter_s);
+  }
   return kExitOk;
 }
 
@@ -358,6 +367,12 @@ int main(int argc, char** argv) {
   simulate->add_option("--config", config_path, "Configuration YAML (simulator section)");
   simulate->add_option("--sensors", sensors_path, "sensors.yaml to simulate (default: built in)");
   simulate->add_flag("--no-noise", no_noise, "Exact sensors and odometry");
+  std::vector<std::string> faults;
+  simulate
+      ->add_option("--fault", faults,
+                   "Inject a sensor fault (repeatable): lrf-dropout, stereo-blackout, "
+                   "stuck-wheel, jitter (preset values; others: --config simulator.faults)")
+      ->check(CLI::IsMember({"lrf-dropout", "stereo-blackout", "stuck-wheel", "jitter"}));
   simulate->add_flag("--force", force, "Replace the output directory if it exists");
   simulate->add_flag("-q,--quiet", quiet, "No progress on stderr");
 
@@ -438,7 +453,7 @@ int main(int argc, char** argv) {
   try {
     if (*simulate) {
       return RunSimulate(world_path, out, seed, seed_opt->count() > 0, config_path, sensors_path,
-                         no_noise, force, quiet);
+                         no_noise, faults, force, quiet);
     }
     if (*info) return RunInfo(log, skip_bad);
     if (*build) return RunBuild(build_args);

@@ -33,6 +33,8 @@ mapping:
   lrf_max_range_m: 15.0       # LRF returns farther than this only clear space up to it
   floor_free_evidence: true   # beyond the paper: free floor seen beyond obstacles
   no_return_range_m: 5.0      # directions without a measurement count up to this range
+  stereo_blank_share: 0.01    # beyond the paper: a frame matching fewer pixels than this share is
+                              # a camera/matcher failure (blackout) and is left out, not "no measurement"
   visibility: cell            # Sec. III: off (previous method), ray (eq. 3), cell (per cell)
   visibility_sigma_factor: 2.0  # the 2.0 of eq. (3)
   visibility_min_heights: 3   # height observations an old obstacle needs to take part in eq. (3)
@@ -59,3 +61,12 @@ simulator:
   odom_trans_sigma_per_sqrt_m: 0.01
   odom_rot_sigma_per_sqrt_rad: 0.02
   odom_rot_sigma_per_sqrt_m: 0.005
+  faults:                     # sensor faults, all off (`omninav simulate --fault NAME` presets)
+    lrf_outage_rate: 0.0      # per scan: chance that an LRF outage (whole scans missing) starts
+    lrf_outage_scans: 5       # scans missing per outage
+    stereo_blackout_rate: 0.0 # per frame: chance that a stereo blackout starts
+    stereo_blackout_frames: 10  # frames without a single match per blackout
+    stuck_wheel_start_s: 0.0  # the left wheel's encoder stops counting here ...
+    stuck_wheel_duration_s: 0.0 # ... for this long (0: never)
+    wheel_track_m: 0.5        # distance between the wheels
+    timestamp_jitter_s: 0.0   # 1-sigma error of LASER and STEREO time stamps

@@ -144,13 +144,21 @@ Eigen::Matrix3d OdometryCovariance(const Pose2& step, const OdometryNoise& n) {
 
 // A Kalman update of the odometry prediction by the scan estimate (covariance from the
 // point-to-line refinement's J^T J): a direction the scans do not fix keeps odometry's value.
-Pose2 Fuse(const Pose2& odometry, const Eigen::Matrix3d& odometry_cov, const Pose2& scan,
-           const Eigen::Matrix3d& scan_information) {
+// std::nullopt when the two disagree beyond `gate_chi2` (the innovation's squared Mahalanobis
+// distance, S^-1 = I_s - I_s (I_o + I_s)^-1 I_s, defined for a singular I_s): odometry is then
+// not to be trusted (a stuck or slipping wheel).
+std::optional<Pose2> Fuse(const Pose2& odometry, const Eigen::Matrix3d& odometry_cov,
+                          const Pose2& scan, const Eigen::Matrix3d& scan_information,
+                          double gate_chi2) {
   const Eigen::Matrix3d info_odom = odometry_cov.inverse();
   const Eigen::Matrix3d info = info_odom + scan_information;
   const Eigen::Vector3d innovation(scan.x - odometry.x, scan.y - odometry.y,
                                    NormalizeAngle(scan.theta - odometry.theta));
-  const Eigen::Vector3d delta = info.ldlt().solve(scan_information * innovation);
+  const auto ldlt = info.ldlt();
+  const Eigen::Vector3d weighted = scan_information * innovation;
+  const double chi2 = innovation.dot(weighted - scan_information * ldlt.solve(weighted));
+  if (chi2 > gate_chi2) return std::nullopt;
+  const Eigen::Vector3d delta = ldlt.solve(weighted);
   return Pose2(odometry.x + delta(0), odometry.y + delta(1),
                NormalizeAngle(odometry.theta + delta(2)));
 }
@@ -266,11 +274,17 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
     }
   }
   if (odometry && used > 0) {
-    result =
-        Fuse(*odometry, OdometryCovariance(*odometry, options.odometry_noise), result, information);
-    source += " + odometry";
-    e.odometry_filled = e.degenerate;
-    score = Score(prev, cur, result);
+    const auto fused = Fuse(*odometry, OdometryCovariance(*odometry, options.odometry_noise),
+                            result, information, options.odometry_gate_chi2);
+    if (fused) {
+      result = *fused;
+      source += " + odometry";
+      e.odometry_filled = e.degenerate;
+      score = Score(prev, cur, result);
+    } else {
+      e.odometry_rejected = true;
+      source += " (odometry rejected)";
+    }
   }
   e.prev_T_cur = result;
   e.score = score;

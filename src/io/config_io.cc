@@ -48,6 +48,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("lrf_max_range_m", &m->lrf_max_range_m);
   map.Get("floor_free_evidence", &m->floor_free_evidence);
   map.Get("no_return_range_m", &m->no_return_range_m);
+  map.Get("stereo_blank_share", &m->stereo_blank_share);
   std::string visibility = VisibilityModeName(m->visibility);
   map.Get("visibility", &visibility);
   m->visibility = ParseVisibilityMode(visibility, map.file());
@@ -71,10 +72,31 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.CheckRange("stereo_interval_ref_m", m->stereo_interval_ref_m, 0.0, 100.0);
   map.CheckRange("lrf_max_range_m", m->lrf_max_range_m, 0.5, 200.0);
   map.CheckRange("no_return_range_m", m->no_return_range_m, 0.0, 100.0);
+  map.CheckRange("stereo_blank_share", m->stereo_blank_share, 0.0, 1.0);
   map.CheckRange("visibility_sigma_factor", m->visibility_sigma_factor, 0.0, 10.0);
   map.CheckRange("visibility_min_heights", m->visibility_min_heights, 1, 65535);
   map.CheckRange("visibility_conflict_heights", m->visibility_conflict_heights,
                  m->visibility_min_heights, 65535);
+  map.Finish();
+}
+
+void ReadFaults(YamlMap map, FaultOptions* f) {
+  map.Get("lrf_outage_rate", &f->lrf_outage_rate);
+  map.Get("lrf_outage_scans", &f->lrf_outage_scans);
+  map.Get("stereo_blackout_rate", &f->stereo_blackout_rate);
+  map.Get("stereo_blackout_frames", &f->stereo_blackout_frames);
+  map.Get("stuck_wheel_start_s", &f->stuck_wheel_start_s);
+  map.Get("stuck_wheel_duration_s", &f->stuck_wheel_duration_s);
+  map.Get("wheel_track_m", &f->wheel_track_m);
+  map.Get("timestamp_jitter_s", &f->timestamp_jitter_s);
+  map.CheckRange("lrf_outage_rate", f->lrf_outage_rate, 0.0, 1.0);
+  map.CheckRange("lrf_outage_scans", f->lrf_outage_scans, 1, 100000);
+  map.CheckRange("stereo_blackout_rate", f->stereo_blackout_rate, 0.0, 1.0);
+  map.CheckRange("stereo_blackout_frames", f->stereo_blackout_frames, 1, 100000);
+  map.CheckRange("stuck_wheel_start_s", f->stuck_wheel_start_s, 0.0, 1e6);
+  map.CheckRange("stuck_wheel_duration_s", f->stuck_wheel_duration_s, 0.0, 1e6);
+  map.CheckRange("wheel_track_m", f->wheel_track_m, 0.05, 5.0);
+  map.CheckRange("timestamp_jitter_s", f->timestamp_jitter_s, 0.0, 1.0);
   map.Finish();
 }
 
@@ -100,6 +122,7 @@ void ReadSimulator(YamlMap map, SimulatorOptions* s) {
   map.Get("odom_trans_sigma_per_sqrt_m", &s->odom_trans_sigma_per_sqrt_m);
   map.Get("odom_rot_sigma_per_sqrt_rad", &s->odom_rot_sigma_per_sqrt_rad);
   map.Get("odom_rot_sigma_per_sqrt_m", &s->odom_rot_sigma_per_sqrt_m);
+  ReadFaults(map.Child("faults"), &s->faults);
 
   map.CheckRange("speed_mps", s->speed_mps, 0.01, 5.0);
   map.CheckRange("max_turn_rate_rps", s->max_turn_rate_rps, 0.01, 10.0);
@@ -199,6 +222,7 @@ std::string ConfigToYaml(const Config& c) {
       << "  lrf_max_range_m: " << m.lrf_max_range_m << "\n"
       << "  floor_free_evidence: " << (m.floor_free_evidence ? "true" : "false") << "\n"
       << "  no_return_range_m: " << m.no_return_range_m << "\n"
+      << "  stereo_blank_share: " << m.stereo_blank_share << "\n"
       << "  visibility: " << VisibilityModeName(m.visibility) << "\n"
       << "  visibility_sigma_factor: " << m.visibility_sigma_factor << "\n"
       << "  visibility_min_heights: " << m.visibility_min_heights << "\n"
@@ -226,6 +250,16 @@ std::string ConfigToYaml(const Config& c) {
       << "  odom_trans_sigma_per_sqrt_m: " << s.odom_trans_sigma_per_sqrt_m << "\n"
       << "  odom_rot_sigma_per_sqrt_rad: " << s.odom_rot_sigma_per_sqrt_rad << "\n"
       << "  odom_rot_sigma_per_sqrt_m: " << s.odom_rot_sigma_per_sqrt_m << "\n";
+  const FaultOptions& f = s.faults;
+  out << "  faults:\n"
+      << "    lrf_outage_rate: " << f.lrf_outage_rate << "\n"
+      << "    lrf_outage_scans: " << f.lrf_outage_scans << "\n"
+      << "    stereo_blackout_rate: " << f.stereo_blackout_rate << "\n"
+      << "    stereo_blackout_frames: " << f.stereo_blackout_frames << "\n"
+      << "    stuck_wheel_start_s: " << f.stuck_wheel_start_s << "\n"
+      << "    stuck_wheel_duration_s: " << f.stuck_wheel_duration_s << "\n"
+      << "    wheel_track_m: " << f.wheel_track_m << "\n"
+      << "    timestamp_jitter_s: " << f.timestamp_jitter_s << "\n";
   return out.str();
 }
 

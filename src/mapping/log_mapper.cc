@@ -78,6 +78,8 @@ MapLogResult MapLog(io::RecordSource& source, MapBuilder* builder, const MapLogO
     } else if (const auto* truth = std::get_if<TruthRecord>(&*record)) {
       result.truth.Add(t, truth->world_T_robot);
     } else if (t >= options.from_s && t <= options.to_s) {
+      (std::holds_alternative<LaserRecord>(*record) ? result.lrf_times : result.stereo_times)
+          .push_back(t);
       if (const auto* scan = std::get_if<LaserRecord>(&*record);
           scan != nullptr && options.pose_source == PoseSource::kEgomotion) {
         if (!tracker) {

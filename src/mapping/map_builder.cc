@@ -214,6 +214,17 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
   Impl& m = *impl_;
   const double res = options_.grid.resolution_m;
   const StereoConfig& sc = sensors_.stereo;
+  // A frame with (almost) no match at all is a failed camera or matcher, not a world
+  // without texture: it must not count as "observed, no measurement" everywhere.
+  if (!image.data.empty()) {
+    const auto matched =
+        std::count_if(image.data.begin(), image.data.end(), [](uint16_t v) { return v != 0; });
+    if (static_cast<double>(matched) <
+        options_.stereo_blank_share * static_cast<double>(image.data.size())) {
+      ++counters_.stereo_frames_blank;
+      return;
+    }
+  }
   ++counters_.stereo_frames;
 
   // 3D points: robot frame, then world frame.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -20,6 +21,7 @@
 #include "omninav/io/tum.h"
 #include "omninav/mapping/map_evaluation.h"
 #include "omninav/mapping/map_export.h"
+#include "omninav/mapping/sensor_health.h"
 #include "omninav/viz/map_panel.h"
 #include "omninav/viz/map_picture.h"
 
@@ -52,6 +54,79 @@ Trajectory Aligned(const Trajectory& odometry, const Pose2& start) {
     out.Add(sp.time_s, start * Between(first, sp.pose));
   }
   return out;
+}
+
+json TimingJson(const mapping::StreamTiming& s) {
+  return {{"records", s.records},
+          {"median_period_s", s.median_period_s},
+          {"gaps", s.gaps},
+          {"missing_records", s.missing_records},
+          {"longest_gap_s", s.longest_gap_s},
+          {"stamp_jitter_s", s.stamp_jitter_s}};
+}
+
+std::string Printf(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string Printf(const char* fmt, ...) {
+  char text[512];
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(text, sizeof(text), fmt, args);
+  va_end(args);
+  return text;
+}
+
+// What the log's streams say about the sensors (faults the mapping had to live with), for
+// the report, and a line for each thing worth a user's attention.
+json SensorHealth(const mapping::MapLogResult& result, const mapping::MapBuilder& map,
+                  mapping::PoseSource pose_source, std::vector<std::string>* notes) {
+  json health;
+  const mapping::StreamTiming lrf = mapping::AnalyzeStream(result.lrf_times);
+  const mapping::StreamTiming stereo = mapping::AnalyzeStream(result.stereo_times);
+  health["lrf"] = TimingJson(lrf);
+  health["stereo"] = TimingJson(stereo);
+  health["stereo"]["blank_frames_left_out"] = map.counters().stereo_frames_blank;
+  constexpr double kJitterWorthNoting_s = 0.002;
+  for (const auto& [name, s] : {std::pair{"LRF", lrf}, std::pair{"stereo", stereo}}) {
+    if (s.gaps > 0) {
+      notes->push_back(
+          Printf("%s: %ld gaps in the stream, about %ld records missing (longest "
+                 "gap %.2f s, period %.3f s)",
+                 name, s.gaps, s.missing_records, s.longest_gap_s, s.median_period_s));
+    }
+    if (s.stamp_jitter_s > kJitterWorthNoting_s) {
+      notes->push_back(Printf("%s: time stamps jitter by %.1f ms (1-sigma) around a %.3f s period",
+                              name, 1e3 * s.stamp_jitter_s, s.median_period_s));
+    }
+  }
+  if (map.counters().stereo_frames_blank > 0) {
+    notes->push_back(Printf("stereo: %ld frames without matches (blackout) left out of the map",
+                            map.counters().stereo_frames_blank));
+  }
+  // Odometry against the map poses (or truth, when odometry is the pose source).
+  const bool against_truth = pose_source == mapping::PoseSource::kOdometry;
+  const Trajectory& reference = against_truth ? result.truth : result.poses;
+  if (!result.odometry.empty() && !reference.empty()) {
+    const mapping::OdometryCheck c =
+        mapping::CheckOdometry(result.odometry, reference, result.lrf_times);
+    json intervals = json::array();
+    for (const auto& [a, b] : c.intervals) intervals.push_back({a, b});
+    const char* ref_name = against_truth ? "truth" : mapping::PoseSourceName(pose_source);
+    health["odometry"] = {{"reference", ref_name},
+                          {"steps", c.steps},
+                          {"disagreeing", c.disagreeing},
+                          {"intervals_s", intervals},
+                          {"max_heading_error_deg", c.max_heading_error_rad * 180.0 / M_PI}};
+    for (const auto& [a, b] : c.intervals) {
+      notes->push_back(
+          Printf("odometry and %s disagree from %.1f s to %.1f s (a wheel slipped "
+                 "or stuck, or the scans were matched wrongly)%s",
+                 ref_name, a, b,
+                 pose_source == mapping::PoseSource::kOdometry ? ": the map's poses are wrong there"
+                                                               : ""));
+    }
+  }
+  health["notes"] = *notes;
+  return health;
 }
 
 }  // namespace
@@ -208,8 +283,10 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   json skipped = json::array();
   for (const auto& r : source->skipped())
     skipped.push_back({{"line", r.line}, {"reason", r.reason}});
+  report["sensor_health"] = SensorHealth(result, map, options.pose, &s.health_notes);
   report["counts"] = {{"lrf_scans", result.lrf_scans},
                       {"stereo_frames", result.stereo_frames},
+                      {"stereo_frames_blank", map.counters().stereo_frames_blank},
                       {"without_pose", result.without_pose},
                       {"skipped_records", source->skipped_count()},
                       {"skipped_examples", skipped},
@@ -318,6 +395,7 @@ std::string FormatBuildSummary(const BuildSummary& s) {
     add("end error", num("%.2f m", *s.end_error_m) + num(" over %.1f m", *s.travelled_m) +
                          num(" (%.1f%%)", 100.0 * *s.end_error_m / *s.travelled_m));
   }
+  for (const std::string& note : s.health_notes) add("sensor note", note);
   return out;
 }
 

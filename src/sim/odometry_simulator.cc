@@ -8,10 +8,18 @@ OdometrySimulator::OdometrySimulator(const Pose2& start, const SimulatorOptions&
                                      uint64_t seed)
     : options_(options), rng_(seed), pose_(start) {}
 
-void OdometrySimulator::Step(const Pose2& truth_before, const Pose2& truth_after) {
-  // The true motion in the robot frame, as the wheels see it.
+void OdometrySimulator::Step(const Pose2& truth_before, const Pose2& truth_after,
+                             double stuck_left_wheel_track_m) {
   // The true motion in the robot frame, as the wheels see it.
   Pose2 delta = Between(truth_before, truth_after);
+  if (stuck_left_wheel_track_m > 0) {
+    // The left encoder counts nothing: the right wheel's travel alone is read as half the
+    // distance and a turn to the left.
+    const double b = stuck_left_wheel_track_m;
+    const double right = delta.x + delta.theta * b / 2.0;
+    delta.x = right / 2.0;
+    delta.theta = right / b;
+  }
   if (options_.noise) {
     std::normal_distribution<double> unit(0.0, 1.0);
     const double dist = std::hypot(delta.x, delta.y);

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <optional>
+#include <random>
 
 #include "omninav/core/errors.h"
 #include "omninav/io/atomic_output.h"
@@ -31,7 +33,62 @@ struct Clock {
   double NextTime() const { return offset_s + next / rate_hz; }
 };
 
+// Records wait here until no later-emitted record can carry an earlier time stamp (with
+// time stamp jitter, a record's stamp differs from the moment it was taken), then go to the
+// writer in stamp order; ties keep their emission order.
+class StampOrderedQueue {
+ public:
+  StampOrderedQueue(io::LogWriter* writer, double horizon_s)
+      : writer_(writer), horizon_s_(horizon_s) {}
+  void Push(Record r) {
+    const double t = RecordTime(r);
+    queue_.emplace(t, std::move(r));
+  }
+  // Everything stamped at or before now - horizon.
+  void Release(double now_s) {
+    while (!queue_.empty() && queue_.begin()->first <= now_s - horizon_s_ + 1e-12) {
+      writer_->Write(queue_.begin()->second);
+      queue_.erase(queue_.begin());
+    }
+  }
+  void ReleaseAll() { Release(1e300); }
+
+ private:
+  io::LogWriter* writer_;
+  double horizon_s_;
+  std::multimap<double, Record> queue_;
+};
+
+std::string FaultComment(const FaultOptions& f) {
+  char text[512];
+  std::snprintf(text, sizeof(text),
+                "faults: lrf_outage_rate %g x %d scans, stereo_blackout_rate %g x %d frames, "
+                "stuck wheel from %g s for %g s (track %g m), timestamp jitter %g s",
+                f.lrf_outage_rate, f.lrf_outage_scans, f.stereo_blackout_rate,
+                f.stereo_blackout_frames, f.stuck_wheel_start_s, f.stuck_wheel_duration_s,
+                f.wheel_track_m, f.timestamp_jitter_s);
+  return text;
+}
+
 }  // namespace
+
+bool ApplyFaultPreset(const std::string& name, FaultOptions* faults) {
+  if (name == "lrf-dropout") {
+    faults->lrf_outage_rate = 0.02;
+    faults->lrf_outage_scans = 5;
+  } else if (name == "stereo-blackout") {
+    faults->stereo_blackout_rate = 0.02;
+    faults->stereo_blackout_frames = 10;
+  } else if (name == "stuck-wheel") {
+    faults->stuck_wheel_start_s = 20.0;
+    faults->stuck_wheel_duration_s = 10.0;
+  } else if (name == "jitter") {
+    faults->timestamp_jitter_s = 0.01;
+  } else {
+    return false;
+  }
+  return true;
+}
 
 SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
                              const SimulatorOptions& options, const std::string& out_dir,
@@ -44,6 +101,8 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
   io::LogWriter writer(out.path(), sensors);
   writer.Comment("simulated from world '" + world.name + "', seed " + std::to_string(options.seed) +
                  (options.noise ? "" : ", noise off"));
+  const FaultOptions& faults = options.faults;
+  if (faults.any()) writer.Comment(FaultComment(faults));
 
   const RayCaster caster(world);
   // Independent random streams per sensor, so that changing one sensor's settings does
@@ -52,6 +111,27 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
   StereoSimulator stereo(caster, sensors.stereo, options, options.seed * 4 + 2);
   OdometrySimulator odometry(world.start, options, options.seed * 4 + 3);
   PathFollower follower(world.path, options);
+  // Each fault draws from its own stream: switching one on leaves the sensors' noise and the
+  // other faults as they were.
+  auto stream = [&](uint64_t k) {
+    std::seed_seq seq{options.seed, uint64_t{0xfa017}, k};
+    return std::mt19937_64(seq);
+  };
+  std::mt19937_64 lrf_fault_rng = stream(1), stereo_fault_rng = stream(2), stamp_rng = stream(3);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  int lrf_outage_left = 0, stereo_blackout_left = 0;
+  // Jitter is clipped to 3 sigma and to under half a period, so that a sensor's own records
+  // never swap places.
+  const double jitter_limit = std::min(
+      {3.0 * faults.timestamp_jitter_s, 0.45 / options.lrf_rate_hz, 0.45 / options.stereo_rate_hz});
+  auto stamp = [&](double t) {
+    if (faults.timestamp_jitter_s <= 0) return t;
+    const double e =
+        std::clamp(faults.timestamp_jitter_s * gauss(stamp_rng), -jitter_limit, jitter_limit);
+    return std::max(0.0, t + e);
+  };
+  StampOrderedQueue queue(&writer, jitter_limit);
 
   std::vector<Clock> clocks = {{Sensor::kOdom, options.odom_rate_hz, 0.0},
                                {Sensor::kLaser, options.lrf_rate_hz, options.lrf_time_offset_s}};
@@ -65,24 +145,47 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
   auto emit = [&](Sensor sensor, double t, const Pose2& truth, const Pose2& odom) {
     switch (sensor) {
       case Sensor::kOdom:
-        writer.Write(OdomRecord{t, odom});
-        writer.Write(TruthRecord{t, truth});
+        queue.Push(OdomRecord{t, odom});
+        queue.Push(TruthRecord{t, truth});
         ++result.odom_records;
         ++result.truth_records;
         break;
-      case Sensor::kLaser:
-        writer.Write(lrf.Scan(t, truth));
+      case Sensor::kLaser: {
+        if (lrf_outage_left == 0 && faults.lrf_outage_rate > 0 &&
+            uniform(lrf_fault_rng) < faults.lrf_outage_rate) {
+          lrf_outage_left = faults.lrf_outage_scans;
+        }
+        if (lrf_outage_left > 0) {
+          --lrf_outage_left;
+          ++result.faults.lrf_scans_dropped;
+          break;
+        }
+        LaserRecord scan = lrf.Scan(t, truth);
+        scan.time_s = stamp(t);
+        queue.Push(std::move(scan));
         ++result.laser_records;
         break;
+      }
       case Sensor::kStereo: {
         StereoRecord frame = stereo.Frame(t, truth);
+        if (stereo_blackout_left == 0 && faults.stereo_blackout_rate > 0 &&
+            uniform(stereo_fault_rng) < faults.stereo_blackout_rate) {
+          stereo_blackout_left = faults.stereo_blackout_frames;
+        }
+        if (stereo_blackout_left > 0) {
+          --stereo_blackout_left;
+          std::fill(frame.disparity.data.begin(), frame.disparity.data.end(), uint16_t{0});
+          ++result.faults.stereo_frames_blacked_out;
+        }
         for (uint16_t v : frame.disparity.data) matched += v != 0;
         pixels += static_cast<long>(frame.disparity.data.size());
-        writer.Write(frame);
+        frame.time_s = stamp(t);
+        queue.Push(std::move(frame));
         ++result.stereo_records;
         break;
       }
     }
+    queue.Release(t);
   };
 
   // Events due in (t0, t1], in time order (ties: odometry, laser, stereo).
@@ -128,7 +231,10 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
                                        std::to_string(options.max_duration_s) + " s");
     }
     const Pose2 truth_next = IntegrateUnicycle(truth, *cmd, options.step_s);
-    odometry.Step(truth, truth_next);
+    const bool stuck = faults.stuck_wheel_duration_s > 0 && t >= faults.stuck_wheel_start_s &&
+                       t < faults.stuck_wheel_start_s + faults.stuck_wheel_duration_s;
+    odometry.Step(truth, truth_next, stuck ? faults.wheel_track_m : 0.0);
+    result.faults.stuck_wheel_s += stuck ? options.step_s : 0.0;
     const Pose2 odom_next = odometry.odom_T_robot();
     result.path_length_m += (truth_next.translation() - truth.translation()).norm();
     emit_until(t, t_next, truth, truth_next, odom, odom_next, false);
@@ -145,6 +251,7 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
   result.odometry_error_m = (odom.translation() - truth.translation()).norm();
   result.odometry_heading_error_rad = std::fabs(NormalizeAngle(odom.theta - truth.theta));
   result.stereo_match_share = pixels > 0 ? static_cast<double>(matched) / pixels : 0.0;
+  queue.ReleaseAll();
   writer.Close();
 
   if (!world_text.empty()) {

@@ -144,6 +144,54 @@ TEST(BuildTest, EgoMotionCostsAgainstTruthAndBeatsOdometry) {
   EXPECT_GT(false_free[2], 0.2);            // odometry drift smears the walls
 }
 
+// Every fault of the simulator at once on the full-rate lab: build finishes, its report
+// names each, and the map stays as safe as the mapping issue asks (false-free <= 1% with
+// truth poses).
+TEST(BuildTest, SensorFaultsAreReportedAndTheMapStaysSafe) {
+  TempDir dir;
+  std::string out;
+  ASSERT_EQ(RunCommand(Bin() + " simulate " + SourcePath("data/worlds/lab.yaml") + " -q -o " +
+                           (dir / "log") +
+                           " --fault lrf-dropout --fault stereo-blackout --fault stuck-wheel "
+                           "--fault jitter",
+                       &out),
+            0)
+      << out;
+  const auto number_after = [&](const std::string& what) {
+    const size_t at = out.find(what);
+    return at == std::string::npos ? -1L : std::stol(out.substr(out.rfind(' ', at - 2) + 1));
+  };
+  const long dropped = number_after(" LRF scans dropped");
+  const long blacked = number_after(" stereo frames blacked out");
+  ASSERT_GT(dropped, 0) << out;
+  ASSERT_GT(blacked, 0) << out;
+  ASSERT_EQ(RunCommand(Bin() + " build " + (dir / "log") + " -o " + (dir / "maps"), &out), 0)
+      << out;
+  EXPECT_NE(out.find("sensor note"), std::string::npos) << out;
+  const json r = Report(dir / "maps");
+  const json& h = r["sensor_health"];
+  EXPECT_EQ(h["stereo"]["blank_frames_left_out"].get<long>(), blacked);
+  EXPECT_EQ(r["counts"]["stereo_frames_blank"].get<long>(), blacked);
+  EXPECT_EQ(r["counts"]["stereo_frames"].get<long>(), h["stereo"]["records"].get<long>());
+  EXPECT_GT(h["lrf"]["gaps"].get<long>(), 0);
+  EXPECT_NEAR(h["lrf"]["missing_records"].get<double>(), dropped, 0.2 * dropped);
+  EXPECT_NEAR(h["lrf"]["stamp_jitter_s"].get<double>(), 0.01, 0.003);
+  EXPECT_NEAR(h["stereo"]["stamp_jitter_s"].get<double>(), 0.01, 0.003);
+  // The stuck wheel (20 s to 30 s) is found against the ego-motion.
+  bool wheel = false;
+  for (const auto& iv : h["odometry"]["intervals_s"]) {
+    wheel |= iv[0].get<double>() <= 21.0 && iv[1].get<double>() >= 29.0;
+  }
+  EXPECT_TRUE(wheel) << h["odometry"].dump();
+  // The mapping issue's figure (truth poses): the faults leave the map safe.
+  ASSERT_EQ(
+      RunCommand(Bin() + " build " + (dir / "log") + " -q --pose truth -o " + (dir / "t"), &out), 0)
+      << out;
+  const json t = Report(dir / "t");
+  EXPECT_LT(t["map_accuracy"]["false_free_share"].get<double>(), 0.01);
+  EXPECT_GT(t["map_accuracy"]["free_coverage"].get<double>(), 0.8);
+}
+
 TEST(BuildTest, WindowAndFrameClouds) {
   TempDir dir;
   std::string out;

@@ -154,6 +154,23 @@ TEST(FusionTest, OdometryFillsTheDirectionACorridorLeavesFree) {
   EXPECT_FALSE(ignored->odometry_filled);
 }
 
+TEST(FusionTest, OdometryOfAStuckWheelIsRejected) {
+  // A stuck left wheel reads half the distance and a turn: 4.6 degrees off on a 4 cm step.
+  const Pose2 b(0.04, 0.0, 0.0);
+  EstimatorOptions o;
+  o.odometry = OdometryUse::kFuse;
+  const auto [prev, cur] = Features(Room(), Pose2(), b, o);
+  const Pose2 good(0.045, 0.0, 0.003), stuck(0.02, 0.0, 0.08);
+  const auto with_good = EstimateMotion(prev, cur, o, good);
+  ASSERT_TRUE(with_good.has_value());
+  EXPECT_FALSE(with_good->odometry_rejected) << with_good->source;
+  const auto with_stuck = EstimateMotion(prev, cur, o, stuck);
+  ASSERT_TRUE(with_stuck.has_value());
+  EXPECT_TRUE(with_stuck->odometry_rejected) << with_stuck->source;
+  EXPECT_NEAR(with_stuck->prev_T_cur.x, b.x, 0.01);
+  EXPECT_NEAR(with_stuck->prev_T_cur.theta, b.theta, 0.003);  // not dragged towards 0.08
+}
+
 }  // namespace
 }  // namespace omninav::egomotion
 

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "helpers/test_helpers.h"
 #include "omninav/core/errors.h"
@@ -135,6 +138,92 @@ TEST(SimulateTest, LookAroundTurnsOnceOnTheSpotBeforeThePath) {
   EXPECT_NEAR(moved_at, 2 * M_PI / 0.8, 0.5);
   EXPECT_GT(turned, 2 * M_PI - 0.05);
   EXPECT_NEAR(r.path_length_m, 3.0, 0.15);
+}
+
+// Every record of a log, in file order.
+std::vector<Record> ReadAll(const std::string& dir) {
+  io::LogReader reader(dir);
+  std::vector<Record> out;
+  while (auto r = reader.Next()) out.push_back(std::move(*r));
+  return out;
+}
+
+TEST(SimulatorFaultsTest, EachPresetDoesWhatItSaysAndLeavesTheRestAlone) {
+  TempDir dir;
+  SimulatorOptions clean;
+  const SimulationResult base =
+      SimulateLog(ShortCorridor(), SensorConfig{}, clean, dir / "a", false);
+  EXPECT_EQ(base.faults.lrf_scans_dropped, 0);
+  EXPECT_EQ(base.faults.stereo_frames_blacked_out, 0);
+  EXPECT_FALSE(ApplyFaultPreset("no-such-fault", &clean.faults));
+
+  // LRF outages: whole scans missing, in runs of 5, the count reported; stereo untouched.
+  SimulatorOptions o = clean;
+  o.faults.lrf_outage_rate = 0.05;
+  const SimulationResult lrf = SimulateLog(ShortCorridor(), SensorConfig{}, o, dir / "b", false);
+  EXPECT_GT(lrf.faults.lrf_scans_dropped, 0);
+  EXPECT_EQ(lrf.laser_records + lrf.faults.lrf_scans_dropped, base.laser_records);
+  EXPECT_EQ(lrf.stereo_records, base.stereo_records);
+  EXPECT_DOUBLE_EQ(lrf.stereo_match_share, base.stereo_match_share);
+  // Every interval is one period, or one more than a whole number of 5-scan outages.
+  long missing = 0, gaps = 0;
+  double prev = -0.1;  // the scan before the first, at 10 Hz
+  for (const Record& r : ReadAll(dir / "b")) {
+    if (!std::holds_alternative<LaserRecord>(r)) continue;
+    const long skipped = std::lround((RecordTime(r) - prev) / 0.1) - 1;
+    if (skipped > 0) {
+      EXPECT_EQ(skipped % 5, 0) << "at " << RecordTime(r);
+      missing += skipped;
+      ++gaps;
+    }
+    prev = RecordTime(r);
+  }
+  EXPECT_GT(gaps, 0);
+  EXPECT_LE(lrf.faults.lrf_scans_dropped - missing, 4);  // an outage may run past the end
+
+  // Stereo blackouts: frames written, every pixel unmatched; the others as before.
+  o = clean;
+  ASSERT_TRUE(ApplyFaultPreset("stereo-blackout", &o.faults));
+  o.faults.stereo_blackout_rate = 0.1;
+  const SimulationResult st = SimulateLog(ShortCorridor(), SensorConfig{}, o, dir / "c", false);
+  EXPECT_EQ(st.stereo_records, base.stereo_records);
+  EXPECT_GT(st.faults.stereo_frames_blacked_out, 0);
+  long blank = 0;
+  for (const Record& r : ReadAll(dir / "c")) {
+    if (const auto* f = std::get_if<StereoRecord>(&r)) {
+      blank += std::all_of(f->disparity.data.begin(), f->disparity.data.end(),
+                           [](uint16_t v) { return v == 0; });
+    }
+  }
+  EXPECT_EQ(blank, st.faults.stereo_frames_blacked_out);
+
+  // A stuck wheel: odometry turns where the robot drove straight, only while it lasts.
+  o = clean;
+  o.noise = false;
+  o.faults.stuck_wheel_start_s = 2.0;
+  o.faults.stuck_wheel_duration_s = 1.0;
+  const SimulationResult wheel = SimulateLog(ShortCorridor(), SensorConfig{}, o, dir / "d", false);
+  EXPECT_NEAR(wheel.faults.stuck_wheel_s, 1.0, 0.011);
+  // Straight at 0.4 m/s: the right wheel's 0.4 m read as a 0.8 rad turn (track 0.5 m).
+  EXPECT_NEAR(wheel.odometry_heading_error_rad, 0.8, 0.1);
+
+  // Jitter: stamps off the 10 Hz grid by about 10 ms, the log still in time order.
+  o = clean;
+  ASSERT_TRUE(ApplyFaultPreset("jitter", &o.faults));
+  SimulateLog(ShortCorridor(), SensorConfig{}, o, dir / "e", false);
+  double sum2 = 0.0, worst = 0.0;
+  long n = 0;
+  for (const Record& r : ReadAll(dir / "e")) {  // the reader checks the order
+    if (!std::holds_alternative<LaserRecord>(r)) continue;
+    const double t = RecordTime(r);
+    const double off = t - std::round(t * 10.0) / 10.0;
+    sum2 += off * off;
+    worst = std::max(worst, std::fabs(off));
+    ++n;
+  }
+  ASSERT_GT(n, 50);
+  EXPECT_NEAR(std::sqrt(sum2 / n), 0.01, 0.003);
+  EXPECT_LE(worst, 0.03 + 1e-9);  // clipped at 3 sigma
 }
 
 }  // namespace

@@ -47,10 +47,29 @@ struct MappingOptions {
   double lrf_max_range_m = 15.0;          // LRF returns farther than this only clear space
   bool floor_free_evidence = true;        // beyond the paper: free floor seen past obstacles
   double no_return_range_m = 5.0;         // directions without a measurement count up to here
+  double stereo_blank_share = 0.01;       // a frame matching fewer pixels is a blackout: left out
   VisibilityMode visibility = VisibilityMode::kCell;  // Sec. III, eq. (3)
   double visibility_sigma_factor = 2.0;               // the 2.0 of eq. (3)
   int visibility_min_heights = 3;       // height observations an old obstacle needs to count
   int visibility_conflict_heights = 7;  // ... and to make `ray` update the whole ray
+};
+
+// Sensor faults the simulator can inject (all off by default; `omninav simulate --fault NAME`
+// switches one on with the values of sim::ApplyFaultPreset).
+struct FaultOptions {
+  double lrf_outage_rate = 0.0;         // per scan: chance that an LRF outage starts there
+  int lrf_outage_scans = 5;             // whole scans missing per outage
+  double stereo_blackout_rate = 0.0;    // per frame: chance that a stereo blackout starts there
+  int stereo_blackout_frames = 10;      // frames without a single match per blackout
+  double stuck_wheel_start_s = 0.0;     // the left wheel's encoder stops counting here ...
+  double stuck_wheel_duration_s = 0.0;  // ... for this long (0: never)
+  double wheel_track_m = 0.5;           // distance between the wheels, for the stuck wheel
+  double timestamp_jitter_s = 0.0;      // 1-sigma error of LASER and STEREO time stamps
+
+  bool any() const {
+    return lrf_outage_rate > 0 || stereo_blackout_rate > 0 || stuck_wheel_duration_s > 0 ||
+           timestamp_jitter_s > 0;
+  }
 };
 
 // The simulator's sensor rates and noise, beyond the geometry in sensors.yaml.
@@ -76,6 +95,7 @@ struct SimulatorOptions {
   double odom_trans_sigma_per_sqrt_m = 0.01;    // random walk on the distance
   double odom_rot_sigma_per_sqrt_rad = 0.02;    // random walk on the heading, per turned radian
   double odom_rot_sigma_per_sqrt_m = 0.005;     // random walk on the heading, per metre driven
+  FaultOptions faults;
 };
 
 struct Config {

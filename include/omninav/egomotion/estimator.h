@@ -54,6 +54,9 @@ struct EstimatorOptions {
   // With odometry the search window shrinks round it to these half-widths.
   double odometry_window_m = 0.5;
   double odometry_window_rad = 15.0 * M_PI / 180.0;
+  // Fusion is refused when odometry and the scans disagree beyond this chi-square (3
+  // degrees of freedom, 99.9%): a wheel that slips or sticks does not drag the estimate.
+  double odometry_gate_chi2 = 16.27;
   OdometryNoise odometry_noise;
   double scan_sigma_m = 0.03;    // range noise behind the scan estimate's covariance
   double disagreement_m = 0.10;  // hybrid: features and the result disagree beyond these
@@ -68,9 +71,10 @@ struct EgoMotionEstimate {
   std::string source;  // "features", "icp", "correlative", ... (+ " + odometry" when fused)
   int point_inliers = 0;
   int line_pairs = 0;
-  bool degenerate = false;       // the scans leave a direction free (eq. 11 or the refinement)
-  bool odometry_filled = false;  // that direction, or the whole motion, came from odometry
-  double disagreement_m = 0.0;   // hybrid: between the feature estimate and the result
+  bool degenerate = false;         // the scans leave a direction free (eq. 11 or the refinement)
+  bool odometry_filled = false;    // that direction, or the whole motion, came from odometry
+  bool odometry_rejected = false;  // fusion refused: odometry disagreed with the scans
+  double disagreement_m = 0.0;     // hybrid: between the feature estimate and the result
   double disagreement_rad = 0.0;
   double score = 0.0;     // mean likelihood of the kept estimate's alignment, in [0, 1]
   long search_nodes = 0;  // correlative search: nodes scored

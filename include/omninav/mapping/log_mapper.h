@@ -39,6 +39,9 @@ struct MapLogResult {
   Trajectory poses;       // the pose source's trajectory (robot in world)
   Trajectory truth;       // TRUTH records, when the log has them
   Trajectory odometry;    // ODOM records
+  // Time stamps of the LASER and STEREO records read within [from_s, to_s] (for
+  // mapping::AnalyzeStream and CheckOdometry).
+  std::vector<double> lrf_times, stereo_times;
   // Time per observation, milliseconds: stereo and LRF map updates, and ego-motion per scan.
   std::vector<double> stereo_ms, lrf_ms, egomotion_ms;
   long egomotion_pairs = 0, egomotion_degenerate = 0, egomotion_disagreements = 0,

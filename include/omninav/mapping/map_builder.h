@@ -20,6 +20,7 @@ namespace omninav::mapping {
 // What the updates did, for reports and tests.
 struct MapCounters {
   long stereo_frames = 0;
+  long stereo_frames_blank = 0;  // left out: fewer matches than MappingOptions::stereo_blank_share
   long lrf_scans = 0;
   long stereo_points = 0;
   long obstacle_voxels_inserted = 0;  // per frame, after deduplication, summed

@@ -3,6 +3,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "omninav/core/options.h"
 #include "omninav/mapping/log_mapper.h"
@@ -40,6 +41,7 @@ struct BuildSummary {
   double median_frame_ms = 0.0, p95_frame_ms = 0.0;       // map update + ego-motion per observation
   std::optional<double> false_free_share, free_coverage;  // when the log has a truth map
   std::optional<double> egomotion_success, end_error_m, travelled_m;  // when it has truth
+  std::vector<std::string> health_notes;  // sensor faults seen: gaps, blackouts, odometry, jitter
 };
 
 // `omninav build`: maps a log v1 or a Carmen log with the chosen pose source into OUT

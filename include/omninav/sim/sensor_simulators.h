@@ -51,8 +51,11 @@ class StereoSimulator {
 class OdometrySimulator {
  public:
   OdometrySimulator(const Pose2& start, const SimulatorOptions& options, uint64_t seed);
-  // Advances by the true motion from `truth_before` to `truth_after`.
-  void Step(const Pose2& truth_before, const Pose2& truth_after);
+  // Advances by the true motion from `truth_before` to `truth_after`. With
+  // `stuck_left_wheel_track_m` > 0 the left wheel's encoder does not count (a stuck wheel
+  // fault; the value is the distance between the wheels).
+  void Step(const Pose2& truth_before, const Pose2& truth_after,
+            double stuck_left_wheel_track_m = 0.0);
   const Pose2& odom_T_robot() const { return pose_; }
 
  private:
