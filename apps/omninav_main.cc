@@ -198,7 +198,7 @@ int RunBuild(const BuildArgs& a) {
 struct NavArgs {
   std::string world, goal, pose = "egomotion", visibility, record, report, config, video,
                            screenshot, input, input_dir = ".", sensors, start, odom = "fuse";
-  bool view = false, realtime = false;
+  bool view = false, realtime = false, window_mode = false;
   uint64_t seed = 1;
   double time_limit = 180.0;
   bool force = false, quiet = false;
@@ -224,6 +224,7 @@ omninav::nav::NavOptions NavOptionsFrom(const NavArgs& a) {
   if (!a.visibility.empty()) {
     o.mapping.visibility = omninav::io::ParseVisibilityMode(a.visibility, "--visibility");
   }
+  o.window_mode = a.window_mode;
   o.pose = a.pose == "truth"      ? omninav::nav::NavPose::kTruth
            : a.pose == "odometry" ? omninav::nav::NavPose::kOdometry
                                   : omninav::nav::NavPose::kEgomotion;
@@ -435,6 +436,8 @@ int main(int argc, char** argv) {
                    "Ego-motion and odometry: fuse (default) or none (scans alone)")
       ->check(CLI::IsMember({"none", "fuse"}));
   navigate->add_flag("--realtime", nav_args.realtime, "Run the simulation at wall-clock speed");
+  navigate->add_flag("--window-mode", nav_args.window_mode,
+                     "Keep only the map round the robot (memory stays flat on long runs)");
   navigate->add_flag("--view", nav_args.view, "Live window: layers, free space, robot, path, goal");
   navigate->add_option("--video", nav_args.video, "Write the live view's frames (MJPG AVI)");
   navigate->add_option("--screenshot", nav_args.screenshot, "Save the last view frame as PNG");

@@ -26,3 +26,7 @@ omninav_set_warnings(bench_egomotion)
 add_executable(navigate_eval navigate_eval.cc)
 target_link_libraries(navigate_eval PRIVATE omninav::nav omninav::io)
 omninav_set_warnings(navigate_eval)
+
+add_executable(soak soak.cc)
+target_link_libraries(soak PRIVATE omninav::nav)
+omninav_set_warnings(soak)

@@ -1,5 +1,5 @@
 # libFuzzer targets (clang only): built when OMNINAV_FUZZ is on, by scripts/fuzz.
-foreach(target fuzz_live_input fuzz_disparity_png)
+foreach(target fuzz_live_input fuzz_disparity_png fuzz_carmen)
   add_executable(${target} ${target}.cc)
   target_link_libraries(${target} PRIVATE omninav::io)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -64,3 +64,15 @@ omninav_add_test(egomotion/line_features_test LIBS omninav::egomotion)
 omninav_add_test(egomotion/correlative_test LIBS omninav::egomotion)
 omninav_add_test(planning/two_arc_planner_test LIBS omninav::planning)
 omninav_add_test(nav/navigate_test LIBS omninav::nav)
+
+# The soak program (bench/soak.cc), short: in window mode the resident memory must stay
+# flat after a minute's warm-up; in the sanitizer build LeakSanitizer checks it at exit
+# (ASan's own bookkeeping makes the memory figure meaningless there).
+add_executable(soak_test ${PROJECT_SOURCE_DIR}/bench/soak.cc)
+target_link_libraries(soak_test PRIVATE omninav::nav)
+omninav_set_warnings(soak_test)
+if(OMNINAV_SANITIZE)
+  add_test(NAME soak_short COMMAND soak_test --minutes 2 --warmup 1)
+else()
+  add_test(NAME soak_short COMMAND soak_test --minutes 3 --warmup 1 --max-growth-mb 8)
+endif()

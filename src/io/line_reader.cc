@@ -25,6 +25,11 @@ bool LineReader::ReadLine(std::string* line, bool* too_long) {
     if (gzgets(file_, buf, sizeof(buf)) == nullptr) {
       int err = 0;
       const char* msg = gzerror(file_, &err);
+      if (err == Z_DATA_ERROR || err == Z_BUF_ERROR) {
+        // Corrupt or truncated compressed data: the file's content is bad, not the disk.
+        throw InputError(path_, line_number_ + 1,
+                         std::string("corrupt or truncated gzip data: ") + msg);
+      }
       if (err != Z_OK && err != Z_STREAM_END) {
         throw IoError(path_, std::string("read error after line ") + std::to_string(line_number_) +
                                  ": " + msg);

@@ -15,7 +15,8 @@ Navigator::Navigator(const SensorConfig& sensors, const NavOptions& options,
       start_(world_T_start),
       map_(options.mapping, sensors),
       tracker_(sensors.lrf, options.egomotion, world_T_start),
-      estimate_(world_T_start) {}
+      estimate_(world_T_start),
+      forgotten_at_(world_T_start) {}
 
 void Navigator::AddOdometry(const OdomRecord& odom) {
   if (!first_odom_) {
@@ -58,6 +59,12 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
       e && (e->degenerate || e->disagreement_m > options_.egomotion.disagreement_m ||
             e->disagreement_rad > options_.egomotion.disagreement_rad);
   map_.InsertScan(scan, estimate_);
+  if (options_.window_mode &&
+      (estimate_.translation() - forgotten_at_.translation()).norm() >= options_.forget_every_m) {
+    map_.ForgetOutside(mapping::WindowAround(estimate_.translation(), options_.keep_cells,
+                                             options_.mapping.grid.resolution_m));
+    forgotten_at_ = estimate_;
+  }
   // Plan on the robot-centred window of the free-space map.
   io::GrayMap free_space = mapping::FreeSpaceImage(map_, map_.Window(estimate_));
   // The robot stands on its own footprint: free, whatever the map says of it (the sensors do

@@ -11,6 +11,7 @@
 namespace omninav::io {
 namespace {
 
+using omninav::testing::ReadText;
 using omninav::testing::TempDir;
 using omninav::testing::WriteText;
 
@@ -67,6 +68,25 @@ TEST(CarmenReaderTest, ReadsGzippedLogsTransparently) {
   int scans = 0;
   while (auto r = reader.Next()) scans += std::holds_alternative<LaserRecord>(*r);
   EXPECT_EQ(scans, 2);
+}
+
+TEST(CarmenReaderTest, ATruncatedGzipIsBadInputNamingTheFile) {
+  TempDir dir;
+  gzFile f = gzopen((dir / "a.log.gz").c_str(), "wb");
+  gzwrite(f, kLog.data(), static_cast<unsigned>(kLog.size()));
+  gzclose(f);
+  const std::string whole = ReadText(dir / "a.log.gz");
+  WriteText(dir / "cut.log.gz", whole.substr(0, whole.size() / 2));
+  try {
+    CarmenReader reader(dir / "cut.log.gz");
+    while (reader.Next()) {
+    }
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cut.log.gz"), std::string::npos) << what;
+    EXPECT_NE(what.find("gzip"), std::string::npos) << what;
+  }
 }
 
 TEST(CarmenReaderTest, ReadsRobotLaser1) {

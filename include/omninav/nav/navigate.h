@@ -45,6 +45,11 @@ struct NavOptions {
     e.odometry = egomotion::OdometryUse::kFuse;
     return e;
   }();
+  // Window mode, for long runs: the map beyond keep_cells x keep_cells round the robot is
+  // freed whenever the robot has moved forget_every_m since the last time (memory stays flat).
+  bool window_mode = false;
+  int keep_cells = 400;  // twice the planning window
+  double forget_every_m = 2.0;
   double goal_tolerance_m = 0.3;
   double time_limit_s = 180.0;
   // Without a path (turning on the spot to look around), or without getting 0.1 m nearer the

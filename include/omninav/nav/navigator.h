@@ -46,6 +46,7 @@ class Navigator {
   egomotion::EgoMotionTracker tracker_;
   std::optional<Pose2> first_odom_, odom_;
   Pose2 estimate_, odom_at_estimate_;
+  Pose2 forgotten_at_;  // where window mode last freed the map beyond its window
   double current_v_ = 0.0;
   double no_path_since_ = -1.0;
   double best_to_goal_ = 1e300, best_since_ = -1.0;
