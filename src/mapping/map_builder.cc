@@ -214,21 +214,16 @@ void MapBuilder::InsertStereo(const DisparityImage& image, const Pose2& world_T_
   Impl& m = *impl_;
   const double res = options_.grid.resolution_m;
   const StereoConfig& sc = sensors_.stereo;
+  // 3D points (one per matched pixel): robot frame, then world frame.
+  stereo::ReprojectDisparity(image, m.model, &m.points);
   // A frame with (almost) no match at all is a failed camera or matcher, not a world
   // without texture: it must not count as "observed, no measurement" everywhere.
-  if (!image.data.empty()) {
-    const auto matched =
-        std::count_if(image.data.begin(), image.data.end(), [](uint16_t v) { return v != 0; });
-    if (static_cast<double>(matched) <
-        options_.stereo_blank_share * static_cast<double>(image.data.size())) {
-      ++counters_.stereo_frames_blank;
-      return;
-    }
+  if (static_cast<double>(m.points.cloud.size()) <
+      options_.stereo_blank_share * static_cast<double>(image.data.size())) {
+    ++counters_.stereo_frames_blank;
+    return;
   }
   ++counters_.stereo_frames;
-
-  // 3D points: robot frame, then world frame.
-  stereo::ReprojectDisparity(image, m.model, &m.points);
   counters_.stereo_points += static_cast<long>(m.points.cloud.size());
   ExtractColumns(m.points, m.model, m.column_options, &m.columns, &m.kinds);
   // Obstacle points: clearly above the floor, below the robot's height, within range.

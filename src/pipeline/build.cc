@@ -364,15 +364,8 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
 
 std::string FormatBuildSummary(const BuildSummary& s) {
   std::string out;
-  char line[256];
   auto add = [&](const char* name, const std::string& value) {
-    std::snprintf(line, sizeof(line), "  %-26s %s\n", name, value.c_str());
-    out += line;
-  };
-  auto num = [](const char* fmt, double v) {
-    char b[64];
-    std::snprintf(b, sizeof(b), fmt, v);
-    return std::string(b);
+    out += Printf("  %-26s ", name) + value + "\n";
   };
   out += s.partial ? "partial maps (stopped before the end of the log) in " + s.out_dir + "\n"
                    : "maps in " + s.out_dir + "\n";
@@ -381,19 +374,19 @@ std::string FormatBuildSummary(const BuildSummary& s) {
                                        (s.lrf_only ? " (LRF only)" : ""));
   if (s.skipped_records > 0) add("records skipped", std::to_string(s.skipped_records));
   add("per observation",
-      num("median %.2f ms", s.median_frame_ms) + num(", 95th percentile %.2f ms", s.p95_frame_ms));
-  add("throughput", num("%.1f s of log in ", s.log_duration_s) + num("%.1f s wall", s.wall_s) +
-                        num(" (%.0fx real time)", s.wall_s > 0 ? s.log_duration_s / s.wall_s : 0));
+      Printf("median %.2f ms, 95th percentile %.2f ms", s.median_frame_ms, s.p95_frame_ms));
+  add("throughput", Printf("%.1f s of log in %.1f s wall (%.0fx real time)", s.log_duration_s,
+                           s.wall_s, s.wall_s > 0 ? s.log_duration_s / s.wall_s : 0));
   if (s.false_free_share) {
     add("false-free / coverage",
-        num("%.3f%%", 100.0 * *s.false_free_share) + num(" / %.2f%%", 100.0 * *s.free_coverage));
+        Printf("%.3f%% / %.2f%%", 100.0 * *s.false_free_share, 100.0 * *s.free_coverage));
   }
   if (s.egomotion_success) {
-    add("pose pairs within 10cm/2deg", num("%.1f%%", 100.0 * *s.egomotion_success));
+    add("pose pairs within 10cm/2deg", Printf("%.1f%%", 100.0 * *s.egomotion_success));
   }
   if (s.end_error_m && s.travelled_m && *s.travelled_m > 0) {
-    add("end error", num("%.2f m", *s.end_error_m) + num(" over %.1f m", *s.travelled_m) +
-                         num(" (%.1f%%)", 100.0 * *s.end_error_m / *s.travelled_m));
+    add("end error", Printf("%.2f m over %.1f m (%.1f%%)", *s.end_error_m, *s.travelled_m,
+                            100.0 * *s.end_error_m / *s.travelled_m));
   }
   for (const std::string& note : s.health_notes) add("sensor note", note);
   return out;
