@@ -131,6 +131,7 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
         s.travelled_m += ref_motion.translation().norm();
       }
       if (e && e->degenerate) ++s.degenerate;
+      if (e && e->odometry_rejected) ++s.odometry_rejected;
       if (e && (e->disagreement_m > options.disagreement_m ||
                 e->disagreement_rad > options.disagreement_rad)) {
         ++s.disagreements;
@@ -176,13 +177,13 @@ std::string FormatSummary(const EvaluationSummary& s) {
       "success (within 10 cm and 2 deg): %.1f%% (misses the reference aligns better: %ld)\n"
       "median error: %.3f m, %.2f deg\n"
       "time per pair: median %.2f ms, 95th percentile %.2f ms\n"
-      "degenerate: %ld, features and ICP disagreed: %ld\n"
+      "degenerate: %ld, features and ICP disagreed: %ld, odometry rejected: %ld\n"
       "reference path %.1f m, accumulated estimate ends %.2f m off (%.1f%%)\n"
       "baselines on the same pairs: PCL ICP from identity (0.5 m) %.1f%%, "
       "from odometry (0.2 m) %.1f%%, odometry alone %.1f%%\n",
       s.pairs, s.with_reference, 100.0 * s.success_share(), s.misses_reference_aligns_better,
       s.median_translation_error_m, s.median_rotation_error_rad * 180.0 / M_PI, s.median_ms,
-      s.p95_ms, s.degenerate, s.disagreements, s.travelled_m, s.final_error_m,
+      s.p95_ms, s.degenerate, s.disagreements, s.odometry_rejected, s.travelled_m, s.final_error_m,
       s.travelled_m > 0 ? 100.0 * s.final_error_m / s.travelled_m : 0.0,
       pct(s.icp_identity_success, s.with_reference), pct(s.icp_odometry_success, s.with_odometry),
       pct(s.odometry_success, s.with_odometry));

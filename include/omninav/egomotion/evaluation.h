@@ -30,6 +30,7 @@ struct EvaluationSummary {
   double p95_ms = 0.0;
   long degenerate = 0;
   long disagreements = 0;
+  long odometry_rejected = 0;  // --odom fuse: pairs whose odometry failed the gate
   // Baselines on the same pairs: PCL ICP alone from identity (0.5 m correspondences) and
   // from odometry (0.2 m), and odometry alone (success counts; odometry ones need odometry).
   long icp_identity_success = 0;
