@@ -1,32 +1,21 @@
 find_package(benchmark REQUIRED)
 
-add_executable(bench_simulator bench_simulator.cc)
-target_link_libraries(bench_simulator PRIVATE omninav::sim benchmark::benchmark)
-target_compile_definitions(bench_simulator PRIVATE OMNINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-omninav_set_warnings(bench_simulator)
+# omninav_add_bench(<name> LIBS ... [SOURCE_DIR]): bench/<name>.cc, one executable;
+# SOURCE_DIR defines OMNINAV_SOURCE_DIR for programs that read the bundled data.
+function(omninav_add_bench name)
+  cmake_parse_arguments(B "SOURCE_DIR" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE ${B_LIBS})
+  if(B_SOURCE_DIR)
+    target_compile_definitions(${name} PRIVATE OMNINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
+  omninav_set_warnings(${name})
+endfunction()
 
-add_executable(map_accuracy map_accuracy.cc)
-target_link_libraries(map_accuracy PRIVATE omninav::mapping omninav::io omninav::viz)
-omninav_set_warnings(map_accuracy)
-
-add_executable(bench_map_update bench_map_update.cc)
-target_link_libraries(bench_map_update PRIVATE omninav::mapping omninav::sim)
-target_compile_definitions(bench_map_update PRIVATE OMNINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-omninav_set_warnings(bench_map_update)
-
-add_executable(egomotion_points egomotion_points.cc)
-target_link_libraries(egomotion_points PRIVATE omninav::egomotion omninav::io)
-omninav_set_warnings(egomotion_points)
-
-add_executable(bench_egomotion bench_egomotion.cc)
-target_link_libraries(bench_egomotion PRIVATE omninav::egomotion omninav::io)
-target_compile_definitions(bench_egomotion PRIVATE OMNINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-omninav_set_warnings(bench_egomotion)
-
-add_executable(navigate_eval navigate_eval.cc)
-target_link_libraries(navigate_eval PRIVATE omninav::nav omninav::io)
-omninav_set_warnings(navigate_eval)
-
-add_executable(soak soak.cc)
-target_link_libraries(soak PRIVATE omninav::nav)
-omninav_set_warnings(soak)
+omninav_add_bench(bench_simulator LIBS omninav::sim benchmark::benchmark SOURCE_DIR)
+omninav_add_bench(map_accuracy LIBS omninav::mapping omninav::io omninav::viz)
+omninav_add_bench(bench_map_update LIBS omninav::mapping omninav::sim SOURCE_DIR)
+omninav_add_bench(egomotion_points LIBS omninav::egomotion omninav::io)
+omninav_add_bench(bench_egomotion LIBS omninav::egomotion omninav::io SOURCE_DIR)
+omninav_add_bench(navigate_eval LIBS omninav::nav omninav::io)
+omninav_add_bench(soak LIBS omninav::nav)

@@ -5,7 +5,7 @@
 // growth after warm-up. With --max-growth-mb it fails (exit 1) when the resident memory grew
 // by more than that between the end of the warm-up and the end of the run.
 //
-//   build/bench/soak [--minutes M (default 30)] [--warmup M (default 5)] [--seed N]
+//   build/bench/soak [--minutes M (default 30)] [--warmup M (whole minutes, default 5)] [--seed N]
 //                    [--max-growth-mb X] [--no-window]
 
 #include <unistd.h>
