@@ -154,11 +154,10 @@ std::optional<Pose2> Fuse(const Pose2& odometry, const Eigen::Matrix3d& odometry
   const Eigen::Matrix3d info = info_odom + scan_information;
   const Eigen::Vector3d innovation(scan.x - odometry.x, scan.y - odometry.y,
                                    NormalizeAngle(scan.theta - odometry.theta));
-  const auto ldlt = info.ldlt();
   const Eigen::Vector3d weighted = scan_information * innovation;
-  const double chi2 = innovation.dot(weighted - scan_information * ldlt.solve(weighted));
+  const Eigen::Vector3d delta = info.ldlt().solve(weighted);  // the Kalman correction
+  const double chi2 = innovation.dot(weighted - scan_information * delta);
   if (chi2 > gate_chi2) return std::nullopt;
-  const Eigen::Vector3d delta = ldlt.solve(weighted);
   return Pose2(odometry.x + delta(0), odometry.y + delta(1),
                NormalizeAngle(odometry.theta + delta(2)));
 }
