@@ -94,17 +94,33 @@ int RunSimulate(const std::string& world_path, const std::string& out, uint64_t 
   return kExitOk;
 }
 
-int RunInfo(const std::string& log, bool skip_bad) {
+// Says what was cleaned up after an earlier run for the same output that was killed outright.
+void CleanStaleStaging(const std::string& out) {
+  if (out.empty()) return;
+  for (const std::string& line : omninav::io::RemoveStaleStaging(out)) {
+    std::fprintf(stderr, "omninav: %s\n", line.c_str());
+  }
+}
+
+// How logs are read: --skip-bad and the configuration's input section.
+omninav::io::ReadOptions ReadOptionsFor(const std::string& config_path, bool skip_bad) {
   omninav::io::ReadOptions options;
   options.skip_bad = skip_bad;
+  if (!config_path.empty()) options.clock = omninav::io::LoadConfig(config_path).input.clock;
+  return options;
+}
+
+int RunInfo(const std::string& log, const std::string& config_path, bool skip_bad) {
+  const omninav::io::ReadOptions options = ReadOptionsFor(config_path, skip_bad);
   auto source = omninav::io::OpenLog(log, options);
   const auto summary = omninav::io::SummarizeLog(*source);
   std::fputs(omninav::io::FormatLogSummary(summary).c_str(), stdout);
   return kExitOk;
 }
 
-int RunEgomotion(const std::string& log, const std::string& out, const std::string& method,
-                 const std::string& odom, bool baselines, bool force, bool skip_bad, bool quiet) {
+int RunEgomotion(const std::string& log, const std::string& out, const std::string& config_path,
+                 const std::string& method, const std::string& odom, bool baselines, bool force,
+                 bool skip_bad, bool quiet) {
   omninav::egomotion::EstimatorOptions options;
   if (method == "features") {
     options.method = omninav::egomotion::Method::kFeatures;
@@ -115,8 +131,7 @@ int RunEgomotion(const std::string& log, const std::string& out, const std::stri
   }
   options.odometry = odom == "fuse" ? omninav::egomotion::OdometryUse::kFuse
                                     : omninav::egomotion::OdometryUse::kNone;
-  omninav::io::ReadOptions read;
-  read.skip_bad = skip_bad;
+  omninav::io::ReadOptions read = ReadOptionsFor(config_path, skip_bad);
   read.load_images = false;  // the LRF alone
   auto source = omninav::io::OpenLog(log, read);
   omninav::io::StagedDirectory dir(out, force);
@@ -258,7 +273,8 @@ int RunLive(const NavArgs& a) {
     if (!file) throw omninav::IoError(a.input, "cannot open for reading");
   }
   std::istream& in = a.input == "-" ? std::cin : file;
-  omninav::io::LiveInput live(in, sensors, a.input_dir, a.input == "-" ? "stdin" : a.input);
+  omninav::io::LiveInput live(in, sensors, a.input_dir, a.input == "-" ? "stdin" : a.input,
+                              ReadOptionsFor(a.config, false).clock);
   omninav::nav::Navigator robot(sensors, o, start);
   long cycles = 0;
   bool unreachable = false;
@@ -377,18 +393,20 @@ int main(int argc, char** argv) {
   simulate->add_flag("--force", force, "Replace the output directory if it exists");
   simulate->add_flag("-q,--quiet", quiet, "No progress on stderr");
 
-  std::string log;
+  std::string log, info_config;
   bool skip_bad = false;
   CLI::App* info = app.add_subcommand("info", "Print what a log holds");
   info->add_option("log", log, "Log v1 directory or Carmen log")->required();
+  info->add_option("--config", info_config, "Configuration YAML (input section: clocks)");
   info->add_flag("--skip-bad", skip_bad, "Skip bad records (counted) instead of stopping");
 
-  std::string ego_log, ego_out, method = "hybrid", odom = "none";
+  std::string ego_log, ego_out, ego_config, method = "hybrid", odom = "none";
   bool ego_force = false, ego_skip_bad = false, ego_quiet = false, no_baselines = false;
   CLI::App* ego =
       app.add_subcommand("egomotion", "Scan-to-scan ego-motion from the LRF, evaluated");
   ego->add_option("log", ego_log, "Log v1 directory or Carmen log")->required();
   ego->add_option("-o,--output", ego_out, "Directory to create")->required();
+  ego->add_option("--config", ego_config, "Configuration YAML (input section: clocks)");
   ego->add_option("--method", method, "features, icp or hybrid (default)")
       ->check(CLI::IsMember({"features", "icp", "hybrid"}));
   ego->add_option("--odom", odom, "Odometry: none (default, the paper's) or fuse")
@@ -454,16 +472,20 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   try {
+    if (*simulate) CleanStaleStaging(out);
+    if (*build) CleanStaleStaging(build_args.out);
+    if (*ego) CleanStaleStaging(ego_out);
+    if (*navigate) CleanStaleStaging(nav_args.record);
     if (*simulate) {
       return RunSimulate(world_path, out, seed, seed_opt->count() > 0, config_path, sensors_path,
                          no_noise, faults, force, quiet);
     }
-    if (*info) return RunInfo(log, skip_bad);
+    if (*info) return RunInfo(log, info_config, skip_bad);
     if (*build) return RunBuild(build_args);
     if (*navigate) return RunNavigate(nav_args);
     if (*ego)
-      return RunEgomotion(ego_log, ego_out, method, odom, !no_baselines, ego_force, ego_skip_bad,
-                          ego_quiet);
+      return RunEgomotion(ego_log, ego_out, ego_config, method, odom, !no_baselines, ego_force,
+                          ego_skip_bad, ego_quiet);
   } catch (const omninav::Interrupted&) {
     std::fprintf(stderr, "\nomninav: interrupted; nothing was written\n");
     return kExitInterrupted;

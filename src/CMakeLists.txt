@@ -5,7 +5,7 @@ omninav_add_library(core
 omninav_add_library(io
   SOURCES io/yaml_reader.cc io/line_reader.cc io/tokenize.cc io/config_io.cc io/sensor_config_io.cc io/disparity_png.cc
           io/log_reader.cc io/log_writer.cc io/carmen_reader.cc io/record_source.cc
-          io/atomic_output.cc io/map_server.cc io/log_summary.cc io/tum.cc io/live_input.cc
+          io/atomic_output.cc io/map_server.cc io/log_summary.cc io/tum.cc io/live_input.cc io/record_clock.cc
   PUBLIC_DEPS omninav::core
   PRIVATE_DEPS yaml-cpp opencv_core opencv_imgcodecs ZLIB::ZLIB)
 

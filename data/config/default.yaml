@@ -1,5 +1,10 @@
 # omninav's defaults, spelled out. Every key is optional in a config file; an unknown key
 # is an error. Section numbers refer to the paper (Miura et al.) that omninav implements.
+input:
+  clock:                      # time stamps of logs (docs/formats.md, Clocks); file order is the truth
+    backwards_tolerance_s: 0.1  # a stamp this much earlier than the record before is kept in
+                              # file order, held at that record's time; later than that it is unusable
+    nominal_rate_hz: 5.0      # a log with no usable clock at all: LRF times rebuilt at this rate
 mapping:
   grid:
     resolution_m: 0.05        # Sec. V: 5 cm cells

@@ -11,6 +11,10 @@ double RecordTime(const Record& record) {
   return std::visit([](const auto& r) { return r.time_s; }, record);
 }
 
+void SetRecordTime(Record* record, double time_s) {
+  std::visit([time_s](auto& r) { r.time_s = time_s; }, *record);
+}
+
 void Trajectory::Add(double time_s, const Pose2& pose) {
   assert(poses_.empty() || time_s >= poses_.back().time_s);
   poses_.push_back({time_s, pose});

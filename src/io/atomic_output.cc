@@ -1,5 +1,6 @@
 #include "omninav/io/atomic_output.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -33,11 +34,62 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
   }
 }
 
+namespace {
+
+fs::path TargetPath(const std::string& target) {
+  fs::path t(target);
+  if (t.filename().empty()) t = t.parent_path();  // "out/" -> "out"
+  return t;
+}
+
+// The process id of a staging directory's name ".NAME.partial-PID[.old]", or 0.
+long StagingPid(const std::string& entry, const std::string& prefix) {
+  if (entry.compare(0, prefix.size(), prefix) != 0) return 0;
+  std::string digits = entry.substr(prefix.size());
+  if (digits.size() > 4 && digits.compare(digits.size() - 4, 4, ".old") == 0) {
+    digits.resize(digits.size() - 4);
+  }
+  if (digits.empty() || digits.size() > 9 ||
+      digits.find_first_not_of("0123456789") != std::string::npos) {
+    return 0;
+  }
+  return std::stol(digits);
+}
+
+}  // namespace
+
+std::vector<std::string> RemoveStaleStaging(const std::string& target) {
+  std::vector<std::string> done;
+  const fs::path t = TargetPath(target);
+  const fs::path parent = t.has_parent_path() ? t.parent_path() : fs::path(".");
+  const std::string prefix = "." + t.filename().string() + ".partial-";
+  std::error_code ec;
+  std::vector<std::pair<fs::path, long>> stale;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const long pid = StagingPid(it->path().filename().string(), prefix);
+    if (pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // still running
+    stale.emplace_back(it->path(), pid);
+  }
+  for (const auto& [path, pid] : stale) {
+    const std::string gone = " (process " + std::to_string(pid) + " no longer exists)";
+    std::error_code fs_ec;
+    // A run killed while replacing its output had moved the old one aside: put it back.
+    if (path.extension() == ".old" && !fs::exists(t, fs_ec)) {
+      fs::rename(path, t, fs_ec);
+      if (!fs_ec) done.push_back("restored " + t.string() + " from " + path.string() + gone);
+      continue;
+    }
+    fs::remove_all(path, fs_ec);
+    if (!fs_ec) done.push_back("removed the stale staging directory " + path.string() + gone);
+  }
+  return done;
+}
+
 StagedDirectory::StagedDirectory(const std::string& target, bool overwrite)
     : target_(target), overwrite_(overwrite) {
   std::error_code ec;
-  fs::path t(target);
-  if (t.filename().empty()) t = t.parent_path();  // "out/" -> "out"
+  const fs::path t = TargetPath(target);
   target_ = t.string();
   if (fs::exists(t, ec) && !overwrite_) {
     throw IoError(target_, "already exists (use --force to replace it)");
@@ -48,6 +100,7 @@ StagedDirectory::StagedDirectory(const std::string& target, bool overwrite)
   }
   staging_ =
       (parent / ("." + t.filename().string() + ".partial-" + std::to_string(::getpid()))).string();
+  RemoveStaleStaging(target_);
   fs::remove_all(staging_, ec);
   if (!fs::create_directory(staging_, ec)) {
     throw IoError(target_, "cannot create the output directory: " + ec.message());

@@ -1,10 +1,11 @@
 #include "omninav/io/carmen_reader.h"
 
 #include <cmath>
-#include <sstream>
+#include <filesystem>
 
 #include "line_reader.h"
 #include "omninav/core/errors.h"
+#include "record_clock.h"
 #include "tokenize.h"
 
 namespace omninav::io {
@@ -21,24 +22,79 @@ void NeedFields(const std::vector<std::string_view>& f, size_t n, const char* ty
 
 CarmenReader::CarmenReader(const std::string& path, const ReadOptions& options)
     : path_(path), options_(options) {
+  Open();
+  clock_ = std::make_unique<RecordClock>(options_.clock);
+  PlanClock();
+}
+
+CarmenReader::CarmenReader(const std::string& path, const ReadOptions& options, RawStamps)
+    : path_(path), options_(options) {
+  Open();
+}
+
+CarmenReader::~CarmenReader() = default;
+
+void CarmenReader::Open() {
   sensors_.has_stereo = false;
   sensors_.lrf.mount = Mount{0.0, 0.0, 0.35, 0.0};
   sensors_.lrf.range_max_m = options_.carmen_range_max_m.value_or(50.0);
-  lines_ = std::make_unique<LineReader>(path);
+  lines_ = std::make_unique<LineReader>(path_);
   while (!lrf_known_ && ReadRecordLine()) {
   }
   if (!lrf_known_) throw InputError(path_, "no FLASER or ROBOTLASER1 record: not a Carmen LRF log");
 }
 
-CarmenReader::~CarmenReader() = default;
+void CarmenReader::PlanClock() {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path_, ec)) return;  // read once: streaming rules
+  ReadOptions first = options_;
+  first.skip_bad = true;  // the second pass reports bad records
+  CarmenReader raw(path_, first, RawStamps{});
+  std::vector<StampEntry> stamps;
+  while (auto r = raw.NextNumbered()) {
+    // A scan's reference pose shares the scan's line and stamp: one entry, the LASER's.
+    if (std::holds_alternative<TruthRecord>(r->record)) continue;
+    stamps.push_back({r->line, static_cast<int>(r->record.index()), RecordTime(r->record)});
+  }
+  clock_->Plan(stamps);
+}
 
-std::optional<Record> CarmenReader::Next() {
+std::vector<StreamClock> CarmenReader::clocks() const {
+  return clock_ ? clock_->streams() : std::vector<StreamClock>{};
+}
+
+std::optional<CarmenReader::Numbered> CarmenReader::NextNumbered() {
   while (pending_.empty()) {
     if (!ReadRecordLine()) return std::nullopt;
   }
-  Record r = std::move(pending_.front());
+  Numbered r = std::move(pending_.front());
   pending_.pop_front();
   return r;
+}
+
+std::optional<Record> CarmenReader::Next() {
+  while (auto r = NextNumbered()) {
+    if (!clock_) return std::move(r->record);
+    // A scan's TRUTH and LASER records share their line and its one time.
+    if (r->line == timed_line_) {
+      if (!timed_line_bad_) SetRecordTime(&r->record, timed_line_s_);
+      if (!timed_line_bad_) return std::move(r->record);
+      continue;
+    }
+    timed_line_ = r->line;
+    timed_line_bad_ = false;
+    try {
+      const int stream = std::holds_alternative<OdomRecord>(r->record) ? kOdomStream : kLaserStream;
+      timed_line_s_ = clock_->Time(r->line, stream, RecordTime(r->record));
+      SetRecordTime(&r->record, timed_line_s_);
+      return std::move(r->record);
+    } catch (const BadRecord& bad) {  // the streaming rules only
+      if (!options_.skip_bad) throw InputError(path_, r->line, bad.what);
+      NoteSkipped(r->line, bad.what);
+      timed_line_bad_ = true;
+    }
+  }
+  return std::nullopt;
 }
 
 bool CarmenReader::ReadRecordLine() {
@@ -55,17 +111,15 @@ bool CarmenReader::ReadRecordLine() {
   return true;
 }
 
-void CarmenReader::CheckTime(double t) { CheckTimeOrder(t, &last_time_s_); }
-
 void CarmenReader::AddScan(double t, std::vector<double> ranges, const Pose2& reference) {
   if (static_cast<int>(ranges.size()) != sensors_.lrf.beams) {
     throw BadRecord{"wrong beam count " + std::to_string(ranges.size()) + ": the first scan had " +
                     std::to_string(sensors_.lrf.beams)};
   }
-  CheckTime(t);
-  pending_.push_back(TruthRecord{t, reference});
+  const int line = lines_->line_number();
+  pending_.push_back({line, TruthRecord{t, reference}});
   last_scan_reference_ = reference;
-  pending_.push_back(LaserRecord{t, std::move(ranges)});
+  pending_.push_back({line, LaserRecord{t, std::move(ranges)}});
 }
 
 void CarmenReader::ParseLine(const std::string& line) {
@@ -85,7 +139,7 @@ void CarmenReader::ParseLine(const std::string& line) {
   }
   if (type == "ODOM") {
     NeedFields(f, 8, "ODOM");
-    const double t = FieldNumber(f[7], "time");
+    const double t = FieldNumber(f[7], "time", false);
     const Pose2 pose{FieldNumber(f[1], "x"), FieldNumber(f[2], "y"), FieldNumber(f[3], "theta")};
     const bool copies_scan_pose =
         last_scan_reference_ && std::fabs(pose.x - last_scan_reference_->x) < 1e-5 &&
@@ -96,8 +150,7 @@ void CarmenReader::ParseLine(const std::string& line) {
       NoteDropped("ODOM records repeating the scan's corrected pose");
       return;
     }
-    CheckTime(t);
-    pending_.push_back(OdomRecord{t, pose});
+    pending_.push_back({lines_->line_number(), OdomRecord{t, pose}});
     return;
   }
   if (type == "FLASER") {
@@ -108,7 +161,7 @@ void CarmenReader::ParseLine(const std::string& line) {
     for (size_t i = 0; i < n; ++i) ranges[i] = FieldNumber(f[2 + i], "range", false);
     const Pose2 reference{FieldNumber(f[2 + n], "x"), FieldNumber(f[3 + n], "y"),
                           FieldNumber(f[4 + n], "theta")};
-    const double t = FieldNumber(f[8 + n], "time");
+    const double t = FieldNumber(f[8 + n], "time", false);
     if (!lrf_known_) {
       sensors_.lrf.beams = static_cast<int>(n);
       const double inc = (n == 180 || n == 181) ? M_PI / 180.0 : M_PI / static_cast<double>(n);
@@ -133,7 +186,7 @@ void CarmenReader::ParseLine(const std::string& line) {
     NeedFields(f, base + 13, "ROBOTLASER1");
     const Pose2 reference{FieldNumber(f[base + 3], "robot x"), FieldNumber(f[base + 4], "robot y"),
                           FieldNumber(f[base + 5], "robot theta")};
-    const double t = FieldNumber(f[base + 11], "time");
+    const double t = FieldNumber(f[base + 11], "time", false);
     if (!lrf_known_) {
       sensors_.lrf.beams = static_cast<int>(n);
       sensors_.lrf.angle_min_rad =

@@ -80,6 +80,16 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Finish();
 }
 
+void ReadInput(YamlMap map, InputOptions* in) {
+  YamlMap clock = map.Child("clock");
+  clock.Get("backwards_tolerance_s", &in->clock.backwards_tolerance_s);
+  clock.Get("nominal_rate_hz", &in->clock.nominal_rate_hz);
+  clock.CheckRange("backwards_tolerance_s", in->clock.backwards_tolerance_s, 0.0, 60.0);
+  clock.CheckRange("nominal_rate_hz", in->clock.nominal_rate_hz, 0.01, 10000.0);
+  clock.Finish();
+  map.Finish();
+}
+
 void ReadFaults(YamlMap map, FaultOptions* f) {
   map.Get("lrf_outage_rate", &f->lrf_outage_rate);
   map.Get("lrf_outage_scans", &f->lrf_outage_scans);
@@ -178,6 +188,7 @@ namespace {
 Config ReadConfig(const YAML::Node& root, const std::string& file) {
   Config config;
   YamlMap top(root, file);
+  ReadInput(top.Child("input"), &config.input);
   ReadMapping(top.Child("mapping"), &config.mapping);
   ReadSimulator(top.Child("simulator"), &config.simulator);
   top.Finish();
@@ -194,6 +205,10 @@ Config LoadConfig(const std::string& path) { return ReadConfig(LoadYamlFile(path
 std::string ConfigToYaml(const Config& c) {
   std::ostringstream out;
   out.precision(10);
+  out << "input:\n"
+      << "  clock:\n"
+      << "    backwards_tolerance_s: " << c.input.clock.backwards_tolerance_s << "\n"
+      << "    nominal_rate_hz: " << c.input.clock.nominal_rate_hz << "\n";
   const MappingOptions& m = c.mapping;
   out << "mapping:\n"
       << "  grid:\n"

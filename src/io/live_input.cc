@@ -5,6 +5,7 @@
 
 #include "omninav/core/errors.h"
 #include "omninav/io/disparity_png.h"
+#include "record_clock.h"
 #include "record_line.h"
 #include "tokenize.h"
 
@@ -64,8 +65,14 @@ std::string EncodeBase64(const std::string& bytes) {
 }
 
 LiveInput::LiveInput(std::istream& in, const SensorConfig& sensors, std::string base_dir,
-                     std::string name)
-    : in_(in), sensors_(sensors), base_dir_(std::move(base_dir)), name_(std::move(name)) {}
+                     std::string name, const ClockOptions& clock)
+    : in_(in),
+      sensors_(sensors),
+      base_dir_(std::move(base_dir)),
+      name_(std::move(name)),
+      clock_(std::make_unique<RecordClock>(clock)) {}
+
+LiveInput::~LiveInput() = default;
 
 std::optional<Record> LiveInput::Next() {
   std::string line;
@@ -81,7 +88,7 @@ std::optional<Record> LiveInput::Next() {
         const auto png = DecodeBase64(std::string(f[2].substr(7)));
         if (!png) throw BadRecord{"STEREO: the inline PNG is not valid base64"};
         StereoRecord st;
-        st.time_s = FieldNumber(f[1], "time");
+        st.time_s = FieldNumber(f[1], "time", false);
         st.path = "inline";
         st.disparity =
             DecodeDisparityPng(std::vector<uint8_t>(png->begin(), png->end()), "inline PNG",
@@ -90,8 +97,7 @@ std::optional<Record> LiveInput::Next() {
       } else {
         r = ParseRecordLine(line, sensors_, base_dir_, true);
       }
-      const double t = RecordTime(r);
-      CheckTimeOrder(t, &last_time_s_);
+      SetRecordTime(&r, clock_->Time(line_, static_cast<int>(r.index()), RecordTime(r)));
       return r;
     } catch (const BadRecord& bad) {
       throw InputError(name_, line_, bad.what);

@@ -10,6 +10,7 @@
 #include "omninav/core/errors.h"
 #include "omninav/io/disparity_png.h"
 #include "omninav/io/sensor_config_io.h"
+#include "record_clock.h"
 #include "tokenize.h"
 
 namespace fs = std::filesystem;
@@ -45,6 +46,35 @@ bool IsSafeRelativePath(const std::string& p) {
 
 LogReader::LogReader(const std::string& log_dir, const ReadOptions& options)
     : dir_(log_dir), options_(options) {
+  Open();
+  clock_ = std::make_unique<RecordClock>(options_.clock);
+  PlanClock();
+}
+
+LogReader::LogReader(const std::string& log_dir, const ReadOptions& options, RawStamps)
+    : dir_(log_dir), options_(options) {
+  Open();
+}
+
+void LogReader::PlanClock() {
+  std::error_code ec;
+  if (!fs::is_regular_file(tsv_path_, ec)) return;  // a FIFO is read once: streaming rules
+  ReadOptions first = options_;
+  first.skip_bad = true;  // the second pass reports bad records
+  first.load_images = false;
+  LogReader raw(dir_, first, RawStamps{});
+  std::vector<StampEntry> stamps;
+  while (auto r = raw.Next()) {
+    stamps.push_back({raw.lines_->line_number(), static_cast<int>(r->index()), RecordTime(*r)});
+  }
+  clock_->Plan(stamps);
+}
+
+std::vector<StreamClock> LogReader::clocks() const {
+  return clock_ ? clock_->streams() : std::vector<StreamClock>{};
+}
+
+void LogReader::Open() {
   std::error_code ec;
   if (!fs::is_directory(dir_, ec)) throw IoError(dir_, "is not a log directory");
   const std::string sensors_path = (fs::path(dir_) / "sensors.yaml").string();
@@ -66,8 +96,10 @@ std::optional<Record> LogReader::Next() {
       const auto first = line.find_first_not_of(" \t");
       if (first == std::string::npos || line[first] == '#') continue;
       Record r = ParseLine(line);
-      const double t = RecordTime(r);
-      CheckTimeOrder(t, &last_time_s_);
+      if (clock_) {
+        SetRecordTime(
+            &r, clock_->Time(lines_->line_number(), static_cast<int>(r.index()), RecordTime(r)));
+      }
       return r;
     } catch (const BadRecord& bad) {
       if (!options_.skip_bad) throw InputError(tsv_path_, lines_->line_number(), bad.what);
@@ -92,8 +124,9 @@ Record ParseRecordLine(const std::string& line, const SensorConfig& sensors, con
   const std::vector<std::string_view> f = SplitFields(line);
   if (f.empty()) throw BadRecord{"empty record"};
   const std::string_view type = f[0];
-  if (f.size() < 2) throw BadRecord{"truncated record: no time after '" + std::string(type) + "'"};
-  const double t = FieldNumber(f[1], "time");
+  if (f.size() < 2) throw BadRecord{"truncated record: no time after " + Quoted(type)};
+  // A stamp is any number; whether it is a usable time is the clock's business.
+  const double t = FieldNumber(f[1], "time", false);
   if (type == "ODOM") {
     ExpectFields(f, 5, "ODOM t x y theta");
     return OdomRecord{t, PoseFields(f)};
@@ -106,7 +139,7 @@ Record ParseRecordLine(const std::string& line, const SensorConfig& sensors, con
     if (f.size() < 3) throw BadRecord{"truncated record: no beam count (LASER t n r_1 ... r_n)"};
     long n = 0;
     if (!ParseCount(f[2], &n)) {
-      throw BadRecord{"beam count '" + std::string(f[2]) + "' is not a whole number"};
+      throw BadRecord{"beam count " + Quoted(f[2]) + " is not a whole number"};
     }
     if (n != sensors.lrf.beams) {
       throw BadRecord{"wrong beam count " + std::to_string(n) + ": sensors.yaml says " +
@@ -132,7 +165,7 @@ Record ParseRecordLine(const std::string& line, const SensorConfig& sensors, con
     }
     return st;
   }
-  throw BadRecord{"unknown record type '" + std::string(type) + "'"};
+  throw BadRecord{"unknown record type " + Quoted(type)};
 }
 
 Record LogReader::ParseLine(const std::string& line) {

@@ -46,6 +46,13 @@ LogSummary SummarizeLog(RecordSource& source) {
     }
   }
   s.duration_s = any ? last - first : 0.0;
+  s.clocks = source.clocks();
+  for (const StreamClock& clock : s.clocks) {
+    for (StreamSummary& stream : s.streams) {
+      if (stream.type == clock.stream) stream.clock = clock.Describe();
+    }
+  }
+  if (s.format == "carmen") s.streams[3].clock = "the scans' (each reference pose is a scan's)";
   s.has_truth = s.streams[3].count > 0;
   s.skipped = source.skipped_count();
   s.dropped = source.dropped_count();
@@ -84,8 +91,12 @@ std::string FormatLogSummary(const LogSummary& s) {
     if (st.count == 0) {
       std::snprintf(buf, sizeof(buf), "  %-7s %8d\n", st.type.c_str(), 0);
     } else {
-      std::snprintf(buf, sizeof(buf), "  %-7s %8ld  %.2f .. %.2f s  %6.2f Hz\n", st.type.c_str(),
-                    st.count, st.first_time_s, st.last_time_s, st.rate_hz());
+      std::snprintf(buf, sizeof(buf),
+                    "  %-7s %8ld  %.2f .. %.2f s (%.2f s)  %6.2f Hz  clock: ", st.type.c_str(),
+                    st.count, st.first_time_s, st.last_time_s, st.last_time_s - st.first_time_s,
+                    st.rate_hz());
+      out << buf << st.clock << "\n";
+      continue;
     }
     out << buf;
   }

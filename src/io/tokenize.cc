@@ -1,8 +1,5 @@
 #include "tokenize.h"
 
-#include <sstream>
-
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -29,9 +26,10 @@ bool ParseDouble(std::string_view field, double* value) {
   field.copy(buf, field.size());
   buf[field.size()] = '\0';
   char* end = nullptr;
-  errno = 0;
+  // A number is a number: past the range of a double it is +-inf or a denormal (or 0),
+  // and what such a value means is the caller's rule (strtod's ERANGE is no error here).
   const double v = std::strtod(buf, &end);
-  if (end != buf + field.size() || errno == ERANGE) return false;
+  if (end != buf + field.size()) return false;
   *value = v;
   return true;
 }
@@ -47,13 +45,19 @@ bool ParseCount(std::string_view field, long* value) {
   return true;
 }
 
+std::string Quoted(std::string_view field) {
+  constexpr size_t kMax = 40;
+  if (field.size() <= kMax) return "'" + std::string(field) + "'";
+  return "'" + std::string(field.substr(0, kMax)) + "...' (" + std::to_string(field.size()) +
+         " characters)";
+}
+
 double FieldNumber(std::string_view field, const char* name, bool finite) {
   double v = 0.0;
-  if (!ParseDouble(field, &v)) {
-    throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not a number"};
-  }
+  if (!ParseDouble(field, &v))
+    throw BadRecord{std::string(name) + " " + Quoted(field) + " is not a number"};
   if (finite && !std::isfinite(v)) {
-    throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not finite"};
+    throw BadRecord{std::string(name) + " " + Quoted(field) + " is not finite"};
   }
   return v;
 }
@@ -61,19 +65,9 @@ double FieldNumber(std::string_view field, const char* name, bool finite) {
 size_t FieldCount(std::string_view field, const char* name, long max) {
   long n = 0;
   if (!ParseCount(field, &n) || n > max) {
-    throw BadRecord{std::string(name) + " '" + std::string(field) + "' is not a valid count"};
+    throw BadRecord{std::string(name) + " " + Quoted(field) + " is not a valid count"};
   }
   return static_cast<size_t>(n);
-}
-
-void CheckTimeOrder(double t, double* last_time_s) {
-  if (t < *last_time_s) {
-    std::ostringstream msg;
-    msg.precision(10);
-    msg << "time " << t << " goes backwards (the previous record is at " << *last_time_s << ")";
-    throw BadRecord{msg.str()};
-  }
-  *last_time_s = t;
 }
 
 }  // namespace omninav::io

@@ -129,6 +129,22 @@ json SensorHealth(const mapping::MapLogResult& result, const mapping::MapBuilder
   return health;
 }
 
+// What the reader did with each stream's clock; the streams not in order also as notes.
+json ClockReport(const std::vector<io::StreamClock>& clocks, std::vector<std::string>* notes) {
+  json out = json::array();
+  for (const io::StreamClock& c : clocks) {
+    out.push_back({{"stream", c.stream},
+                   {"records", c.count},
+                   {"state", io::ClockStateName(c.state)},
+                   {"held", c.held},
+                   {"max_backwards_s", c.max_backwards_s},
+                   {"unusable", c.unusable()},
+                   {"note", c.Describe()}});
+    if (c.state != io::ClockState::kInOrder) notes->push_back(c.stream + ": " + c.Describe());
+  }
+  return out;
+}
+
 }  // namespace
 
 BuildSummary BuildMaps(const std::string& log, const std::string& out,
@@ -140,6 +156,7 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
 
   io::ReadOptions read;
   read.skip_bad = options.skip_bad;
+  read.clock = config.input.clock;
   // A first pass without images: the time span for the progress, and what the log holds.
   read.load_images = false;
   io::LogSummary contents;
@@ -284,6 +301,7 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   for (const auto& r : source->skipped())
     skipped.push_back({{"line", r.line}, {"reason", r.reason}});
   report["sensor_health"] = SensorHealth(result, map, options.pose, &s.health_notes);
+  report["clock"] = ClockReport(source->clocks(), &s.clock_notes);
   report["counts"] = {{"lrf_scans", result.lrf_scans},
                       {"stereo_frames", result.stereo_frames},
                       {"stereo_frames_blank", map.counters().stereo_frames_blank},
@@ -388,6 +406,7 @@ std::string FormatBuildSummary(const BuildSummary& s) {
     add("end error", Printf("%.2f m over %.1f m (%.1f%%)", *s.end_error_m, *s.travelled_m,
                             100.0 * *s.end_error_m / *s.travelled_m));
   }
+  for (const std::string& note : s.clock_notes) add("clock note", note);
   for (const std::string& note : s.health_notes) add("sensor note", note);
   return out;
 }

@@ -1,6 +1,8 @@
 // The command-line tool end to end: exit codes and messages as documented in the README.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -43,6 +45,46 @@ TEST(CliTest, SimulateThenInfo) {
   EXPECT_NE(out.find("LASER"), std::string::npos);
   EXPECT_NE(out.find("10.00 Hz"), std::string::npos) << out;
   EXPECT_NE(out.find("truth:     yes"), std::string::npos) << out;
+}
+
+TEST(CliTest, ABrokenClockIsReportedNotRefused) {
+  TempDir dir;
+  std::string out;
+  ASSERT_EQ(
+      RunCommand(Bin() + " simulate " + ShortWorld(dir) + " -o " + (dir / "log") + " -q", &out), 0)
+      << out;
+  // One ODOM 6 ms before the record written before it, and one denormal LASER stamp.
+  std::string tsv = omninav::testing::ReadText(dir / "log/log.tsv");
+  const auto restamp = [&tsv](const std::string& from, const std::string& to) {
+    const size_t at = tsv.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    tsv.replace(at, from.size(), to);
+  };
+  restamp("\nODOM 1.000000 ", "\nODOM 0.974000 ");  // the record before it is at 0.98
+  restamp("\nLASER 1.500000 ", "\nLASER 7.42699e-313 ");
+  WriteText(dir / "log/log.tsv", tsv);
+  ASSERT_EQ(RunCommand(Bin() + " info " + (dir / "log"), &out), 0) << out;
+  EXPECT_NE(out.find("clock: 1 stamp out of order by at most 6 ms, kept in file order"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("clock: 1 stamp unusable (1 denormal); replaced from the neighbouring"),
+            std::string::npos)
+      << out;
+  // build says so too, and a staging directory left by a killed run is cleaned up.
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);
+  const std::string stale = dir / (".maps.partial-" + std::to_string(dead));
+  fs::create_directories(stale);
+  ASSERT_EQ(RunCommand(Bin() + " build " + (dir / "log") + " -o " + (dir / "maps") + " -q", &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("removed the stale staging directory " + stale), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_NE(out.find("clock note"), std::string::npos) << out;
+  const std::string report = omninav::testing::ReadText(dir / "maps/report.json");
+  EXPECT_NE(report.find("\"state\": \"held\""), std::string::npos);
+  EXPECT_NE(report.find("\"state\": \"repaired\""), std::string::npos);
 }
 
 TEST(CliTest, BadRecordIsExitTwoWithFileAndLine) {

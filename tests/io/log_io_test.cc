@@ -109,12 +109,11 @@ TEST_F(MalformedLogTest, EachBadRecordGivesItsDocumentedError) {
       {"wrong beam count", "LASER 0.5 4 1 2 3 4", "wrong beam count 4: sensors.yaml says 3"},
       {"too few ranges", "LASER 0.5 3 1 2", "truncated record"},
       {"not a number", "ODOM 0.5 1.0 abc 0.1", "y 'abc' is not a number"},
-      {"NaN time", "ODOM nan 1.0 2.0 0.1", "time 'nan' is not finite"},
+      {"time not a number", "ODOM 0.5x 1.0 2.0 0.1", "time '0.5x' is not a number"},
       {"inf pose", "TRUTH 0.5 1.0 inf 0.1", "y 'inf' is not finite"},
       {"missing PNG", "STEREO 0.5 stereo/none.png", "cannot open the disparity image"},
       {"path escapes", "STEREO 0.5 ../outside.png", "leaves the log directory"},
       {"absolute path", "STEREO 0.5 /etc/passwd", "leaves the log directory"},
-      {"time backwards", "ODOM 0.05 0 0 0", "goes backwards"},
       {"unknown type", "SONAR 0.5 1 2 3", "unknown record type 'SONAR'"},
   };
   for (const MalformedCase& c : cases) {
@@ -151,7 +150,7 @@ TEST_F(MalformedLogTest, NanAndInfRangesAreNoReturnNotErrors) {
 
 TEST_F(MalformedLogTest, SkipBadCountsAndGoesOn) {
   WriteText(dir_ / "log.tsv",
-            "ODOM 0.1 0 0 0\nODOM 0.2 0 0\nLASER 0.3 2 1 2\nODOM 0.4 1 1 1\nODOM 0.35 0 0 0\n");
+            "ODOM 0.1 0 0 0\nODOM 0.2 0 0\nLASER 0.3 2 1 2\nODOM 0.4 1 1 1\nODOM 0.5 0 0 x\n");
   ReadOptions options;
   options.skip_bad = true;
   LogReader reader(dir_.path(), options);
@@ -183,7 +182,7 @@ TEST_F(MalformedLogTest, AnOverlongLineIsRejectedWithoutReadingItIntoMemory) {
 
 TEST_F(MalformedLogTest, AnEmptyLogAndAnHoursLongGapReadThrough) {
   // Documented behaviour: an empty log.tsv is a log with no records (commands that need
-  // records say so); times must not go backwards, but a gap of hours is no error.
+  // records say so); a gap of hours is no error (clocks: log_clock_test).
   EXPECT_EQ(ReadAll(""), "");
   EXPECT_EQ(ReadAll("ODOM 0.1 0 0 0\nODOM 7200.1 1 0 0\nLASER 7200.2 3 1 2 3\n"), "");
   LogReader reader(dir_.path());

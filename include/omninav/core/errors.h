@@ -8,6 +8,11 @@ namespace omninav {
 // The library throws only these at its edges; the CLI maps them to exit codes
 // (see README: both are exit code 2). Internal invariants are asserted instead.
 
+// `text` with every byte that is not printable ASCII or part of valid UTF-8 written as
+// \xNN, so that a binary file's bytes never reach the terminal raw. Error messages are
+// made with it.
+std::string EscapeForMessage(const std::string& text);
+
 // Bad input: a file whose content is wrong. The message names the file, the
 // line (when there is one) and the offending value.
 class InputError : public std::runtime_error {

@@ -98,7 +98,24 @@ struct SimulatorOptions {
   FaultOptions faults;
 };
 
+// How the log readers treat time stamps (docs/formats.md "Clocks"). The record order in the
+// file is what the robot wrote and is taken as the truth; the stamps are evidence of when
+// each record was taken.
+struct ClockOptions {
+  // A stamp at most this much earlier than the record before it is kept in file order and
+  // held at that record's time; one earlier than its own stream by more is unusable.
+  double backwards_tolerance_s = 0.1;
+  // A log in which no stream has a usable clock: the LRF stream's times are rebuilt from
+  // the record order at this rate (neither log format states its rates).
+  double nominal_rate_hz = 5.0;
+};
+
+struct InputOptions {
+  ClockOptions clock;
+};
+
 struct Config {
+  InputOptions input;
   MappingOptions mapping;
   SimulatorOptions simulator;
 };

@@ -51,5 +51,6 @@ struct TruthRecord {
 using Record = std::variant<OdomRecord, LaserRecord, StereoRecord, TruthRecord>;
 
 double RecordTime(const Record& record);
+void SetRecordTime(Record* record, double time_s);
 
 }  // namespace omninav

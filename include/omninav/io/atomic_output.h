@@ -1,12 +1,20 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace omninav::io {
 
 // Writes `content` to a temporary file beside `path`, then renames it over `path`, so
 // that a reader sees either the old file or the whole new one. Throws IoError.
 void WriteFileAtomic(const std::string& path, const std::string& content);
+
+// Cleans up after runs killed outright (SIGKILL, power loss) whose process no longer
+// exists: removes their staging directories beside `target` (".NAME.partial-PID"), and
+// puts back an old output that such a run had moved aside to replace it
+// (".NAME.partial-PID.old") when `target` is missing (else removes it). Returns one line
+// per thing done. StagedDirectory does it too; the CLI calls it first to say so.
+std::vector<std::string> RemoveStaleStaging(const std::string& target);
 
 // An output directory that appears whole or not at all: files are written into a hidden
 // staging directory beside the target, and Commit() renames it into place. Destroying an

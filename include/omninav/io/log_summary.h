@@ -12,7 +12,8 @@ struct StreamSummary {
   long count = 0;
   double first_time_s = 0.0;
   double last_time_s = 0.0;
-  double rate_hz() const;  // mean rate over the stream's own span; 0 with fewer than 2
+  std::string clock = "in order";  // what the reader did with its stamps (StreamClock::Describe)
+  double rate_hz() const;          // mean rate over the stream's own span; 0 with fewer than 2
 };
 
 // What a log holds, for `omninav info`.
@@ -21,6 +22,7 @@ struct LogSummary {
   std::string format;
   SensorConfig sensors;
   std::vector<StreamSummary> streams;  // ODOM, LASER, STEREO, TRUTH, in that order
+  std::vector<StreamClock> clocks;     // the readers' clock notes, for the streams with records
   double duration_s = 0.0;             // first to last record
   bool has_truth = false;
   double truth_length_m = 0.0;  // distance travelled by the reference trajectory

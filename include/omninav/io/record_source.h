@@ -7,6 +7,7 @@
 
 #include "omninav/core/records.h"
 #include "omninav/core/sensor_config.h"
+#include "omninav/io/log_clock.h"
 
 namespace omninav::io {
 
@@ -21,6 +22,8 @@ struct ReadOptions {
   std::optional<double> carmen_angle_min_rad;
   std::optional<double> carmen_angle_increment_rad;
   std::optional<double> carmen_range_max_m;
+  // Time stamps: what is held, repaired or rebuilt (configuration `input.clock`).
+  ClockOptions clock;
 };
 
 struct SkippedRecord {
@@ -28,8 +31,18 @@ struct SkippedRecord {
   std::string reason;
 };
 
-// A stream of sensor records in time order, read with constant memory in the log's
-// length. Implemented by the log v1 reader and the Carmen reader.
+// A stream of sensor records in file order with non-decreasing times, read with constant
+// memory in the log's length (but for one time stamp per record, when the clock is
+// planned). Implemented by the log v1 reader and the Carmen reader.
+//
+// Clocks (docs/formats.md "Clocks"): the order of the records in the file is what the robot
+// wrote and is taken as the truth; the stamps are evidence. A reader of a regular file
+// reads every stamp first and plans the times: a stamp a little earlier than the record
+// before it is held at that record's time, an unusable stamp (not finite, denormal,
+// negative, wrapped, or equal to every other of its stream) is replaced from its stream's
+// neighbours, a stream without a clock takes its times from the record order, and a log
+// without any clock is rebuilt at ClockOptions::nominal_rate_hz. A FIFO or pipe is read
+// once: there a small backwards step is held and an unusable stamp is a bad record.
 class RecordSource {
  public:
   virtual ~RecordSource() = default;
@@ -42,6 +55,9 @@ class RecordSource {
   virtual std::string format() const = 0;
   // The path that was opened.
   virtual const std::string& path() const = 0;
+  // What the reader did with each stream's clock (the streams that had records; after a
+  // first pass over a regular file, complete from the start).
+  virtual std::vector<StreamClock> clocks() const = 0;
 
   int skipped_count() const { return skipped_count_; }
   const std::vector<SkippedRecord>& skipped() const { return skipped_; }

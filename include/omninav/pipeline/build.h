@@ -41,6 +41,7 @@ struct BuildSummary {
   double median_frame_ms = 0.0, p95_frame_ms = 0.0;       // map update + ego-motion per observation
   std::optional<double> false_free_share, free_coverage;  // when the log has a truth map
   std::optional<double> egomotion_success, end_error_m, travelled_m;  // when it has truth
+  std::vector<std::string> clock_notes;   // streams whose stamps were held, repaired or rebuilt
   std::vector<std::string> health_notes;  // sensor faults seen: gaps, blackouts, odometry, jitter
 };
 
