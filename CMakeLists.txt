@@ -43,6 +43,7 @@ find_package(ZLIB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Ceres REQUIRED)  # the offline pose graph (egomotion::PoseGraph)
 # Debian 12's VTK config fails on a missing MPI target; omninav uses no PCL visualization.
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK TRUE)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io registration kdtree search)

@@ -162,7 +162,7 @@ int RunEgomotion(const std::string& log, const std::string& out, const std::stri
 }
 
 struct BuildArgs {
-  std::string log, out, config, pose = "egomotion", visibility;
+  std::string log, out, config, pose = "slam", visibility;
   double from = -1e300, to = 1e300;
   bool window = false, save_clouds = false, force = false, skip_bad = false, quiet = false;
 };
@@ -170,9 +170,10 @@ struct BuildArgs {
 int RunBuild(const BuildArgs& a) {
   omninav::pipeline::BuildOptions o;
   o.config_path = a.config;
-  o.pose = a.pose == "truth"      ? omninav::mapping::PoseSource::kTruth
-           : a.pose == "odometry" ? omninav::mapping::PoseSource::kOdometry
-                                  : omninav::mapping::PoseSource::kEgomotion;
+  o.pose = a.pose == "truth"       ? omninav::mapping::PoseSource::kTruth
+           : a.pose == "odometry"  ? omninav::mapping::PoseSource::kOdometry
+           : a.pose == "egomotion" ? omninav::mapping::PoseSource::kEgomotion
+                                   : omninav::mapping::PoseSource::kSlam;
   if (!a.visibility.empty()) {
     o.visibility = omninav::io::ParseVisibilityMode(a.visibility, "--visibility");
   }
@@ -359,10 +360,18 @@ int RunNavigate(const NavArgs& a) {
   return r.outcome == "reached" ? kExitOk : 3;
 }
 
-// --pose and --visibility, as `build` and `navigate` share them.
-void AddPoseAndVisibility(CLI::App* app, std::string* pose, std::string* visibility) {
-  app->add_option("--pose", *pose, "egomotion (default), odometry or truth")
-      ->check(CLI::IsMember({"egomotion", "odometry", "truth"}));
+// --pose and --visibility, as `build` and `navigate` share them; `build` also has slam (its
+// default: the online ego-motion optimised over a pose graph with loop closures).
+void AddPoseAndVisibility(CLI::App* app, std::string* pose, std::string* visibility, bool offline) {
+  if (offline) {
+    app->add_option("--pose", *pose,
+                    "slam (default: ego-motion + pose graph with loop closures), egomotion "
+                    "(online only), odometry or truth")
+        ->check(CLI::IsMember({"slam", "egomotion", "odometry", "truth"}));
+  } else {
+    app->add_option("--pose", *pose, "egomotion (default), odometry or truth")
+        ->check(CLI::IsMember({"egomotion", "odometry", "truth"}));
+  }
   app->add_option("--visibility", *visibility, "off, ray or cell (default: config)")
       ->check(CLI::IsMember({"off", "ray", "cell"}));
 }
@@ -422,7 +431,7 @@ int main(int argc, char** argv) {
   build->add_option("log", build_args.log, "Log v1 directory or Carmen log")->required();
   build->add_option("-o,--output", build_args.out, "Directory to create")->required();
   build->add_option("--config", build_args.config, "Configuration YAML (mapping section)");
-  AddPoseAndVisibility(build, &build_args.pose, &build_args.visibility);
+  AddPoseAndVisibility(build, &build_args.pose, &build_args.visibility, true);
   build->add_option("--from", build_args.from, "Map records from this time (s)");
   build->add_option("--to", build_args.to, "Map records up to this time (s)");
   build->add_flag("--window", build_args.window, "Export the final 200x200 robot window only");
@@ -444,7 +453,7 @@ int main(int argc, char** argv) {
   navigate->add_option("--start", nav_args.start, "Live: the start pose X,Y,THETA (default 0,0,0)");
   navigate->add_option("--goal", nav_args.goal, "X,Y (default: the world's robot.goal)");
   navigate->add_option("--seed", nav_args.seed, "Random seed (default 1)");
-  AddPoseAndVisibility(navigate, &nav_args.pose, &nav_args.visibility);
+  AddPoseAndVisibility(navigate, &nav_args.pose, &nav_args.visibility, false);
   navigate->add_option("--config", nav_args.config, "Configuration YAML");
   navigate->add_option("--time-limit", nav_args.time_limit, "Simulated seconds (default 180)");
   navigate->add_option("--record", nav_args.record, "Write the run as a log v1 directory");

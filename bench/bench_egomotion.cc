@@ -1,6 +1,8 @@
 // Time per scan pair of the ego-motion methods on the same pairs, side by side with PCL ICP
 // alone (the baseline the ego-motion issue names): each method's time for a pair includes
 // its per-scan work on the new scan (points, features, likelihood grid) and the estimate.
+// "scan to map" is the tracker: the hybrid scan-to-scan estimate, then its refinement
+// against the local map of key scans and the map's update (the default pose source online).
 // Medians and 95th percentiles over all pairs and rounds, on one core.
 //
 //   build/bench/bench_egomotion [LOG] [--rounds N] [--pairs N]
@@ -12,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +23,7 @@
 #include "omninav/egomotion/estimator.h"
 #include "omninav/egomotion/icp.h"
 #include "omninav/egomotion/scan_features.h"
+#include "omninav/egomotion/tracker.h"
 #include "omninav/io/record_source.h"
 
 namespace {
@@ -86,6 +90,17 @@ int main(int argc, char** argv) {
                          prev_h = std::move(cur);
                        },
                        {}});
+    std::optional<egomotion::EgoMotionTracker> tracker;
+    size_t map_bytes_max = 0, keys_max = 0;
+    methods.push_back({"scan to map (tracker, default)",
+                       [&](size_t i) {
+                         if (i == 0) tracker.emplace(lrf, hybrid_options);
+                         tracker->AddScan(scans[i]);
+                         map_bytes_max =
+                             std::max(map_bytes_max, tracker->local_map().memory_bytes());
+                         keys_max = std::max(keys_max, tracker->local_map().key_scans());
+                       },
+                       {}});
     methods.push_back({"PCL ICP alone, from identity",
                        [&](size_t i) {
                          auto cur = egomotion::ScanToPoints(scans[i], lrf);
@@ -111,6 +126,7 @@ int main(int argc, char** argv) {
       std::printf("%-32s %12.3f %12.3f %13.2fx\n", m.name.c_str(), median, Percentile(m.ms, 0.95),
                   icp_median > 0 ? median / icp_median : 0.0);
     }
+    std::printf("local map: at most %zu key scans, %.2f MB\n", keys_max, map_bytes_max / 1e6);
     return 0;
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -3,7 +3,7 @@
 // reached the goal, collided, timed out or found it unreachable, and the cycle times.
 //
 //   build/bench/navigate_eval WORLD.yaml... [--seeds N] [--first-seed K] [--visibility M]
-//                             [--pose egomotion|odometry|truth] [--goal X,Y]
+//                             [--pose egomotion|odometry|truth] [--odom fuse|none] [--goal X,Y]
 
 #include <algorithm>
 #include <cstdio>
@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> worlds;
   int seeds = 20, first = 1;
   std::string visibility, pose = "egomotion";
+  bool odom_none = false;  // --odom none: ego-motion from the scans alone
   std::optional<Eigen::Vector2d> goal;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) {
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
       visibility = argv[++i];
     } else if (!std::strcmp(argv[i], "--pose") && i + 1 < argc) {
       pose = argv[++i];
+    } else if (!std::strcmp(argv[i], "--odom") && i + 1 < argc) {
+      odom_none = !std::strcmp(argv[++i], "none");
     } else if (!std::strcmp(argv[i], "--goal") && i + 1 < argc) {
       double x = 0, y = 0;
       if (std::sscanf(argv[++i], "%lf,%lf", &x, &y) != 2) {
@@ -64,6 +67,7 @@ int main(int argc, char** argv) {
         o.pose = pose == "truth"      ? nav::NavPose::kTruth
                  : pose == "odometry" ? nav::NavPose::kOdometry
                                       : nav::NavPose::kEgomotion;
+        if (odom_none) o.egomotion.odometry = egomotion::OdometryUse::kNone;
         const nav::NavResult r = nav::Navigate(world, SensorConfig{}, o);
         ++outcomes[r.outcome];
         cycle_ms.insert(cycle_ms.end(), r.cycle_ms.begin(), r.cycle_ms.end());

@@ -1,5 +1,5 @@
 omninav_add_library(core
-  SOURCES core/pose2.cc core/errors.cc core/trajectory.cc
+  SOURCES core/pose2.cc core/errors.cc core/trajectory.cc core/trajectory_metrics.cc
   PUBLIC_DEPS Eigen3::Eigen)
 
 omninav_add_library(io
@@ -23,9 +23,10 @@ omninav_add_library(sim
 omninav_add_library(egomotion
   SOURCES egomotion/point_alignment.cc egomotion/scan_features.cc egomotion/icp.cc
           egomotion/line_features.cc egomotion/correlative.cc egomotion/estimator.cc
-          egomotion/evaluation.cc egomotion/tracker.cc
+          egomotion/evaluation.cc egomotion/tracker.cc egomotion/local_map.cc
+          egomotion/pose_graph.cc egomotion/log_tracker.cc
   PUBLIC_DEPS omninav::core omninav::io
-  PRIVATE_DEPS pcl_common pcl_registration pcl_kdtree pcl_search)
+  PRIVATE_DEPS pcl_common pcl_registration pcl_kdtree pcl_search Ceres::ceres)
 # GCC 12 reports a false -Warray-bounds inside Eigen's SSE code as PCL's ICP instantiates it.
 set_source_files_properties(egomotion/icp.cc PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
 

@@ -22,6 +22,7 @@ function(omninav_add_test path)
 endfunction()
 
 omninav_add_test(core/pose2_test)
+omninav_add_test(core/trajectory_metrics_test)
 omninav_add_test(io/config_io_test)
 omninav_add_test(io/sensor_config_io_test)
 omninav_add_test(io/log_io_test LIBS opencv_core opencv_imgcodecs)
@@ -63,6 +64,7 @@ omninav_add_test(mapping/map_export_test LIBS omninav::mapping omninav::viz pcl_
 omninav_add_test(egomotion/point_alignment_test LIBS omninav::egomotion)
 omninav_add_test(egomotion/line_features_test LIBS omninav::egomotion)
 omninav_add_test(egomotion/correlative_test LIBS omninav::egomotion)
+omninav_add_test(egomotion/tracker_test LIBS omninav::egomotion omninav::sim)
 omninav_add_test(planning/two_arc_planner_test LIBS omninav::planning)
 omninav_add_test(nav/navigate_test LIBS omninav::nav)
 

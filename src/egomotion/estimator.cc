@@ -19,6 +19,7 @@ ScanFeatures ComputeFeatures(const LaserRecord& scan, const LrfConfig& lrf,
     f.distinct.insert(f.distinct.end(), corners.begin(), corners.end());
   }
   f.grid = std::make_shared<const LikelihoodGrid>(f.points, options.correlative);
+  f.target = std::make_shared<const LineTarget>(f.points, options.point_to_line.max_distance_m);
   return f;
 }
 
@@ -215,7 +216,7 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
   Eigen::Matrix3d hessian;
   int used = 0;
   // Point-to-point ICP over-rotates on sampled walls: the final refinement is point-to-line.
-  Pose2 result = RefinePointToLine(prev.points, cur.points, icp.prev_T_cur, options.point_to_line,
+  Pose2 result = RefinePointToLine(*prev.target, cur.points, icp.prev_T_cur, options.point_to_line,
                                    &hessian, &used);
   double score = Score(prev, cur, result);
   std::string source = "icp from " + stage;
@@ -225,7 +226,7 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
     Eigen::Matrix3d h2;
     int used2 = 0;
     const Pose2 refined =
-        RefinePointToLine(prev.points, cur.points, start, options.point_to_line, &h2, &used2);
+        RefinePointToLine(*prev.target, cur.points, start, options.point_to_line, &h2, &used2);
     const double refined_score = Score(prev, cur, refined);
     if (refined_score >= start_score - 0.05) {
       result = refined;

@@ -18,6 +18,22 @@
 namespace fs = std::filesystem;
 
 namespace omninav::egomotion {
+namespace {
+
+// Poses of one trajectory at the scans, each beside the reference's at the same scan.
+struct Associated {
+  std::vector<Pose2> poses, reference;
+  void Add(const Pose2& pose, const Pose2& ref) {
+    poses.push_back(pose);
+    reference.push_back(ref);
+  }
+  TrajectoryFigures Figures() const {
+    return {ComputeAte(poses, reference), ComputeRpe(poses, reference, 1.0),
+            ComputeRpe(poses, reference, 10.0)};
+  }
+};
+
+}  // namespace
 
 EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& options,
                               const std::string& out_dir,
@@ -31,6 +47,7 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
   const LrfConfig lrf = source.sensors().lrf;
   const Pose2 robot_T_lrf = lrf.mount.planar();
   EvaluationSummary s;
+  s.baselines = baselines;
   std::ostringstream csv;
   Trajectory est_tum, odom_tum, ref_tum;  // written in the TUM format at the end
   csv << "t_prev,t,dx,dy,dtheta,ref_dx,ref_dy,ref_dtheta,err_m,err_deg,source,point_inliers,"
@@ -41,7 +58,9 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
   double prev_t = 0.0;
   std::optional<Pose2> reference, prev_reference;
   std::optional<Pose2> odom, prev_odom;  // the latest odometry pose at each scan
-  Pose2 estimate;  // accumulated, starting at the first reference pose (or the origin)
+  Pose2 estimate;      // accumulated, starting at the first reference pose (or the origin)
+  Pose2 icp_estimate;  // PCL ICP from odometry, accumulated the same way
+  Associated est_at_scans, icp_at_scans, odom_at_scans;
   bool started = false;
   std::vector<double> terr, rerr, ms;
   while (auto r = source.Next()) {
@@ -62,9 +81,15 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
     if (!started) {
       estimate = reference.value_or(Pose2());
       plot_start = estimate;
+      icp_estimate = estimate;
       started = true;
       est_tum.Add(scan->time_s, estimate);
       odom_start = odom;
+      if (reference) {
+        est_at_scans.Add(estimate, *reference);
+        if (baselines) icp_at_scans.Add(icp_estimate, *reference);
+        if (odom) odom_at_scans.Add(*odom, *reference);
+      }
     }
     if (trajectories) {
       if (reference) trajectories->reference.Add(scan->time_s, *reference);
@@ -95,15 +120,24 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
       const Pose2 ref_lrf = have_reference ? robot_T_lrf.inverse() *
                                                  Between(*prev_reference, *reference) * robot_T_lrf
                                            : Pose2();
-      if (baselines && have_reference) {
+      if (baselines) {
+        // Every pair, for the accumulated trajectory; the success flags where there is a
+        // reference. Without odometry the trajectory takes the motion from identity.
         IcpOptions o{0.5, 50, 1e-8};
-        icp_identity_ok =
-            within(ref_lrf, IcpAlign(prev->points, cur.points, Pose2(), o).prev_T_cur);
+        std::optional<Pose2> from_identity, from_odometry;
+        if (have_reference || !odom_motion) {
+          from_identity = IcpAlign(prev->points, cur.points, Pose2(), o).prev_T_cur;
+        }
         if (odom_motion) {
           o.max_correspondence_m = 0.2;
-          icp_odometry_ok =
-              within(ref_lrf, IcpAlign(prev->points, cur.points, *odom_motion, o).prev_T_cur);
+          from_odometry = IcpAlign(prev->points, cur.points, *odom_motion, o).prev_T_cur;
         }
+        if (have_reference) {
+          icp_identity_ok = within(ref_lrf, *from_identity);
+          if (from_odometry) icp_odometry_ok = within(ref_lrf, *from_odometry);
+        }
+        const Pose2 icp_lrf = from_odometry ? *from_odometry : *from_identity;
+        icp_estimate = icp_estimate * (robot_T_lrf * icp_lrf * robot_T_lrf.inverse());
       }
       if (have_reference && odom_motion) odometry_ok = within(ref_lrf, *odom_motion);
       s.icp_identity_success += icp_identity_ok.value_or(false);
@@ -129,6 +163,11 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
         terr.push_back(err_m);
         rerr.push_back(err_deg * M_PI / 180.0);
         s.travelled_m += ref_motion.translation().norm();
+      }
+      if (reference) {
+        est_at_scans.Add(estimate, *reference);
+        if (baselines) icp_at_scans.Add(icp_estimate, *reference);
+        if (odom) odom_at_scans.Add(*odom, *reference);
       }
       if (e && e->degenerate) ++s.degenerate;
       if (e && e->odometry_rejected) ++s.odometry_rejected;
@@ -159,6 +198,9 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
   s.median_rotation_error_rad = Percentile(rerr, 0.5);
   s.median_ms = Percentile(ms, 0.5);
   s.p95_ms = Percentile(ms, 0.95);
+  s.estimate_figures = est_at_scans.Figures();
+  s.icp_odometry_figures = icp_at_scans.Figures();
+  s.odometry_figures = odom_at_scans.Figures();
   const fs::path dir(out_dir);
   io::WriteFileAtomic((dir / "pairs.csv").string(), csv.str());
   io::WriteTum((dir / "trajectory.tum").string(), est_tum);
@@ -167,6 +209,64 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
   io::WriteFileAtomic((dir / "summary.txt").string(), FormatSummary(s));
   return s;
 }
+
+namespace {
+
+std::string Ate(const TrajectoryFigures& f) {
+  if (!f.ate) return "";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3f m", f.ate->rmse_m);
+  return text;
+}
+
+std::string Rpe(const std::optional<RelativePoseError>& rpe) {
+  if (!rpe) return "";
+  char text[48];
+  std::snprintf(text, sizeof(text), "%.3f m, %.2f deg", rpe->mean_translation_m,
+                rpe->mean_rotation_rad * 180.0 / M_PI);
+  return text;
+}
+
+// The ATE and RPE lines: the estimate's figure, then in brackets the baselines' (when they were
+// run) and how many poses or pose pairs, e.g.
+// "ATE: 0.123 m (PCL ICP from odometry 1.200 m, odometry alone 3.400 m; 1000 poses)".
+std::string FormatTrajectoryFigures(const EvaluationSummary& s) {
+  const TrajectoryFigures& est = s.estimate_figures;
+  if (!est.ate) return "";  // no reference
+  std::vector<std::pair<const char*, const TrajectoryFigures*>> baselines;
+  if (s.baselines) {
+    baselines = {{"PCL ICP from odometry", &s.icp_odometry_figures},
+                 {"odometry alone", &s.odometry_figures}};
+  }
+  auto line = [&](const std::string& label, const std::string& figure, const char* separator,
+                  const std::function<std::string(const TrajectoryFigures&)>& of,
+                  const std::string& count) {
+    std::string others;
+    for (const auto& [name, figures] : baselines) {
+      const std::string other = of(*figures);
+      if (other.empty()) continue;
+      others += (others.empty() ? "" : separator) + std::string(name) + " " + other;
+    }
+    return label + ": " + figure + " (" + (others.empty() ? "" : others + "; ") + count + ")\n";
+  };
+  std::string out = line("ATE", Ate(est), ", ", Ate, std::to_string(est.ate->count) + " poses");
+  const std::pair<const char*, std::optional<RelativePoseError> TrajectoryFigures::*> rpes[] = {
+      {"RPE over 1 m", &TrajectoryFigures::rpe_1m}, {"RPE over 10 m", &TrajectoryFigures::rpe_10m}};
+  for (const auto& [label, member] : rpes) {
+    const auto& rpe = est.*member;
+    if (!rpe) {
+      out += std::string(label) + ": none (the reference path is shorter)\n";
+      continue;
+    }
+    out += line(
+        label, Rpe(rpe), "; ",
+        [member = member](const TrajectoryFigures& f) { return Rpe(f.*member); },
+        std::to_string(rpe->count) + " pose pairs");
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string FormatSummary(const EvaluationSummary& s) {
   auto pct = [](long n, long of) { return of > 0 ? 100.0 * n / of : 0.0; };
@@ -187,7 +287,9 @@ std::string FormatSummary(const EvaluationSummary& s) {
       s.travelled_m > 0 ? 100.0 * s.final_error_m / s.travelled_m : 0.0,
       pct(s.icp_identity_success, s.with_reference), pct(s.icp_odometry_success, s.with_odometry),
       pct(s.odometry_success, s.with_odometry));
-  return buf;
+  std::string out = buf;
+  out += FormatTrajectoryFigures(s);
+  return out;
 }
 
 }  // namespace omninav::egomotion

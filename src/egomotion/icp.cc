@@ -65,19 +65,16 @@ IcpResult IcpAlign(const Points2& prev, const Points2& cur, const Pose2& initial
   return result;
 }
 
-Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& start,
-                        const PointToLineOptions& options, Eigen::Matrix3d* hessian,
-                        int* used_out) {
-  // Normals of the previous scan: the principal direction of its neighbours in scan order
-  // within a radius that grows with the range (a far wall, such as a corridor's end, fixes the
-  // motion along it; near a wall the points are so dense that range noise would tilt a normal
-  // taken from the two next neighbours). Points without a straight neighbourhood get none.
+LineTarget::LineTarget(Points2 points, double max_distance_m, const std::vector<double>& ranges_m)
+    : points_(std::move(points)), max_distance_m_(max_distance_m) {
+  const Points2& prev = points_;
   const size_t n = prev.size();
-  std::vector<Eigen::Vector2d> normals(n, Eigen::Vector2d::Zero());
-  std::vector<char> has_normal(n, 0);
+  normals_.assign(n, Eigen::Vector2d::Zero());
+  has_normal_.assign(n, 0);
   constexpr int kNeighbours = 5;
   for (size_t i = 0; i < n; ++i) {
-    const double radius = 0.15 + 0.06 * prev[i].norm();
+    const double range = ranges_m.size() == n ? ranges_m[i] : prev[i].norm();
+    const double radius = 0.15 + 0.06 * range;
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
     int count = 0;
     const size_t lo = i >= kNeighbours ? i - kNeighbours : 0;
@@ -96,10 +93,32 @@ Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& st
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
     if (es.eigenvalues()(0) > 0.05 * es.eigenvalues()(1)) continue;  // a corner or clutter
-    normals[i] = es.eigenvectors().col(0);
-    has_normal[i] = 1;
+    normals_[i] = es.eigenvectors().col(0);
+    has_normal_[i] = 1;
   }
-  const NearestPoints nearest(prev, options.max_distance_m);
+  nearest_ = std::make_unique<NearestPoints>(points_, max_distance_m_);
+}
+
+LineTarget::~LineTarget() = default;
+
+int LineTarget::Nearest(const Eigen::Vector2d& q, double* d2) const {
+  return nearest_->Nearest(q, d2);
+}
+
+Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& start,
+                        const PointToLineOptions& options, Eigen::Matrix3d* hessian,
+                        int* used_out) {
+  return RefinePointToLine(LineTarget(prev, options.max_distance_m), cur, start, options, hessian,
+                           used_out);
+}
+
+Pose2 RefinePointToLine(const LineTarget& target, const Points2& cur, const Pose2& start,
+                        const PointToLineOptions& options, Eigen::Matrix3d* hessian,
+                        int* used_out) {
+  const Points2& prev = target.points_;
+  const auto& normals = target.normals_;
+  const auto& has_normal = target.has_normal_;
+  const NearestPoints& nearest = *target.nearest_;
   Pose2 m = start;
   if (hessian) hessian->setZero();
   if (used_out) *used_out = 0;

@@ -1,5 +1,7 @@
 #include "omninav/egomotion/tracker.h"
 
+#include <cmath>
+
 namespace omninav::egomotion {
 
 EgoMotionTracker::EgoMotionTracker(const LrfConfig& lrf, const EstimatorOptions& options,
@@ -7,25 +9,83 @@ EgoMotionTracker::EgoMotionTracker(const LrfConfig& lrf, const EstimatorOptions&
     : lrf_(lrf),
       options_(options),
       robot_T_lrf_(lrf.mount.planar()),
-      world_T_robot_(world_T_robot_start) {}
+      world_T_robot_(world_T_robot_start),
+      map_(options.local_map, options.correlative, options.point_to_line,
+           options.degenerate_ratio) {}
 
 std::optional<EgoMotionEstimate> EgoMotionTracker::AddScan(
     const LaserRecord& scan, const std::optional<Pose2>& odom_T_robot) {
   ++scans_;
   ScanFeatures cur = ComputeFeatures(scan, lrf_, options_);
   std::optional<EgoMotionEstimate> e;
+  const Pose2 world_T_lrf_prev = world_T_robot_ * robot_T_lrf_;
+  Pose2 world_T_lrf = world_T_lrf_prev;
   if (prev_) {
     std::optional<Pose2> odom_motion;
     if (odom_T_robot && prev_odom_) {
       odom_motion = robot_T_lrf_.inverse() * Between(*prev_odom_, *odom_T_robot) * robot_T_lrf_;
     }
-    e = EstimateMotion(*prev_, cur, options_, odom_motion);
-    if (e)
-      world_T_robot_ = world_T_robot_ * (robot_T_lrf_ * e->prev_T_cur * robot_T_lrf_.inverse());
+    e = MatchFirst(cur, world_T_lrf_prev, odom_motion);
+    if (e) {
+      world_T_lrf = world_T_lrf_prev * e->prev_T_cur;
+    } else {
+      e = EstimateMotion(*prev_, cur, options_, odom_motion);
+      world_T_lrf = MatchLocalMap(cur, world_T_lrf_prev, &e);
+    }
+    last_motion_ = Between(world_T_lrf_prev, world_T_lrf);
   }
+  if (options_.local_map.enabled) map_.Insert(cur, world_T_lrf);
+  world_T_robot_ = world_T_lrf * robot_T_lrf_.inverse();
   prev_ = std::move(cur);
   prev_odom_ = odom_T_robot;
   return e;
+}
+
+std::optional<EgoMotionEstimate> EgoMotionTracker::MatchFirst(
+    const ScanFeatures& cur, const Pose2& world_T_lrf_prev,
+    const std::optional<Pose2>& odom_motion) {
+  const LocalMapOptions& o = options_.local_map;
+  if (!o.enabled || o.match_first_score > 1.0 || map_.empty()) return std::nullopt;
+  const bool fused = options_.odometry == OdometryUse::kFuse && odom_motion;
+  const Pose2 motion = fused ? *odom_motion : last_motion_;
+  const MapMatch m = map_.Match(cur, world_T_lrf_prev * motion);
+  if (!m.accepted || m.degenerate || m.score < o.match_first_score) return std::nullopt;
+  EgoMotionEstimate e;
+  e.prev_T_cur = Between(world_T_lrf_prev, m.world_T_lrf);
+  e.scan_to_scan = motion;
+  e.source = std::string("local map from ") + (fused ? "odometry" : "the last motion") +
+             (m.searched ? " (searched)" : "");
+  e.map_matched = true;
+  const Pose2 correction = Between(motion, e.prev_T_cur);
+  e.map_correction_m = correction.translation().norm();
+  e.map_correction_rad = std::fabs(correction.theta);
+  e.map_score = m.score;
+  e.score = prev_->grid ? prev_->grid->Score(cur.sparse, e.prev_T_cur) : 0.0;
+  return e;
+}
+
+Pose2 EgoMotionTracker::MatchLocalMap(const ScanFeatures& cur, const Pose2& world_T_lrf_prev,
+                                      std::optional<EgoMotionEstimate>* e) {
+  const Pose2 predicted = world_T_lrf_prev * (*e ? (*e)->prev_T_cur : Pose2());
+  if (!options_.local_map.enabled || map_.empty()) return predicted;
+  const MapMatch m = map_.Match(cur, predicted);
+  if (!*e && !m.accepted) return predicted;  // nothing to go on: the pose stays
+  if (!*e) {
+    EgoMotionEstimate lost;
+    lost.source = "local map";
+    *e = lost;
+  }
+  EgoMotionEstimate& est = **e;
+  est.scan_to_scan = est.prev_T_cur;
+  est.map_score = m.accepted ? m.score : m.predicted_score;
+  if (!m.accepted) return predicted;
+  const Pose2 correction = Between(predicted, m.world_T_lrf);
+  est.map_matched = true;
+  est.map_correction_m = correction.translation().norm();
+  est.map_correction_rad = std::fabs(correction.theta);
+  est.prev_T_cur = Between(world_T_lrf_prev, m.world_T_lrf);
+  est.source += m.searched ? " + local map (searched)" : " + local map";
+  return m.world_T_lrf;
 }
 
 }  // namespace omninav::egomotion

@@ -3,8 +3,7 @@
 #include <chrono>
 #include <deque>
 #include <optional>
-
-#include "omninav/egomotion/tracker.h"
+#include <stdexcept>
 
 namespace omninav::mapping {
 
@@ -16,6 +15,8 @@ const char* PoseSourceName(PoseSource source) {
       return "odometry";
     case PoseSource::kEgomotion:
       return "egomotion";
+    case PoseSource::kSlam:
+      return "slam";
   }
   return "?";
 }
@@ -23,11 +24,14 @@ const char* PoseSourceName(PoseSource source) {
 MapLogResult MapLog(io::RecordSource& source, MapBuilder* builder, const MapLogOptions& options) {
   MapLogResult result;
   std::deque<Record> pending;  // observations waiting for a pose after their time
-  Trajectory egomotion_poses;
-  Trajectory& poses = options.pose_source == PoseSource::kTruth      ? result.truth
-                      : options.pose_source == PoseSource::kOdometry ? result.odometry
-                                                                     : egomotion_poses;
-  std::optional<egomotion::EgoMotionTracker> tracker;
+  const bool given =
+      options.pose_source == PoseSource::kEgomotion || options.pose_source == PoseSource::kSlam;
+  if (given && options.poses == nullptr) {
+    throw std::invalid_argument("MapLog: the egomotion and slam pose sources need `poses`");
+  }
+  const Trajectory& poses = given                                       ? *options.poses
+                            : options.pose_source == PoseSource::kTruth ? result.truth
+                                                                        : result.odometry;
   using Clock = std::chrono::steady_clock;
   auto ms_since = [](Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -80,31 +84,6 @@ MapLogResult MapLog(io::RecordSource& source, MapBuilder* builder, const MapLogO
     } else if (t >= options.from_s && t <= options.to_s) {
       (std::holds_alternative<LaserRecord>(*record) ? result.lrf_times : result.stereo_times)
           .push_back(t);
-      if (const auto* scan = std::get_if<LaserRecord>(&*record);
-          scan != nullptr && options.pose_source == PoseSource::kEgomotion) {
-        if (!tracker) {
-          tracker.emplace(builder->sensors().lrf, options.egomotion,
-                          result.truth.empty() ? Pose2() : result.truth.poses().back().pose);
-        }
-        std::optional<Pose2> odom;
-        if (!result.odometry.empty()) odom = result.odometry.poses().back().pose;
-        const auto t0 = Clock::now();
-        const auto e = tracker->AddScan(*scan, odom);
-        if (tracker->scans() > 1) {
-          result.egomotion_ms.push_back(ms_since(t0));
-          ++result.egomotion_pairs;
-          result.egomotion_failed += !e;
-          if (e) {
-            result.egomotion_degenerate += e->degenerate;
-            result.egomotion_disagreements +=
-                e->disagreement_m > options.egomotion.disagreement_m ||
-                e->disagreement_rad > options.egomotion.disagreement_rad;
-          }
-        }
-        if (egomotion_poses.empty() || t > egomotion_poses.poses().back().time_s) {
-          egomotion_poses.Add(t, tracker->world_T_robot());
-        }
-      }
       pending.push_back(std::move(*record));
     }
     flush(false);

@@ -1,6 +1,8 @@
 #include "omninav/pipeline/build.h"
 #include "omninav/core/statistics.h"
+#include "omninav/core/trajectory_metrics.h"
 #include "omninav/egomotion/evaluation.h"
+#include "omninav/egomotion/log_tracker.h"
 
 #include <algorithm>
 #include <chrono>
@@ -145,6 +147,115 @@ json ClockReport(const std::vector<io::StreamClock>& clocks, std::vector<std::st
   return out;
 }
 
+// The first pass for the egomotion and slam pose sources: the robot's trajectory from the
+// scans (and the pose graph for slam).
+egomotion::LogTrackResult TrackPoses(const std::string& log, io::ReadOptions read,
+                                     const BuildOptions& options) {
+  read.load_images = false;  // the LRF alone
+  auto source = io::OpenLog(log, read);
+  egomotion::LogTrackOptions t;
+  t.optimise = options.pose == mapping::PoseSource::kSlam;
+  t.from_s = options.from_s;
+  t.to_s = options.to_s;
+  t.stop = options.stop;
+  egomotion::LogTrackResult r = egomotion::TrackLog(*source, t);
+  if (r.stopped) throw Interrupted();  // before anything was mapped: no output
+  if (r.online.empty()) {
+    throw InputError(log, "no LRF scan between --from and --to to estimate the poses from");
+  }
+  if (t.optimise && r.scans < 2) {
+    throw InputError(log,
+                     "has a single LRF scan: too short to optimise a trajectory (use --pose "
+                     "egomotion)");
+  }
+  if (t.optimise && !r.graph.converged && r.graph.iterations == 0) {
+    throw InputError(log, "the pose graph could not be optimised (" + r.graph.solver_report +
+                              "); map it with --pose egomotion");
+  }
+  return r;
+}
+
+// A trajectory against the reference at its own times: consecutive pairs within 10 cm and
+// 2 degrees (egomotion::WithinSuccess), errors, travelled distance, the error at the end,
+// ATE and the relative pose error over 1 m and 10 m (core/trajectory_metrics.h).
+struct PoseFigures {
+  long pairs = 0, success = 0;
+  double median_translation_m = 0.0, median_rotation_deg = 0.0, travelled_m = 0.0;
+  std::optional<double> end_error_m;
+  std::optional<AbsoluteTrajectoryError> ate;
+  std::optional<RelativePoseError> rpe_1m, rpe_10m;
+  json ToJson() const {
+    auto rpe = [](const std::optional<RelativePoseError>& e) {
+      return e ? json{{"mean_translation_m", e->mean_translation_m},
+                      {"mean_rotation_deg", e->mean_rotation_rad * 180.0 / M_PI},
+                      {"pairs", e->count}}
+               : json();
+    };
+    return {{"pairs", pairs},
+            {"success_share", pairs ? static_cast<double>(success) / pairs : 0.0},
+            {"median_translation_error_m", median_translation_m},
+            {"median_rotation_error_deg", median_rotation_deg},
+            {"travelled_m", travelled_m},
+            {"end_error_m", end_error_m ? json(*end_error_m) : json()},
+            {"ate_m", ate ? json(ate->rmse_m) : json()},
+            {"rpe_1m", rpe(rpe_1m)},
+            {"rpe_10m", rpe(rpe_10m)}};
+  }
+};
+
+PoseFigures EvaluatePoses(const Trajectory& poses, const Trajectory& truth) {
+  PoseFigures f;
+  std::vector<Pose2> est, ref;
+  for (const StampedPose& p : poses.poses()) {
+    if (const auto t = truth.At(p.time_s)) {
+      est.push_back(p.pose);
+      ref.push_back(*t);
+    }
+  }
+  std::vector<double> terr, rerr;
+  for (size_t i = 1; i < est.size(); ++i) {
+    const Pose2 err = Between(Between(ref[i - 1], ref[i]), Between(est[i - 1], est[i]));
+    ++f.pairs;
+    terr.push_back(err.translation().norm());
+    rerr.push_back(std::fabs(err.theta) * 180.0 / M_PI);
+    f.success += egomotion::WithinSuccess(err);
+    f.travelled_m += (ref[i].translation() - ref[i - 1].translation()).norm();
+  }
+  f.median_translation_m = Percentile(terr, 0.5);
+  f.median_rotation_deg = Percentile(rerr, 0.5);
+  if (!est.empty()) f.end_error_m = (est.back().translation() - ref.back().translation()).norm();
+  f.ate = ComputeAte(est, ref);
+  f.rpe_1m = ComputeRpe(est, ref, 1.0);
+  f.rpe_10m = ComputeRpe(est, ref, 10.0);
+  return f;
+}
+
+json TrackReport(const egomotion::LogTrackResult& t) {
+  return {{"pairs", t.pairs},
+          {"failed", t.failed},
+          {"degenerate", t.degenerate},
+          {"features_icp_disagreed", t.disagreements},
+          {"local_map_matched", t.map_matched}};
+}
+
+json GraphReport(const egomotion::PoseGraphSummary& g) {
+  return {{"nodes", g.nodes},
+          {"submaps", g.submaps},
+          {"closure_searches", g.closure_searches},
+          {"closures_found", g.closures_found},
+          {"closures_accepted", g.closures_accepted},
+          {"closures_rejected", g.closures_rejected},
+          {"closures_refused_degenerate", g.closures_refused},
+          {"cost_before", g.cost_before},
+          {"cost_after", g.cost_after},
+          {"iterations", g.iterations},
+          {"converged", g.converged},
+          {"solver", g.solver_report},
+          {"memory_bytes", g.memory_bytes},
+          {"search_ms", g.search_ms},
+          {"optimise_ms", g.optimise_ms}};
+}
+
 }  // namespace
 
 BuildSummary BuildMaps(const std::string& log, const std::string& out,
@@ -175,6 +286,11 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
     throw InputError(log, "has no ODOM records for --pose odometry");
   }
 
+  const bool estimated =
+      options.pose == mapping::PoseSource::kEgomotion || options.pose == mapping::PoseSource::kSlam;
+  egomotion::LogTrackResult track;
+  if (estimated) track = TrackPoses(log, read, options);
+
   io::StagedDirectory dir(out, options.force);
   const fs::path d(dir.path());
   read.load_images = true;
@@ -194,6 +310,9 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   auto last_report = Clock::now();
   mapping::MapLogOptions run;
   run.pose_source = options.pose;
+  if (estimated) {
+    run.poses = options.pose == mapping::PoseSource::kSlam ? &track.optimised : &track.online;
+  }
   run.from_s = options.from_s;
   run.to_s = options.to_s;
   run.stop = options.stop;
@@ -270,9 +389,7 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   // Per observation: its map update, plus ego-motion for the scans.
   std::vector<double> frame_ms = result.stereo_ms;
   for (size_t i = 0; i < result.lrf_ms.size(); ++i) {
-    frame_ms.push_back(result.lrf_ms[i] + (i > 0 && i - 1 < result.egomotion_ms.size()
-                                               ? result.egomotion_ms[i - 1]
-                                               : 0.0));
+    frame_ms.push_back(result.lrf_ms[i] + (i < track.ms.size() ? track.ms[i] : 0.0));
   }
   s.median_frame_ms = Percentile(frame_ms, 0.5);
   s.p95_frame_ms = Percentile(frame_ms, 0.95);
@@ -315,50 +432,38 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   s.wall_s = wall;
   report["timings"] = {{"stereo_update", Timing(result.stereo_ms)},
                        {"lrf_update", Timing(result.lrf_ms)},
-                       {"egomotion", Timing(result.egomotion_ms)},
+                       {"egomotion", Timing(track.ms)},
                        {"per_observation", Timing(frame_ms)},
                        {"wall_s", wall},
                        {"log_duration_s", s.log_duration_s},
                        {"faster_than_real_time", wall > 0 ? s.log_duration_s / wall : 0.0}};
-  if (options.pose == mapping::PoseSource::kEgomotion) {
-    report["egomotion"] = {{"pairs", result.egomotion_pairs},
-                           {"failed", result.egomotion_failed},
-                           {"degenerate", result.egomotion_degenerate},
-                           {"features_icp_disagreed", result.egomotion_disagreements}};
+  if (estimated) report["egomotion"] = TrackReport(track);
+  if (options.pose == mapping::PoseSource::kSlam) {
+    report["pose_graph"] = GraphReport(track.graph);
+    s.graph = track.graph;
   }
   // Against truth (or a Carmen log's corrected poses): the pose source's errors, scan to scan
-  // (success = within 10 cm and 2 degrees) and accumulated.
+  // (success = within 10 cm and 2 degrees), accumulated, ATE and RPE; for slam also the
+  // online trajectory's, beside them.
   if (!result.truth.empty() && options.pose != mapping::PoseSource::kTruth && poses.size() > 1) {
-    long pairs = 0, success = 0;
-    std::vector<double> terr, rerr;
-    const auto& p = poses.poses();
-    for (size_t i = 1; i < p.size(); ++i) {
-      const auto a = result.truth.At(p[i - 1].time_s), b = result.truth.At(p[i].time_s);
-      if (!a || !b) continue;
-      const Pose2 err = Between(Between(*a, *b), Between(p[i - 1].pose, p[i].pose));
-      ++pairs;
-      terr.push_back(err.translation().norm());
-      rerr.push_back(std::fabs(err.theta) * 180.0 / M_PI);
-      success += egomotion::WithinSuccess(err);
+    const PoseFigures f = EvaluatePoses(poses, result.truth);
+    if (f.pairs > 0) s.egomotion_success = static_cast<double>(f.success) / f.pairs;
+    s.end_error_m = f.end_error_m;
+    s.travelled_m = f.travelled_m;
+    if (f.ate) s.ate_m = f.ate->rmse_m;
+    if (f.rpe_1m) s.rpe_1m = {f.rpe_1m->mean_translation_m, f.rpe_1m->mean_rotation_rad};
+    report["pose_errors"] = f.ToJson();
+    if (options.pose == mapping::PoseSource::kSlam) {
+      const PoseFigures online = EvaluatePoses(track.online, result.truth);
+      report["pose_errors_online"] = online.ToJson();
+      if (online.ate) s.online_ate_m = online.ate->rmse_m;
+      if (online.rpe_1m) {
+        s.online_rpe_1m = {online.rpe_1m->mean_translation_m, online.rpe_1m->mean_rotation_rad};
+      }
+      if (online.pairs > 0) {
+        s.online_success = static_cast<double>(online.success) / online.pairs;
+      }
     }
-    double travelled = 0.0;
-    std::optional<double> end_error;
-    if (const auto end = result.truth.At(p.back().time_s)) {
-      end_error = (end->translation() - p.back().pose.translation()).norm();
-    }
-    for (size_t i = 1; i < p.size(); ++i) {
-      const auto a = result.truth.At(p[i - 1].time_s), b = result.truth.At(p[i].time_s);
-      if (a && b) travelled += (b->translation() - a->translation()).norm();
-    }
-    if (pairs > 0) s.egomotion_success = static_cast<double>(success) / pairs;
-    s.end_error_m = end_error;
-    s.travelled_m = travelled;
-    report["pose_errors"] = {{"pairs", pairs},
-                             {"success_share", pairs ? static_cast<double>(success) / pairs : 0.0},
-                             {"median_translation_error_m", Percentile(terr, 0.5)},
-                             {"median_rotation_error_deg", Percentile(rerr, 0.5)},
-                             {"travelled_m", travelled},
-                             {"end_error_m", end_error ? json(*end_error) : json()}};
   }
   // Map accuracy against the simulator's truth map, when the log has one.
   const fs::path truth_map = fs::path(log) / "truth" / "occupancy.yaml";
@@ -399,8 +504,32 @@ std::string FormatBuildSummary(const BuildSummary& s) {
     add("false-free / coverage",
         Printf("%.3f%% / %.2f%%", 100.0 * *s.false_free_share, 100.0 * *s.free_coverage));
   }
+  if (s.graph) {
+    const egomotion::PoseGraphSummary& g = *s.graph;
+    add("pose graph",
+        Printf("%ld nodes, %ld submaps; loop closures %ld found, %ld accepted, "
+               "%ld rejected; cost %.4g -> %.4g%s",
+               g.nodes, g.submaps, g.closures_found, g.closures_accepted, g.closures_rejected,
+               g.cost_before, g.cost_after, g.converged ? "" : " (not converged)"));
+  }
+  // With slam, each figure of the optimised trajectory has the online one's beside it.
+  auto online = [&](const std::optional<double>& v, const char* format) {
+    return v ? Printf(format, *v) : std::string();
+  };
   if (s.egomotion_success) {
-    add("pose pairs within 10cm/2deg", Printf("%.1f%%", 100.0 * *s.egomotion_success));
+    add("pose pairs within 10cm/2deg",
+        Printf("%.1f%%", 100.0 * *s.egomotion_success) +
+            online(
+                s.online_success ? std::optional<double>(100.0 * *s.online_success) : std::nullopt,
+                " (online %.1f%%)"));
+  }
+  if (s.ate_m) add("ATE", Printf("%.3f m", *s.ate_m) + online(s.online_ate_m, " (online %.3f m)"));
+  if (s.rpe_1m) {
+    add("RPE over 1 m",
+        Printf("%.3f m, %.2f deg", s.rpe_1m->first, s.rpe_1m->second * 180.0 / M_PI) +
+            (s.online_rpe_1m ? Printf(" (online %.3f m, %.2f deg)", s.online_rpe_1m->first,
+                                      s.online_rpe_1m->second * 180.0 / M_PI)
+                             : std::string()));
   }
   if (s.end_error_m && s.travelled_m && *s.travelled_m > 0) {
     add("end error", Printf("%.2f m over %.1f m (%.1f%%)", *s.end_error_m, *s.travelled_m,

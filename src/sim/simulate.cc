@@ -70,6 +70,35 @@ std::string FaultComment(const FaultOptions& f) {
   return text;
 }
 
+// What messages about the world name: its file, or its name for a world built in code.
+const std::string& WorldSource(const World& world) {
+  return world.file.empty() ? world.name : world.file;
+}
+
+// Throws InputError when the path gives the robot nothing to drive: the follower would be at
+// the path's end from the start (every waypoint at the start, or a path that ends at the start
+// with every waypoint within the lookahead, which it cuts).
+void CheckPathMoves(const World& world, const SimulatorOptions& options) {
+  const Eigen::Vector2d start = world.start.translation();
+  if (PathFollower(start, world.path, options).Command(world.start, options.step_s)) return;
+  double farthest = 0.0;
+  for (const Eigen::Vector2d& p : world.path) farthest = std::max(farthest, (p - start).norm());
+  char why[256];
+  if (farthest < options.goal_tolerance_m) {
+    std::snprintf(why, sizeof(why),
+                  "every waypoint is within goal_tolerance_m (%g m) of robot.start (%g, %g)",
+                  options.goal_tolerance_m, start.x(), start.y());
+  } else {
+    std::snprintf(why, sizeof(why),
+                  "it ends within goal_tolerance_m (%g m) of robot.start (%g, %g) and its "
+                  "farthest waypoint is %.2f m away, within what the follower cuts (lookahead_m "
+                  "%g m)",
+                  options.goal_tolerance_m, start.x(), start.y(), farthest, options.lookahead_m);
+  }
+  throw InputError(WorldSource(world), std::string("robot.path yields no motion: ") + why +
+                                           "; the robot would not move");
+}
+
 }  // namespace
 
 bool ApplyFaultPreset(const std::string& name, FaultOptions* faults) {
@@ -95,8 +124,9 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
                              bool overwrite, const std::string& world_text,
                              const std::function<void(double)>& progress) {
   if (world.path.empty()) {
-    throw InputError(world.name, "the world has no robot.path to follow");
+    throw InputError(WorldSource(world), "the world has no robot.path to follow");
   }
+  CheckPathMoves(world, options);
   io::StagedDirectory out(out_dir, overwrite);
   io::LogWriter writer(out.path(), sensors);
   writer.Comment("simulated from world '" + world.name + "', seed " + std::to_string(options.seed) +
@@ -110,7 +140,7 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
   LrfSimulator lrf(caster, sensors.lrf, options, options.seed * 4 + 1);
   StereoSimulator stereo(caster, sensors.stereo, options, options.seed * 4 + 2);
   OdometrySimulator odometry(world.start, options, options.seed * 4 + 3);
-  PathFollower follower(world.path, options);
+  PathFollower follower(world.start.translation(), world.path, options);
   // Each fault draws from its own stream: switching one on leaves the sensors' noise and the
   // other faults as they were.
   auto stream = [&](uint64_t k) {
@@ -227,8 +257,8 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
     if (!cmd) break;
     const double t_next = (step + 1) * options.step_s;
     if (t_next > options.max_duration_s) {
-      throw InputError(world.name, "the robot did not finish its path within " +
-                                       std::to_string(options.max_duration_s) + " s");
+      throw InputError(WorldSource(world), "the robot did not finish its path within " +
+                                               std::to_string(options.max_duration_s) + " s");
     }
     const Pose2 truth_next = IntegrateUnicycle(truth, *cmd, options.step_s);
     const bool stuck = faults.stuck_wheel_duration_s > 0 && t >= faults.stuck_wheel_start_s &&

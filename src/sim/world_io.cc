@@ -56,6 +56,7 @@ WorldObject ReadObject(const YAML::Node& node, const std::string& file, int inde
 
 World ReadWorld(const YAML::Node& root, const std::string& file) {
   World w;
+  w.file = file;
   YamlMap top(root, file);
   top.Get("name", &w.name);
   top.Require("objects");

@@ -112,7 +112,10 @@ TEST(BuildTest, TheSampleGivesEveryOutputAndEachOpensWithItsLibrary) {
   // The report: inputs, counts, timings, ego-motion and map accuracy.
   const json r = Report(m);
   EXPECT_FALSE(r["partial"].get<bool>());
-  EXPECT_EQ(r["inputs"]["pose_source"], "egomotion");
+  EXPECT_EQ(r["inputs"]["pose_source"], "slam");  // the default
+  EXPECT_EQ(r["pose_graph"]["nodes"].get<long>(), 518);
+  EXPECT_TRUE(r["pose_graph"]["converged"].get<bool>());
+  EXPECT_TRUE(r.contains("pose_errors_online"));
   EXPECT_EQ(r["counts"]["lrf_scans"].get<long>(), 518);
   EXPECT_EQ(r["counts"]["stereo_frames"].get<long>(), 130);
   EXPECT_NE(r["config_effective_yaml"].get<std::string>().find("visibility: cell"),
@@ -125,12 +128,12 @@ TEST(BuildTest, TheSampleGivesEveryOutputAndEachOpensWithItsLibrary) {
   EXPECT_GT(r["map_accuracy"]["free_coverage"].get<double>(), 0.8);
 }
 
-TEST(BuildTest, EgoMotionCostsAgainstTruthAndBeatsOdometry) {
+TEST(BuildTest, TheDefaultPosesMapAsSafelyAsTruthAndBeatOdometry) {
   TempDir dir;
   std::string out;
-  double false_free[3];
-  const char* sources[3] = {"truth", "egomotion", "odometry"};
-  for (int i = 0; i < 3; ++i) {
+  double false_free[4];
+  const char* sources[4] = {"truth", "slam", "egomotion", "odometry"};
+  for (int i = 0; i < 4; ++i) {
     ASSERT_EQ(RunCommand(Bin() + " build " + SourcePath("data/sample") + " -q -o " +
                              (dir / sources[i]) + " --pose " + sources[i],
                          &out),
@@ -139,9 +142,10 @@ TEST(BuildTest, EgoMotionCostsAgainstTruthAndBeatsOdometry) {
     false_free[i] = Report(dir / sources[i])["map_accuracy"]["false_free_share"].get<double>();
   }
   EXPECT_LT(false_free[0], 0.01);  // truth poses: the mapping issue's figure
-  EXPECT_LT(false_free[0], false_free[1]);
-  EXPECT_LT(false_free[1], false_free[2]);  // ego-motion beats raw odometry
-  EXPECT_GT(false_free[2], 0.2);            // odometry drift smears the walls
+  // The default (slam) and the online poses: within a tenth of a point of truth's.
+  EXPECT_NEAR(false_free[1], false_free[0], 0.001);
+  EXPECT_NEAR(false_free[2], false_free[0], 0.001);
+  EXPECT_GT(false_free[3], 0.2);  // odometry drift smears the walls
 }
 
 // Every fault of the simulator at once on the full-rate lab: build finishes, its report

@@ -140,6 +140,98 @@ TEST(SimulateTest, LookAroundTurnsOnceOnTheSpotBeforeThePath) {
   EXPECT_NEAR(r.path_length_m, 3.0, 0.15);
 }
 
+// The true poses of a log, in time order.
+std::vector<Pose2> TruthPoses(const std::string& dir) {
+  io::LogReader reader(dir);
+  std::vector<Pose2> out;
+  while (auto r = reader.Next()) {
+    if (const auto* t = std::get_if<TruthRecord>(&*r)) out.push_back(t->world_T_robot);
+  }
+  return out;
+}
+
+TEST(SimulateTest, ALoopPathIsDrivenInFullThroughEveryWaypointInOrder) {
+  // The bundled loop ends where it starts: the follower used to take its end for reached at
+  // once and wrote a log of 0.0 s.
+  TempDir dir;
+  World w = LoadWorld(SourcePath("data/worlds/office_loop.yaml"));
+  w.look_around_rad = 0.0;  // the path alone
+  ASSERT_LT((w.path.back() - w.start.translation()).norm(), 1e-9);
+  double length = (w.path.front() - w.start.translation()).norm();
+  for (size_t k = 1; k < w.path.size(); ++k) length += (w.path[k] - w.path[k - 1]).norm();
+  ASSERT_NEAR(length, 48.0, 1e-9);
+  SensorConfig lrf_only;
+  lrf_only.has_stereo = false;
+  const SimulationResult r = SimulateLog(w, lrf_only, SimulatorOptions{}, dir / "log", false);
+  // Pure pursuit cuts each of the four corners by some 0.25 m and turns there at 0.8 rad/s.
+  EXPECT_NEAR(r.path_length_m, length, 1.5);
+  EXPECT_NEAR(r.duration_s, length / 0.4, 6.0);
+
+  // Through every waypoint in order, within what the 0.6 m lookahead cuts at a corner.
+  const std::vector<Pose2> truth = TruthPoses(dir / "log");
+  ASSERT_EQ(static_cast<long>(truth.size()), r.truth_records);
+  size_t from = 0;
+  for (size_t k = 0; k < w.path.size(); ++k) {
+    size_t nearest = from;
+    for (size_t i = from; i < truth.size(); ++i) {
+      if ((truth[i].translation() - w.path[k]).norm() <
+          (truth[nearest].translation() - w.path[k]).norm()) {
+        nearest = i;
+      }
+      // The first approach counts, not a later pass (the start is passed at the end again).
+      if ((truth[i].translation() - w.path[k]).norm() > 2.0 &&
+          (truth[nearest].translation() - w.path[k]).norm() < 0.3) {
+        break;
+      }
+    }
+    EXPECT_LT((truth[nearest].translation() - w.path[k]).norm(), 0.3) << "waypoint " << k;
+    EXPECT_GT(nearest, from) << "waypoint " << k;
+    from = nearest;
+  }
+  // It ends at the last waypoint, the start, heading about as it started (east).
+  EXPECT_LT((truth.back().translation() - w.start.translation()).norm(), 0.11);
+  EXPECT_LT(std::fabs(NormalizeAngle(truth.back().theta - w.start.theta)), 0.2);
+}
+
+TEST(SimulateTest, AnOutAndBackPathGoesOutFirst) {
+  // A loop through one waypoint: out 3 m along the corridor and back to the start.
+  TempDir dir;
+  World w = ShortCorridor();
+  w.path = {{3.0, 0.0}, {0.0, 0.0}};
+  const SimulationResult r = SimulateLog(w, SensorConfig{}, SimulatorOptions{}, dir / "log", false);
+  const std::vector<Pose2> truth = TruthPoses(dir / "log");
+  double farthest = 0.0;
+  for (const Pose2& p : truth) farthest = std::max(farthest, p.x);
+  EXPECT_GT(farthest, 2.3);  // turned round within the lookahead (0.6 m) of the far end
+  EXPECT_NEAR(r.path_length_m, 2.0 * farthest, 0.1);
+  EXPECT_LT(truth.back().translation().norm(), 0.11);
+}
+
+TEST(SimulateTest, APathThatYieldsNoMotionIsRefusedNamingTheWorldFile) {
+  TempDir dir;
+  const std::string file = SourcePath("data/worlds/office_loop.yaml");
+  World w = LoadWorld(file);
+  const std::string expected[] = {
+      "every waypoint is within goal_tolerance_m (0.1 m) of robot.start (2, 0)",
+      "its farthest waypoint is 0.41 m away, within what the follower cuts (lookahead_m 0.6 m)"};
+  const std::vector<std::vector<Eigen::Vector2d>> paths = {
+      {{2.0, 0.0}, {2.05, 0.0}, {2.0, 0.0}},    // every waypoint at the start
+      {{2.3, 0.2}, {2.4, -0.1}, {2.05, 0.0}}};  // a loop smaller than the lookahead
+  for (size_t c = 0; c < paths.size(); ++c) {
+    w.path = paths[c];
+    try {
+      SimulateLog(w, SensorConfig{}, SimulatorOptions{}, dir / "log", false);
+      ADD_FAILURE() << "path " << c << " was accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(e.file(), file);
+      EXPECT_EQ(what.find(file + ": robot.path yields no motion: "), 0u) << what;
+      EXPECT_NE(what.find(expected[c]), std::string::npos) << what;
+    }
+    EXPECT_TRUE(fs::is_empty(dir.path()));  // no log directory, not even a staging one
+  }
+}
+
 // Every record of a log, in file order.
 std::vector<Record> ReadAll(const std::string& dir) {
   io::LogReader reader(dir);

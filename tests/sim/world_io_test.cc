@@ -53,7 +53,7 @@ TEST(WorldIoTest, EveryBundledWorldLoads) {
     EXPECT_TRUE(w.goal.has_value());
     ++n;
   }
-  EXPECT_EQ(n, 3);
+  EXPECT_EQ(n, 4);
 }
 
 TEST(WorldIoTest, DegenerateObjectsAreRejectedWithTheirLine) {

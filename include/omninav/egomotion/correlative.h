@@ -40,6 +40,12 @@ class LikelihoodGrid {
   double Score(const Points2& cur, const Pose2& prev_T_cur) const;
 
   bool empty() const { return levels_.empty(); }
+  // Bytes held by the field and its pyramid.
+  size_t memory_bytes() const {
+    size_t n = 0;
+    for (const auto& level : levels_) n += level.size();
+    return n;
+  }
 
   const CorrelativeOptions& options() const { return options_; }
 

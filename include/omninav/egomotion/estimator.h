@@ -12,6 +12,7 @@
 #include "omninav/egomotion/correlative.h"
 #include "omninav/egomotion/icp.h"
 #include "omninav/egomotion/line_features.h"
+#include "omninav/egomotion/local_map.h"
 #include "omninav/egomotion/scan_features.h"
 
 namespace omninav::egomotion {
@@ -63,6 +64,8 @@ struct EstimatorOptions {
   double disagreement_rad = 2.0 * M_PI / 180.0;
   bool line_pair_hypotheses = true;  // beyond the paper: motions from pairs of lines too
   double degenerate_ratio = 0.05;    // smaller / larger eigenvalue of eq. (11)'s normal matrix
+  // The tracker refines each scan-to-scan estimate against a local map of key scans.
+  LocalMapOptions local_map;
 };
 
 // What produced an estimate, for reports.
@@ -78,17 +81,25 @@ struct EgoMotionEstimate {
   double disagreement_rad = 0.0;
   double score = 0.0;     // mean likelihood of the kept estimate's alignment, in [0, 1]
   long search_nodes = 0;  // correlative search: nodes scored
+  // EgoMotionTracker: the scan-to-scan motion before the local map refined it, and how.
+  Pose2 scan_to_scan;
+  bool map_matched = false;  // the local map moved the pose (prev_T_cur is then the result)
+  double map_correction_m = 0.0;
+  double map_correction_rad = 0.0;
+  double map_score = 0.0;  // mean likelihood against the local map of the final pose
 };
 
 // One scan's points and features, computed once per scan; `grid` is its likelihood field
 // for the correlative search and the alignment score, `sparse` its thinned points (what is
-// searched and scored against the previous scan's grid).
+// searched and scored against the previous scan's grid), `target` its points with normals
+// for the point-to-line refinement of the next scan against it.
 struct ScanFeatures {
   Points2 points;
   Points2 sparse;
   Points2 distinct;  // point features: legs, then corners
   std::vector<LineFeature> lines;
   std::shared_ptr<const LikelihoodGrid> grid;
+  std::shared_ptr<const LineTarget> target;
 };
 ScanFeatures ComputeFeatures(const LaserRecord& scan, const LrfConfig& lrf,
                              const EstimatorOptions& options);

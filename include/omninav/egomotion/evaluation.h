@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "omninav/core/trajectory.h"
+#include "omninav/core/trajectory_metrics.h"
 #include "omninav/egomotion/estimator.h"
 #include "omninav/io/record_source.h"
 
@@ -15,6 +17,15 @@ namespace omninav::egomotion {
 inline bool WithinSuccess(const Pose2& error) {
   return error.translation().norm() <= 0.10 && std::fabs(error.theta) <= 2.0 * M_PI / 180.0;
 }
+
+// Whole-trajectory figures of one trajectory against the reference, over the poses at the
+// scans that have both (definitions in core/trajectory_metrics.h): ATE after the best rigid
+// alignment, RPE over 1 m and 10 m of reference path. Empty when there is no reference (or
+// the reference path is shorter than the distance).
+struct TrajectoryFigures {
+  std::optional<AbsoluteTrajectoryError> ate;
+  std::optional<RelativePoseError> rpe_1m, rpe_10m;
+};
 
 struct EvaluationSummary {
   long pairs = 0;
@@ -39,6 +50,11 @@ struct EvaluationSummary {
   long with_odometry = 0;
   double travelled_m = 0.0;    // along the reference
   double final_error_m = 0.0;  // accumulated estimate vs reference, at the end
+  bool baselines = false;      // the PCL ICP baselines were run
+  // Trajectories against the reference: the accumulated estimate; PCL ICP from odometry (0.2 m)
+  // accumulated pair by pair as the estimate is (from identity, 0.5 m, on a pair without
+  // odometry; baselines only); odometry alone (printed with the baselines).
+  TrajectoryFigures estimate_figures, icp_odometry_figures, odometry_figures;
   double success_share() const { return with_reference ? double(success) / with_reference : 0.0; }
 };
 

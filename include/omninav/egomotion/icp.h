@@ -1,5 +1,8 @@
 #pragma once
 
+#include <memory>
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "omninav/core/pose2.h"
@@ -30,13 +33,54 @@ struct PointToLineOptions {
   double cauchy_m = 0.05;  // robust weight 1 / (1 + (r / c)^2): clutter and people count less
 };
 
+class NearestPoints;
+
+// What a point-to-line refinement aligns to: the points, the normal of each one whose
+// neighbourhood is straight, and a nearest-point index. Built once per scan (or local map)
+// and used by every refinement against it.
+//
+// Normals: the principal direction of a point's neighbours in scan order within a radius
+// that grows with the range (a far wall, such as a corridor's end, fixes the motion along
+// it; near a wall the points are so dense that range noise would tilt a normal taken from
+// the two next neighbours). Points without a straight neighbourhood get none.
+class LineTarget {
+ public:
+  // `points` in scan order (several scans: one after the other), in the target's frame;
+  // `ranges_m` each point's distance from the sensor that saw it (default: its norm, for a
+  // scan in its own frame).
+  LineTarget(Points2 points, double max_distance_m, const std::vector<double>& ranges_m = {});
+  ~LineTarget();
+  LineTarget(const LineTarget&) = delete;
+  LineTarget& operator=(const LineTarget&) = delete;
+
+  const Points2& points() const { return points_; }
+  double max_distance_m() const { return max_distance_m_; }
+  // The index of the target point nearest to `q` within max_distance_m, or -1; `d2` its
+  // squared distance.
+  int Nearest(const Eigen::Vector2d& q, double* d2 = nullptr) const;
+
+ private:
+  friend Pose2 RefinePointToLine(const LineTarget&, const Points2&, const Pose2&,
+                                 const struct PointToLineOptions&, Eigen::Matrix3d*, int*);
+  Points2 points_;
+  double max_distance_m_;
+  std::vector<Eigen::Vector2d> normals_;
+  std::vector<char> has_normal_;
+  std::unique_ptr<NearestPoints> nearest_;
+};
+
 // A 2D point-to-line ICP (Gauss-Newton on the distances of the current points to the lines
-// through their nearest previous point's neighbourhood): unlike point-to-point ICP it does
-// not drag the samples along walls, which biases rotation. `prev` in scan order. `hessian`,
+// through their nearest target point's neighbourhood): unlike point-to-point ICP it does
+// not drag the samples along walls, which biases rotation. `start` is target_T_cur. `hessian`,
 // when given, receives the weighted J^T J of the last iteration over (x, y, theta): its
 // inverse times the range noise variance is the estimate's covariance, and a small
 // eigenvalue a direction the scans do not fix (a corridor). `used` receives the number of
 // points that took part.
+// Correspondences are searched within the target's max_distance_m.
+Pose2 RefinePointToLine(const LineTarget& target, const Points2& cur, const Pose2& start,
+                        const PointToLineOptions& options = {}, Eigen::Matrix3d* hessian = nullptr,
+                        int* used = nullptr);
+// The same against a scan's points (`prev` in scan order), its target built for the call.
 Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& start,
                         const PointToLineOptions& options = {}, Eigen::Matrix3d* hessian = nullptr,
                         int* used = nullptr);

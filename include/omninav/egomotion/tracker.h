@@ -9,9 +9,12 @@
 
 namespace omninav::egomotion {
 
-// Dead reckoning from the LRF: the robot's pose in the world, accumulated scan to scan by
-// EstimateMotion - the pose source of the mapping (Sec. IV: "so that observations can be
-// integrated into the map").
+// The robot's pose in the world from the LRF - the pose source of the mapping (Sec. IV: "so
+// that observations can be integrated into the map"): each scan's motion from the one
+// before by EstimateMotion (the paper's features, the correlative search, PCL ICP, odometry
+// fused), then that prediction refined against a local map of key scans
+// (EstimatorOptions::local_map), so that heading errors do not add up while the robot stays
+// in an area it has seen.
 class EgoMotionTracker {
  public:
   EgoMotionTracker(const LrfConfig& lrf, const EstimatorOptions& options,
@@ -19,20 +22,35 @@ class EgoMotionTracker {
 
   // One scan, with the odometry pose at its time when known (used with OdometryUse::kFuse).
   // Returns the estimate between the previous scan and this one (std::nullopt for the first
-  // scan, or when nothing could be estimated: the pose then stays where it was).
+  // scan, or when nothing could be estimated: the pose then stays where it was);
+  // prev_T_cur is the final motion, after the local map.
   std::optional<EgoMotionEstimate> AddScan(const LaserRecord& scan,
                                            const std::optional<Pose2>& odom_T_robot = {});
 
   const Pose2& world_T_robot() const { return world_T_robot_; }
   long scans() const { return scans_; }
+  const LocalScanMap& local_map() const { return map_; }
+  // The last scan's points and features (computed once, for the pose graph too).
+  const ScanFeatures* last_scan() const { return prev_ ? &*prev_ : nullptr; }
 
  private:
+  // The scan matched against the local map from the predicted motion, when that match is
+  // confident; std::nullopt otherwise.
+  std::optional<EgoMotionEstimate> MatchFirst(const ScanFeatures& cur,
+                                              const Pose2& world_T_lrf_prev,
+                                              const std::optional<Pose2>& odom_motion);
+  // Refines `e` (from the previous scan's pose) against the local map.
+  Pose2 MatchLocalMap(const ScanFeatures& cur, const Pose2& world_T_lrf_prev,
+                      std::optional<EgoMotionEstimate>* e);
+
   LrfConfig lrf_;
   EstimatorOptions options_;
   Pose2 robot_T_lrf_;
   Pose2 world_T_robot_;
   std::optional<ScanFeatures> prev_;
+  LocalScanMap map_;
   std::optional<Pose2> prev_odom_;
+  Pose2 last_motion_;  // the LRF's last motion, the constant-velocity prediction
   long scans_ = 0;
 };
 

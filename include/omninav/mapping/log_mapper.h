@@ -5,22 +5,24 @@
 #include <vector>
 
 #include "omninav/core/trajectory.h"
-#include "omninav/egomotion/estimator.h"
 #include "omninav/io/record_source.h"
 #include "omninav/mapping/map_builder.h"
 
 namespace omninav::mapping {
 
 // Where the sensor poses come from: the log's TRUTH records (a Carmen log's corrected
-// poses), its odometry, or ego-motion from the LRF (the paper's choice).
-enum class PoseSource { kTruth, kOdometry, kEgomotion };
+// poses), its odometry, ego-motion from the LRF as the robot has it online (the paper's
+// choice: egomotion::EgoMotionTracker), or that trajectory optimised over a pose graph with
+// loop closures (slam: egomotion::PoseGraph, the default of `omninav build`).
+enum class PoseSource { kTruth, kOdometry, kEgomotion, kSlam };
 
 const char* PoseSourceName(PoseSource source);
 
 struct MapLogOptions {
   PoseSource pose_source = PoseSource::kTruth;
-  egomotion::EstimatorOptions egomotion;  // for PoseSource::kEgomotion
-  double from_s = -1e300;                 // records outside [from_s, to_s] are not mapped
+  // kEgomotion and kSlam: the robot's trajectory, estimated beforehand (egomotion::TrackLog).
+  const Trajectory* poses = nullptr;
+  double from_s = -1e300;  // records outside [from_s, to_s] are not mapped
   double to_s = 1e300;
   // Called after each mapped observation with its time; may throw Interrupted.
   std::function<void(double)> progress;
@@ -42,16 +44,14 @@ struct MapLogResult {
   // Time stamps of the LASER and STEREO records read within [from_s, to_s] (for
   // mapping::AnalyzeStream and CheckOdometry).
   std::vector<double> lrf_times, stereo_times;
-  // Time per observation, milliseconds: stereo and LRF map updates, and ego-motion per scan.
-  std::vector<double> stereo_ms, lrf_ms, egomotion_ms;
-  long egomotion_pairs = 0, egomotion_degenerate = 0, egomotion_disagreements = 0,
-       egomotion_failed = 0;
+  // Time per observation, milliseconds: stereo and LRF map updates.
+  std::vector<double> stereo_ms, lrf_ms;
 };
 
 // Streams a log into `builder`: each LASER and STEREO record is inserted at the robot pose
-// interpolated from the pose source at its time (the record waits until a pose at or after
-// its time has been read). Ego-motion starts at the first TRUTH pose read before the first
-// scan (else the origin) and gives a pose at every scan. Throws what the source throws.
+// interpolated from the pose source at its time (for truth and odometry, the record waits
+// until a pose at or after its time has been read). Throws what the source throws, and
+// std::invalid_argument for kEgomotion or kSlam without `poses`.
 MapLogResult MapLog(io::RecordSource& source, MapBuilder* builder, const MapLogOptions& options);
 
 }  // namespace omninav::mapping

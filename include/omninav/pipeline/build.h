@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "omninav/core/options.h"
+#include "omninav/egomotion/pose_graph.h"
 #include "omninav/mapping/log_mapper.h"
 
 namespace omninav::pipeline {
@@ -19,7 +20,8 @@ struct BuildProgress {
 
 struct BuildOptions {
   std::string config_path;  // configuration YAML; empty: the defaults
-  mapping::PoseSource pose = mapping::PoseSource::kEgomotion;
+  // slam: the online ego-motion optimised over a pose graph with loop closures (default).
+  mapping::PoseSource pose = mapping::PoseSource::kSlam;
   std::optional<VisibilityMode> visibility;  // overrides the configuration's
   double from_s = -1e300;
   double to_s = 1e300;
@@ -41,6 +43,12 @@ struct BuildSummary {
   double median_frame_ms = 0.0, p95_frame_ms = 0.0;       // map update + ego-motion per observation
   std::optional<double> false_free_share, free_coverage;  // when the log has a truth map
   std::optional<double> egomotion_success, end_error_m, travelled_m;  // when it has truth
+  std::optional<double> ate_m;                      // ATE after the best rigid alignment
+  std::optional<std::pair<double, double>> rpe_1m;  // RPE over 1 m: metres, radians
+  // slam: the online trajectory's figures beside, and the pose graph.
+  std::optional<double> online_success, online_ate_m;
+  std::optional<std::pair<double, double>> online_rpe_1m;
+  std::optional<egomotion::PoseGraphSummary> graph;
   std::vector<std::string> clock_notes;   // streams whose stamps were held, repaired or rebuilt
   std::vector<std::string> health_notes;  // sensor faults seen: gaps, blackouts, odometry, jitter
 };

@@ -29,11 +29,12 @@ struct WorldObject {
 // textured.
 struct World {
   std::string name;
+  std::string file;  // the world file it was read from (empty when built in code), for messages
   std::vector<WorldObject> objects;
   Pose2 start;                          // world_T_robot at t = 0
   std::optional<Eigen::Vector2d> goal;  // for navigation
   std::vector<Eigen::Vector2d> path;    // waypoints followed when recording a log
-  double look_around_rad = 0.0;  // robot.look_around: turn on the spot this much first
+  double look_around_rad = 0.0;         // robot.look_around: turn on the spot this much first
 
   // Axis-aligned bounds of every footprint, the start, the path and the goal.
   void Bounds(Eigen::Vector2d* min_xy, Eigen::Vector2d* max_xy) const;

@@ -1,0 +1,117 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "omninav/core/pose2.h"
+#include "omninav/egomotion/correlative.h"
+#include "omninav/egomotion/icp.h"
+
+namespace omninav::egomotion {
+
+struct ScanFeatures;
+
+// The offline back end (beyond the paper; Cartographer's global SLAM, Karto's sparse pose
+// adjustment): every scan is a node at its online pose (EgoMotionTracker), consecutive
+// scans are tied by their online motion, consecutive scans are grouped into submaps, and
+// each scan is searched for in the older submaps near it with the branch-and-bound
+// correlative matcher (loop closures). The graph is optimised with Ceres Solver under a
+// robust loss; closures that the optimised graph still contradicts are rejected and the
+// graph optimised again.
+struct PoseGraphOptions {
+  int submap_scans = 40;  // consecutive scans per submap
+  // Loop closure search: every this many scans, in the submaps whose first scan lies within
+  // the radius of the scan (at the online poses), that ended at least min_travel_m of
+  // travel before it; the nearest closure_submaps of them.
+  int closure_every_scans = 5;
+  double closure_radius_m = 8.0;
+  int closure_submaps = 3;
+  double closure_min_travel_m = 8.0;
+  double closure_window_m = 1.5;  // the search's half-widths round the online relative pose
+  double closure_window_rad = 20.0 * M_PI / 180.0;
+  double closure_min_score = 0.60;  // mean likelihood of the scan in the submap
+  int closure_grids_cached = 24;    // submap likelihood fields kept at a time (built on demand)
+  // Edge noise (1 sigma): consecutive scans (growing with the step), and closures.
+  double odometry_sigma_m = 0.01;
+  double odometry_sigma_per_m = 0.05;
+  double odometry_sigma_rad = 0.2 * M_PI / 180.0;
+  double odometry_sigma_rad_per_rad = 0.05;
+  double closure_sigma_m = 0.10;
+  double closure_sigma_rad = 2.0 * M_PI / 180.0;
+  double closure_huber = 1.0;  // the robust loss on closures, in units of their sigma
+  // After optimising, a closure whose squared whitened residual exceeds this (3 degrees of
+  // freedom, 99.9%) is rejected, and the graph optimised again (up to 3 rounds).
+  double closure_reject_chi2 = 16.27;
+  int max_iterations = 100;
+  double degenerate_ratio = 0.05;  // a closure whose refinement leaves a direction free is refused
+};
+
+struct LoopClosure {
+  int scan = 0;         // the node searched for
+  int submap = 0;       // the submap it was found in
+  int anchor = 0;       // the submap's first scan
+  Pose2 anchor_T_scan;  // the match (LRF frames)
+  double score = 0.0;
+  bool accepted = true;
+  double chi2 = 0.0;  // squared whitened residual after the last optimisation
+};
+
+struct PoseGraphSummary {
+  long nodes = 0;
+  long submaps = 0;
+  long closure_searches = 0;  // (scan, submap) pairs searched
+  long closures_found = 0;
+  long closures_accepted = 0;
+  long closures_rejected = 0;  // by the optimised graph's residuals
+  long closures_refused = 0;   // found, but the refinement left a direction free
+  double cost_before = 0.0;    // Ceres' cost (half the sum of squared whitened residuals)
+  double cost_after = 0.0;
+  int iterations = 0;
+  bool converged = false;
+  std::string solver_report;  // Ceres' brief report of the last solve
+  size_t memory_bytes = 0;    // nodes, edges, submaps' points and the cached fields
+  double search_ms = 0.0;     // wall time of the closure searches
+  double optimise_ms = 0.0;
+};
+
+class PoseGraph {
+ public:
+  PoseGraph(const PoseGraphOptions& options, const CorrelativeOptions& grid,
+            const PointToLineOptions& refine);
+  ~PoseGraph();
+  PoseGraph(const PoseGraph&) = delete;
+  PoseGraph& operator=(const PoseGraph&) = delete;
+
+  // The next scan at its online pose (world_T_lrf); searches it in the older submaps.
+  void AddScan(const ScanFeatures& scan, const Pose2& world_T_lrf);
+  // Optimises the graph. Throws InputError-free std::runtime_error never: a solve that does
+  // not converge is reported in the summary (converged false) and keeps the online poses.
+  void Optimise();
+
+  // world_T_lrf of every scan: optimised after Optimise(), the online ones before.
+  const std::vector<Pose2>& poses() const { return poses_; }
+  const std::vector<LoopClosure>& closures() const { return closures_; }
+  const PoseGraphSummary& summary() const { return summary_; }
+  size_t memory_bytes() const;
+
+ private:
+  struct Submap;
+  void SearchClosures(const ScanFeatures& scan, int node);
+  const LikelihoodGrid& SubmapGrid(int submap);
+  // Solves once over the accepted closures; returns false when Ceres failed.
+  bool Solve(bool first);
+
+  PoseGraphOptions options_;
+  CorrelativeOptions grid_options_;
+  PointToLineOptions refine_;
+  std::vector<Pose2> online_;  // world_T_lrf at the online estimate
+  std::vector<Pose2> poses_;
+  std::vector<double> travel_m_;  // distance travelled up to each node (online)
+  std::vector<std::unique_ptr<Submap>> submaps_;
+  std::vector<int> grid_lru_;  // submaps whose fields are built, least recently used first
+  std::vector<LoopClosure> closures_;
+  PoseGraphSummary summary_;
+};
+
+}  // namespace omninav::egomotion

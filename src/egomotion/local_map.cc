@@ -1,0 +1,145 @@
+#include "omninav/egomotion/local_map.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "omninav/egomotion/estimator.h"
+
+namespace omninav::egomotion {
+namespace {
+
+// The correction from `predicted` to `matched` with its component along a direction the
+// map does not fix (the weak eigenvector of the refinement's J^T J) taken out.
+Pose2 KeepFreeDirection(const Pose2& predicted, const Pose2& matched, const Eigen::Matrix3d& jtj,
+                        double degenerate_ratio, bool* degenerate) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(jtj.topLeftCorner<2, 2>());
+  *degenerate = es.eigenvalues()(0) < degenerate_ratio * es.eigenvalues()(1);
+  if (!*degenerate) return matched;
+  const Eigen::Vector2d v = es.eigenvectors().col(0);
+  const Eigen::Vector2d d = matched.translation() - predicted.translation();
+  const Eigen::Vector2d t = predicted.translation() + d - v * v.dot(d);
+  return Pose2(t.x(), t.y(), matched.theta);
+}
+
+}  // namespace
+
+double LocalScanMap::Score(const Points2& sparse, const Pose2& world_T_lrf) const {
+  if (sparse.empty()) return 0.0;
+  const double s2 = grid_options_.sigma_m * grid_options_.sigma_m;
+  const Eigen::Matrix2d R = world_T_lrf.rotation();
+  const Eigen::Vector2d t = world_T_lrf.translation();
+  double sum = 0.0;
+  for (const auto& p : sparse) {
+    double d2 = 0.0;
+    if (target_->Nearest(R * p + t, &d2) >= 0) sum += std::exp(-d2 / (2.0 * s2));
+  }
+  return sum / static_cast<double>(sparse.size());
+}
+
+const LikelihoodGrid& LocalScanMap::Grid() const {
+  if (!grid_) grid_ = std::make_unique<LikelihoodGrid>(target_->points(), grid_options_);
+  return *grid_;
+}
+
+LocalScanMap::LocalScanMap(const LocalMapOptions& options, const CorrelativeOptions& grid,
+                           const PointToLineOptions& refine, double degenerate_ratio)
+    : options_(options),
+      grid_options_(grid),
+      refine_(refine),
+      degenerate_ratio_(degenerate_ratio),
+      max_range_m_(grid.max_range_m) {
+  // The keys' points are in the world frame, already within range of their own scans.
+  grid_options_.max_range_m = std::numeric_limits<double>::max() / 4;
+  grid_options_.window_m = options_.search_window_m;
+}
+
+LocalScanMap::~LocalScanMap() = default;
+
+size_t LocalScanMap::memory_bytes() const {
+  size_t bytes = 0;
+  for (const Key& k : keys_) {
+    bytes += k.points_world.size() * (sizeof(Eigen::Vector2d) + sizeof(double));
+  }
+  // The likelihood field with its pyramid, and the target's points, normals and index.
+  if (grid_) bytes += grid_->memory_bytes();
+  if (target_) bytes += target_->points().size() * (2 * sizeof(Eigen::Vector2d) + 3 * sizeof(int));
+  return bytes;
+}
+
+MapMatch LocalScanMap::Match(const ScanFeatures& scan, const Pose2& predicted) const {
+  MapMatch m;
+  m.world_T_lrf = predicted;
+  if (!target_ || target_->points().empty()) return m;
+  m.predicted_score = Score(scan.sparse, predicted);
+  Pose2 start = predicted;
+  if (m.predicted_score < options_.search_below_score) {
+    // The search's score is the likelihood field's (max over the points' kernels), which
+    // equals Score's nearest-point likelihood up to the field's resolution.
+    if (const auto found = CorrelativeMatch(Grid(), scan.sparse, predicted, 0.0,
+                                            options_.search_window_m, options_.search_window_rad)) {
+      start = found->prev_T_cur;
+      m.searched = true;
+    }
+  }
+  Eigen::Matrix3d jtj;
+  int used = 0;
+  Pose2 matched = RefinePointToLine(*target_, scan.points, start, refine_, &jtj, &used);
+  if (used == 0) return m;
+  matched = KeepFreeDirection(predicted, matched, jtj, degenerate_ratio_, &m.degenerate);
+  const Pose2 correction = Between(predicted, matched);
+  const double limit_m = m.searched ? options_.search_window_m : options_.max_correction_m;
+  const double limit_rad = m.searched ? options_.search_window_rad : options_.max_correction_rad;
+  if (correction.translation().norm() > limit_m || std::fabs(correction.theta) > limit_rad) {
+    return m;
+  }
+  m.score = Score(scan.sparse, matched);
+  if (m.score < m.predicted_score - options_.max_score_drop) return m;
+  m.world_T_lrf = matched;
+  m.accepted = true;
+  return m;
+}
+
+bool LocalScanMap::Insert(const ScanFeatures& scan, const Pose2& world_T_lrf) {
+  for (const Key& k : keys_) {
+    const Pose2 d = Between(k.world_T_lrf, world_T_lrf);
+    if (d.translation().norm() < options_.key_distance_m &&
+        std::fabs(d.theta) < options_.key_angle_rad) {
+      return false;
+    }
+  }
+  Key key;
+  key.world_T_lrf = world_T_lrf;
+  const Eigen::Matrix2d R = world_T_lrf.rotation();
+  const Eigen::Vector2d t = world_T_lrf.translation();
+  for (const auto& p : scan.points) {
+    if (p.norm() > max_range_m_) continue;  // far returns are too sparse to help
+    key.points_world.push_back(R * p + t);
+    key.ranges_m.push_back(p.norm());
+  }
+  keys_.push_back(std::move(key));
+  while (static_cast<int>(keys_.size()) > options_.max_scans) {
+    // The key farthest from the robot goes.
+    auto farthest = std::max_element(keys_.begin(), keys_.end(), [&](const Key& a, const Key& b) {
+      return (a.world_T_lrf.translation() - t).squaredNorm() <
+             (b.world_T_lrf.translation() - t).squaredNorm();
+    });
+    keys_.erase(farthest);
+  }
+  Rebuild();
+  return true;
+}
+
+void LocalScanMap::Rebuild() {
+  Points2 points;
+  std::vector<double> ranges;
+  for (const Key& k : keys_) {
+    points.insert(points.end(), k.points_world.begin(), k.points_world.end());
+    ranges.insert(ranges.end(), k.ranges_m.begin(), k.ranges_m.end());
+  }
+  grid_.reset();  // built again when a search needs it
+  target_ = std::make_unique<LineTarget>(std::move(points), refine_.max_distance_m, ranges);
+}
+
+}  // namespace omninav::egomotion

@@ -1,0 +1,253 @@
+#include "omninav/egomotion/pose_graph.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "omninav/egomotion/estimator.h"
+
+namespace omninav::egomotion {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// The error of a measured relative pose a_T_b between two nodes (x, y, theta each), in a's
+// frame, whitened by the edge's sigmas.
+struct RelativePoseError {
+  RelativePoseError(const Pose2& measured, const Eigen::Vector3d& sigma)
+      : m(measured), w(sigma.cwiseInverse()) {}
+
+  template <typename T>
+  bool operator()(const T* a, const T* b, T* r) const {
+    using std::atan2;
+    using std::cos;
+    using std::sin;
+    const T c = cos(a[2]), s = sin(a[2]);
+    const T dx = b[0] - a[0], dy = b[1] - a[1];
+    const T dth = b[2] - a[2] - T(m.theta);
+    r[0] = (c * dx + s * dy - T(m.x)) * T(w(0));
+    r[1] = (-s * dx + c * dy - T(m.y)) * T(w(1));
+    r[2] = atan2(sin(dth), cos(dth)) * T(w(2));
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const Pose2& measured, const Eigen::Vector3d& sigma) {
+    return new ceres::AutoDiffCostFunction<RelativePoseError, 3, 3, 3>(
+        new RelativePoseError(measured, sigma));
+  }
+
+  Pose2 m;
+  Eigen::Vector3d w;
+};
+
+double Chi2(const Pose2& a, const Pose2& b, const Pose2& measured, const Eigen::Vector3d& sigma) {
+  const double pa[3] = {a.x, a.y, a.theta}, pb[3] = {b.x, b.y, b.theta};
+  double r[3];
+  RelativePoseError(measured, sigma)(pa, pb, r);
+  return r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+}
+
+}  // namespace
+
+// Consecutive scans in the frame of their first (the anchor), at the online poses.
+struct PoseGraph::Submap {
+  int anchor = 0;
+  int last = 0;
+  double end_travel_m = 0.0;
+  Points2 points;  // anchor LRF frame
+  std::vector<double> ranges_m;
+  std::unique_ptr<LikelihoodGrid> grid;  // built on demand for the closure search
+  std::unique_ptr<LineTarget> target;
+};
+
+PoseGraph::PoseGraph(const PoseGraphOptions& options, const CorrelativeOptions& grid,
+                     const PointToLineOptions& refine)
+    : options_(options), grid_options_(grid), refine_(refine) {
+  grid_options_.window_m = options_.closure_window_m;
+}
+
+PoseGraph::~PoseGraph() = default;
+
+size_t PoseGraph::memory_bytes() const {
+  size_t bytes = (online_.size() + poses_.size()) * sizeof(Pose2) +
+                 travel_m_.size() * sizeof(double) + closures_.size() * sizeof(LoopClosure);
+  for (const auto& s : submaps_) {
+    bytes += s->points.size() * (sizeof(Eigen::Vector2d) + sizeof(double));
+    if (s->grid) bytes += s->grid->memory_bytes();
+    if (s->target) bytes += s->points.size() * (2 * sizeof(Eigen::Vector2d) + 3 * sizeof(int));
+  }
+  return bytes;
+}
+
+void PoseGraph::AddScan(const ScanFeatures& scan, const Pose2& world_T_lrf) {
+  const int node = static_cast<int>(online_.size());
+  travel_m_.push_back(node == 0
+                          ? 0.0
+                          : travel_m_.back() +
+                                (world_T_lrf.translation() - online_.back().translation()).norm());
+  online_.push_back(world_T_lrf);
+  poses_.push_back(world_T_lrf);
+  if (submaps_.empty() ||
+      submaps_.back()->last - submaps_.back()->anchor + 1 >= options_.submap_scans) {
+    submaps_.push_back(std::make_unique<Submap>());
+    submaps_.back()->anchor = node;
+  }
+  Submap& s = *submaps_.back();
+  s.last = node;
+  s.end_travel_m = travel_m_.back();
+  const Pose2 anchor_T_lrf = Between(online_[s.anchor], world_T_lrf);
+  const Eigen::Matrix2d R = anchor_T_lrf.rotation();
+  const Eigen::Vector2d t = anchor_T_lrf.translation();
+  for (const auto& p : scan.points) {
+    if (p.norm() > grid_options_.max_range_m) continue;
+    s.points.push_back(R * p + t);
+    s.ranges_m.push_back(p.norm());
+  }
+  ++summary_.nodes;
+  summary_.submaps = static_cast<long>(submaps_.size());
+  if (node % options_.closure_every_scans == 0) {
+    const auto t0 = Clock::now();
+    SearchClosures(scan, node);
+    summary_.search_ms += MsSince(t0);
+  }
+}
+
+const LikelihoodGrid& PoseGraph::SubmapGrid(int k) {
+  Submap& s = *submaps_[k];
+  grid_lru_.erase(std::remove(grid_lru_.begin(), grid_lru_.end(), k), grid_lru_.end());
+  grid_lru_.push_back(k);
+  if (!s.grid) {
+    CorrelativeOptions o = grid_options_;
+    o.max_range_m = std::numeric_limits<double>::max() / 4;  // already within range
+    s.grid = std::make_unique<LikelihoodGrid>(s.points, o);
+    s.target = std::make_unique<LineTarget>(s.points, refine_.max_distance_m, s.ranges_m);
+  }
+  while (static_cast<int>(grid_lru_.size()) > options_.closure_grids_cached) {
+    submaps_[grid_lru_.front()]->grid.reset();
+    submaps_[grid_lru_.front()]->target.reset();
+    grid_lru_.erase(grid_lru_.begin());
+  }
+  return *s.grid;
+}
+
+void PoseGraph::SearchClosures(const ScanFeatures& scan, int node) {
+  // The candidates, nearest first: finished submaps left long enough ago, within the radius.
+  std::vector<std::pair<double, int>> candidates;
+  for (int k = 0; k + 1 < static_cast<int>(submaps_.size()); ++k) {
+    const Submap& s = *submaps_[k];
+    if (travel_m_[node] - s.end_travel_m < options_.closure_min_travel_m) continue;
+    const double d = Between(online_[s.anchor], online_[node]).translation().norm();
+    if (d <= options_.closure_radius_m) candidates.emplace_back(d, k);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  if (static_cast<int>(candidates.size()) > options_.closure_submaps) {
+    candidates.resize(options_.closure_submaps);
+  }
+  for (const auto& [distance, k] : candidates) {
+    const Submap& s = *submaps_[k];
+    const Pose2 guess = Between(online_[s.anchor], online_[node]);
+    const LikelihoodGrid& grid = SubmapGrid(k);
+    ++summary_.closure_searches;
+    const auto found = CorrelativeMatch(grid, scan.sparse, guess, options_.closure_min_score,
+                                        options_.closure_window_m, options_.closure_window_rad);
+    if (!found) continue;
+    ++summary_.closures_found;
+    Eigen::Matrix3d jtj;
+    int used = 0;
+    const Pose2 refined = RefinePointToLine(*submaps_[k]->target, scan.points, found->prev_T_cur,
+                                            refine_, &jtj, &used);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(jtj.topLeftCorner<2, 2>());
+    if (used == 0 || es.eigenvalues()(0) < options_.degenerate_ratio * es.eigenvalues()(1)) {
+      ++summary_.closures_refused;  // a corridor: the match slides along it
+      continue;
+    }
+    const double score = grid.Score(scan.sparse, refined);
+    LoopClosure c;
+    c.scan = node;
+    c.submap = k;
+    c.anchor = s.anchor;
+    c.anchor_T_scan = score >= found->score ? refined : found->prev_T_cur;
+    c.score = std::max(score, found->score);
+    closures_.push_back(c);
+  }
+}
+
+bool PoseGraph::Solve(bool first) {
+  const size_t n = poses_.size();
+  std::vector<std::array<double, 3>> x(n);
+  for (size_t i = 0; i < n; ++i) x[i] = {poses_[i].x, poses_[i].y, poses_[i].theta};
+  ceres::Problem problem;
+  const PoseGraphOptions& o = options_;
+  for (size_t i = 1; i < n; ++i) {
+    const Pose2 step = Between(online_[i - 1], online_[i]);
+    const double sm = o.odometry_sigma_m + o.odometry_sigma_per_m * step.translation().norm();
+    const double sr = o.odometry_sigma_rad + o.odometry_sigma_rad_per_rad * std::fabs(step.theta);
+    problem.AddResidualBlock(RelativePoseError::Create(step, Eigen::Vector3d(sm, sm, sr)), nullptr,
+                             x[i - 1].data(), x[i].data());
+  }
+  const Eigen::Vector3d closure_sigma(o.closure_sigma_m, o.closure_sigma_m, o.closure_sigma_rad);
+  for (const LoopClosure& c : closures_) {
+    if (!c.accepted) continue;
+    problem.AddResidualBlock(RelativePoseError::Create(c.anchor_T_scan, closure_sigma),
+                             new ceres::HuberLoss(o.closure_huber), x[c.anchor].data(),
+                             x[c.scan].data());
+  }
+  if (n == 0) return true;
+  problem.SetParameterBlockConstant(x[0].data());
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  so.max_num_iterations = o.max_iterations;
+  so.num_threads = 1;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  if (first) summary_.cost_before = summary.initial_cost;
+  summary_.cost_after = summary.final_cost;
+  summary_.iterations += static_cast<int>(summary.iterations.size());
+  summary_.converged = summary.termination_type == ceres::CONVERGENCE;
+  summary_.solver_report = summary.BriefReport();
+  if (!summary.IsSolutionUsable()) return false;
+  for (size_t i = 0; i < n; ++i) poses_[i] = Pose2(x[i][0], x[i][1], NormalizeAngle(x[i][2]));
+  return true;
+}
+
+void PoseGraph::Optimise() {
+  const auto t0 = Clock::now();
+  const Eigen::Vector3d closure_sigma(options_.closure_sigma_m, options_.closure_sigma_m,
+                                      options_.closure_sigma_rad);
+  for (int round = 0;; ++round) {
+    if (!Solve(round == 0)) {
+      summary_.converged = false;
+      poses_ = online_;
+      break;
+    }
+    if (round == 3) break;
+    bool rejected = false;
+    for (LoopClosure& c : closures_) {
+      c.chi2 = Chi2(poses_[c.anchor], poses_[c.scan], c.anchor_T_scan, closure_sigma);
+      if (c.accepted && c.chi2 > options_.closure_reject_chi2) {
+        c.accepted = false;
+        rejected = true;
+      }
+    }
+    if (!rejected) break;
+  }
+  summary_.closures_accepted = 0;
+  summary_.closures_rejected = 0;
+  for (const LoopClosure& c : closures_) {
+    ++(c.accepted ? summary_.closures_accepted : summary_.closures_rejected);
+  }
+  summary_.memory_bytes = memory_bytes();
+  summary_.optimise_ms = MsSince(t0);
+}
+
+}  // namespace omninav::egomotion
