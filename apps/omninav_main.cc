@@ -237,6 +237,7 @@ omninav::nav::NavOptions NavOptionsFrom(const NavArgs& a) {
   omninav::nav::NavOptions o;
   o.mapping = config.mapping;
   o.simulator = config.simulator;
+  o.egomotion.local_map = config.egomotion.local_map;
   if (!a.visibility.empty()) {
     o.mapping.visibility = omninav::io::ParseVisibilityMode(a.visibility, "--visibility");
   }
@@ -379,6 +380,9 @@ void AddPoseAndVisibility(CLI::App* app, std::string* pose, std::string* visibil
 }  // namespace
 
 int main(int argc, char** argv) {
+  // First of all: a signal from here on stops the run cleanly (exit 130).
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
   CLI::App app{"omninav: 3D-aware navigation maps from omnidirectional stereo and a 2D laser"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "omninav 0.1.0");
@@ -478,8 +482,6 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitUsage;
   }
 
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
   try {
     if (*simulate) CleanStaleStaging(out);
     if (*build) CleanStaleStaging(build_args.out);

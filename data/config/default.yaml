@@ -5,6 +5,40 @@ input:
     backwards_tolerance_s: 0.1  # a stamp this much earlier than the record before is kept in
                               # file order, held at that record's time; later than that it is unusable
     nominal_rate_hz: 5.0      # a log with no usable clock at all: LRF times rebuilt at this rate
+egomotion:                    # beyond the paper: poses a map can trust (docs/design.md, Ego-motion)
+  local_map:                  # the tracker matches each scan against key scans of the area
+    enabled: true             # false: scan to scan alone, as the paper
+    max_scans: 30             # key scans kept; beyond, the one farthest from the robot goes
+    key_distance_m: 0.3       # a scan becomes a key when no key is within both of these
+    key_angle_deg: 10
+    max_correction_m: 0.3     # a refinement moving the prediction farther is refused
+    max_correction_deg: 5
+    search_below_score: 0.5   # a prediction aligning worse (mean likelihood) is searched for
+    search_window_m: 0.5      # ... within this window
+    search_window_deg: 15
+    max_score_drop: 0.02      # the refinement may align at most this much worse than the prediction
+    match_first_score: 0.75   # matched first from the predicted motion; this good a match is the
+                              # estimate, else the scan-to-scan estimator runs (> 1: always)
+  pose_graph:                 # build --pose slam (the default): loop closures, optimised by Ceres
+    submap_scans: 40          # consecutive scans per submap
+    closure_every_scans: 5    # a scan is searched for in older submaps every this many scans
+    closure_radius_m: 8       # ... in those whose first scan is this near (online poses)
+    closure_submaps: 3        # ... the nearest this many
+    closure_min_travel_m: 8   # ... that ended at least this much travel before
+    closure_window_m: 1.5     # the search's half-widths round the online relative pose
+    closure_window_deg: 20
+    closure_min_score: 0.6    # mean likelihood a closure needs
+    closure_grids_cached: 24  # submap likelihood fields kept at a time
+    odometry_sigma_m: 0.01    # consecutive scans' edge: sigma, growing with the step
+    odometry_sigma_per_m: 0.05
+    odometry_sigma_deg: 0.05
+    odometry_sigma_per_rad: 0.02
+    closure_sigma_m: 0.05     # a closure's sigma
+    closure_sigma_deg: 1
+    closure_huber: 1          # robust loss on closures, in sigmas
+    closure_reject_chi2: 16.27  # a closure the optimised graph contradicts beyond this is rejected
+    max_iterations: 100
+    degenerate_ratio: 0.05    # a closure that leaves a direction free (a corridor) is refused
 mapping:
   grid:
     resolution_m: 0.05        # Sec. V: 5 cm cells

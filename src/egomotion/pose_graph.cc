@@ -170,15 +170,27 @@ void PoseGraph::SearchClosures(const ScanFeatures& scan, int node) {
       ++summary_.closures_refused;  // a corridor: the match slides along it
       continue;
     }
-    const double score = grid.Score(scan.sparse, refined);
+    // The refinement is continuous, the lattice and the field's cells are not (5 cm, 1 deg):
+    // it stands unless it left the lattice pose's cell for another basin.
+    const Pose2 moved = Between(found->prev_T_cur, refined);
+    const bool stays = moved.translation().norm() <= 2.0 * grid_options_.resolution_m &&
+                       std::fabs(moved.theta) <= 2.0 * grid_options_.angular_step_rad;
     LoopClosure c;
     c.scan = node;
     c.submap = k;
     c.anchor = s.anchor;
-    c.anchor_T_scan = score >= found->score ? refined : found->prev_T_cur;
-    c.score = std::max(score, found->score);
+    c.anchor_T_scan = stays ? refined : found->prev_T_cur;
+    c.score = grid.Score(scan.sparse, c.anchor_T_scan);
     closures_.push_back(c);
   }
+}
+
+void PoseGraph::AddClosure(const LoopClosure& closure) {
+  LoopClosure c = closure;
+  c.anchor = submaps_.at(c.submap)->anchor;
+  c.accepted = true;
+  closures_.push_back(c);
+  ++summary_.closures_found;
 }
 
 bool PoseGraph::Solve(bool first) {

@@ -1,6 +1,8 @@
 #include "omninav/io/config_io.h"
 
+#include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "yaml_reader.h"
 
@@ -77,6 +79,102 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.CheckRange("visibility_min_heights", m->visibility_min_heights, 1, 65535);
   map.CheckRange("visibility_conflict_heights", m->visibility_conflict_heights,
                  m->visibility_min_heights, 65535);
+  map.Finish();
+}
+
+// The keys of a section read from a table (angles as degrees in YAML, radians in code), so
+// that reading, range checks and writing the effective configuration share one list.
+struct Key {
+  const char* name;
+  double* real = nullptr;
+  int* integer = nullptr;
+  bool* flag = nullptr;
+  double lo = 0.0, hi = 0.0;
+  bool degrees = false;  // name ends in _deg; the field is in radians
+};
+
+Key Real(const char* name, double* v, double lo, double hi) {
+  return {name, v, nullptr, nullptr, lo, hi};
+}
+Key Degrees(const char* name, double* v, double lo, double hi) {
+  return {name, v, nullptr, nullptr, lo, hi, true};
+}
+Key Integer(const char* name, int* v, int lo, int hi) {
+  return {name, nullptr, v, nullptr, double(lo), double(hi)};
+}
+Key Flag(const char* name, bool* v) { return {name, nullptr, nullptr, v}; }
+
+std::vector<Key> LocalMapKeys(LocalMapOptions* o) {
+  return {Flag("enabled", &o->enabled),
+          Integer("max_scans", &o->max_scans, 1, 10000),
+          Real("key_distance_m", &o->key_distance_m, 0.0, 100.0),
+          Degrees("key_angle_deg", &o->key_angle_rad, 0.0, 180.0),
+          Real("max_correction_m", &o->max_correction_m, 0.0, 10.0),
+          Degrees("max_correction_deg", &o->max_correction_rad, 0.0, 180.0),
+          Real("search_below_score", &o->search_below_score, 0.0, 1.0),
+          Real("search_window_m", &o->search_window_m, 0.0, 10.0),
+          Degrees("search_window_deg", &o->search_window_rad, 0.0, 180.0),
+          Real("max_score_drop", &o->max_score_drop, 0.0, 1.0),
+          Real("match_first_score", &o->match_first_score, 0.0, 2.0)};
+}
+
+std::vector<Key> PoseGraphKeys(PoseGraphOptions* o) {
+  return {Integer("submap_scans", &o->submap_scans, 2, 100000),
+          Integer("closure_every_scans", &o->closure_every_scans, 1, 100000),
+          Real("closure_radius_m", &o->closure_radius_m, 0.0, 1000.0),
+          Integer("closure_submaps", &o->closure_submaps, 0, 10000),
+          Real("closure_min_travel_m", &o->closure_min_travel_m, 0.0, 1e6),
+          Real("closure_window_m", &o->closure_window_m, 0.05, 50.0),
+          Degrees("closure_window_deg", &o->closure_window_rad, 0.0, 180.0),
+          Real("closure_min_score", &o->closure_min_score, 0.0, 1.0),
+          Integer("closure_grids_cached", &o->closure_grids_cached, 1, 100000),
+          Real("odometry_sigma_m", &o->odometry_sigma_m, 1e-6, 10.0),
+          Real("odometry_sigma_per_m", &o->odometry_sigma_per_m, 0.0, 10.0),
+          Degrees("odometry_sigma_deg", &o->odometry_sigma_rad, 1e-6, 90.0),
+          Real("odometry_sigma_per_rad", &o->odometry_sigma_rad_per_rad, 0.0, 10.0),
+          Real("closure_sigma_m", &o->closure_sigma_m, 1e-6, 10.0),
+          Degrees("closure_sigma_deg", &o->closure_sigma_rad, 1e-6, 90.0),
+          Real("closure_huber", &o->closure_huber, 1e-3, 1e3),
+          Real("closure_reject_chi2", &o->closure_reject_chi2, 0.0, 1e9),
+          Integer("max_iterations", &o->max_iterations, 1, 100000),
+          Real("degenerate_ratio", &o->degenerate_ratio, 0.0, 1.0)};
+}
+
+void ReadKeys(YamlMap map, const std::vector<Key>& keys) {
+  constexpr double kDeg = M_PI / 180.0;
+  for (const Key& k : keys) {
+    if (k.flag) {
+      map.Get(k.name, k.flag);
+    } else if (k.integer) {
+      map.Get(k.name, k.integer);
+      map.CheckRange(k.name, *k.integer, k.lo, k.hi);
+    } else {
+      double v = k.degrees ? *k.real / kDeg : *k.real;
+      map.Get(k.name, &v);
+      map.CheckRange(k.name, v, k.lo, k.hi);
+      *k.real = k.degrees ? v * kDeg : v;
+    }
+  }
+  map.Finish();
+}
+
+void WriteKeys(std::ostream& out, const char* indent, const std::vector<Key>& keys) {
+  for (const Key& k : keys) {
+    out << indent << k.name << ": ";
+    if (k.flag) {
+      out << (*k.flag ? "true" : "false");
+    } else if (k.integer) {
+      out << *k.integer;
+    } else {
+      out << (k.degrees ? *k.real * 180.0 / M_PI : *k.real);
+    }
+    out << "\n";
+  }
+}
+
+void ReadEgomotion(YamlMap map, EgomotionOptions* e) {
+  ReadKeys(map.Child("local_map"), LocalMapKeys(&e->local_map));
+  ReadKeys(map.Child("pose_graph"), PoseGraphKeys(&e->pose_graph));
   map.Finish();
 }
 
@@ -189,6 +287,7 @@ Config ReadConfig(const YAML::Node& root, const std::string& file) {
   Config config;
   YamlMap top(root, file);
   ReadInput(top.Child("input"), &config.input);
+  ReadEgomotion(top.Child("egomotion"), &config.egomotion);
   ReadMapping(top.Child("mapping"), &config.mapping);
   ReadSimulator(top.Child("simulator"), &config.simulator);
   top.Finish();
@@ -209,6 +308,11 @@ std::string ConfigToYaml(const Config& c) {
       << "  clock:\n"
       << "    backwards_tolerance_s: " << c.input.clock.backwards_tolerance_s << "\n"
       << "    nominal_rate_hz: " << c.input.clock.nominal_rate_hz << "\n";
+  EgomotionOptions e = c.egomotion;  // a copy: the key tables point into it
+  out << "egomotion:\n  local_map:\n";
+  WriteKeys(out, "    ", LocalMapKeys(&e.local_map));
+  out << "  pose_graph:\n";
+  WriteKeys(out, "    ", PoseGraphKeys(&e.pose_graph));
   const MappingOptions& m = c.mapping;
   out << "mapping:\n"
       << "  grid:\n"

@@ -24,6 +24,17 @@ void Navigator::AddOdometry(const OdomRecord& odom) {
     odom_at_estimate_ = odom.odom_T_robot;
   }
   odom_ = odom.odom_T_robot;
+  odom_before_ = odom_last_;
+  odom_last_ = odom;
+}
+
+std::optional<Pose2> Navigator::OdometryAt(double time_s) const {
+  constexpr double kMaxExtrapolationS = 0.1;
+  if (!odom_last_ || !odom_before_) return odom_;
+  const double span = odom_last_->time_s - odom_before_->time_s;
+  if (span <= 0.0 || time_s < odom_before_->time_s) return odom_;
+  const double dt = std::min(time_s - odom_before_->time_s, span + kMaxExtrapolationS);
+  return Interpolate(odom_before_->odom_T_robot, odom_last_->odom_T_robot, dt / span);
 }
 
 Pose2 Navigator::Estimate() const {
@@ -42,19 +53,21 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
   const auto t0 = std::chrono::steady_clock::now();
   const double t = scan.time_s;
   CycleResult out;
-  const auto e = tracker_.AddScan(scan, odom_);
+  const std::optional<Pose2> odom_at_scan = OdometryAt(t);
+  const auto e = tracker_.AddScan(scan, odom_at_scan);
   switch (options_.pose) {
     case NavPose::kEgomotion:
       estimate_ = tracker_.world_T_robot();
       break;
     case NavPose::kOdometry:
-      estimate_ = odom_ && first_odom_ ? start_ * Between(*first_odom_, *odom_) : start_;
+      estimate_ =
+          odom_at_scan && first_odom_ ? start_ * Between(*first_odom_, *odom_at_scan) : start_;
       break;
     case NavPose::kTruth:
       estimate_ = truth.value_or(estimate_);
       break;
   }
-  if (odom_) odom_at_estimate_ = *odom_;
+  if (odom_at_scan) odom_at_estimate_ = *odom_at_scan;
   const bool doubtful =
       e && (e->degenerate || e->disagreement_m > options_.egomotion.disagreement_m ||
             e->disagreement_rad > options_.egomotion.disagreement_rad);

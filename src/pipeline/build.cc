@@ -150,10 +150,12 @@ json ClockReport(const std::vector<io::StreamClock>& clocks, std::vector<std::st
 // The first pass for the egomotion and slam pose sources: the robot's trajectory from the
 // scans (and the pose graph for slam).
 egomotion::LogTrackResult TrackPoses(const std::string& log, io::ReadOptions read,
-                                     const BuildOptions& options) {
+                                     const BuildOptions& options, const EgomotionOptions& config) {
   read.load_images = false;  // the LRF alone
   auto source = io::OpenLog(log, read);
   egomotion::LogTrackOptions t;
+  t.estimator.local_map = config.local_map;
+  t.graph = config.pose_graph;
   t.optimise = options.pose == mapping::PoseSource::kSlam;
   t.from_s = options.from_s;
   t.to_s = options.to_s;
@@ -289,7 +291,7 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   const bool estimated =
       options.pose == mapping::PoseSource::kEgomotion || options.pose == mapping::PoseSource::kSlam;
   egomotion::LogTrackResult track;
-  if (estimated) track = TrackPoses(log, read, options);
+  if (estimated) track = TrackPoses(log, read, options, config.egomotion);
 
   io::StagedDirectory dir(out, options.force);
   const fs::path d(dir.path());

@@ -60,9 +60,17 @@ TEST(InterruptTest, BuildOutputsAreWholeOrAbsentAtAnyMoment) {
     const double d = delay(rng);
     const int code = RunAndSignal({"build", SourcePath("data/sample"), "-q", "-o", out}, sig, d);
     SCOPED_TRACE("run " + std::to_string(run) + ", signal after " + std::to_string(d) + " s");
-    ASSERT_TRUE(code == 0 || code == 130) << code;
+    // 128 + the signal: it came while the dynamic loader was still starting the program
+    // (on a loaded machine, a few hundred libraries take that long), before main() set its
+    // handlers - nothing can have been written then.
+    ASSERT_TRUE(code == 0 || code == 130 || code == 128 + sig) << code;
     // Nothing but OUT (or nothing) in its parent: no staging directory, no temporary file.
     EXPECT_LE(Entries(dir.path()), 1u);
+    if (code == 128 + sig) {
+      EXPECT_EQ(Entries(dir.path()), 0u);
+      ++absent;
+      continue;
+    }
     if (!fs::exists(out)) {
       EXPECT_EQ(code, 130);
       ++absent;
@@ -93,9 +101,10 @@ TEST(InterruptTest, ARecordedNavigationRunIsWholeOrAbsent) {
                       "--record", rec},
                      run % 2 ? SIGTERM : SIGINT, d);
     SCOPED_TRACE("run " + std::to_string(run) + ", signal after " + std::to_string(d) + " s");
-    ASSERT_TRUE(code == 0 || code == 130) << code;
+    const int sig = run % 2 ? SIGTERM : SIGINT;
+    ASSERT_TRUE(code == 0 || code == 130 || code == 128 + sig) << code;  // 128 + sig: see above
     EXPECT_LE(Entries(dir.path()), 1u);
-    if (code == 130) {
+    if (code != 0) {
       EXPECT_FALSE(fs::exists(rec));  // an interrupted run is not recorded half
     } else {
       auto source = io::OpenLog(rec);  // a finished one reads through

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -114,8 +115,67 @@ struct InputOptions {
   ClockOptions clock;
 };
 
+// Scan-to-map matching in the tracker (egomotion::LocalScanMap, egomotion/local_map.h).
+struct LocalMapOptions {
+  bool enabled = true;  // false: scan to scan alone, as the paper
+  int max_scans = 30;   // key scans kept; beyond, the one farthest from the robot goes
+  // A scan becomes a key when no key is within both of these of its pose.
+  double key_distance_m = 0.3;
+  double key_angle_rad = 10.0 * M_PI / 180.0;
+  // A refinement that moves the scan-to-scan prediction farther than this is refused.
+  double max_correction_m = 0.3;
+  double max_correction_rad = 5.0 * M_PI / 180.0;
+  // A prediction aligning worse than this with the map (mean likelihood) is searched for
+  // round it first (a lost scan, a bad pair) within the window below.
+  double search_below_score = 0.5;
+  double search_window_m = 0.5;
+  double search_window_rad = 15.0 * M_PI / 180.0;
+  // The refinement is kept only if it aligns no worse than the prediction by this much.
+  double max_score_drop = 0.02;
+  // The tracker first matches the scan against the map from the motion predicted by
+  // odometry (when fused) or the last motion, as Cartographer's local matching does; a
+  // match that aligns at least this well (mean likelihood) and fixes every direction is
+  // the estimate, and the scan-to-scan estimator runs only otherwise (> 1: always).
+  double match_first_score = 0.75;
+};
+
+// The offline pose graph (egomotion::PoseGraph, egomotion/pose_graph.h).
+struct PoseGraphOptions {
+  int submap_scans = 40;  // consecutive scans per submap
+  // Loop closure search: every this many scans, in the submaps whose first scan lies within
+  // the radius of the scan (at the online poses), that ended at least min_travel_m of
+  // travel before it; the nearest closure_submaps of them.
+  int closure_every_scans = 5;
+  double closure_radius_m = 8.0;
+  int closure_submaps = 3;
+  double closure_min_travel_m = 8.0;
+  double closure_window_m = 1.5;  // the search's half-widths round the online relative pose
+  double closure_window_rad = 20.0 * M_PI / 180.0;
+  double closure_min_score = 0.60;  // mean likelihood of the scan in the submap
+  int closure_grids_cached = 24;    // submap likelihood fields kept at a time (built on demand)
+  // Edge noise (1 sigma): consecutive scans (growing with the step), and closures.
+  double odometry_sigma_m = 0.01;
+  double odometry_sigma_per_m = 0.05;
+  double odometry_sigma_rad = 0.05 * M_PI / 180.0;
+  double odometry_sigma_rad_per_rad = 0.02;
+  double closure_sigma_m = 0.05;
+  double closure_sigma_rad = 1.0 * M_PI / 180.0;
+  double closure_huber = 1.0;  // the robust loss on closures, in units of their sigma
+  // After optimising, a closure whose squared whitened residual exceeds this (3 degrees of
+  // freedom, 99.9%) is rejected, and the graph optimised again (up to 3 rounds).
+  double closure_reject_chi2 = 16.27;
+  int max_iterations = 100;
+  double degenerate_ratio = 0.05;  // a closure whose refinement leaves a direction free is refused
+};
+
+struct EgomotionOptions {
+  LocalMapOptions local_map;
+  PoseGraphOptions pose_graph;
+};
+
 struct Config {
   InputOptions input;
+  EgomotionOptions egomotion;
   MappingOptions mapping;
   SimulatorOptions simulator;
 };

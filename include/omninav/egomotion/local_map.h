@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "omninav/core/options.h"
 #include "omninav/core/pose2.h"
 #include "omninav/egomotion/correlative.h"
 #include "omninav/egomotion/icp.h"
@@ -18,28 +19,8 @@ struct ScanFeatures;
 // estimated poses, spread over the area the robot is in, and each new scan is refined
 // against all of them: while the robot stays in a known area (looking round, driving back
 // and forth) its pose error stays bounded by the map's.
-struct LocalMapOptions {
-  bool enabled = true;  // false: scan to scan alone, as the paper
-  int max_scans = 30;   // key scans kept; beyond, the one farthest from the robot goes
-  // A scan becomes a key when no key is within both of these of its pose.
-  double key_distance_m = 0.3;
-  double key_angle_rad = 10.0 * M_PI / 180.0;
-  // A refinement that moves the scan-to-scan prediction farther than this is refused.
-  double max_correction_m = 0.3;
-  double max_correction_rad = 5.0 * M_PI / 180.0;
-  // A prediction aligning worse than this with the map (mean likelihood) is searched for
-  // round it first (a lost scan, a bad pair) within the window below.
-  double search_below_score = 0.5;
-  double search_window_m = 0.5;
-  double search_window_rad = 15.0 * M_PI / 180.0;
-  // The refinement is kept only if it aligns no worse than the prediction by this much.
-  double max_score_drop = 0.02;
-  // The tracker first matches the scan against the map from the motion predicted by
-  // odometry (when fused) or the last motion, as Cartographer's local matching does; a
-  // match that aligns at least this well (mean likelihood) and fixes every direction is
-  // the estimate, and the scan-to-scan estimator runs only otherwise (> 1: always).
-  double match_first_score = 0.75;
-};
+// LocalMapOptions: core/options.h (configuration egomotion.local_map).
+
 
 // The outcome of matching a scan against the local map.
 struct MapMatch {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "omninav/core/options.h"
 #include "omninav/core/pose2.h"
 #include "omninav/egomotion/correlative.h"
 #include "omninav/egomotion/icp.h"
@@ -19,33 +20,8 @@ struct ScanFeatures;
 // correlative matcher (loop closures). The graph is optimised with Ceres Solver under a
 // robust loss; closures that the optimised graph still contradicts are rejected and the
 // graph optimised again.
-struct PoseGraphOptions {
-  int submap_scans = 40;  // consecutive scans per submap
-  // Loop closure search: every this many scans, in the submaps whose first scan lies within
-  // the radius of the scan (at the online poses), that ended at least min_travel_m of
-  // travel before it; the nearest closure_submaps of them.
-  int closure_every_scans = 5;
-  double closure_radius_m = 8.0;
-  int closure_submaps = 3;
-  double closure_min_travel_m = 8.0;
-  double closure_window_m = 1.5;  // the search's half-widths round the online relative pose
-  double closure_window_rad = 20.0 * M_PI / 180.0;
-  double closure_min_score = 0.60;  // mean likelihood of the scan in the submap
-  int closure_grids_cached = 24;    // submap likelihood fields kept at a time (built on demand)
-  // Edge noise (1 sigma): consecutive scans (growing with the step), and closures.
-  double odometry_sigma_m = 0.01;
-  double odometry_sigma_per_m = 0.05;
-  double odometry_sigma_rad = 0.2 * M_PI / 180.0;
-  double odometry_sigma_rad_per_rad = 0.05;
-  double closure_sigma_m = 0.10;
-  double closure_sigma_rad = 2.0 * M_PI / 180.0;
-  double closure_huber = 1.0;  // the robust loss on closures, in units of their sigma
-  // After optimising, a closure whose squared whitened residual exceeds this (3 degrees of
-  // freedom, 99.9%) is rejected, and the graph optimised again (up to 3 rounds).
-  double closure_reject_chi2 = 16.27;
-  int max_iterations = 100;
-  double degenerate_ratio = 0.05;  // a closure whose refinement leaves a direction free is refused
-};
+// PoseGraphOptions: core/options.h (configuration egomotion.pose_graph).
+
 
 struct LoopClosure {
   int scan = 0;         // the node searched for
@@ -85,8 +61,12 @@ class PoseGraph {
 
   // The next scan at its online pose (world_T_lrf); searches it in the older submaps.
   void AddScan(const ScanFeatures& scan, const Pose2& world_T_lrf);
-  // Optimises the graph. Throws InputError-free std::runtime_error never: a solve that does
-  // not converge is reported in the summary (converged false) and keeps the online poses.
+  // A closure found elsewhere (another matcher, a user's constraint): between the first scan
+  // of `closure.submap` and node `closure.scan`. It is checked like the ones found here.
+  void AddClosure(const LoopClosure& closure);
+  // Optimises the graph; throws nothing. A solve that ends without converging (iterations
+  // exhausted) keeps its result and says converged false; one whose solution is unusable
+  // keeps the online poses (summary: converged false, solver_report why).
   void Optimise();
 
   // world_T_lrf of every scan: optimised after Optimise(), the online ones before.

@@ -44,7 +44,12 @@ class Navigator {
   Pose2 start_;
   mapping::MapBuilder map_;
   egomotion::EgoMotionTracker tracker_;
+  // The odometry at a scan's time: between the last two ODOM records, or a little past the
+  // last one at its velocity (a scan arrives before the ODOM record after it).
+  std::optional<Pose2> OdometryAt(double time_s) const;
+
   std::optional<Pose2> first_odom_, odom_;
+  std::optional<OdomRecord> odom_last_, odom_before_;
   Pose2 estimate_, odom_at_estimate_;
   Pose2 forgotten_at_;  // where window mode last freed the map beyond its window
   double current_v_ = 0.0;

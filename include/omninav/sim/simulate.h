@@ -40,9 +40,11 @@ bool ApplyFaultPreset(const std::string& name, FaultOptions* faults);
 // TRUTH records, stereo/*.png, world.yaml (a copy of the world's text, when given) and the
 // ground truth truth/occupancy.pgm + .yaml. options.faults injects sensor faults (a comment
 // in log.tsv names them). The directory appears only when complete.
-// Throws InputError when the world has no path or the path cannot be completed in
-// options.max_duration_s, and IoError when writing fails (or `out_dir` exists and
-// `overwrite` is false). `progress` is called with the simulated time now and then.
+// Throws InputError (naming the world file) when the world has no path, when the path yields
+// no motion (the follower would be at its end from the start: every waypoint at the start)
+// or when it cannot be completed in options.max_duration_s; IoError when writing fails (or
+// `out_dir` exists and `overwrite` is false). After an exception no output is left behind.
+// `progress` is called with the simulated time now and then.
 SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
                              const SimulatorOptions& options, const std::string& out_dir,
                              bool overwrite, const std::string& world_text = "",

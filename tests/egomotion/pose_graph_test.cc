@@ -1,0 +1,109 @@
+#include "omninav/egomotion/pose_graph.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "helpers/test_helpers.h"
+#include "omninav/egomotion/estimator.h"
+#include "omninav/egomotion/log_tracker.h"
+#include "omninav/io/log_reader.h"
+#include "omninav/sim/simulate.h"
+#include "omninav/sim/world_io.h"
+
+namespace omninav::egomotion {
+namespace {
+
+using omninav::testing::SourcePath;
+using omninav::testing::TempDir;
+
+// The bundled office loop (rooms along a corridor ring, back to the start), tracked from
+// its scans alone.
+class OfficeLoopTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir;
+    const sim::World loop = sim::LoadWorld(SourcePath("data/worlds/office_loop.yaml"));
+    SimulatorOptions noisy;
+    noisy.seed = 2;
+    sim::SimulateLog(loop, SensorConfig{}, noisy, *dir_ / "noisy", false);
+    SimulatorOptions exact;
+    exact.noise = false;
+    sim::SimulateLog(loop, SensorConfig{}, exact, *dir_ / "exact", false);
+  }
+  static void TearDownTestSuite() { delete dir_; }
+
+  static LogTrackResult Track(const std::string& log, bool local_map) {
+    io::ReadOptions read;
+    read.load_images = false;
+    io::LogReader reader(log, read);
+    LogTrackOptions options;
+    options.estimator.local_map.enabled = local_map;
+    return TrackLog(reader, options);
+  }
+  // The largest position error over the trajectory, and the error at its end.
+  static std::pair<double, double> Errors(const Trajectory& poses, const Trajectory& truth) {
+    double worst = 0.0, end = 0.0;
+    for (const StampedPose& p : poses.poses()) {
+      const auto t = truth.At(p.time_s);
+      if (!t) continue;
+      end = (t->translation() - p.pose.translation()).norm();
+      worst = std::max(worst, end);
+    }
+    return {worst, end};
+  }
+  static TempDir* dir_;
+};
+TempDir* OfficeLoopTest::dir_ = nullptr;
+
+TEST_F(OfficeLoopTest, TheLoopIsClosedAndTheEndErrorFallsBelowFiveCentimetres) {
+  // Scan to scan online (no local map), so that the loop has drift to close.
+  const LogTrackResult r = Track(*dir_ / "noisy", false);
+  const auto [online_worst, online_end] = Errors(r.online, r.truth);
+  const auto [worst, end] = Errors(r.optimised, r.truth);
+  std::printf("closures %ld found, %ld accepted; end error %.3f m online, %.3f m optimised "
+              "(worst %.3f / %.3f m)\n",
+              r.graph.closures_found, r.graph.closures_accepted, online_end, end, online_worst,
+              worst);
+  EXPECT_GT(r.graph.closures_accepted, 5);
+  EXPECT_TRUE(r.graph.converged);
+  EXPECT_LT(end, 0.05);
+  EXPECT_GT(online_end, 2.0 * end);  // the closure did it, not the online estimate
+  EXPECT_LT(r.graph.cost_after, r.graph.cost_before);
+}
+
+TEST_F(OfficeLoopTest, ANoiseFreeLogOptimisesToTheTruthWithinOneCentimetre) {
+  const LogTrackResult r = Track(*dir_ / "exact", true);
+  const auto [worst, end] = Errors(r.optimised, r.truth);
+  std::printf("noise-free: worst position error %.4f m, at the end %.4f m; closures %ld accepted\n", worst, end, r.graph.closures_accepted);
+  EXPECT_LT(worst, 0.01);
+}
+
+// A long corridor ring of featureless walls: nodes 0..99 along x (0.2 m apart) and a
+// closure offered between node 0's submap and node 60 that puts it 2 m off along the
+// corridor, beside a right one between the same submap and node 50.
+TEST(PoseGraphTest, AWrongClosureInAFeaturelessCorridorIsRejected) {
+  PoseGraphOptions o;
+  o.submap_scans = 10;
+  PoseGraph graph(o, CorrelativeOptions{}, PointToLineOptions{});
+  const ScanFeatures empty;  // no returns: the graph finds no closure of its own
+  for (int i = 0; i < 100; ++i) graph.AddScan(empty, Pose2(0.2 * i, 0.0, 0.0));
+  LoopClosure right;
+  right.submap = 0;
+  right.scan = 50;
+  right.anchor_T_scan = Pose2(10.0, 0.0, 0.0);
+  graph.AddClosure(right);
+  LoopClosure wrong = right;
+  wrong.scan = 60;
+  wrong.anchor_T_scan = Pose2(10.0, 0.0, 0.0);  // truly 12 m: the corridor looks the same
+  graph.AddClosure(wrong);
+  graph.Optimise();
+  ASSERT_EQ(graph.closures().size(), 2u);
+  EXPECT_TRUE(graph.closures()[0].accepted);
+  EXPECT_FALSE(graph.closures()[1].accepted) << "chi2 " << graph.closures()[1].chi2;
+  EXPECT_EQ(graph.summary().closures_rejected, 1);
+  EXPECT_NEAR(graph.poses()[60].x, 12.0, 0.01);  // the chain stands
+}
+
+}  // namespace
+}  // namespace omninav::egomotion
