@@ -91,7 +91,7 @@ objects:
   - {type: cylinder, center: [12.680, 4.020], radius: 0.015, z: [0.00, 0.42], textured: true}   # leg
   - {type: cylinder, center: [12.680, 4.380], radius: 0.015, z: [0.00, 0.42], textured: true}   # leg
   - {type: box, center: [12.500, 4.390], size: [0.420, 0.040], z: [0.46, 0.90], yaw: 0.000, textured: true}   # backrest
-  - {type: box, center: [13.900, 6.650], size: [1.000, 0.500], z: [0.00, 0.80], yaw: 0.000, textured: true}   # low cabinet
+  - {type: box, center: [9.300, 6.650], size: [1.000, 0.500], z: [0.00, 0.80], yaw: 0.000, textured: true}   # low cabinet
   - {type: box, center: [9.000, 1.500], size: [0.600, 0.500], z: [0.00, 1.00], yaw: 0.000, textured: true}   # printer
   - {type: box, center: [14.500, 6.500], size: [0.800, 0.600], z: [0.00, 1.90], yaw: 0.000, textured: false}   # cupboard (plain, textureless)
   - {type: cylinder, center: [9.000, 4.000], radius: 0.150, z: [0.00, 0.35], textured: true}   # waste bin
