@@ -4,6 +4,7 @@
 //
 //   build/bench/navigate_eval WORLD.yaml... [--seeds N] [--first-seed K] [--visibility M]
 //                             [--pose egomotion|odometry|truth] [--odom fuse|none] [--goal X,Y]
+//                             [--config FILE]
 
 #include <algorithm>
 #include <cstdio>
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   int seeds = 20, first = 1;
   std::string visibility, pose = "egomotion";
   bool odom_none = false;  // --odom none: ego-motion from the scans alone
+  Config config;           // --config: mapping, simulator and ego-motion sections
   std::optional<Eigen::Vector2d> goal;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) {
@@ -34,6 +36,8 @@ int main(int argc, char** argv) {
       visibility = argv[++i];
     } else if (!std::strcmp(argv[i], "--pose") && i + 1 < argc) {
       pose = argv[++i];
+    } else if (!std::strcmp(argv[i], "--config") && i + 1 < argc) {
+      config = io::LoadConfig(argv[++i]);
     } else if (!std::strcmp(argv[i], "--odom") && i + 1 < argc) {
       odom_none = !std::strcmp(argv[++i], "none");
     } else if (!std::strcmp(argv[i], "--goal") && i + 1 < argc) {
@@ -61,6 +65,9 @@ int main(int argc, char** argv) {
       for (int seed = first; seed < first + seeds; ++seed) {
         nav::NavOptions o;
         o.goal = goal ? *goal : world.goal.value_or(Eigen::Vector2d(0, 0));
+        o.mapping = config.mapping;
+        o.simulator = config.simulator;
+        o.egomotion.local_map = config.egomotion.local_map;
         o.seed = static_cast<uint64_t>(seed);
         o.simulator.seed = o.seed;
         if (!visibility.empty()) o.mapping.visibility = io::ParseVisibilityMode(visibility, "arg");

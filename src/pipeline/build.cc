@@ -373,6 +373,9 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   std::vector<viz::DrawnTrajectory> drawn;
   if (!result.truth.empty()) drawn.push_back({&result.truth, {0, 150, 0}, "truth / reference"});
   if (!odometry_plot.empty()) drawn.push_back({&odometry_plot, {220, 40, 40}, "odometry"});
+  if (options.pose == mapping::PoseSource::kSlam) {
+    drawn.push_back({&track.online, {230, 150, 0}, "online ego-motion (before the pose graph)"});
+  }
   drawn.push_back({&poses,
                    {30, 60, 220},
                    std::string("map poses (") + mapping::PoseSourceName(options.pose) + ")"});

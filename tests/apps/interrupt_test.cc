@@ -25,7 +25,7 @@ using omninav::testing::SourcePath;
 using omninav::testing::TempDir;
 
 // Runs the tool with `args`, sends `sig` after `delay_s` (unless it has ended), returns the
-// exit status.
+// exit status, or minus the signal that killed it.
 int RunAndSignal(const std::vector<std::string>& args, int sig, double delay_s) {
   const pid_t pid = fork();
   if (pid == 0) {
@@ -42,7 +42,7 @@ int RunAndSignal(const std::vector<std::string>& args, int sig, double delay_s) 
   kill(pid, sig);
   int status = 0;
   waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
 size_t Entries(const std::string& dir) {
@@ -60,13 +60,13 @@ TEST(InterruptTest, BuildOutputsAreWholeOrAbsentAtAnyMoment) {
     const double d = delay(rng);
     const int code = RunAndSignal({"build", SourcePath("data/sample"), "-q", "-o", out}, sig, d);
     SCOPED_TRACE("run " + std::to_string(run) + ", signal after " + std::to_string(d) + " s");
-    // 128 + the signal: it came while the dynamic loader was still starting the program
-    // (on a loaded machine, a few hundred libraries take that long), before main() set its
-    // handlers - nothing can have been written then.
-    ASSERT_TRUE(code == 0 || code == 130 || code == 128 + sig) << code;
+    // Killed by the signal itself: it came while the dynamic loader was still starting the
+    // program (on a loaded machine a few hundred libraries take that long), before main()
+    // set its handlers - nothing can have been written then.
+    ASSERT_TRUE(code == 0 || code == 130 || code == -sig) << code;
     // Nothing but OUT (or nothing) in its parent: no staging directory, no temporary file.
     EXPECT_LE(Entries(dir.path()), 1u);
-    if (code == 128 + sig) {
+    if (code == -sig) {
       EXPECT_EQ(Entries(dir.path()), 0u);
       ++absent;
       continue;
@@ -102,7 +102,7 @@ TEST(InterruptTest, ARecordedNavigationRunIsWholeOrAbsent) {
                      run % 2 ? SIGTERM : SIGINT, d);
     SCOPED_TRACE("run " + std::to_string(run) + ", signal after " + std::to_string(d) + " s");
     const int sig = run % 2 ? SIGTERM : SIGINT;
-    ASSERT_TRUE(code == 0 || code == 130 || code == 128 + sig) << code;  // 128 + sig: see above
+    ASSERT_TRUE(code == 0 || code == 130 || code == -sig) << code;  // -sig: see above
     EXPECT_LE(Entries(dir.path()), 1u);
     if (code != 0) {
       EXPECT_FALSE(fs::exists(rec));  // an interrupted run is not recorded half
