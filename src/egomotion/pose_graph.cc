@@ -213,7 +213,8 @@ bool PoseGraph::Solve(bool first) {
                              new ceres::HuberLoss(o.closure_huber), x[c.anchor].data(),
                              x[c.scan].data());
   }
-  if (n == 0) return true;
+  if (n < 2) return true;  // nothing to optimise (the caller says so)
+  problem.AddParameterBlock(x[0].data(), 3);
   problem.SetParameterBlockConstant(x[0].data());
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;

@@ -259,6 +259,12 @@ TEST(BuildTest, BadInputIsExitTwoWithOneLineAndNoOutput) {
   expect_refused(log, dir / "b", "has no LASER records");
   WriteText(log + "/log.tsv", "");  // an empty log
   expect_refused(log, dir / "b2", "has no LASER records");
+  // A log with a single scan: no trajectory to optimise (--pose egomotion maps it).
+  const size_t first_laser = text.find("\nLASER ") + 1;
+  WriteText(log + "/log.tsv",
+            text.substr(0, first_laser) + text.substr(first_laser, text.find('\n', first_laser) -
+                                                                       first_laser + 1));
+  expect_refused(log, dir / "b3", "too short to optimise");
   WriteText(log + "/log.tsv", text);
   // A sensors.yaml with a wrong key.
   const std::string sensors = ReadText(log + "/sensors.yaml");
