@@ -9,6 +9,7 @@ egomotion:                    # beyond the paper: poses a map can trust (docs/de
   local_map:                  # the tracker matches each scan against key scans of the area
     enabled: true             # false: scan to scan alone, as the paper
     max_scans: 30             # key scans kept; beyond, the one farthest from the robot goes
+    key_range_m: 20           # a key keeps its returns within this of its LRF
     key_distance_m: 0.3       # a scan becomes a key when no key is within both of these
     key_angle_deg: 10
     max_correction_m: 0.3     # a refinement moving the prediction farther is refused

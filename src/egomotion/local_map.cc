@@ -49,7 +49,7 @@ LocalScanMap::LocalScanMap(const LocalMapOptions& options, const CorrelativeOpti
       grid_options_(grid),
       refine_(refine),
       degenerate_ratio_(degenerate_ratio),
-      max_range_m_(grid.max_range_m) {
+      max_range_m_(options.key_range_m) {
   // The keys' points are in the world frame, already within range of their own scans.
   grid_options_.max_range_m = std::numeric_limits<double>::max() / 4;
   grid_options_.window_m = options_.search_window_m;

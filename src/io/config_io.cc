@@ -107,6 +107,7 @@ Key Flag(const char* name, bool* v) { return {name, nullptr, nullptr, v}; }
 std::vector<Key> LocalMapKeys(LocalMapOptions* o) {
   return {Flag("enabled", &o->enabled),
           Integer("max_scans", &o->max_scans, 1, 10000),
+          Real("key_range_m", &o->key_range_m, 0.5, 1000.0),
           Real("key_distance_m", &o->key_distance_m, 0.0, 100.0),
           Degrees("key_angle_deg", &o->key_angle_rad, 0.0, 180.0),
           Real("max_correction_m", &o->max_correction_m, 0.0, 10.0),

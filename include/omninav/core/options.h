@@ -119,6 +119,7 @@ struct InputOptions {
 struct LocalMapOptions {
   bool enabled = true;  // false: scan to scan alone, as the paper
   int max_scans = 30;   // key scans kept; beyond, the one farthest from the robot goes
+  double key_range_m = 20.0;  // a key keeps its returns within this of its LRF
   // A scan becomes a key when no key is within both of these of its pose.
   double key_distance_m = 0.3;
   double key_angle_rad = 10.0 * M_PI / 180.0;
