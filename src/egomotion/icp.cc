@@ -8,6 +8,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <cassert>
 #include <cmath>
 #include <vector>
 
@@ -96,6 +97,16 @@ LineTarget::LineTarget(Points2 points, double max_distance_m, const std::vector<
     normals_[i] = es.eigenvectors().col(0);
     has_normal_[i] = 1;
   }
+  nearest_ = std::make_unique<NearestPoints>(points_, max_distance_m_);
+}
+
+LineTarget::LineTarget(Points2 points, std::vector<Eigen::Vector2d> normals,
+                       std::vector<char> has_normal, double max_distance_m)
+    : points_(std::move(points)),
+      max_distance_m_(max_distance_m),
+      normals_(std::move(normals)),
+      has_normal_(std::move(has_normal)) {
+  assert(normals_.size() == points_.size() && has_normal_.size() == points_.size());
   nearest_ = std::make_unique<NearestPoints>(points_, max_distance_m_);
 }
 

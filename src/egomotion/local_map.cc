@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "omninav/egomotion/estimator.h"
 
@@ -60,7 +61,7 @@ LocalScanMap::~LocalScanMap() = default;
 size_t LocalScanMap::memory_bytes() const {
   size_t bytes = 0;
   for (const Key& k : keys_) {
-    bytes += k.points_world.size() * (sizeof(Eigen::Vector2d) + sizeof(double));
+    bytes += k.points_world.size() * (2 * sizeof(Eigen::Vector2d) + sizeof(char));
   }
   // The likelihood field with its pyramid, and the target's points, normals and index.
   if (grid_) bytes += grid_->memory_bytes();
@@ -111,13 +112,19 @@ bool LocalScanMap::Insert(const ScanFeatures& scan, const Pose2& world_T_lrf) {
   }
   Key key;
   key.world_T_lrf = world_T_lrf;
+  // Its returns within range, with their normals from its own scan order (once per key).
+  Points2 near;
+  for (const auto& p : scan.points) {
+    if (p.norm() <= max_range_m_) near.push_back(p);  // far returns are too sparse to help
+  }
+  const LineTarget own(near, refine_.max_distance_m);
   const Eigen::Matrix2d R = world_T_lrf.rotation();
   const Eigen::Vector2d t = world_T_lrf.translation();
-  for (const auto& p : scan.points) {
-    if (p.norm() > max_range_m_) continue;  // far returns are too sparse to help
-    key.points_world.push_back(R * p + t);
-    key.ranges_m.push_back(p.norm());
+  for (size_t i = 0; i < near.size(); ++i) {
+    key.points_world.push_back(R * near[i] + t);
+    key.normals_world.push_back(R * own.normals()[i]);
   }
+  key.has_normal = own.has_normal();
   keys_.push_back(std::move(key));
   while (static_cast<int>(keys_.size()) > options_.max_scans) {
     // The key farthest from the robot goes.
@@ -133,13 +140,16 @@ bool LocalScanMap::Insert(const ScanFeatures& scan, const Pose2& world_T_lrf) {
 
 void LocalScanMap::Rebuild() {
   Points2 points;
-  std::vector<double> ranges;
+  std::vector<Eigen::Vector2d> normals;
+  std::vector<char> has_normal;
   for (const Key& k : keys_) {
     points.insert(points.end(), k.points_world.begin(), k.points_world.end());
-    ranges.insert(ranges.end(), k.ranges_m.begin(), k.ranges_m.end());
+    normals.insert(normals.end(), k.normals_world.begin(), k.normals_world.end());
+    has_normal.insert(has_normal.end(), k.has_normal.begin(), k.has_normal.end());
   }
   grid_.reset();  // built again when a search needs it
-  target_ = std::make_unique<LineTarget>(std::move(points), refine_.max_distance_m, ranges);
+  target_ = std::make_unique<LineTarget>(std::move(points), std::move(normals),
+                                         std::move(has_normal), refine_.max_distance_m);
 }
 
 }  // namespace omninav::egomotion

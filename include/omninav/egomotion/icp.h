@@ -49,11 +49,17 @@ class LineTarget {
   // `ranges_m` each point's distance from the sensor that saw it (default: its norm, for a
   // scan in its own frame).
   LineTarget(Points2 points, double max_distance_m, const std::vector<double>& ranges_m = {});
+  // From points with their normals known (`has_normal[i]` false: none), e.g. several scans'
+  // targets moved into one frame: only the index is built.
+  LineTarget(Points2 points, std::vector<Eigen::Vector2d> normals, std::vector<char> has_normal,
+             double max_distance_m);
   ~LineTarget();
   LineTarget(const LineTarget&) = delete;
   LineTarget& operator=(const LineTarget&) = delete;
 
   const Points2& points() const { return points_; }
+  const std::vector<Eigen::Vector2d>& normals() const { return normals_; }
+  const std::vector<char>& has_normal() const { return has_normal_; }
   double max_distance_m() const { return max_distance_m_; }
   // The index of the target point nearest to `q` within max_distance_m, or -1; `d2` its
   // squared distance.

@@ -21,7 +21,6 @@ struct ScanFeatures;
 // and forth) its pose error stays bounded by the map's.
 // LocalMapOptions: core/options.h (configuration egomotion.local_map).
 
-
 // The outcome of matching a scan against the local map.
 struct MapMatch {
   Pose2 world_T_lrf;             // the matched pose (the prediction when not accepted)
@@ -52,8 +51,9 @@ class LocalScanMap {
  private:
   struct Key {
     Pose2 world_T_lrf;
-    Points2 points_world;
-    std::vector<double> ranges_m;
+    Points2 points_world;  // its returns within key_range_m, and their normals (world frame),
+    std::vector<Eigen::Vector2d> normals_world;  // computed once, from the key's own scan order
+    std::vector<char> has_normal;
   };
   void Rebuild();
   // Mean likelihood exp(-d^2 / 2 sigma^2) of the points at `world_T_lrf`, d to the nearest
