@@ -179,13 +179,13 @@ void ReadEgomotion(YamlMap map, EgomotionOptions* e) {
   map.Finish();
 }
 
+std::vector<Key> ClockKeys(ClockOptions* o) {
+  return {Real("backwards_tolerance_s", &o->backwards_tolerance_s, 0.0, 60.0),
+          Real("nominal_rate_hz", &o->nominal_rate_hz, 0.01, 10000.0)};
+}
+
 void ReadInput(YamlMap map, InputOptions* in) {
-  YamlMap clock = map.Child("clock");
-  clock.Get("backwards_tolerance_s", &in->clock.backwards_tolerance_s);
-  clock.Get("nominal_rate_hz", &in->clock.nominal_rate_hz);
-  clock.CheckRange("backwards_tolerance_s", in->clock.backwards_tolerance_s, 0.0, 60.0);
-  clock.CheckRange("nominal_rate_hz", in->clock.nominal_rate_hz, 0.01, 10000.0);
-  clock.Finish();
+  ReadKeys(map.Child("clock"), ClockKeys(&in->clock));
   map.Finish();
 }
 
@@ -305,11 +305,10 @@ Config LoadConfig(const std::string& path) { return ReadConfig(LoadYamlFile(path
 std::string ConfigToYaml(const Config& c) {
   std::ostringstream out;
   out.precision(10);
-  out << "input:\n"
-      << "  clock:\n"
-      << "    backwards_tolerance_s: " << c.input.clock.backwards_tolerance_s << "\n"
-      << "    nominal_rate_hz: " << c.input.clock.nominal_rate_hz << "\n";
-  EgomotionOptions e = c.egomotion;  // a copy: the key tables point into it
+  ClockOptions clock = c.input.clock;  // copies: the key tables point into them
+  out << "input:\n  clock:\n";
+  WriteKeys(out, "    ", ClockKeys(&clock));
+  EgomotionOptions e = c.egomotion;
   out << "egomotion:\n  local_map:\n";
   WriteKeys(out, "    ", LocalMapKeys(&e.local_map));
   out << "  pose_graph:\n";

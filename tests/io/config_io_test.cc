@@ -103,5 +103,29 @@ TEST(ConfigIoTest, MissingFileIsAnIoError) {
   EXPECT_THROW(LoadConfig("/nonexistent/omninav.yaml"), IoError);
 }
 
+TEST(ConfigIoTest, EgomotionAndClockSectionsReadDegreesAndCheckRanges) {
+  const Config c = ParseConfig(
+      "input:\n  clock:\n    backwards_tolerance_s: 0.25\n"
+      "egomotion:\n  local_map:\n    enabled: false\n    key_angle_deg: 20\n"
+      "  pose_graph:\n    submap_scans: 12\n    closure_window_deg: 45\n",
+      "e.yaml");
+  EXPECT_DOUBLE_EQ(c.input.clock.backwards_tolerance_s, 0.25);
+  EXPECT_FALSE(c.egomotion.local_map.enabled);
+  EXPECT_NEAR(c.egomotion.local_map.key_angle_rad, 20.0 * M_PI / 180.0, 1e-12);
+  EXPECT_EQ(c.egomotion.pose_graph.submap_scans, 12);
+  EXPECT_NEAR(c.egomotion.pose_graph.closure_window_rad, M_PI / 4.0, 1e-12);
+  const Config back = ParseConfig(ConfigToYaml(c), "round.yaml");
+  EXPECT_NEAR(back.egomotion.local_map.key_angle_rad, c.egomotion.local_map.key_angle_rad, 1e-9);
+  EXPECT_EQ(back.egomotion.pose_graph.submap_scans, 12);
+  try {
+    ParseConfig("egomotion:\n  pose_graph:\n    closure_min_score: 1.5\n", "f.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(std::string(e.what()).find("closure_min_score"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ParseConfig("egomotion:\n  local_map:\n    keys: 3\n", "g.yaml"), InputError);
+}
+
 }  // namespace
 }  // namespace omninav::io
