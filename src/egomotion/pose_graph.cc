@@ -240,6 +240,7 @@ void PoseGraph::Optimise() {
   for (int round = 0;; ++round) {
     if (!Solve(round == 0)) {
       summary_.converged = false;
+      summary_.usable = false;
       poses_ = online_;
       break;
     }

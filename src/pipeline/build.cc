@@ -170,7 +170,7 @@ egomotion::LogTrackResult TrackPoses(const std::string& log, io::ReadOptions rea
                      "has a single LRF scan: too short to optimise a trajectory (use --pose "
                      "egomotion)");
   }
-  if (t.optimise && !r.graph.converged && r.graph.iterations == 0) {
+  if (t.optimise && !r.graph.usable) {
     throw InputError(log, "the pose graph could not be optimised (" + r.graph.solver_report +
                               "); map it with --pose egomotion");
   }
@@ -252,6 +252,7 @@ json GraphReport(const egomotion::PoseGraphSummary& g) {
           {"cost_after", g.cost_after},
           {"iterations", g.iterations},
           {"converged", g.converged},
+          {"usable", g.usable},
           {"solver", g.solver_report},
           {"memory_bytes", g.memory_bytes},
           {"search_ms", g.search_ms},

@@ -61,10 +61,10 @@ TEST_F(OfficeLoopTest, TheLoopIsClosedAndTheEndErrorFallsBelowFiveCentimetres) {
   const LogTrackResult r = Track(*dir_ / "noisy", false);
   const auto [online_worst, online_end] = Errors(r.online, r.truth);
   const auto [worst, end] = Errors(r.optimised, r.truth);
-  std::printf("closures %ld found, %ld accepted; end error %.3f m online, %.3f m optimised "
-              "(worst %.3f / %.3f m)\n",
-              r.graph.closures_found, r.graph.closures_accepted, online_end, end, online_worst,
-              worst);
+  std::printf(
+      "closures %ld found, %ld accepted; end error %.3f m online, %.3f m optimised "
+      "(worst %.3f / %.3f m)\n",
+      r.graph.closures_found, r.graph.closures_accepted, online_end, end, online_worst, worst);
   EXPECT_GT(r.graph.closures_accepted, 5);
   EXPECT_TRUE(r.graph.converged);
   EXPECT_LT(end, 0.05);
@@ -75,7 +75,8 @@ TEST_F(OfficeLoopTest, TheLoopIsClosedAndTheEndErrorFallsBelowFiveCentimetres) {
 TEST_F(OfficeLoopTest, ANoiseFreeLogOptimisesToTheTruthWithinOneCentimetre) {
   const LogTrackResult r = Track(*dir_ / "exact", true);
   const auto [worst, end] = Errors(r.optimised, r.truth);
-  std::printf("noise-free: worst position error %.4f m, at the end %.4f m; closures %ld accepted\n", worst, end, r.graph.closures_accepted);
+  std::printf("noise-free: worst position error %.4f m, at the end %.4f m; closures %ld accepted\n",
+              worst, end, r.graph.closures_accepted);
   EXPECT_LT(worst, 0.01);
 }
 
@@ -103,6 +104,24 @@ TEST(PoseGraphTest, AWrongClosureInAFeaturelessCorridorIsRejected) {
   EXPECT_FALSE(graph.closures()[1].accepted) << "chi2 " << graph.closures()[1].chi2;
   EXPECT_EQ(graph.summary().closures_rejected, 1);
   EXPECT_NEAR(graph.poses()[60].x, 12.0, 0.01);  // the chain stands
+}
+
+// A graph Ceres cannot solve (a closure that is not a number): no usable solution, and the
+// online poses stand (`omninav build` then stops with exit 2).
+TEST(PoseGraphTest, AnUnsolvableGraphSaysSoAndKeepsTheOnlinePoses) {
+  PoseGraph graph(PoseGraphOptions{}, CorrelativeOptions{}, PointToLineOptions{});
+  const ScanFeatures empty;
+  for (int i = 0; i < 50; ++i) graph.AddScan(empty, Pose2(0.1 * i, 0.0, 0.0));
+  LoopClosure broken;
+  broken.submap = 0;
+  broken.scan = 45;
+  broken.anchor_T_scan = Pose2(std::nan(""), 0.0, 0.0);
+  graph.AddClosure(broken);
+  graph.Optimise();
+  EXPECT_FALSE(graph.summary().usable);
+  EXPECT_FALSE(graph.summary().converged);
+  EXPECT_FALSE(graph.summary().solver_report.empty());
+  EXPECT_DOUBLE_EQ(graph.poses()[45].x, 4.5);
 }
 
 }  // namespace

@@ -22,7 +22,6 @@ struct ScanFeatures;
 // graph optimised again.
 // PoseGraphOptions: core/options.h (configuration egomotion.pose_graph).
 
-
 struct LoopClosure {
   int scan = 0;         // the node searched for
   int submap = 0;       // the submap it was found in
@@ -45,6 +44,7 @@ struct PoseGraphSummary {
   double cost_after = 0.0;
   int iterations = 0;
   bool converged = false;
+  bool usable = true;         // false: Ceres gave no usable solution; poses() are the online ones
   std::string solver_report;  // Ceres' brief report of the last solve
   size_t memory_bytes = 0;    // nodes, edges, submaps' points and the cached fields
   double search_ms = 0.0;     // wall time of the closure searches
