@@ -66,12 +66,12 @@ IcpResult IcpAlign(const Points2& prev, const Points2& cur, const Pose2& initial
   return result;
 }
 
-LineTarget::LineTarget(Points2 points, double max_distance_m, const std::vector<double>& ranges_m)
-    : points_(std::move(points)), max_distance_m_(max_distance_m) {
-  const Points2& prev = points_;
+void LineNormals(const Points2& points, std::vector<Eigen::Vector2d>* normals,
+                 std::vector<char>* has_normal, const std::vector<double>& ranges_m) {
+  const Points2& prev = points;
   const size_t n = prev.size();
-  normals_.assign(n, Eigen::Vector2d::Zero());
-  has_normal_.assign(n, 0);
+  normals->assign(n, Eigen::Vector2d::Zero());
+  has_normal->assign(n, 0);
   constexpr int kNeighbours = 5;
   for (size_t i = 0; i < n; ++i) {
     const double range = ranges_m.size() == n ? ranges_m[i] : prev[i].norm();
@@ -94,9 +94,14 @@ LineTarget::LineTarget(Points2 points, double max_distance_m, const std::vector<
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
     if (es.eigenvalues()(0) > 0.05 * es.eigenvalues()(1)) continue;  // a corner or clutter
-    normals_[i] = es.eigenvectors().col(0);
-    has_normal_[i] = 1;
+    (*normals)[i] = es.eigenvectors().col(0);
+    (*has_normal)[i] = 1;
   }
+}
+
+LineTarget::LineTarget(Points2 points, double max_distance_m, const std::vector<double>& ranges_m)
+    : points_(std::move(points)), max_distance_m_(max_distance_m) {
+  LineNormals(points_, &normals_, &has_normal_, ranges_m);
   nearest_ = std::make_unique<NearestPoints>(points_, max_distance_m_);
 }
 

@@ -116,14 +116,14 @@ bool LocalScanMap::Insert(const ScanFeatures& scan, const Pose2& world_T_lrf) {
   for (const auto& p : scan.points) {
     if (p.norm() <= max_range_m_) near.push_back(p);  // far returns are too sparse to help
   }
-  const LineTarget own(near, refine_.max_distance_m);
+  std::vector<Eigen::Vector2d> normals;
+  LineNormals(near, &normals, &key.has_normal);
   const Eigen::Matrix2d R = world_T_lrf.rotation();
   const Eigen::Vector2d t = world_T_lrf.translation();
   for (size_t i = 0; i < near.size(); ++i) {
     key.points_world.push_back(R * near[i] + t);
-    key.normals_world.push_back(R * own.normals()[i]);
+    key.normals_world.push_back(R * normals[i]);
   }
-  key.has_normal = own.has_normal();
   keys_.push_back(std::move(key));
   while (static_cast<int>(keys_.size()) > options_.max_scans) {
     // The key farthest from the robot goes.

@@ -35,6 +35,11 @@ struct PointToLineOptions {
 
 class NearestPoints;
 
+// The normals LineTarget gives its points (below), without the index: for points in scan
+// order, `has_normal[i]` false where the neighbourhood is not straight.
+void LineNormals(const Points2& points, std::vector<Eigen::Vector2d>* normals,
+                 std::vector<char>* has_normal, const std::vector<double>& ranges_m = {});
+
 // What a point-to-line refinement aligns to: the points, the normal of each one whose
 // neighbourhood is straight, and a nearest-point index. Built once per scan (or local map)
 // and used by every refinement against it.
