@@ -159,7 +159,7 @@ void WriteLayers(const MapBuilder& map, const CellBox& block, const std::string&
   cv::Mat heights(block.height(), block.width(), CV_16UC1, cv::Scalar(0));
   for (int iy = 0; iy < block.height(); ++iy) {
     for (int ix = 0; ix < block.width(); ++ix) {
-      const HeightStats& h = map.cell({block.min.x + ix, block.min.y + iy}).height;
+      const HeightStats& h = map.heights({block.min.x + ix, block.min.y + iy});
       if (h.n == 0) continue;
       heights.at<uint16_t>(block.height() - 1 - iy, ix) =
           static_cast<uint16_t>(std::clamp(std::lround(h.mean_m * 1000.0), 1L, 65535L));

@@ -123,6 +123,53 @@ TEST_F(StereoWallTest, HeightStatisticsComeFromTheOctomapColumn) {
   EXPECT_GT(checked, 50);
 }
 
+// The tree is the store: an obstacle seen in one frame and looked through in the next
+// five leaves the tree (its voxels free), the height statistics and the stereo layer.
+TEST_F(StereoWallTest, APhantomLookedThroughLeavesTheTreeAndTheStatistics) {
+  MapBuilder map(MappingOptions{}, sensors_);
+  sim::World with_phantom = world_;
+  with_phantom.objects.push_back(Box(1.5, 0.0, 0.1, 0.4, 0.2, 0.6));
+  const sim::RayCaster caster(with_phantom);
+  SimulatorOptions exact;
+  exact.noise = false;
+  sim::StereoSimulator sim(caster, sensors_.stereo, exact, 1);
+  map.InsertStereo(sim.Frame(0.0, Pose2()).disparity, Pose2());
+  const CellIndex phantom = WorldToCell({1.475, 0.01}, 0.05);
+  auto occupied_voxels = [&] {
+    int n = 0;
+    for (double z = 0.225; z < 0.6; z += 0.05) {
+      const octomap::OcTreeNode* node = map.octree().search(1.475, 0.025, z);
+      n += node != nullptr && map.octree().isNodeOccupied(node);
+    }
+    return n;
+  };
+  ASSERT_GT(occupied_voxels(), 3);
+  ASSERT_EQ(map.cell(phantom).height.n, 1);
+  ASSERT_GT(map.StereoProbability(phantom), 0.5);  // one O event
+  for (int i = 0; i < 5; ++i) map.InsertStereo(Frame().disparity, Pose2());
+  EXPECT_EQ(occupied_voxels(), 0);
+  EXPECT_GT(map.counters().voxels_looked_through, 0);
+  EXPECT_EQ(map.cell(phantom).height.n, 0);
+  EXPECT_LT(map.StereoProbability(phantom), 0.5);
+  // The wall behind stays in the tree.
+  const octomap::OcTreeNode* wall = map.octree().search(3.025, 0.025, 0.525);
+  ASSERT_NE(wall, nullptr);
+  EXPECT_TRUE(map.octree().isNodeOccupied(wall));
+}
+
+// The statistics follow the tree: clearing a column's voxels in the tree drops its heights.
+TEST_F(StereoWallTest, ClearingAColumnInTheTreeDropsItsHeights) {
+  MapBuilder edited(MappingOptions{}, sensors_), untouched(MappingOptions{}, sensors_);
+  const StereoRecord frame = Frame();
+  edited.InsertStereo(frame.disparity, Pose2());
+  untouched.InsertStereo(frame.disparity, Pose2());
+  const CellIndex wall = WorldToCell({3.025, 0.01}, 0.05);
+  ASSERT_EQ(edited.cell(wall).height.n, 1);
+  for (double z = 0.075; z < 1.1; z += 0.05) edited.SetVoxel(3.025, 0.025, z, -2.0f);
+  EXPECT_EQ(edited.cell(wall).height.n, 0);
+  EXPECT_EQ(untouched.cell(wall).height.n, 1);
+}
+
 }  // namespace
 }  // namespace omninav::mapping
 

@@ -48,7 +48,11 @@ struct HeightStats {
 struct MapCell {
   LayerCell stereo;
   LayerCell lrf;
+  // The heights observed in the cell's OctoMap column, frame by frame (reset when later
+  // views have looked through every voxel of the column), and which levels of the column
+  // the tree holds a voxel at (so that lines of sight look up only those).
   HeightStats height;
+  uint64_t column_present = 0;
 };
 
 // Sec. II-B.2, first and second step.

@@ -1,0 +1,138 @@
+// How much of the OctoMap tree is the world: for each bundled world and seed, records a log
+// with the simulator, maps it with truth poses, and measures the tree's occupied voxels
+// against the world's prisms - the share whose centre lies more than 10 cm from every
+// object ("off"), and how many of the objects the tree hits at all (a voxel within 10 cm).
+//
+//   build/bench/octree_accuracy [--seeds "1 2 3"] [WORLD.yaml ...]
+//   (default: every world in data/worlds)
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "omninav/core/options.h"
+#include "omninav/io/record_source.h"
+#include "omninav/mapping/log_mapper.h"
+#include "omninav/sim/simulate.h"
+#include "omninav/sim/world_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using omninav::sim::WorldObject;
+
+// Distance from p to the prism (0 inside).
+double Distance(const WorldObject& o, const Eigen::Vector3d& p) {
+  double dxy = 0.0;
+  if (o.type == WorldObject::Type::kCylinder) {
+    dxy = std::max(0.0, (p.head<2>() - o.center).norm() - o.radius_m);
+  } else {
+    const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
+    const Eigen::Vector2d d = p.head<2>() - o.center;
+    const Eigen::Vector2d local(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+    const Eigen::Vector2d out = (local.cwiseAbs() - 0.5 * o.size).cwiseMax(0.0);
+    dxy = out.norm();
+  }
+  const double dz = std::max({0.0, o.z_min_m - p.z(), p.z() - o.z_max_m});
+  return std::hypot(dxy, dz);
+}
+
+struct Figures {
+  long voxels = 0, off = 0;
+  int objects = 0, hit = 0;
+};
+
+Figures Measure(const omninav::sim::World& world, const octomap::OcTree& tree) {
+  Figures f;
+  std::vector<char> hit(world.objects.size(), 0);
+  const double res = tree.getResolution();
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const int n = static_cast<int>(std::lround(it.getSize() / res));
+    const octomap::point3d c = it.getCoordinate();
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        for (int k = 0; k < n; ++k) {
+          const double h = it.getSize() / 2;
+          const Eigen::Vector3d p(c.x() - h + (a + 0.5) * res, c.y() - h + (b + 0.5) * res,
+                                  c.z() - h + (k + 0.5) * res);
+          ++f.voxels;
+          double nearest = 1e9;
+          for (size_t i = 0; i < world.objects.size(); ++i) {
+            const double d = Distance(world.objects[i], p);
+            nearest = std::min(nearest, d);
+            if (d <= 0.10) hit[i] = 1;
+          }
+          f.off += nearest > 0.10;
+        }
+  }
+  f.objects = static_cast<int>(world.objects.size());
+  f.hit = static_cast<int>(std::count(hit.begin(), hit.end(), 1));
+  return f;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace omninav;
+  std::vector<int> seeds = {1, 2, 3};
+  std::vector<std::string> worlds;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) {
+      seeds.clear();
+      std::istringstream in(argv[++i]);
+      for (int s; in >> s;) seeds.push_back(s);
+    } else {
+      worlds.push_back(argv[i]);
+    }
+  }
+  if (worlds.empty()) {
+    for (const auto& e : fs::directory_iterator(fs::path(OMNINAV_SOURCE_DIR) / "data/worlds")) {
+      if (e.path().extension() == ".yaml") worlds.push_back(e.path().string());
+    }
+    std::sort(worlds.begin(), worlds.end());
+  }
+  const fs::path work = fs::temp_directory_path() / ("octree_accuracy." + std::to_string(getpid()));
+  fs::create_directories(work);
+  std::printf("%-22s %5s %10s %12s %10s %14s\n", "world", "seed", "voxels", "off (>10cm)",
+              "objects", "objects hit");
+  double worst = 0.0;
+  try {
+    for (const std::string& path : worlds) {
+      const sim::World world = sim::LoadWorld(path);
+      for (int seed : seeds) {
+        SimulatorOptions sim_options;
+        sim_options.seed = static_cast<uint64_t>(seed);
+        const std::string log = (work / "log").string();
+        sim::SimulateLog(world, SensorConfig{}, sim_options, log, /*overwrite=*/true);
+        auto source = io::OpenLog(log);
+        mapping::MapBuilder map(MappingOptions{}, source->sensors());
+        mapping::MapLogOptions run;
+        run.pose_source = mapping::PoseSource::kTruth;
+        mapping::MapLog(*source, &map, run);
+        map.Finish();
+        const Figures f = Measure(world, map.octree());
+        const double share = f.voxels ? static_cast<double>(f.off) / f.voxels : 0.0;
+        worst = std::max(worst, share);
+        std::printf("%-22s %5d %10ld %11.1f%% %10d %14d\n", fs::path(path).stem().c_str(), seed,
+                    f.voxels, 100.0 * share, f.objects, f.hit);
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "octree_accuracy: %s\n", e.what());
+    fs::remove_all(work);
+    return 2;
+  }
+  fs::remove_all(work);
+  std::printf("worst share of occupied voxels off the objects: %.1f%%\n", 100.0 * worst);
+  return 0;
+}

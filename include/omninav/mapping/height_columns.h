@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstdint>
+
+namespace octomap {
+class OcTree;
+}
+
+namespace omninav::mapping {
+
+struct CellIndex;
+
+// The vertical extent of the columns and the LRF's plane, in voxel keys.
+class ColumnLayout {
+ public:
+  ColumnLayout(const octomap::OcTree& tree, double floor_m, double top_m, double lrf_plane_m);
+  // Levels 0..levels()-1 (at most 64) from the first voxel above floor_m up to top_m.
+  int levels() const { return levels_; }
+  uint16_t KeyZ(int level) const { return static_cast<uint16_t>(key_z0_ + level); }
+  // The level of a voxel key's height; -1 when outside the column.
+  int Level(uint16_t key_z) const {
+    const int l = static_cast<int>(key_z) - key_z0_;
+    return l >= 0 && l < levels_ ? l : -1;
+  }
+  double LevelZ(int level) const { return z0_ + level * res_; }  // its centre
+  double resolution() const { return res_; }
+  int below_plane() const { return below_plane_; }  // levels just below and above the plane
+  int above_plane() const { return above_plane_; }
+
+ private:
+  int key_z0_ = 0, levels_ = 0, below_plane_ = -1, above_plane_ = -1;
+  double z0_ = 0.0, res_ = 0.0;
+};
+
+// Whether the tree still holds an occupied voxel (p > 0.5) in cell c's column; `present`
+// has bit k set for each level k the tree holds a voxel at (only those are looked up).
+bool ColumnOccupied(const octomap::OcTree& tree, const ColumnLayout& layout, const CellIndex& c,
+                    uint64_t present);
+
+}  // namespace omninav::mapping

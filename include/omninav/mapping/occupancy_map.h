@@ -1,0 +1,99 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "omninav/core/options.h"
+#include "omninav/core/pose2.h"
+#include "omninav/core/sensor_config.h"
+#include "omninav/mapping/grid_index.h"
+#include "omninav/mapping/height_columns.h"
+#include "omninav/mapping/occupancy.h"
+#include "omninav/mapping/tiled_grid.h"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace omninav::mapping {
+
+class EventScratch;
+struct ColumnUpdate;
+
+// The map of Secs. II and III, passive (Cartographer's ProbabilityGrid to its inserters):
+// one probabilistic occupancy layer per sensor on a world-aligned grid, the OctoMap tree
+// that holds the obstacle geometry, each cell's height statistics from the voxels of its
+// tree column (Sec. III), and the classification and fusion into a free-space map. The inserters
+// (StereoInserter, LrfInserter) compute what an observation says; the map applies it.
+class OccupancyMap {
+ public:
+  OccupancyMap(const MappingOptions& options, const SensorConfig& sensors);
+  ~OccupancyMap();
+  OccupancyMap(const OccupancyMap&) = delete;
+  OccupancyMap& operator=(const OccupancyMap&) = delete;
+
+  CellClass StereoClass(const CellIndex& c) const;
+  CellClass LrfClass(const CellIndex& c) const;
+  double StereoProbability(const CellIndex& c) const;
+  double LrfProbability(const CellIndex& c) const;
+  // The fused free-space map (Sec. II-B.2).
+  bool Free(const CellIndex& c) const;
+  // Whether either layer has seen the cell (an O or not-O event; directions without a
+  // measurement only count, and do not make a cell known).
+  bool Observed(const CellIndex& c) const;
+  const MapCell& cell(const CellIndex& c) const { return grid_.Get(c); }
+  // The cell's obstacle height statistics (Sec. III).
+  const HeightStats& heights(const CellIndex& c) const { return grid_.Get(c).height; }
+
+  // Fused free-space classes of a block, row-major from block.min, bottom row first:
+  // 254 free, 0 occupied, 205 never seen (map_server values).
+  void FreeSpaceBlock(const CellBox& block, std::vector<uint8_t>* out) const;
+
+  // The robot-centred navigation window (window_cells x window_cells) at a pose.
+  CellBox Window(const Pose2& world_T_robot) const;
+  // The block of every cell ever written.
+  CellBox ExploredBounds() const { return grid_.Bounds(); }
+  // Frees what lies outside `keep` (window mode: memory stays flat over long runs).
+  void ForgetOutside(const CellBox& keep);
+
+  // Obstacle geometry. Call Finish() before writing it out: it brings the tree's inner
+  // nodes up to date (updates are lazy for speed).
+  const octomap::OcTree& octree() const { return *octree_; }
+  const ColumnLayout& columns() const { return *layout_; }
+  void Finish();
+
+  // Updates, from the inserters. One observation's staged events by Bayes' rule, eqs. (1)
+  // and (2), into one layer.
+  void ApplyStereo(const EventScratch& events) { Apply(events, &MapCell::stereo, stereo_bayes_); }
+  void ApplyLrf(const EventScratch& events) { Apply(events, &MapCell::lrf, lrf_bayes_); }
+  // One frame's voxel hits and misses into the tree (misses first, as OctoMap's
+  // insertPointCloud; a key in both is a hit), then the frame's heights into the statistics
+  // of the columns it hit; a column whose every voxel the misses left free loses them.
+  void ApplyColumns(const ColumnUpdate& update);
+  // Sets one voxel's log-odds (for tools and tests that edit the tree); a column left
+  // without an occupied voxel loses its height statistics.
+  void SetVoxel(double x, double y, double z, float log_odds);
+
+  const BayesUpdater& stereo_bayes() const { return stereo_bayes_; }
+  const BayesUpdater& lrf_bayes() const { return lrf_bayes_; }
+  bool stereo_present() const { return sensors_.has_stereo; }
+  const MappingOptions& options() const { return options_; }
+  const SensorConfig& sensors() const { return sensors_; }
+  size_t MemoryBytes() const { return grid_.MemoryBytes(); }
+
+ private:
+  void Apply(const EventScratch& events, LayerCell MapCell::*layer, const BayesUpdater& bayes);
+  bool FreeOf(const MapCell& cell) const;
+  // Drops the statistics of a column the tree no longer holds an obstacle in.
+  void Revalidate(const CellIndex& c);
+
+  MappingOptions options_;
+  SensorConfig sensors_;
+  BayesUpdater stereo_bayes_;
+  BayesUpdater lrf_bayes_;
+  TiledGrid<MapCell> grid_;
+  std::unique_ptr<octomap::OcTree> octree_;
+  std::unique_ptr<ColumnLayout> layout_;
+};
+
+}  // namespace omninav::mapping

@@ -1,0 +1,180 @@
+#include "omninav/mapping/occupancy_map.h"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <climits>
+
+#include "column_update.h"
+#include "ray_casting.h"
+
+namespace omninav::mapping {
+namespace {
+// Key k of an OcTree voxel spans [(k - 32768) res, (k - 32767) res): the same cells as the
+// 2D grid, so a voxel column is exactly one grid cell.
+constexpr int kKeyCenter = 32768;
+CellIndex KeyCell(const octomap::OcTreeKey& key) {
+  return {static_cast<int>(key[0]) - kKeyCenter, static_cast<int>(key[1]) - kKeyCenter};
+}
+}  // namespace
+
+OccupancyMap::OccupancyMap(const MappingOptions& options, const SensorConfig& sensors)
+    : options_(options),
+      sensors_(sensors),
+      stereo_bayes_(options.stereo, options),
+      lrf_bayes_(options.lrf, options),
+      octree_(std::make_unique<octomap::OcTree>(options.grid.resolution_m)) {
+  layout_ = std::make_unique<ColumnLayout>(*octree_, options.floor_margin_m, sensors.robot.height_m,
+                                           sensors.lrf.mount.z);
+}
+
+OccupancyMap::~OccupancyMap() = default;
+
+void OccupancyMap::Apply(const EventScratch& events, LayerCell MapCell::*layer,
+                         const BayesUpdater& bayes) {
+  events.ForEach([&](const CellIndex& c, Event e, int level) {
+    LayerCell& cell = grid_.Mutable(c).*layer;
+    switch (e) {
+      case kOccupiedEvent:
+        bayes.Occupied(&cell, level);
+        break;
+      case kFreeEvent:
+        bayes.Free(&cell);
+        break;
+      case kNoMeasurement:
+        bayes.NoMeasurement(&cell);
+        break;
+      case kNoEvent:
+        break;
+    }
+  });
+}
+
+void OccupancyMap::ApplyColumns(const ColumnUpdate& update) {
+  for (const octomap::OcTreeKey& key : update.misses) {
+    octree_->updateNode(key, false, /*lazy_eval=*/true);
+  }
+  for (const octomap::OcTreeKey& key : update.hits) {
+    octree_->updateNode(key, true, /*lazy_eval=*/true);
+    const int level = layout_->Level(key[2]);
+    if (level >= 0) grid_.Mutable(KeyCell(key)).column_present |= uint64_t{1} << level;
+  }
+  for (const ColumnUpdate::Column& c : update.columns) {
+    HeightStats& h = grid_.Mutable(c.cell).height;
+    h.Add(c.top, c.bottom);
+    if (c.across_plane && h.at_plane_n < UINT16_MAX) ++h.at_plane_n;
+  }
+  // Columns the misses looked through, each once.
+  std::vector<CellIndex> looked;
+  looked.reserve(update.misses.size());
+  for (const octomap::OcTreeKey& key : update.misses) looked.push_back(KeyCell(key));
+  std::sort(looked.begin(), looked.end(), [](const CellIndex& a, const CellIndex& b) {
+    return a.x != b.x ? a.x < b.x : a.y < b.y;
+  });
+  looked.erase(
+      std::unique(looked.begin(), looked.end(),
+                  [](const CellIndex& a, const CellIndex& b) { return a.x == b.x && a.y == b.y; }),
+      looked.end());
+  for (const CellIndex& c : looked) Revalidate(c);
+}
+
+void OccupancyMap::SetVoxel(double x, double y, double z, float log_odds) {
+  octomap::OcTreeKey key;
+  if (!octree_->coordToKeyChecked(x, y, z, key)) return;
+  octree_->setNodeValue(key, log_odds, /*lazy_eval=*/true);
+  const int level = layout_->Level(key[2]);
+  if (level >= 0) grid_.Mutable(KeyCell(key)).column_present |= uint64_t{1} << level;
+  Revalidate(KeyCell(key));
+}
+
+void OccupancyMap::Revalidate(const CellIndex& c) {
+  const MapCell& mc = grid_.Get(c);
+  if (mc.height.n == 0 || ColumnOccupied(*octree_, *layout_, c, mc.column_present)) return;
+  grid_.Mutable(c).height = HeightStats{};
+}
+
+bool OccupancyMap::FreeOf(const MapCell& mc) const {
+  CellClass stereo = stereo_bayes_.Classify(mc.stereo);
+  const CellClass lrf = lrf_bayes_.Classify(mc.lrf);
+  // Beyond the paper (option fusion_height_check): where the LRF sees free space, a stereo
+  // obstacle with material across the LRF's scan plane in most of the stereo's views of the
+  // cell is one the LRF would see: it is the blur of the stereo's range intervals. Table tops and
+  // seats above thin legs, and low boxes, which the LRF cannot see, are not affected.
+  if (options_.fusion_height_check && stereo == CellClass::kObstacle && lrf == CellClass::kFree &&
+      2 * mc.height.at_plane_n > mc.height.n) {
+    stereo = CellClass::kUndecidedWithObservation;
+  }
+  return FusedFree(stereo, lrf, sensors_.has_stereo);
+}
+
+CellClass OccupancyMap::StereoClass(const CellIndex& c) const {
+  return stereo_bayes_.Classify(grid_.Get(c).stereo);
+}
+CellClass OccupancyMap::LrfClass(const CellIndex& c) const {
+  return lrf_bayes_.Classify(grid_.Get(c).lrf);
+}
+double OccupancyMap::StereoProbability(const CellIndex& c) const {
+  return stereo_bayes_.Probability(grid_.Get(c).stereo);
+}
+double OccupancyMap::LrfProbability(const CellIndex& c) const {
+  return lrf_bayes_.Probability(grid_.Get(c).lrf);
+}
+
+bool OccupancyMap::Free(const CellIndex& c) const { return FreeOf(grid_.Get(c)); }
+
+bool OccupancyMap::Observed(const CellIndex& c) const {
+  const MapCell& mc = grid_.Get(c);
+  return mc.stereo.touched || mc.lrf.touched;
+}
+
+void OccupancyMap::FreeSpaceBlock(const CellBox& block, std::vector<uint8_t>* out) const {
+  out->resize(static_cast<size_t>(block.width()) * block.height());
+  size_t i = 0;
+  for (int y = block.min.y; y <= block.max.y; ++y) {
+    for (int x = block.min.x; x <= block.max.x; ++x) {
+      const MapCell& mc = grid_.Get({x, y});
+      (*out)[i++] = !(mc.stereo.touched || mc.lrf.touched) ? 205 : FreeOf(mc) ? 254 : 0;
+    }
+  }
+}
+
+CellBox OccupancyMap::Window(const Pose2& world_T_robot) const {
+  return WindowAround(world_T_robot.translation(), options_.grid.window_cells,
+                      options_.grid.resolution_m);
+}
+
+void OccupancyMap::ForgetOutside(const CellBox& keep) {
+  grid_.EraseTilesOutside(keep);
+  // Rebuild the OcTree from the leaves inside the kept block (deleting nodes one by one
+  // from a lazily updated tree is not supported by OctoMap).
+  const double res = options_.grid.resolution_m;
+  auto kept = std::make_unique<octomap::OcTree>(res);
+  const octomap::point3d min(static_cast<float>(keep.min.x * res),
+                             static_cast<float>(keep.min.y * res), -1000.0f);
+  const octomap::point3d max(static_cast<float>((keep.max.x + 1) * res),
+                             static_cast<float>((keep.max.y + 1) * res), 1000.0f);
+  for (auto it = octree_->begin_leafs_bbx(min, max), end = octree_->end_leafs_bbx(); it != end;
+       ++it) {
+    const double size = it.getSize();
+    const int n = static_cast<int>(std::lround(size / res));
+    const octomap::point3d c = it.getCoordinate();
+    // A pruned leaf stands for n^3 voxels.
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        for (int k = 0; k < n; ++k) {
+          const octomap::point3d p(static_cast<float>(c.x() - size / 2 + (a + 0.5) * res),
+                                   static_cast<float>(c.y() - size / 2 + (b + 0.5) * res),
+                                   static_cast<float>(c.z() - size / 2 + (k + 0.5) * res));
+          kept->setNodeValue(p, it->getLogOdds(), /*lazy_eval=*/true);
+        }
+  }
+  kept->updateInnerOccupancy();
+  octree_ = std::move(kept);
+}
+
+void OccupancyMap::Finish() {
+  octree_->updateInnerOccupancy();
+  octree_->prune();
+}
+
+}  // namespace omninav::mapping

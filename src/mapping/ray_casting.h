@@ -1,0 +1,147 @@
+#pragma once
+
+// Casting one observation's rays into per-cell events (internal to the mapping module):
+// the staging of events so that each cell is updated once per observation, the span a
+// direction says along its ray, and the wedge of rays that covers a direction's cells.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "omninav/mapping/grid_index.h"
+#include "omninav/mapping/grid_ray.h"
+#include "omninav/mapping/occupancy.h"
+
+namespace omninav::mapping {
+
+// Per-observation events; a cell keeps the strongest one it is given.
+enum Event : uint8_t { kNoEvent = 0, kNoMeasurement = 1, kFreeEvent = 2, kOccupiedEvent = 3 };
+
+// Dense staging of one observation's events in a square around the sensor, so that each
+// cell is updated once per observation however many rays cross it. Only the touched cells
+// are cleared between observations.
+class EventScratch {
+ public:
+  void Reset(const CellIndex& center, int radius) {
+    for (int idx : touched_) cells_[idx] = kNoEvent;
+    touched_.clear();
+    side_ = 2 * radius + 1;
+    if (cells_.size() != static_cast<size_t>(side_) * side_) {
+      cells_.assign(static_cast<size_t>(side_) * side_, kNoEvent);
+    }
+    origin_ = {center.x - radius, center.y - radius};
+  }
+
+  // `level` (1..BayesUpdater::kLevels) is the strength of an occupied event; a cell keeps
+  // its strongest event, and the strongest level among its occupied events.
+  void Mark(const CellIndex& c, Event e, int level = BayesUpdater::kLevels) {
+    const int x = c.x - origin_.x;
+    const int y = c.y - origin_.y;
+    if (x < 0 || y < 0 || x >= side_ || y >= side_) return;
+    const int idx = y * side_ + x;
+    uint8_t& v = cells_[idx];
+    if (v == 0) touched_.push_back(idx);
+    const uint8_t coded =
+        static_cast<uint8_t>(e == kOccupiedEvent ? kOccupiedEvent + level : static_cast<int>(e));
+    v = std::max(v, coded);
+  }
+
+  template <typename F>
+  void ForEach(F&& f) const {
+    for (int idx : touched_) {
+      const uint8_t v = cells_[idx];
+      const Event e = v >= kOccupiedEvent ? kOccupiedEvent : static_cast<Event>(v);
+      f(CellIndex{origin_.x + idx % side_, origin_.y + idx / side_}, e,
+        v > kOccupiedEvent ? v - kOccupiedEvent : BayesUpdater::kLevels);
+    }
+  }
+
+ private:
+  std::vector<uint8_t> cells_;
+  std::vector<int> touched_;
+  CellIndex origin_;
+  int side_ = 0;
+};
+
+// What one direction of an observation says along its ray: free before `free_end`, and,
+// when `occupied`, an obstacle in [free_end, occ_end] (the paper's [R_min, R_max]).
+struct Span {
+  bool measured = false;  // false: no range measurement in this direction
+  bool occupied = false;
+  double free_end = 0.0;
+  double occ_start = 0.0;  // cells in [free_end, occ_start) get no event
+  double occ_end = 0.0;
+  double range = 0.0;         // the measured range, for telling surfaces apart
+  double same_surface = 0.0;  // ranges of two neighbours closer than this are one surface
+};
+
+// The span of a sub-ray a fraction w in (0, 0.5] of the way from direction a towards its
+// neighbour b: on one surface, the ranges are interpolated; across a range jump (an
+// object's edge) or next to a direction without measurement, only the space before the
+// nearer of the two is free and nothing is marked occupied, because the sub-ray may pass
+// beside the object or hit the nearer one.
+inline Span BlendSpan(const Span& a, const Span& b, double w) {
+  if (!b.measured)
+    return {true, false, a.free_end, a.free_end, a.free_end, a.range, a.same_surface};
+  const bool one_surface = a.occupied && b.occupied &&
+                           std::fabs(a.range - b.range) <= std::max(a.same_surface, b.same_surface);
+  if (one_surface) {
+    return {true,
+            true,
+            a.free_end + w * (b.free_end - a.free_end),
+            a.occ_start + w * (b.occ_start - a.occ_start),
+            a.occ_end + w * (b.occ_end - a.occ_end),
+            a.range + w * (b.range - a.range),
+            a.same_surface};
+  }
+  const double free_end = std::min(a.free_end, b.free_end);
+  return {true, false, free_end, free_end, free_end, a.range, a.same_surface};
+}
+
+// Calls f(cell, t_mid, span) for the cells of the wedge of angular `width` around
+// `bearing` (direction `mid`, between neighbours `before` at bearing - width and `after`
+// at bearing + width): one central ray from the origin with `mid` itself, and, beyond the
+// distance where the wedge grows wider than a cell, more rays with blended spans, so that
+// far cells between two directions are neither missed nor wrongly cleared. Cells may be
+// visited more than once; `reach(span)` is how far a ray goes.
+template <typename Reach, typename F>
+void ForEachWedgeCell(const Eigen::Vector2d& origin, double bearing, double width,
+                      const Span& before, const Span& mid, const Span& after, double resolution,
+                      Reach&& reach, F&& f) {
+  auto cast = [&](double angle, double t_start, const Span& span) {
+    const double max_range = reach(span);
+    if (t_start >= max_range) return;
+    for (GridRayIterator it(origin, {std::cos(angle), std::sin(angle)}, max_range, resolution);
+         !it.done(); it.Next()) {
+      if (it.t_exit() <= t_start) continue;
+      f(it.cell(), it.t_mid(), span);
+    }
+  };
+  cast(bearing, 0.0, mid);
+  const double far = reach(mid);
+  const int n = std::min(static_cast<int>(std::ceil(width * far / resolution)), 16);
+  if (n <= 1) return;
+  const double t_split = resolution / width;
+  for (int j = 0; j < n; ++j) {
+    const double u = (j + 0.5) / n - 0.5;  // in (-0.5, 0.5)
+    if (u == 0.0) continue;
+    cast(bearing + u * width, t_split, BlendSpan(mid, u < 0 ? before : after, std::fabs(u)));
+  }
+}
+
+}  // namespace omninav::mapping
+
+namespace omninav::mapping {
+
+// The half-side of an observation's event scratch, in cells: the farthest any ray reaches.
+inline int ScratchRadius(const MappingOptions& options) {
+  const double reach =
+      std::max({options.stereo_max_range_m, options.lrf_max_range_m, options.no_return_range_m}) +
+      1.0;
+  return static_cast<int>(std::ceil(reach / options.grid.resolution_m));
+}
+
+}  // namespace omninav::mapping

@@ -1,0 +1,491 @@
+// The stereo inserter, step by step (Sec. II-B.1 and III): reproject the disparity image,
+// pick the obstacle points, snap each surface's pixels to its range, update the tree's
+// columns (hits where the points fall, misses where lines of sight pass through voxels in
+// front of their ranges), build each column's span from the tree (its range interval; the
+// LRF's range where it resolves it), cast the wedges with the visibility check of eq. (3),
+// apply the events to the stereo layer.
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+#include <vector>
+
+#include "column_update.h"
+#include "omninav/mapping/inserters.h"
+#include "omninav/mapping/occupancy_map.h"
+#include "omninav/mapping/stereo_columns.h"
+#include "omninav/mapping/visibility.h"
+#include "omninav/stereo/disparity_cloud.h"
+#include "ray_casting.h"
+
+namespace omninav::mapping {
+namespace {
+
+constexpr int kKeyCenter = 32768;  // key k spans [(k - 32768) res, (k - 32767) res)
+
+struct RayCell {
+  CellIndex cell;
+  double t;
+  double free_end;
+  bool occupied;
+};
+
+// One matched pixel's line of sight in its column's vertical plane: height H + slope * t at
+// horizontal distance t, observed free up to `reach`.
+struct Sight {
+  float slope;
+  float reach;
+};
+
+}  // namespace
+
+struct StereoInserter::State {
+  explicit State(const StereoConfig& config) : model(config) {}
+  MappingOptions options;
+  SensorConfig sensors;
+  stereo::OmniStereoModel model;
+  ColumnOptions column_options;
+  stereo::StereoPoints points;
+  pcl::PointCloud<pcl::PointXYZ> world_cloud;
+  std::vector<StereoColumn> columns;
+  std::vector<uint8_t> kinds;               // per point: stereo::PixelKind
+  std::vector<uint8_t> insert;              // per point: goes into the OcTree
+  std::vector<std::vector<int>> by_column;  // obstacle point indices per column
+  std::vector<std::vector<Sight>> sights;   // per column
+  octomap::KeySet hit_keys, miss_keys;
+  ColumnUpdate update;
+  std::unordered_map<uint64_t, size_t> column_index;  // cell -> update.columns
+  std::vector<std::pair<bool, bool>> below_above;
+  std::vector<Span> spans;
+  std::vector<double> heights;  // per column: h of eq. (3)
+  std::vector<RayCell> ray_cells;
+  EventScratch scratch;
+  int scratch_radius = 0;
+
+  double fb() const { return sensors.stereo.focal_px * sensors.stereo.baseline_m; }
+  Eigen::Vector2d Origin(const Pose2& world_T_robot) const {
+    return world_T_robot * Eigen::Vector2d(sensors.stereo.mount.x, sensors.stereo.mount.y);
+  }
+  double Bearing(const Pose2& world_T_robot, int col) const {
+    return world_T_robot.theta + model.ColumnBearing(col);
+  }
+
+  bool Reproject(const DisparityImage& image, MapCounters* counters);
+  void PickObstaclePoints();
+  void SnapToRange();
+  void SnapRun(int col, size_t first, size_t last);
+  void ComputeColumnUpdate(const Pose2& world_T_robot, const OccupancyMap& map);
+  void LookThrough(const Pose2& world_T_robot, const OccupancyMap& map);
+  void SummariseColumns(const ColumnLayout& layout);
+  void BuildSpans(const Pose2& world_T_robot, const OccupancyMap& map, MapCounters* counters);
+  bool TreeHoldsObstacle(const Pose2& world_T_robot, int col, const OccupancyMap& map) const;
+  bool TakeLrfRange(const Pose2& world_T_robot, int col, const OccupancyMap& map, Span* span);
+  void CastColumns(const Pose2& world_T_robot, const OccupancyMap& map, MapCounters* counters);
+  void CastColumn(const Pose2& world_T_robot, int col, const OccupancyMap& map,
+                  MapCounters* counters);
+  bool SkipRay(int col, const OccupancyMap& map) const;
+};
+
+StereoInserter::StereoInserter(const MappingOptions& options, const SensorConfig& sensors)
+    : s_(std::make_unique<State>(sensors.stereo)) {
+  State& s = *s_;
+  s.options = options;
+  s.sensors = sensors;
+  ColumnOptions& co = s.column_options;
+  co.floor_margin_m = options.floor_margin_m;
+  co.robot_height_m = sensors.robot.height_m;
+  co.range_k = options.stereo_range_k;
+  co.floor_k = options.floor_sigma_k;
+  co.max_range_m = options.stereo_max_range_m;
+  co.min_support = options.stereo_min_support;
+  co.interval_pixels_max = options.stereo_interval_pixels;
+  s.scratch_radius = ScratchRadius(options);
+}
+
+StereoInserter::~StereoInserter() = default;
+
+void StereoInserter::Insert(const DisparityImage& image, const Pose2& world_T_robot,
+                            OccupancyMap* map, MapCounters* counters) {
+  State& s = *s_;
+  if (!s.Reproject(image, counters)) return;
+  s.PickObstaclePoints();
+  if (s.options.stereo_snap_to_range) s.SnapToRange();
+  s.ComputeColumnUpdate(world_T_robot, *map);
+  map->ApplyColumns(s.update);
+  counters->obstacle_voxels_inserted += static_cast<long>(s.update.hits.size());
+  counters->voxels_looked_through += static_cast<long>(s.update.misses.size());
+  s.BuildSpans(world_T_robot, *map, counters);
+  s.CastColumns(world_T_robot, *map, counters);
+  map->ApplyStereo(s.scratch);
+}
+
+// 3D points, one per matched pixel (robot frame), and each column's summary. A frame with
+// (almost) no match at all is a failed camera or matcher, not a world without texture: it
+// must not count as "observed, no measurement" everywhere.
+bool StereoInserter::State::Reproject(const DisparityImage& image, MapCounters* counters) {
+  stereo::ReprojectDisparity(image, model, &points);
+  if (static_cast<double>(points.cloud.size()) <
+      options.stereo_blank_share * static_cast<double>(image.data.size())) {
+    ++counters->stereo_frames_blank;
+    return false;
+  }
+  ++counters->stereo_frames;
+  counters->stereo_points += static_cast<long>(points.cloud.size());
+  ExtractColumns(points, model, column_options, &columns, &kinds);
+  return true;
+}
+
+// Obstacle points: clearly above the floor, below the robot's height, within range.
+void StereoInserter::State::PickObstaclePoints() {
+  insert.assign(points.cloud.size(), 0);
+  for (auto& v : by_column) v.clear();
+  by_column.resize(sensors.stereo.width);
+  for (size_t i = 0; i < points.cloud.size(); ++i) {
+    const float z = points.cloud[i].z;
+    if (z <= options.floor_margin_m || z >= sensors.robot.height_m) continue;
+    if (fb() / points.disparity_px[i] > options.stereo_max_range_m) continue;
+    if (kinds[i] != static_cast<uint8_t>(stereo::PixelKind::kAboveFloor)) continue;
+    insert[i] = 1;
+    by_column[points.column[i]].push_back(static_cast<int>(i));
+  }
+}
+
+// Beyond the paper (option stereo_snap_to_range): the pixels of one surface in a column
+// measure its range together, so each run of pixels within one range interval of its
+// nearest is placed at the run's mean range, and a pixel with no other in its interval (a
+// mismatch) is left out. Their own noisy ranges would scatter voxels - and heights - in
+// front of and behind every surface.
+void StereoInserter::State::SnapToRange() {
+  for (int col = 0; col < sensors.stereo.width; ++col) {
+    std::vector<int>& idx = by_column[col];
+    std::sort(idx.begin(), idx.end(), [&](int a, int b) {
+      return points.disparity_px[a] > points.disparity_px[b];  // nearest first
+    });
+    for (size_t first = 0; first < idx.size();) {
+      const double far =
+          model.RhoInterval(points.disparity_px[idx[first]], options.stereo_range_k).second;
+      size_t last = first;
+      while (last < idx.size() && fb() / points.disparity_px[idx[last]] <= far) ++last;
+      SnapRun(col, first, last);
+      first = last;
+    }
+  }
+}
+
+// One run [first, last) of a column's obstacle pixels. Only a surface that stands up is one
+// range: a table top seen from above spreads over its depth for real, its range growing row
+// by row. Upright: the depth change that a line fitted to range over row predicts across
+// the run is less than the run's height.
+void StereoInserter::State::SnapRun(int col, size_t first, size_t last) {
+  const std::vector<int>& idx = by_column[col];
+  const int n = static_cast<int>(last - first);
+  if (n < options.stereo_min_support) {
+    for (size_t k = first; k < last; ++k) insert[idx[k]] = 0;
+    return;
+  }
+  double sum_d = 0.0, sr = 0.0, srr = 0.0, sq = 0.0, srq = 0.0;
+  float z_lo = 1e9f, z_hi = -1e9f;
+  int row_lo = 1 << 30, row_hi = -1;
+  for (size_t k = first; k < last; ++k) {
+    const int i = idx[k];
+    sum_d += points.disparity_px[i];
+    z_lo = std::min(z_lo, points.cloud[i].z);
+    z_hi = std::max(z_hi, points.cloud[i].z);
+    const double r = points.row[i];
+    const double q = fb() / points.disparity_px[i];
+    sr += r;
+    srr += r * r;
+    sq += q;
+    srq += r * q;
+    row_lo = std::min(row_lo, static_cast<int>(r));
+    row_hi = std::max(row_hi, static_cast<int>(r));
+  }
+  const double var_r = srr - sr * sr / n;
+  const double slope = var_r > 1e-9 ? (srq - sr * sq / n) / var_r : 0.0;
+  if (std::fabs(slope) * (row_hi - row_lo) > z_hi - z_lo) return;  // not upright
+  const float mean_d = static_cast<float>(sum_d / n);
+  for (size_t k = first; k < last; ++k) {
+    const int i = idx[k];
+    const Eigen::Vector3d p = model.Reproject(points.row[i], col, mean_d);
+    points.cloud[i] = pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                    static_cast<float>(p.z()));
+  }
+}
+
+// The frame's change to the tree: hits at the obstacle points' voxels (deduplicated by key),
+// misses at the tree's voxels the lines of sight pass in front of their ranges.
+void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
+                                                const OccupancyMap& map) {
+  const octomap::OcTree& tree = map.octree();
+  stereo::RobotToWorld(points.cloud, world_T_robot, &world_cloud);
+  hit_keys.clear();
+  for (size_t i = 0; i < world_cloud.size(); ++i) {
+    if (!insert[i]) continue;
+    const pcl::PointXYZ& p = world_cloud[i];
+    octomap::OcTreeKey key;
+    if (tree.coordToKeyChecked(p.x, p.y, p.z, key)) hit_keys.insert(key);
+  }
+  miss_keys.clear();
+  LookThrough(world_T_robot, map);
+  update.hits.assign(hit_keys.begin(), hit_keys.end());
+  update.misses.clear();
+  for (const octomap::OcTreeKey& key : miss_keys) {
+    if (!hit_keys.count(key)) update.misses.push_back(key);
+  }
+  SummariseColumns(map.columns());
+}
+
+// The frame's heights per column it hit: its top and bottom voxel, and whether its voxels
+// cross the LRF's scan plane (one just below and one just above it).
+void StereoInserter::State::SummariseColumns(const ColumnLayout& layout) {
+  column_index.clear();
+  update.columns.clear();
+  for (const octomap::OcTreeKey& key : update.hits) {
+    const CellIndex c{static_cast<int>(key[0]) - kKeyCenter, static_cast<int>(key[1]) - kKeyCenter};
+    const int level = layout.Level(key[2]);
+    const float z = static_cast<float>(layout.LevelZ(level));
+    const bool below = level >= 0 && level == layout.below_plane();
+    const bool above = level >= 0 && level == layout.above_plane();
+    const uint64_t packed =
+        (static_cast<uint64_t>(static_cast<uint32_t>(c.x)) << 32) | static_cast<uint32_t>(c.y);
+    auto [it, inserted] = column_index.emplace(packed, update.columns.size());
+    if (inserted) {
+      update.columns.push_back({c, z, z, false});
+      below_above.push_back({below, above});
+      continue;
+    }
+    ColumnUpdate::Column& col = update.columns[it->second];
+    col.top = std::max(col.top, z);
+    col.bottom = std::min(col.bottom, z);
+    below_above[it->second].first |= below;
+    below_above[it->second].second |= above;
+  }
+  for (size_t i = 0; i < update.columns.size(); ++i) {
+    update.columns[i].across_plane = below_above[i].first && below_above[i].second;
+  }
+  below_above.clear();
+}
+
+// Eq. (3) in 3D: a pixel's line of sight runs from the camera (height H) to its point; the
+// voxels of the columns it crosses at the heights it passes, in front of the near end of the
+// pixel's range interval (less one voxel), are seen free. Only voxels the tree holds are
+// looked up (MapCell::column_present), along each column's central ray.
+void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const OccupancyMap& map) {
+  const int width = sensors.stereo.width;
+  const double H = sensors.stereo.mount.z;
+  const double res = options.grid.resolution_m;
+  for (auto& v : sights) v.clear();
+  sights.resize(width);
+  for (size_t i = 0; i < points.cloud.size(); ++i) {
+    const double d = points.disparity_px[i];
+    const double rho = fb() / d;
+    const double reach =
+        std::min(model.RhoInterval(d, options.stereo_range_k).first, options.stereo_max_range_m) -
+        res;
+    if (reach <= 0.0) continue;
+    sights[points.column[i]].push_back(
+        {static_cast<float>((points.cloud[i].z - H) / rho), static_cast<float>(reach)});
+  }
+  const ColumnLayout& layout = map.columns();
+  const Eigen::Vector2d origin = Origin(world_T_robot);
+  for (int col = 0; col < width; ++col) {
+    const std::vector<Sight>& sight = sights[col];
+    if (sight.empty()) continue;
+    float far = 0.0f;
+    for (const Sight& s : sight) far = std::max(far, s.reach);
+    const double bearing = Bearing(world_T_robot, col);
+    for (GridRayIterator it(origin, {std::cos(bearing), std::sin(bearing)}, far, res); !it.done();
+         it.Next()) {
+      const uint64_t present = map.cell(it.cell()).column_present;
+      if (present == 0) continue;
+      const double t0 = it.t_enter(), t1 = it.t_exit();
+      for (int l = 0; l < layout.levels(); ++l) {
+        if (!(present >> l & 1u)) continue;
+        const double z_lo = layout.LevelZ(l) - 0.5 * res, z_hi = z_lo + res;
+        for (const Sight& s : sight) {
+          if (s.reach < t1) continue;
+          const double za = H + s.slope * t0, zb = H + s.slope * t1;
+          if (std::max(za, zb) < z_lo || std::min(za, zb) > z_hi) continue;
+          miss_keys.insert(octomap::OcTreeKey(
+              static_cast<octomap::key_type>(it.cell().x + kKeyCenter),
+              static_cast<octomap::key_type>(it.cell().y + kKeyCenter), layout.KeyZ(l)));
+          break;
+        }
+      }
+    }
+  }
+}
+
+// What each column says, as spans. An obstacle column is occupied over its range interval
+// [R_min, R_max] when the tree holds an obstacle on the column's ray in it (the O event
+// reads the tree: a detection whose voxels later views looked through marks nothing).
+void StereoInserter::State::BuildSpans(const Pose2& world_T_robot, const OccupancyMap& map,
+                                       MapCounters* counters) {
+  const double res = options.grid.resolution_m;
+  spans.assign(sensors.stereo.width, Span{});
+  heights.assign(sensors.stereo.width, 0.0);
+  for (int col = 0; col < sensors.stereo.width; ++col) {
+    const StereoColumn& column = columns[col];
+    Span& span = spans[col];
+    if (column.has_obstacle) {
+      // Like costmap_2d's obstacle_range and raytrace_range: an obstacle is marked only when
+      // near enough for its range interval to be tight; one farther away, up to the mapping
+      // range, still says the space before it is free.
+      span.measured = true;
+      span.free_end = std::min(column.range_min_m, options.stereo_max_range_m);
+      span.occ_start = span.occ_end = span.free_end;
+      span.range = column.range_m;
+      span.same_surface = column.range_max_m - column.range_min_m;
+      heights[col] = column.height_m;
+      if (column.range_m > options.stereo_obstacle_range_m) continue;
+      if (!TreeHoldsObstacle(world_T_robot, col, map)) continue;
+      span.occupied = true;
+      span.occ_end = column.range_max_m;
+      if (options.lrf_resolves_stereo_range && heights[col] <= sensors.lrf.mount.z + res &&
+          TakeLrfRange(world_T_robot, col, map, &span)) {
+        ++counters->stereo_ranges_from_lrf;
+      }
+    } else if (column.has_floor && options.floor_free_evidence) {
+      // Beyond the paper: with floor points only, free space reaches the farthest of them.
+      span.measured = true;
+      span.free_end = span.occ_start = span.occ_end = span.range = column.floor_far_m;
+    }
+  }
+}
+
+// Whether the tree holds an occupied voxel in a column on the ray's cells within the
+// column's range interval.
+bool StereoInserter::State::TreeHoldsObstacle(const Pose2& world_T_robot, int col,
+                                              const OccupancyMap& map) const {
+  const StereoColumn& column = columns[col];
+  const double bearing = Bearing(world_T_robot, col);
+  for (GridRayIterator it(Origin(world_T_robot), {std::cos(bearing), std::sin(bearing)},
+                          column.range_max_m, options.grid.resolution_m);
+       !it.done(); it.Next()) {
+    if (it.t_exit() < column.range_min_m) continue;
+    const uint64_t present = map.cell(it.cell()).column_present;
+    if (present && ColumnOccupied(map.octree(), map.columns(), it.cell(), present)) return true;
+  }
+  return false;
+}
+
+// Beyond the paper (option lrf_resolves_stereo_range): the stereo saw this obstacle down
+// to the LRF's scan height, and the LRF layer has an obstacle inside its range interval:
+// the same surface, whose range the LRF knows to a few centimetres. The stereo's detection
+// is put there instead of over its whole interval.
+bool StereoInserter::State::TakeLrfRange(const Pose2& world_T_robot, int col,
+                                         const OccupancyMap& map, Span* span) {
+  const double res = options.grid.resolution_m;
+  const StereoColumn& column = columns[col];
+  const double bearing = Bearing(world_T_robot, col);
+  for (GridRayIterator it(Origin(world_T_robot), {std::cos(bearing), std::sin(bearing)},
+                          column.range_max_m, res);
+       !it.done(); it.Next()) {
+    if (it.t_exit() < column.range_min_m) continue;
+    if (map.LrfClass(it.cell()) != CellClass::kObstacle) continue;
+    span->free_end = span->occ_start = std::max(span->free_end, it.t_enter() - res);
+    span->occ_end = std::min(span->occ_end, it.t_exit() + res);
+    span->range = it.t_mid();
+    return true;
+  }
+  return false;
+}
+
+void StereoInserter::State::CastColumns(const Pose2& world_T_robot, const OccupancyMap& map,
+                                        MapCounters* counters) {
+  scratch.Reset(WorldToCell(Origin(world_T_robot), options.grid.resolution_m), scratch_radius);
+  for (int col = 0; col < sensors.stereo.width; ++col) {
+    CastColumn(world_T_robot, col, map, counters);
+  }
+}
+
+// One column's wedge into the scratch: no measurement where nothing was measured, not-O
+// before its free end unless the visibility check keeps an old obstacle, O in its interval.
+void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, const OccupancyMap& map,
+                                       MapCounters* counters) {
+  const int width = sensors.stereo.width;
+  const double res = options.grid.resolution_m;
+  const double wedge = 2.0 * M_PI / width;
+  const Eigen::Vector2d origin = Origin(world_T_robot);
+  const double bearing = Bearing(world_T_robot, col);
+  const Span& span = spans[col];
+  const Span& before = spans[(col + width - 1) % width];
+  const Span& after = spans[(col + 1) % width];
+  if (!span.measured || !columns[col].has_obstacle) {
+    // No range measurement in this direction, or nothing measured beyond the floor evidence
+    // (a textureless object, perhaps): the counts grow.
+    const double from = span.measured ? span.free_end : 0.0;
+    auto count_reach = [&](const Span&) { return options.no_return_range_m; };
+    ForEachWedgeCell(origin, bearing, wedge, before, Span{}, after, res, count_reach,
+                     [&](const CellIndex& c, double t, const Span&) {
+                       if (t > from) scratch.Mark(c, kNoMeasurement);
+                     });
+    if (!span.measured) return;
+  }
+  // Beyond the paper (option stereo_interval_ref_m): a detection spread over a wide interval
+  // says less about each of its cells.
+  int occupied_level = BayesUpdater::kLevels;
+  if (options.stereo_interval_ref_m > 0.0 && span.occupied) {
+    const double share = options.stereo_interval_ref_m / (span.occ_end - span.free_end);
+    occupied_level = std::clamp(static_cast<int>(std::lround(share * BayesUpdater::kLevels)), 1,
+                                BayesUpdater::kLevels);
+  }
+  ray_cells.clear();
+  auto free_reach = [](const Span& s) { return s.occupied ? s.occ_end : s.free_end; };
+  ForEachWedgeCell(origin, bearing, wedge, before, span, after, res, free_reach,
+                   [&](const CellIndex& c, double t, const Span& s) {
+                     ray_cells.push_back({c, t, s.free_end, s.occupied && t >= s.occ_start});
+                   });
+  const VisibilityCheck check(options, sensors.stereo.mount.z, span.range, heights[col], res,
+                              map.stereo_bayes());
+  const bool skip_free = options.visibility == VisibilityMode::kRay && SkipRay(col, map);
+  if (skip_free) ++counters->stereo_rays_skipped;
+  for (const RayCell& rc : ray_cells) {
+    if (rc.t < rc.free_end) {
+      const bool keep = skip_free || (options.visibility == VisibilityMode::kCell &&
+                                      check.KeepsOldObstacle(map.cell(rc.cell), rc.t));
+      if (keep) {
+        ++counters->stereo_cells_skipped;
+        continue;
+      }
+      scratch.Mark(rc.cell, kFreeEvent);
+    } else if (rc.occupied) {
+      scratch.Mark(rc.cell, kOccupiedEvent, occupied_level);
+    }
+  }
+}
+
+// Visibility `ray`: the whole ray's free update is left out when the old obstacles in
+// front of the new one are all below its line of sight. Old obstacles closer to R than one
+// pixel's range uncertainty may be this obstacle itself, blurred by earlier views: not
+// obstacles in front of it.
+bool StereoInserter::State::SkipRay(int col, const OccupancyMap& map) const {
+  const StereoColumn& column = columns[col];
+  const Span& span = spans[col];
+  const VisibilityCheck check(options, sensors.stereo.mount.z, span.range, heights[col],
+                              options.grid.resolution_m, map.stereo_bayes());
+  const double blur =
+      column.has_obstacle
+          ? column.range_m -
+                model.RhoInterval(model.DisparityFromRho(column.range_m), options.stereo_range_k)
+                    .first
+          : 0.0;
+  bool any = false;
+  for (const RayCell& rc : ray_cells) {
+    if (rc.t >= std::min(rc.free_end, span.range - blur)) continue;
+    const MapCell& mc = map.cell(rc.cell);
+    if (!check.IsOldObstacle(mc)) continue;
+    if (check.BelowLineOfSight(mc, rc.t)) {
+      any = true;
+    } else if (mc.height.n >= options.visibility_conflict_heights) {
+      // Only an obstacle measured often enough overrules the others: a few heights may be
+      // the blur of an obstacle behind.
+      return false;
+    }
+  }
+  return any;
+}
+
+}  // namespace omninav::mapping
