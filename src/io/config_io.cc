@@ -47,6 +47,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("stereo_snap_to_range", &m->stereo_snap_to_range);
   map.Get("lrf_resolves_stereo_range", &m->lrf_resolves_stereo_range);
   map.Get("fusion_height_check", &m->fusion_height_check);
+  map.Get("heights_follow_tree", &m->heights_follow_tree);
   map.Get("lrf_max_range_m", &m->lrf_max_range_m);
   map.Get("floor_free_evidence", &m->floor_free_evidence);
   map.Get("no_return_range_m", &m->no_return_range_m);
@@ -337,6 +338,7 @@ std::string ConfigToYaml(const Config& c) {
       << "  stereo_snap_to_range: " << (m.stereo_snap_to_range ? "true" : "false") << "\n"
       << "  lrf_resolves_stereo_range: " << (m.lrf_resolves_stereo_range ? "true" : "false") << "\n"
       << "  fusion_height_check: " << (m.fusion_height_check ? "true" : "false") << "\n"
+      << "  heights_follow_tree: " << (m.heights_follow_tree ? "true" : "false") << "\n"
 
       << "  lrf_max_range_m: " << m.lrf_max_range_m << "\n"
       << "  floor_free_evidence: " << (m.floor_free_evidence ? "true" : "false") << "\n"

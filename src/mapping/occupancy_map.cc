@@ -75,7 +75,9 @@ void OccupancyMap::ApplyColumns(const ColumnUpdate& update) {
       std::unique(looked.begin(), looked.end(),
                   [](const CellIndex& a, const CellIndex& b) { return a.x == b.x && a.y == b.y; }),
       looked.end());
-  for (const CellIndex& c : looked) Revalidate(c);
+  if (options_.heights_follow_tree) {
+    for (const CellIndex& c : looked) Revalidate(c);
+  }
 }
 
 void OccupancyMap::SetVoxel(double x, double y, double z, float log_odds) {

@@ -126,7 +126,9 @@ TEST_F(StereoWallTest, HeightStatisticsComeFromTheOctomapColumn) {
 // The tree is the store: an obstacle seen in one frame and looked through in the next
 // five leaves the tree (its voxels free), the height statistics and the stereo layer.
 TEST_F(StereoWallTest, APhantomLookedThroughLeavesTheTreeAndTheStatistics) {
-  MapBuilder map(MappingOptions{}, sensors_);
+  MappingOptions follow;
+  follow.heights_follow_tree = true;
+  MapBuilder map(follow, sensors_);
   sim::World with_phantom = world_;
   with_phantom.objects.push_back(Box(1.5, 0.0, 0.1, 0.4, 0.2, 0.6));
   const sim::RayCaster caster(with_phantom);
@@ -159,7 +161,9 @@ TEST_F(StereoWallTest, APhantomLookedThroughLeavesTheTreeAndTheStatistics) {
 
 // The statistics follow the tree: clearing a column's voxels in the tree drops its heights.
 TEST_F(StereoWallTest, ClearingAColumnInTheTreeDropsItsHeights) {
-  MapBuilder edited(MappingOptions{}, sensors_), untouched(MappingOptions{}, sensors_);
+  MappingOptions follow;
+  follow.heights_follow_tree = true;
+  MapBuilder edited(follow, sensors_), untouched(follow, sensors_);
   const StereoRecord frame = Frame();
   edited.InsertStereo(frame.disparity, Pose2());
   untouched.InsertStereo(frame.disparity, Pose2());

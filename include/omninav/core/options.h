@@ -45,10 +45,14 @@ struct MappingOptions {
   bool lrf_resolves_stereo_range = true;  // stereo O at the LRF's obstacle in its interval
   bool stereo_snap_to_range = true;       // a column's surface pixels go into OctoMap at R
   bool fusion_height_check = true;        // LRF free beats a stereo obstacle spanning its plane
-  double lrf_max_range_m = 15.0;          // LRF returns farther than this only clear space
-  bool floor_free_evidence = true;        // beyond the paper: free floor seen past obstacles
-  double no_return_range_m = 5.0;         // directions without a measurement count up to here
-  double stereo_blank_share = 0.01;       // a frame matching fewer pixels is a blackout: left out
+  // A column whose every voxel the tree's misses have left free loses its height statistics
+  // (a phantom leaves the statistics with the tree). Off by default: on, the lab's truth-pose
+  // false-free share rises from 0.22-0.25% to 0.28-0.35% (seeds 1-3).
+  bool heights_follow_tree = false;
+  double lrf_max_range_m = 15.0;     // LRF returns farther than this only clear space
+  bool floor_free_evidence = true;   // beyond the paper: free floor seen past obstacles
+  double no_return_range_m = 5.0;    // directions without a measurement count up to here
+  double stereo_blank_share = 0.01;  // a frame matching fewer pixels is a blackout: left out
   VisibilityMode visibility = VisibilityMode::kCell;  // Sec. III, eq. (3)
   double visibility_sigma_factor = 2.0;               // the 2.0 of eq. (3)
   int visibility_min_heights = 3;       // height observations an old obstacle needs to count
@@ -117,8 +121,8 @@ struct InputOptions {
 
 // Scan-to-map matching in the tracker (egomotion::LocalScanMap, egomotion/local_map.h).
 struct LocalMapOptions {
-  bool enabled = true;  // false: scan to scan alone, as the paper
-  int max_scans = 30;   // key scans kept; beyond, the one farthest from the robot goes
+  bool enabled = true;        // false: scan to scan alone, as the paper
+  int max_scans = 30;         // key scans kept; beyond, the one farthest from the robot goes
   double key_range_m = 20.0;  // a key keeps its returns within this of its LRF
   // A scan becomes a key when no key is within both of these of its pose.
   double key_distance_m = 0.3;

@@ -68,7 +68,8 @@ class OccupancyMap {
   void ApplyLrf(const EventScratch& events) { Apply(events, &MapCell::lrf, lrf_bayes_); }
   // One frame's voxel hits and misses into the tree (misses first, as OctoMap's
   // insertPointCloud; a key in both is a hit), then the frame's heights into the statistics
-  // of the columns it hit; a column whose every voxel the misses left free loses them.
+  // of the columns it hit; with heights_follow_tree, a column whose every voxel the misses
+  // left free loses them.
   void ApplyColumns(const ColumnUpdate& update);
   // Sets one voxel's log-odds (for tools and tests that edit the tree); a column left
   // without an occupied voxel loses its height statistics.
