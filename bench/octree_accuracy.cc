@@ -3,7 +3,7 @@
 // against the world's prisms - the share whose centre lies more than 10 cm from every
 // object ("off"), and how many of the objects the tree hits at all (a voxel within 10 cm).
 //
-//   build/bench/octree_accuracy [--seeds "1 2 3"] [WORLD.yaml ...]
+//   build/bench/octree_accuracy [--seeds "1 2 3"] [--config FILE] [WORLD.yaml ...]
 //   (default: every world in data/worlds)
 
 #include <octomap/OcTree.h>
@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
@@ -20,6 +21,7 @@
 #include <unistd.h>
 
 #include "omninav/core/options.h"
+#include "omninav/io/config_io.h"
 #include "omninav/io/record_source.h"
 #include "omninav/mapping/log_mapper.h"
 #include "omninav/sim/simulate.h"
@@ -48,6 +50,7 @@ double Distance(const WorldObject& o, const Eigen::Vector3d& p) {
 
 struct Figures {
   long voxels = 0, off = 0;
+  long within_20cm = 0, beyond_30cm = 0;
   int objects = 0, hit = 0;
 };
 
@@ -73,7 +76,14 @@ Figures Measure(const omninav::sim::World& world, const octomap::OcTree& tree) {
             if (d <= 0.10) hit[i] = 1;
           }
           f.off += nearest > 0.10;
+          f.within_20cm += nearest <= 0.20;
+          f.beyond_30cm += nearest > 0.30;
         }
+  }
+  if (std::getenv("OCTREE_ACCURACY_MISSED")) {
+    for (size_t i = 0; i < hit.size(); ++i) {
+      if (!hit[i]) std::printf("  not hit: line %d\n", world.objects[i].source_line);
+    }
   }
   f.objects = static_cast<int>(world.objects.size());
   f.hit = static_cast<int>(std::count(hit.begin(), hit.end(), 1));
@@ -86,8 +96,11 @@ int main(int argc, char** argv) {
   using namespace omninav;
   std::vector<int> seeds = {1, 2, 3};
   std::vector<std::string> worlds;
+  Config config;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) {
+    if (!std::strcmp(argv[i], "--config") && i + 1 < argc) {
+      config = io::LoadConfig(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) {
       seeds.clear();
       std::istringstream in(argv[++i]);
       for (int s; in >> s;) seeds.push_back(s);
@@ -103,8 +116,8 @@ int main(int argc, char** argv) {
   }
   const fs::path work = fs::temp_directory_path() / ("octree_accuracy." + std::to_string(getpid()));
   fs::create_directories(work);
-  std::printf("%-22s %5s %10s %12s %10s %14s\n", "world", "seed", "voxels", "off (>10cm)",
-              "objects", "objects hit");
+  std::printf("%-22s %5s %10s %12s %10s %10s %10s %12s\n", "world", "seed", "voxels", "off (>10cm)",
+              "<=20cm", ">30cm", "objects", "objects hit");
   double worst = 0.0;
   try {
     for (const std::string& path : worlds) {
@@ -115,7 +128,7 @@ int main(int argc, char** argv) {
         const std::string log = (work / "log").string();
         sim::SimulateLog(world, SensorConfig{}, sim_options, log, /*overwrite=*/true);
         auto source = io::OpenLog(log);
-        mapping::MapBuilder map(MappingOptions{}, source->sensors());
+        mapping::MapBuilder map(config.mapping, source->sensors());
         mapping::MapLogOptions run;
         run.pose_source = mapping::PoseSource::kTruth;
         mapping::MapLog(*source, &map, run);
@@ -123,8 +136,10 @@ int main(int argc, char** argv) {
         const Figures f = Measure(world, map.octree());
         const double share = f.voxels ? static_cast<double>(f.off) / f.voxels : 0.0;
         worst = std::max(worst, share);
-        std::printf("%-22s %5d %10ld %11.1f%% %10d %14d\n", fs::path(path).stem().c_str(), seed,
-                    f.voxels, 100.0 * share, f.objects, f.hit);
+        auto pct = [&](long n) { return f.voxels ? 100.0 * n / f.voxels : 0.0; };
+        std::printf("%-22s %5d %10ld %11.1f%% %9.1f%% %9.1f%% %10d %12d\n",
+                    fs::path(path).stem().c_str(), seed, f.voxels, 100.0 * share,
+                    pct(f.within_20cm), pct(f.beyond_30cm), f.objects, f.hit);
       }
     }
   } catch (const std::exception& e) {

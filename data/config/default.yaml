@@ -71,6 +71,7 @@ mapping:
   stereo_snap_to_range: true  # beyond the paper: a column's surface pixels go into OctoMap at its R
   fusion_height_check: true   # beyond the paper: LRF free beats a stereo obstacle whose heights span its plane
   heights_follow_tree: false  # a column the tree's misses emptied loses its heights (on: lab false-free 0.28-0.35%)
+  octree_max_halfwidth_m: 0.15  # a surface goes into the tree only where its range interval is this tight
   lrf_max_range_m: 15.0       # LRF returns farther than this only clear space up to it
   floor_free_evidence: true   # beyond the paper: free floor seen beyond obstacles
   no_return_range_m: 5.0      # directions without a measurement count up to this range

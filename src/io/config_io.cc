@@ -48,6 +48,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("lrf_resolves_stereo_range", &m->lrf_resolves_stereo_range);
   map.Get("fusion_height_check", &m->fusion_height_check);
   map.Get("heights_follow_tree", &m->heights_follow_tree);
+  map.Get("octree_max_halfwidth_m", &m->octree_max_halfwidth_m);
   map.Get("lrf_max_range_m", &m->lrf_max_range_m);
   map.Get("floor_free_evidence", &m->floor_free_evidence);
   map.Get("no_return_range_m", &m->no_return_range_m);
@@ -73,6 +74,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.CheckRange("stereo_min_support", m->stereo_min_support, 1, 1000);
   map.CheckRange("stereo_interval_pixels", m->stereo_interval_pixels, 1, 1000);
   map.CheckRange("stereo_interval_ref_m", m->stereo_interval_ref_m, 0.0, 100.0);
+  map.CheckRange("octree_max_halfwidth_m", m->octree_max_halfwidth_m, 0.0, 100.0);
   map.CheckRange("lrf_max_range_m", m->lrf_max_range_m, 0.5, 200.0);
   map.CheckRange("no_return_range_m", m->no_return_range_m, 0.0, 100.0);
   map.CheckRange("stereo_blank_share", m->stereo_blank_share, 0.0, 1.0);
@@ -339,6 +341,7 @@ std::string ConfigToYaml(const Config& c) {
       << "  lrf_resolves_stereo_range: " << (m.lrf_resolves_stereo_range ? "true" : "false") << "\n"
       << "  fusion_height_check: " << (m.fusion_height_check ? "true" : "false") << "\n"
       << "  heights_follow_tree: " << (m.heights_follow_tree ? "true" : "false") << "\n"
+      << "  octree_max_halfwidth_m: " << m.octree_max_halfwidth_m << "\n"
 
       << "  lrf_max_range_m: " << m.lrf_max_range_m << "\n"
       << "  floor_free_evidence: " << (m.floor_free_evidence ? "true" : "false") << "\n"

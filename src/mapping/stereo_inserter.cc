@@ -34,6 +34,10 @@ struct RayCell {
 
 // One matched pixel's line of sight in its column's vertical plane: height H + slope * t at
 // horizontal distance t, observed free up to `reach`.
+// insert[i]: a point's voxel goes into the tree (kYes), or, from a surface whose range
+// interval is too wide for the tree, only when the tree holds nothing in that interval yet.
+enum : uint8_t { kNo = 0, kYes = 1, kIfNew = 2 };
+
 struct Sight {
   float slope;
   float reach;
@@ -52,6 +56,8 @@ struct StereoInserter::State {
   std::vector<StereoColumn> columns;
   std::vector<uint8_t> kinds;               // per point: stereo::PixelKind
   std::vector<uint8_t> insert;              // per point: goes into the OcTree
+  std::vector<float> near_m;                // per point: near end of its range interval
+  std::vector<float> far_m;                 // ... and far end (runs too wide for the tree)
   std::vector<std::vector<int>> by_column;  // obstacle point indices per column
   std::vector<std::vector<Sight>> sights;   // per column
   octomap::KeySet hit_keys, miss_keys;
@@ -59,7 +65,6 @@ struct StereoInserter::State {
   std::unordered_map<uint64_t, size_t> column_index;  // cell -> update.columns
   std::vector<std::pair<bool, bool>> below_above;
   std::vector<Span> spans;
-  std::vector<double> heights;  // per column: h of eq. (3)
   std::vector<RayCell> ray_cells;
   EventScratch scratch;
   int scratch_radius = 0;
@@ -79,8 +84,9 @@ struct StereoInserter::State {
   void ComputeColumnUpdate(const Pose2& world_T_robot, const OccupancyMap& map);
   void LookThrough(const Pose2& world_T_robot, const OccupancyMap& map);
   void SummariseColumns(const ColumnLayout& layout);
+  bool SurfaceInTree(const Pose2& world_T_robot, int col, double near, double far,
+                     const OccupancyMap& map) const;
   void BuildSpans(const Pose2& world_T_robot, const OccupancyMap& map, MapCounters* counters);
-  bool TreeHoldsObstacle(const Pose2& world_T_robot, int col, const OccupancyMap& map) const;
   bool TakeLrfRange(const Pose2& world_T_robot, int col, const OccupancyMap& map, Span* span);
   void CastColumns(const Pose2& world_T_robot, const OccupancyMap& map, MapCounters* counters);
   void CastColumn(const Pose2& world_T_robot, int col, const OccupancyMap& map,
@@ -140,6 +146,12 @@ bool StereoInserter::State::Reproject(const DisparityImage& image, MapCounters* 
 // Obstacle points: clearly above the floor, below the robot's height, within range.
 void StereoInserter::State::PickObstaclePoints() {
   insert.assign(points.cloud.size(), 0);
+  near_m.resize(points.cloud.size());
+  far_m.assign(points.cloud.size(), 0.0f);
+  for (size_t i = 0; i < points.cloud.size(); ++i) {
+    near_m[i] =
+        static_cast<float>(model.RhoInterval(points.disparity_px[i], options.stereo_range_k).first);
+  }
   for (auto& v : by_column) v.clear();
   by_column.resize(sensors.stereo.width);
   for (size_t i = 0; i < points.cloud.size(); ++i) {
@@ -147,7 +159,7 @@ void StereoInserter::State::PickObstaclePoints() {
     if (z <= options.floor_margin_m || z >= sensors.robot.height_m) continue;
     if (fb() / points.disparity_px[i] > options.stereo_max_range_m) continue;
     if (kinds[i] != static_cast<uint8_t>(stereo::PixelKind::kAboveFloor)) continue;
-    insert[i] = 1;
+    insert[i] = kYes;
     by_column[points.column[i]].push_back(static_cast<int>(i));
   }
 }
@@ -182,7 +194,7 @@ void StereoInserter::State::SnapRun(int col, size_t first, size_t last) {
   const std::vector<int>& idx = by_column[col];
   const int n = static_cast<int>(last - first);
   if (n < options.stereo_min_support) {
-    for (size_t k = first; k < last; ++k) insert[idx[k]] = 0;
+    for (size_t k = first; k < last; ++k) insert[idx[k]] = kNo;
     return;
   }
   double sum_d = 0.0, sr = 0.0, srr = 0.0, sq = 0.0, srq = 0.0;
@@ -206,8 +218,19 @@ void StereoInserter::State::SnapRun(int col, size_t first, size_t last) {
   const double slope = var_r > 1e-9 ? (srq - sr * sq / n) / var_r : 0.0;
   if (std::fabs(slope) * (row_hi - row_lo) > z_hi - z_lo) return;  // not upright
   const float mean_d = static_cast<float>(sum_d / n);
+  // The run measures its range together: its interval shrinks as in ExtractColumns.
+  const double k_run =
+      options.stereo_range_k / std::sqrt(std::min(n, options.stereo_interval_pixels));
+  const auto interval = model.RhoInterval(mean_d, k_run);
+  const float near = static_cast<float>(interval.first);
+  const bool tight = 0.5 * (interval.second - interval.first) <= options.octree_max_halfwidth_m;
   for (size_t k = first; k < last; ++k) {
     const int i = idx[k];
+    near_m[i] = near;
+    if (!tight) {
+      insert[i] = kIfNew;
+      far_m[i] = static_cast<float>(interval.second);
+    }
     const Eigen::Vector3d p = model.Reproject(points.row[i], col, mean_d);
     points.cloud[i] = pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
                                     static_cast<float>(p.z()));
@@ -221,8 +244,20 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
   const octomap::OcTree& tree = map.octree();
   stereo::RobotToWorld(points.cloud, world_T_robot, &world_cloud);
   hit_keys.clear();
+  int known_col = -1;
+  float known_near = 0.0f;
+  bool known = false;
   for (size_t i = 0; i < world_cloud.size(); ++i) {
-    if (!insert[i]) continue;
+    if (insert[i] == kNo) continue;
+    if (insert[i] == kIfNew) {
+      const int col = points.column[i];
+      if (col != known_col || near_m[i] != known_near) {
+        known_col = col;
+        known_near = near_m[i];
+        known = SurfaceInTree(world_T_robot, col, near_m[i], far_m[i], map);
+      }
+      if (known) continue;
+    }
     const pcl::PointXYZ& p = world_cloud[i];
     octomap::OcTreeKey key;
     if (tree.coordToKeyChecked(p.x, p.y, p.z, key)) hit_keys.insert(key);
@@ -268,6 +303,20 @@ void StereoInserter::State::SummariseColumns(const ColumnLayout& layout) {
   below_above.clear();
 }
 
+// Whether the tree holds an occupied voxel on column col's ray within [near, far].
+bool StereoInserter::State::SurfaceInTree(const Pose2& world_T_robot, int col, double near,
+                                          double far, const OccupancyMap& map) const {
+  const double bearing = Bearing(world_T_robot, col);
+  for (GridRayIterator it(Origin(world_T_robot), {std::cos(bearing), std::sin(bearing)}, far,
+                          options.grid.resolution_m);
+       !it.done(); it.Next()) {
+    if (it.t_exit() < near) continue;
+    const uint64_t present = map.cell(it.cell()).column_present;
+    if (present && ColumnOccupied(map.octree(), map.columns(), it.cell(), present)) return true;
+  }
+  return false;
+}
+
 // Eq. (3) in 3D: a pixel's line of sight runs from the camera (height H) to its point; the
 // voxels of the columns it crosses at the heights it passes, in front of the near end of the
 // pixel's range interval (less one voxel), are seen free. Only voxels the tree holds are
@@ -279,11 +328,9 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
   for (auto& v : sights) v.clear();
   sights.resize(width);
   for (size_t i = 0; i < points.cloud.size(); ++i) {
-    const double d = points.disparity_px[i];
-    const double rho = fb() / d;
-    const double reach =
-        std::min(model.RhoInterval(d, options.stereo_range_k).first, options.stereo_max_range_m) -
-        res;
+    const double rho = std::hypot(points.cloud[i].x - sensors.stereo.mount.x,
+                                  points.cloud[i].y - sensors.stereo.mount.y);
+    const double reach = std::min<double>(near_m[i], options.stereo_max_range_m) - res;
     if (reach <= 0.0) continue;
     sights[points.column[i]].push_back(
         {static_cast<float>((points.cloud[i].z - H) / rho), static_cast<float>(reach)});
@@ -296,8 +343,8 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
     float far = 0.0f;
     for (const Sight& s : sight) far = std::max(far, s.reach);
     const double bearing = Bearing(world_T_robot, col);
-    for (GridRayIterator it(origin, {std::cos(bearing), std::sin(bearing)}, far, res); !it.done();
-         it.Next()) {
+    const Eigen::Vector2d dir(std::cos(bearing), std::sin(bearing));
+    for (GridRayIterator it(origin, dir, far, res); !it.done(); it.Next()) {
       const uint64_t present = map.cell(it.cell()).column_present;
       if (present == 0) continue;
       const double t0 = it.t_enter(), t1 = it.t_exit();
@@ -318,14 +365,12 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
   }
 }
 
-// What each column says, as spans. An obstacle column is occupied over its range interval
-// [R_min, R_max] when the tree holds an obstacle on the column's ray in it (the O event
-// reads the tree: a detection whose voxels later views looked through marks nothing).
+// What each column says, as spans: free before R_min, occupied over [R_min, R_max] when R is
+// within the obstacle range.
 void StereoInserter::State::BuildSpans(const Pose2& world_T_robot, const OccupancyMap& map,
                                        MapCounters* counters) {
   const double res = options.grid.resolution_m;
   spans.assign(sensors.stereo.width, Span{});
-  heights.assign(sensors.stereo.width, 0.0);
   for (int col = 0; col < sensors.stereo.width; ++col) {
     const StereoColumn& column = columns[col];
     Span& span = spans[col];
@@ -338,12 +383,10 @@ void StereoInserter::State::BuildSpans(const Pose2& world_T_robot, const Occupan
       span.occ_start = span.occ_end = span.free_end;
       span.range = column.range_m;
       span.same_surface = column.range_max_m - column.range_min_m;
-      heights[col] = column.height_m;
       if (column.range_m > options.stereo_obstacle_range_m) continue;
-      if (!TreeHoldsObstacle(world_T_robot, col, map)) continue;
       span.occupied = true;
       span.occ_end = column.range_max_m;
-      if (options.lrf_resolves_stereo_range && heights[col] <= sensors.lrf.mount.z + res &&
+      if (options.lrf_resolves_stereo_range && column.height_m <= sensors.lrf.mount.z + res &&
           TakeLrfRange(world_T_robot, col, map, &span)) {
         ++counters->stereo_ranges_from_lrf;
       }
@@ -353,22 +396,6 @@ void StereoInserter::State::BuildSpans(const Pose2& world_T_robot, const Occupan
       span.free_end = span.occ_start = span.occ_end = span.range = column.floor_far_m;
     }
   }
-}
-
-// Whether the tree holds an occupied voxel in a column on the ray's cells within the
-// column's range interval.
-bool StereoInserter::State::TreeHoldsObstacle(const Pose2& world_T_robot, int col,
-                                              const OccupancyMap& map) const {
-  const StereoColumn& column = columns[col];
-  const double bearing = Bearing(world_T_robot, col);
-  for (GridRayIterator it(Origin(world_T_robot), {std::cos(bearing), std::sin(bearing)},
-                          column.range_max_m, options.grid.resolution_m);
-       !it.done(); it.Next()) {
-    if (it.t_exit() < column.range_min_m) continue;
-    const uint64_t present = map.cell(it.cell()).column_present;
-    if (present && ColumnOccupied(map.octree(), map.columns(), it.cell(), present)) return true;
-  }
-  return false;
 }
 
 // Beyond the paper (option lrf_resolves_stereo_range): the stereo saw this obstacle down
@@ -438,8 +465,8 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
                    [&](const CellIndex& c, double t, const Span& s) {
                      ray_cells.push_back({c, t, s.free_end, s.occupied && t >= s.occ_start});
                    });
-  const VisibilityCheck check(options, sensors.stereo.mount.z, span.range, heights[col], res,
-                              map.stereo_bayes());
+  const VisibilityCheck check(options, sensors.stereo.mount.z, span.range, columns[col].height_m,
+                              res, map.stereo_bayes());
   const bool skip_free = options.visibility == VisibilityMode::kRay && SkipRay(col, map);
   if (skip_free) ++counters->stereo_rays_skipped;
   for (const RayCell& rc : ray_cells) {
@@ -464,7 +491,7 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
 bool StereoInserter::State::SkipRay(int col, const OccupancyMap& map) const {
   const StereoColumn& column = columns[col];
   const Span& span = spans[col];
-  const VisibilityCheck check(options, sensors.stereo.mount.z, span.range, heights[col],
+  const VisibilityCheck check(options, sensors.stereo.mount.z, span.range, column.height_m,
                               options.grid.resolution_m, map.stereo_bayes());
   const double blur =
       column.has_obstacle

@@ -49,6 +49,11 @@ struct MappingOptions {
   // (a phantom leaves the statistics with the tree). Off by default: on, the lab's truth-pose
   // false-free share rises from 0.22-0.25% to 0.28-0.35% (seeds 1-3).
   bool heights_follow_tree = false;
+  // A surface goes into the tree (hits) only where its range interval is at most this wide
+  // either side (with stereo_snap_to_range: the run's interval); farther views of it only
+  // look through the tree's voxels in front of it. Wider intervals would smear voxels in
+  // front of and behind every surface, and those behind no later view can clear.
+  double octree_max_halfwidth_m = 0.15;
   double lrf_max_range_m = 15.0;     // LRF returns farther than this only clear space
   bool floor_free_evidence = true;   // beyond the paper: free floor seen past obstacles
   double no_return_range_m = 5.0;    // directions without a measurement count up to here
