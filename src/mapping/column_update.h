@@ -15,8 +15,8 @@ namespace omninav::mapping {
 struct ColumnUpdate {
   std::vector<octomap::OcTreeKey> hits;
   std::vector<octomap::OcTreeKey> misses;
-  // Per column with hits: the frame's top and bottom voxel centres, and whether its voxels
-  // cross the LRF's scan plane (one just below and one just above it).
+  // Per column the frame saw obstacle points in: their top and bottom voxel centres, and whether
+  // its voxels cross the LRF's scan plane (one just below and one just above it).
   struct Column {
     CellIndex cell;
     float top, bottom;

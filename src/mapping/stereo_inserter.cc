@@ -61,6 +61,7 @@ struct StereoInserter::State {
   std::vector<std::vector<int>> by_column;  // obstacle point indices per column
   std::vector<std::vector<Sight>> sights;   // per column
   octomap::KeySet hit_keys, miss_keys;
+  octomap::KeySet seen_keys;  // every obstacle point's voxel, for the frame's heights
   ColumnUpdate update;
   std::unordered_map<uint64_t, size_t> column_index;  // cell -> update.columns
   std::vector<std::pair<bool, bool>> below_above;
@@ -244,11 +245,16 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
   const octomap::OcTree& tree = map.octree();
   stereo::RobotToWorld(points.cloud, world_T_robot, &world_cloud);
   hit_keys.clear();
+  seen_keys.clear();
   int known_col = -1;
   float known_near = 0.0f;
   bool known = false;
   for (size_t i = 0; i < world_cloud.size(); ++i) {
     if (insert[i] == kNo) continue;
+    const pcl::PointXYZ& p = world_cloud[i];
+    octomap::OcTreeKey key;
+    if (!tree.coordToKeyChecked(p.x, p.y, p.z, key)) continue;
+    seen_keys.insert(key);
     if (insert[i] == kIfNew) {
       const int col = points.column[i];
       if (col != known_col || near_m[i] != known_near) {
@@ -258,9 +264,7 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
       }
       if (known) continue;
     }
-    const pcl::PointXYZ& p = world_cloud[i];
-    octomap::OcTreeKey key;
-    if (tree.coordToKeyChecked(p.x, p.y, p.z, key)) hit_keys.insert(key);
+    hit_keys.insert(key);
   }
   miss_keys.clear();
   LookThrough(world_T_robot, map);
@@ -272,12 +276,13 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
   SummariseColumns(map.columns());
 }
 
-// The frame's heights per column it hit: its top and bottom voxel, and whether its voxels
+// The frame's heights per column its obstacle points fall in (also where the tree already
+// held the surface and took no hit): its top and bottom voxel, and whether its voxels
 // cross the LRF's scan plane (one just below and one just above it).
 void StereoInserter::State::SummariseColumns(const ColumnLayout& layout) {
   column_index.clear();
   update.columns.clear();
-  for (const octomap::OcTreeKey& key : update.hits) {
+  for (const octomap::OcTreeKey& key : seen_keys) {
     const CellIndex c{static_cast<int>(key[0]) - kKeyCenter, static_cast<int>(key[1]) - kKeyCenter};
     const int level = layout.Level(key[2]);
     const float z = static_cast<float>(layout.LevelZ(level));
