@@ -1,7 +1,9 @@
-// One full map update per frame - reprojection, OctoMap columns, both layers, classification
-// and fusion of the 200 x 200 window - against OctoMap's own insertPointCloud (3D ray
-// casting) of the same cloud, side by side. A plain timing program: medians over frames of
-// the simulated lab, one core.
+// One full map update per frame - reprojection, the OctoMap tree's hits and misses, both
+// layers, classification and fusion of the 200 x 200 window - beside OctoMap's own
+// insertPointCloud of the same cloud (3D ray casting of every pixel: free voxels along each
+// ray, the endpoint occupied) and beside insertPointCloud of the obstacle points alone with
+// lazy evaluation (a hit-and-ray update of the points omninav puts into the tree). A plain
+// timing program: medians over frames of the simulated lab, one core.
 //
 //   build/bench/bench_map_update [--frames N] [--rounds R] [--no-baseline]
 
@@ -9,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -79,28 +82,42 @@ int main(int argc, char** argv) {
 
   // OctoMap's insertPointCloud of the same reprojected cloud, from the stereo viewpoint.
   const stereo::OmniStereoModel model(sensors.stereo);
-  std::vector<double> octomap_ms;
+  std::vector<double> octomap_ms, obstacle_ms;
+  const MappingOptions defaults;
   for (int round = 0; baseline && round < rounds; ++round) {
-    octomap::OcTree tree(0.05);
+    octomap::OcTree tree(0.05), obstacle_tree(0.05);
     stereo::StereoPoints pts;
     pcl::PointCloud<pcl::PointXYZ> world_cloud;
     for (int i = 0; i < frames; ++i) {
       stereo::ReprojectDisparity(images[i].disparity, model, &pts);
       stereo::RobotToWorld(pts.cloud, poses[i], &world_cloud);
-      octomap::Pointcloud cloud;
+      octomap::Pointcloud cloud, obstacles;
       cloud.reserve(world_cloud.size());
-      for (const auto& p : world_cloud) cloud.push_back(p.x, p.y, p.z);
+      for (size_t k = 0; k < world_cloud.size(); ++k) {
+        const auto& p = world_cloud[k];
+        cloud.push_back(p.x, p.y, p.z);
+        const double rho = std::hypot(pts.cloud[k].x, pts.cloud[k].y);
+        if (p.z > defaults.floor_margin_m && p.z < sensors.robot.height_m &&
+            rho <= defaults.stereo_max_range_m) {
+          obstacles.push_back(p.x, p.y, p.z);
+        }
+      }
       const octomap::point3d origin(static_cast<float>(poses[i].x), static_cast<float>(poses[i].y),
                                     static_cast<float>(sensors.stereo.mount.z));
-      const auto t0 = Clock::now();
+      auto t0 = Clock::now();
       tree.insertPointCloud(cloud, origin);
       octomap_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      t0 = Clock::now();
+      obstacle_tree.insertPointCloud(obstacles, origin, -1.0, /*lazy_eval=*/true);
+      obstacle_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     }
   }
 
   const double ours = Median(ours_ms);
   if (octomap_ms.empty()) octomap_ms.push_back(0.0);
+  if (obstacle_ms.empty()) obstacle_ms.push_back(0.0);
   const double theirs = Median(octomap_ms);
+  const double obstacles_only = Median(obstacle_ms);
   std::printf("frames: %d x %d rounds of the lab, %ld stereo points per frame\n", frames, rounds,
               points);
   std::printf("%-44s %10s %10s\n", "per frame (one core)", "median ms", "p95 ms");
@@ -108,6 +125,9 @@ int main(int argc, char** argv) {
               Percentile(ours_ms, 0.95));
   std::printf("%-44s %10.2f %10.2f\n", "octomap insertPointCloud (same cloud)", theirs,
               Percentile(octomap_ms, 0.95));
-  std::printf("ratio octomap / omninav: %.1fx (target: ours < 5 ms and >= 50x)\n", theirs / ours);
+  std::printf("%-44s %10.2f %10.2f\n", "octomap insertPointCloud (obstacles, lazy)", obstacles_only,
+              Percentile(obstacle_ms, 0.95));
+  std::printf("ratios: full cloud / omninav %.1fx, obstacle points / omninav %.2fx\n",
+              theirs / ours, obstacles_only / ours);
   return 0;
 }

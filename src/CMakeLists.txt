@@ -32,7 +32,7 @@ set_source_files_properties(egomotion/icp.cc PROPERTIES COMPILE_OPTIONS -Wno-arr
 
 omninav_add_library(mapping
   SOURCES mapping/occupancy.cc mapping/stereo_columns.cc mapping/occupancy_map.cc
-          mapping/height_columns.cc mapping/stereo_inserter.cc mapping/lrf_inserter.cc
+          mapping/column_layout.cc mapping/stereo_inserter.cc mapping/lrf_inserter.cc
           mapping/log_mapper.cc mapping/map_evaluation.cc mapping/map_export.cc
           mapping/sensor_health.cc
   PUBLIC_DEPS omninav::core omninav::io omninav::stereo omninav::egomotion octomap octomath

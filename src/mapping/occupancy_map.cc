@@ -52,47 +52,36 @@ void OccupancyMap::Apply(const EventScratch& events, LayerCell MapCell::*layer,
 
 void OccupancyMap::ApplyColumns(const ColumnUpdate& update) {
   for (const octomap::OcTreeKey& key : update.misses) {
-    octree_->updateNode(key, false, /*lazy_eval=*/true);
+    Track(key, octree_->updateNode(key, false, /*lazy_eval=*/true));
   }
   for (const octomap::OcTreeKey& key : update.hits) {
-    octree_->updateNode(key, true, /*lazy_eval=*/true);
-    const int level = layout_->Level(key[2]);
-    if (level >= 0) grid_.Mutable(KeyCell(key)).column_present |= uint64_t{1} << level;
+    Track(key, octree_->updateNode(key, true, /*lazy_eval=*/true));
   }
   for (const ColumnUpdate::Column& c : update.columns) {
     HeightStats& h = grid_.Mutable(c.cell).height;
     h.Add(c.top, c.bottom);
     if (c.across_plane && h.at_plane_n < UINT16_MAX) ++h.at_plane_n;
   }
-  // Columns the misses looked through, each once.
-  std::vector<CellIndex> looked;
-  looked.reserve(update.misses.size());
-  for (const octomap::OcTreeKey& key : update.misses) looked.push_back(KeyCell(key));
-  std::sort(looked.begin(), looked.end(), [](const CellIndex& a, const CellIndex& b) {
-    return a.x != b.x ? a.x < b.x : a.y < b.y;
-  });
-  looked.erase(
-      std::unique(looked.begin(), looked.end(),
-                  [](const CellIndex& a, const CellIndex& b) { return a.x == b.x && a.y == b.y; }),
-      looked.end());
-  if (options_.heights_follow_tree) {
-    for (const CellIndex& c : looked) Revalidate(c);
-  }
 }
 
 void OccupancyMap::SetVoxel(double x, double y, double z, float log_odds) {
   octomap::OcTreeKey key;
   if (!octree_->coordToKeyChecked(x, y, z, key)) return;
-  octree_->setNodeValue(key, log_odds, /*lazy_eval=*/true);
-  const int level = layout_->Level(key[2]);
-  if (level >= 0) grid_.Mutable(KeyCell(key)).column_present |= uint64_t{1} << level;
-  Revalidate(KeyCell(key));
+  Track(key, octree_->setNodeValue(key, log_odds, /*lazy_eval=*/true));
 }
 
-void OccupancyMap::Revalidate(const CellIndex& c) {
-  const MapCell& mc = grid_.Get(c);
-  if (mc.height.n == 0 || ColumnOccupied(*octree_, *layout_, c, mc.column_present)) return;
-  grid_.Mutable(c).height = HeightStats{};
+void OccupancyMap::Track(const octomap::OcTreeKey& key, const octomap::OcTreeNode* node) {
+  const int level = layout_->Level(key[2]);
+  if (level < 0 || node == nullptr) return;
+  MapCell& mc = grid_.Mutable(KeyCell(key));
+  const uint64_t bit = uint64_t{1} << level;
+  mc.column_present |= bit;
+  if (octree_->isNodeOccupied(node)) {
+    mc.column_occupied |= bit;
+    return;
+  }
+  mc.column_occupied &= ~bit;
+  if (mc.column_occupied == 0 && options_.heights_follow_tree) mc.height = HeightStats{};
 }
 
 bool OccupancyMap::FreeOf(const MapCell& mc) const {

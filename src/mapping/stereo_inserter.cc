@@ -61,7 +61,10 @@ struct StereoInserter::State {
   std::vector<std::vector<int>> by_column;  // obstacle point indices per column
   std::vector<std::vector<Sight>> sights;   // per column
   octomap::KeySet hit_keys, miss_keys;
-  octomap::KeySet seen_keys;  // every obstacle point's voxel, for the frame's heights
+  octomap::KeySet seen_keys;
+  std::vector<float> known_near;  // per column: the wide surface last looked up
+  std::vector<uint8_t> known;     // ... and whether the tree holds it  // every obstacle point's
+                                  // voxel, for the frame's heights
   ColumnUpdate update;
   std::unordered_map<uint64_t, size_t> column_index;  // cell -> update.columns
   std::vector<std::pair<bool, bool>> below_above;
@@ -246,9 +249,9 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
   stereo::RobotToWorld(points.cloud, world_T_robot, &world_cloud);
   hit_keys.clear();
   seen_keys.clear();
-  int known_col = -1;
-  float known_near = 0.0f;
-  bool known = false;
+  // Whether the tree holds each column's wide surface already, by the surface's near end.
+  known_near.assign(sensors.stereo.width, -1.0f);
+  known.assign(sensors.stereo.width, 0);
   for (size_t i = 0; i < world_cloud.size(); ++i) {
     if (insert[i] == kNo) continue;
     const pcl::PointXYZ& p = world_cloud[i];
@@ -257,12 +260,11 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
     seen_keys.insert(key);
     if (insert[i] == kIfNew) {
       const int col = points.column[i];
-      if (col != known_col || near_m[i] != known_near) {
-        known_col = col;
-        known_near = near_m[i];
-        known = SurfaceInTree(world_T_robot, col, near_m[i], far_m[i], map);
+      if (near_m[i] != known_near[col]) {
+        known_near[col] = near_m[i];
+        known[col] = SurfaceInTree(world_T_robot, col, near_m[i], far_m[i], map);
       }
-      if (known) continue;
+      if (known[col]) continue;
     }
     hit_keys.insert(key);
   }
@@ -316,8 +318,7 @@ bool StereoInserter::State::SurfaceInTree(const Pose2& world_T_robot, int col, d
                           options.grid.resolution_m);
        !it.done(); it.Next()) {
     if (it.t_exit() < near) continue;
-    const uint64_t present = map.cell(it.cell()).column_present;
-    if (present && ColumnOccupied(map.octree(), map.columns(), it.cell(), present)) return true;
+    if (map.cell(it.cell()).column_occupied != 0) return true;
   }
   return false;
 }
@@ -343,8 +344,10 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
   const ColumnLayout& layout = map.columns();
   const Eigen::Vector2d origin = Origin(world_T_robot);
   for (int col = 0; col < width; ++col) {
-    const std::vector<Sight>& sight = sights[col];
+    std::vector<Sight>& sight = sights[col];
     if (sight.empty()) continue;
+    std::sort(sight.begin(), sight.end(),
+              [](const Sight& x, const Sight& y) { return x.slope < y.slope; });
     float far = 0.0f;
     for (const Sight& s : sight) far = std::max(far, s.reach);
     const double bearing = Bearing(world_T_robot, col);
@@ -352,14 +355,18 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
     for (GridRayIterator it(origin, dir, far, res); !it.done(); it.Next()) {
       const uint64_t present = map.cell(it.cell()).column_present;
       if (present == 0) continue;
-      const double t0 = it.t_enter(), t1 = it.t_exit();
+      const double t0 = std::max(it.t_enter(), 1e-6), t1 = it.t_exit();
       for (int l = 0; l < layout.levels(); ++l) {
         if (!(present >> l & 1u)) continue;
-        const double z_lo = layout.LevelZ(l) - 0.5 * res, z_hi = z_lo + res;
-        for (const Sight& s : sight) {
-          if (s.reach < t1) continue;
-          const double za = H + s.slope * t0, zb = H + s.slope * t1;
-          if (std::max(za, zb) < z_lo || std::min(za, zb) > z_hi) continue;
+        // The slopes whose lines pass the voxel's height band [a, b] (relative to the
+        // camera) somewhere within the cell's [t0, t1].
+        const double a = layout.LevelZ(l) - 0.5 * res - H, b = a + res;
+        const float lo = static_cast<float>(std::min(a / t0, a / t1));
+        const float hi = static_cast<float>(std::max(b / t0, b / t1));
+        auto first = std::lower_bound(sight.begin(), sight.end(), lo,
+                                      [](const Sight& s, float v) { return s.slope < v; });
+        for (auto s = first; s != sight.end() && s->slope <= hi; ++s) {
+          if (s->reach < t1) continue;
           miss_keys.insert(octomap::OcTreeKey(
               static_cast<octomap::key_type>(it.cell().x + kKeyCenter),
               static_cast<octomap::key_type>(it.cell().y + kKeyCenter), layout.KeyZ(l)));

@@ -50,9 +50,11 @@ struct MapCell {
   LayerCell lrf;
   // The heights observed in the cell's OctoMap column, frame by frame (reset when later
   // views have looked through every voxel of the column), and which levels of the column
-  // the tree holds a voxel at (so that lines of sight look up only those).
+  // the tree holds a voxel at (so that lines of sight look up only those), kept by the map
+  // with every update of the tree.
   HeightStats height;
   uint64_t column_present = 0;
+  uint64_t column_occupied = 0;  // ... and which of them are occupied (p > 0.5)
 };
 
 // Sec. II-B.2, first and second step.

@@ -6,14 +6,16 @@
 #include "omninav/core/options.h"
 #include "omninav/core/pose2.h"
 #include "omninav/core/sensor_config.h"
+#include "omninav/mapping/column_layout.h"
 #include "omninav/mapping/grid_index.h"
-#include "omninav/mapping/height_columns.h"
 #include "omninav/mapping/occupancy.h"
 #include "omninav/mapping/tiled_grid.h"
 
 namespace octomap {
 class OcTree;
-}
+class OcTreeKey;
+class OcTreeNode;
+}  // namespace octomap
 
 namespace omninav::mapping {
 
@@ -85,8 +87,9 @@ class OccupancyMap {
  private:
   void Apply(const EventScratch& events, LayerCell MapCell::*layer, const BayesUpdater& bayes);
   bool FreeOf(const MapCell& cell) const;
-  // Drops the statistics of a column the tree no longer holds an obstacle in.
-  void Revalidate(const CellIndex& c);
+  // Keeps the cell's column masks true to the tree after a voxel's update (and, with
+  // heights_follow_tree, drops the statistics of a column left without an occupied voxel).
+  void Track(const octomap::OcTreeKey& key, const octomap::OcTreeNode* node);
 
   MappingOptions options_;
   SensorConfig sensors_;

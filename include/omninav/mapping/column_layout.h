@@ -8,9 +8,9 @@ class OcTree;
 
 namespace omninav::mapping {
 
-struct CellIndex;
-
-// The vertical extent of the columns and the LRF's plane, in voxel keys.
+// The vertical extent of the tree's columns (a voxel key column is exactly one grid cell:
+// same resolution, same origin): the levels from the first voxel above the floor margin up
+// to the robot's height, and the levels just below and above the LRF's scan plane.
 class ColumnLayout {
  public:
   ColumnLayout(const octomap::OcTree& tree, double floor_m, double top_m, double lrf_plane_m);
@@ -31,10 +31,5 @@ class ColumnLayout {
   int key_z0_ = 0, levels_ = 0, below_plane_ = -1, above_plane_ = -1;
   double z0_ = 0.0, res_ = 0.0;
 };
-
-// Whether the tree still holds an occupied voxel (p > 0.5) in cell c's column; `present`
-// has bit k set for each level k the tree holds a voxel at (only those are looked up).
-bool ColumnOccupied(const octomap::OcTree& tree, const ColumnLayout& layout, const CellIndex& c,
-                    uint64_t present);
 
 }  // namespace omninav::mapping
