@@ -165,6 +165,10 @@ std::optional<Pose2> Fuse(const Pose2& odometry, const Eigen::Matrix3d& odometry
 
 }  // namespace
 
+bool Disagrees(const EgoMotionEstimate& e, const EstimatorOptions& options) {
+  return e.disagreement_m > options.disagreement_m || e.disagreement_rad > options.disagreement_rad;
+}
+
 std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const ScanFeatures& cur,
                                                 const EstimatorOptions& options,
                                                 const std::optional<Pose2>& odometry_in) {
@@ -246,8 +250,7 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
     const Pose2 d = Between(features->prev_T_cur, result);
     e.disagreement_m = d.translation().norm();
     e.disagreement_rad = std::fabs(d.theta);
-    const bool disagree =
-        e.disagreement_m > options.disagreement_m || e.disagreement_rad > options.disagreement_rad;
+    const bool disagree = Disagrees(e, options);
     if (disagree && features->score > score) {
       result = features->prev_T_cur;
       score = features->score;

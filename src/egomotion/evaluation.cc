@@ -171,10 +171,7 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
       }
       if (e && e->degenerate) ++s.degenerate;
       if (e && e->odometry_rejected) ++s.odometry_rejected;
-      if (e && (e->disagreement_m > options.disagreement_m ||
-                e->disagreement_rad > options.disagreement_rad)) {
-        ++s.disagreements;
-      }
+      if (e && Disagrees(*e, options)) ++s.disagreements;
       auto flag = [](const std::optional<bool>& b) { return b ? (*b ? "1" : "0") : ""; };
       std::snprintf(
           row, sizeof(row),

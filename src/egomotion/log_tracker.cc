@@ -67,8 +67,7 @@ class Pass {
       if (e) {
         r_.degenerate += e->degenerate;
         r_.map_matched += e->map_matched;
-        r_.disagreements += e->disagreement_m > options_.estimator.disagreement_m ||
-                            e->disagreement_rad > options_.estimator.disagreement_rad;
+        r_.disagreements += Disagrees(*e, options_.estimator);
       }
     }
     AddOnce(&r_.online, scan.time_s, tracker_->world_T_robot());

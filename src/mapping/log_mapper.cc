@@ -7,20 +7,6 @@
 
 namespace omninav::mapping {
 
-const char* PoseSourceName(PoseSource source) {
-  switch (source) {
-    case PoseSource::kTruth:
-      return "truth";
-    case PoseSource::kOdometry:
-      return "odometry";
-    case PoseSource::kEgomotion:
-      return "egomotion";
-    case PoseSource::kSlam:
-      return "slam";
-  }
-  return "?";
-}
-
 MapLogResult MapLog(io::RecordSource& source, MapBuilder* builder, const MapLogOptions& options) {
   MapLogResult result;
   std::deque<Record> pending;  // observations waiting for a pose after their time

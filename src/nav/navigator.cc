@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 #include "omninav/mapping/map_export.h"
 #include "omninav/planning/clearance_map.h"
 
 namespace omninav::nav {
 
-Navigator::Navigator(const SensorConfig& sensors, const NavOptions& options,
+Navigator::Navigator(const SensorConfig& sensors, const NavigatorOptions& options,
                      const Pose2& world_T_start)
     : sensors_(sensors),
       options_(options),
@@ -16,7 +17,11 @@ Navigator::Navigator(const SensorConfig& sensors, const NavOptions& options,
       map_(options.mapping, sensors),
       tracker_(sensors.lrf, options.egomotion, world_T_start),
       estimate_(world_T_start),
-      forgotten_at_(world_T_start) {}
+      forgotten_at_(world_T_start) {
+  if (options.pose == NavPose::kSlam) {
+    throw std::invalid_argument("navigation takes no slam poses: the pose graph is offline");
+  }
+}
 
 void Navigator::AddOdometry(const OdomRecord& odom) {
   if (!first_odom_) {
@@ -66,11 +71,11 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
     case NavPose::kTruth:
       estimate_ = truth.value_or(estimate_);
       break;
+    case NavPose::kSlam:  // refused by the constructor
+      break;
   }
   if (odom_at_scan) odom_at_estimate_ = *odom_at_scan;
-  const bool doubtful =
-      e && (e->degenerate || e->disagreement_m > options_.egomotion.disagreement_m ||
-            e->disagreement_rad > options_.egomotion.disagreement_rad);
+  const bool doubtful = e && (e->degenerate || egomotion::Disagrees(*e, options_.egomotion));
   map_.InsertScan(scan, estimate_);
   if (options_.window_mode &&
       (estimate_.translation() - forgotten_at_.translation()).norm() >= options_.forget_every_m) {
@@ -117,7 +122,8 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
       out.path.push_back(p.translation());
     }
     in.egomotion_doubtful = options_.pose == NavPose::kEgomotion && doubtful;
-    in.dt_s = 1.0 / options_.simulator.lrf_rate_hz;
+    // The time since the last command (the first has none: no acceleration yet).
+    in.dt_s = last_scan_s_ < 0.0 ? 0.0 : std::clamp(t - last_scan_s_, 0.0, 1.0);
     out.command = planning::SpeedCommand(in, options_.limits);
     out.has_path = true;
   } else {
@@ -127,6 +133,7 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
     if (t - no_path_since_ > options_.look_around_timeout_s) out.unreachable = true;
   }
   current_v_ = out.command.v_mps;
+  last_scan_s_ = t;
   out.world_T_robot = estimate_;
   out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -104,6 +104,10 @@ struct ScanFeatures {
 ScanFeatures ComputeFeatures(const LaserRecord& scan, const LrfConfig& lrf,
                              const EstimatorOptions& options);
 
+// Whether the features' estimate and PCL ICP's disagreed beyond options.disagreement_m or
+// options.disagreement_rad (EgoMotionEstimate::disagreement_m, disagreement_rad).
+bool Disagrees(const EgoMotionEstimate& e, const EstimatorOptions& options);
+
 // The motion between two scans by the chosen method (Sec. IV and the ICP cross-check).
 // `odometry` is the LRF frame's motion by odometry, used only with OdometryUse::kFuse.
 // std::nullopt when nothing could be estimated (the method is `features` and the features

@@ -4,19 +4,17 @@
 #include <string>
 #include <vector>
 
+#include "omninav/core/pose_source.h"
 #include "omninav/core/trajectory.h"
 #include "omninav/io/record_source.h"
 #include "omninav/mapping/map_builder.h"
 
 namespace omninav::mapping {
 
-// Where the sensor poses come from: the log's TRUTH records (a Carmen log's corrected
-// poses), its odometry, ego-motion from the LRF as the robot has it online (the paper's
-// choice: egomotion::EgoMotionTracker), or that trajectory optimised over a pose graph with
-// loop closures (slam: egomotion::PoseGraph, the default of `omninav build`).
-enum class PoseSource { kTruth, kOdometry, kEgomotion, kSlam };
-
-const char* PoseSourceName(PoseSource source);
+// The pose sources (core/pose_source.h); mapping takes kEgomotion and kSlam as a trajectory
+// estimated beforehand.
+using omninav::PoseSource;
+using omninav::PoseSourceName;
 
 struct MapLogOptions {
   PoseSource pose_source = PoseSource::kTruth;

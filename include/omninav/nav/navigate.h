@@ -9,16 +9,11 @@
 
 #include "omninav/core/options.h"
 #include "omninav/core/sensor_config.h"
-#include "omninav/egomotion/estimator.h"
 #include "omninav/mapping/map_builder.h"
-#include "omninav/planning/two_arc_planner.h"
+#include "omninav/nav/navigator.h"
 #include "omninav/sim/world.h"
 
 namespace omninav::nav {
-
-// Where the navigation loop takes the robot's pose from: ego-motion (the paper's default),
-// odometry, or the simulator's truth (an upper bound).
-enum class NavPose { kEgomotion, kOdometry, kTruth };
 
 // What one planning cycle saw and chose, for a live view.
 struct CycleView {
@@ -30,32 +25,11 @@ struct CycleView {
   double v_mps = 0.0, omega_radps = 0.0, time_s = 0.0;
 };
 
-struct NavOptions {
-  Eigen::Vector2d goal{0.0, 0.0};
+// The simulated closed loop's settings: the robot's (NavigatorOptions) and the simulator's.
+struct NavOptions : NavigatorOptions {
   uint64_t seed = 1;
-  NavPose pose = NavPose::kEgomotion;
-  MappingOptions mapping;
   SimulatorOptions simulator;  // sensor rates, noise, odometry drift
-  planning::RobotLimits limits;
-  planning::PlannerOptions planner;
-  // A robot has its odometry: ego-motion fuses it (and takes it along a corridor's
-  // unobservable direction) unless told otherwise.
-  egomotion::EstimatorOptions egomotion = [] {
-    egomotion::EstimatorOptions e;
-    e.odometry = egomotion::OdometryUse::kFuse;
-    return e;
-  }();
-  // Window mode, for long runs: the map beyond keep_cells x keep_cells round the robot is
-  // freed whenever the robot has moved forget_every_m since the last time (memory stays flat).
-  bool window_mode = false;
-  int keep_cells = 400;  // twice the planning window
-  double forget_every_m = 2.0;
-  double goal_tolerance_m = 0.3;
   double time_limit_s = 180.0;
-  // Without a path (turning on the spot to look around), or without getting 0.1 m nearer the
-  // goal, for this long: unreachable.
-  double look_around_timeout_s = 30.0;
-  double look_around_rate_radps = 0.5;
   bool realtime = false;   // pace the simulation to the wall clock (for watching --view)
   std::string record_dir;  // when set, the run is written as a log v1 there
   bool overwrite = false;

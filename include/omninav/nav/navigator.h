@@ -3,14 +3,47 @@
 #include <optional>
 #include <vector>
 
+#include "omninav/core/options.h"
+#include "omninav/core/pose_source.h"
 #include "omninav/core/records.h"
 #include "omninav/core/sensor_config.h"
+#include "omninav/egomotion/estimator.h"
 #include "omninav/egomotion/tracker.h"
 #include "omninav/mapping/map_builder.h"
-#include "omninav/nav/navigate.h"
 #include "omninav/planning/two_arc_planner.h"
 
 namespace omninav::nav {
+
+// Where the navigation loop takes the robot's pose from: ego-motion (the paper's default),
+// odometry, or the simulator's truth (an upper bound); kSlam is offline only.
+using NavPose = PoseSource;
+
+// The robot's side: where to go, where its pose comes from, and its mapping, ego-motion,
+// planner and limits - nothing of a simulator.
+struct NavigatorOptions {
+  Eigen::Vector2d goal{0.0, 0.0};
+  NavPose pose = NavPose::kEgomotion;
+  MappingOptions mapping;
+  planning::RobotLimits limits;
+  planning::PlannerOptions planner;
+  // A robot has its odometry: ego-motion fuses it (and takes it along a corridor's
+  // unobservable direction) unless told otherwise.
+  egomotion::EstimatorOptions egomotion = [] {
+    egomotion::EstimatorOptions e;
+    e.odometry = egomotion::OdometryUse::kFuse;
+    return e;
+  }();
+  // Window mode, for long runs: the map beyond keep_cells x keep_cells round the robot is
+  // freed whenever the robot has moved forget_every_m since the last time (memory stays flat).
+  bool window_mode = false;
+  int keep_cells = 400;  // twice the planning window
+  double forget_every_m = 2.0;
+  double goal_tolerance_m = 0.3;
+  // Without a path (turning on the spot to look around), or without getting 0.1 m nearer the
+  // goal, for this long: unreachable.
+  double look_around_timeout_s = 30.0;
+  double look_around_rate_radps = 0.5;
+};
 
 // One planning cycle's outcome.
 struct CycleResult {
@@ -27,7 +60,8 @@ struct CycleResult {
 // plan; `truth` is used only with NavPose::kTruth (the simulator's upper bound).
 class Navigator {
  public:
-  Navigator(const SensorConfig& sensors, const NavOptions& options, const Pose2& world_T_start);
+  Navigator(const SensorConfig& sensors, const NavigatorOptions& options,
+            const Pose2& world_T_start);
 
   void AddOdometry(const OdomRecord& odom);
   // Returns the time the map update took (ms).
@@ -40,7 +74,7 @@ class Navigator {
 
  private:
   SensorConfig sensors_;
-  NavOptions options_;
+  NavigatorOptions options_;
   Pose2 start_;
   mapping::MapBuilder map_;
   egomotion::EgoMotionTracker tracker_;
@@ -53,6 +87,7 @@ class Navigator {
   Pose2 estimate_, odom_at_estimate_;
   Pose2 forgotten_at_;  // where window mode last freed the map beyond its window
   double current_v_ = 0.0;
+  double last_scan_s_ = -1.0;  // the previous scan's time: the command's time step
   double no_path_since_ = -1.0;
   double best_to_goal_ = 1e300, best_since_ = -1.0;
 };
