@@ -35,7 +35,7 @@ omninav_add_library(mapping
           mapping/column_layout.cc mapping/stereo_inserter.cc mapping/lrf_inserter.cc
           mapping/log_mapper.cc mapping/map_evaluation.cc mapping/map_export.cc
           mapping/sensor_health.cc
-  PUBLIC_DEPS omninav::core omninav::io omninav::stereo omninav::egomotion octomap octomath
+  PUBLIC_DEPS omninav::core omninav::io omninav::stereo octomap octomath
   PRIVATE_DEPS pcl_io opencv_core opencv_imgcodecs)
 
 omninav_add_library(planning
