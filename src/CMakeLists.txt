@@ -40,7 +40,7 @@ omninav_add_library(mapping
 
 omninav_add_library(planning
   SOURCES planning/clearance_map.cc planning/two_arc_planner.cc
-  PUBLIC_DEPS omninav::core omninav::io)
+  PUBLIC_DEPS omninav::core)
 
 omninav_add_library(nav
   SOURCES nav/navigate.cc nav/navigator.cc

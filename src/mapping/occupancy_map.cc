@@ -6,6 +6,7 @@
 #include <climits>
 
 #include "column_update.h"
+#include "omninav/io/map_server.h"
 #include "ray_casting.h"
 
 namespace omninav::mapping {
@@ -124,7 +125,9 @@ void OccupancyMap::FreeSpaceBlock(const CellBox& block, std::vector<uint8_t>* ou
   for (int y = block.min.y; y <= block.max.y; ++y) {
     for (int x = block.min.x; x <= block.max.x; ++x) {
       const MapCell& mc = grid_.Get({x, y});
-      (*out)[i++] = !(mc.stereo.touched || mc.lrf.touched) ? 205 : FreeOf(mc) ? 254 : 0;
+      (*out)[i++] = !(mc.stereo.touched || mc.lrf.touched) ? io::GrayMap::kUnknown
+                    : FreeOf(mc)                           ? io::GrayMap::kFree
+                                                           : io::GrayMap::kOccupied;
     }
   }
 }

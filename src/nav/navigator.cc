@@ -4,7 +4,6 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "omninav/mapping/map_export.h"
 #include "omninav/planning/clearance_map.h"
 
 namespace omninav::nav {
@@ -31,6 +30,22 @@ void Navigator::AddOdometry(const OdomRecord& odom) {
   odom_ = odom.odom_T_robot;
   odom_before_ = odom_last_;
   odom_last_ = odom;
+}
+
+planning::FreeSpaceGrid Navigator::PlanningWindow() const {
+  const mapping::CellBox box = map_.Window(estimate_);
+  const double res = options_.mapping.grid.resolution_m;
+  planning::FreeSpaceGrid grid(box.width(), box.height(), res,
+                               Eigen::Vector2d(box.min.x * res, box.min.y * res),
+                               planning::Space::kUnknown);
+  for (int iy = 0; iy < box.height(); ++iy) {
+    for (int ix = 0; ix < box.width(); ++ix) {
+      const mapping::CellIndex c{box.min.x + ix, box.min.y + iy};
+      if (!map_.Observed(c)) continue;
+      grid.cell(ix, iy) = map_.Free(c) ? planning::Space::kFree : planning::Space::kOccupied;
+    }
+  }
+  return grid;
 }
 
 std::optional<Pose2> Navigator::OdometryAt(double time_s) const {
@@ -84,19 +99,19 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
     forgotten_at_ = estimate_;
   }
   // Plan on the robot-centred window of the free-space map.
-  io::GrayMap free_space = mapping::FreeSpaceImage(map_, map_.Window(estimate_));
+  planning::FreeSpaceGrid free_space = PlanningWindow();
   // The robot stands on its own footprint: free, whatever the map says of it (the sensors do
   // not see under the robot, or right behind it) - else no path could start.
   const double own = options_.limits.radius_m + options_.limits.margin_m + 0.05;
   const double res = free_space.resolution_m;
-  const int cx = static_cast<int>((estimate_.x - free_space.origin_x_m) / res);
-  const int cy = static_cast<int>((estimate_.y - free_space.origin_y_m) / res);
+  const int cx = static_cast<int>((estimate_.x - free_space.origin.x()) / res);
+  const int cy = static_cast<int>((estimate_.y - free_space.origin.y()) / res);
   const int r = static_cast<int>(own / res) + 1;
   for (int iy = std::max(0, cy - r); iy <= std::min(free_space.height - 1, cy + r); ++iy) {
     for (int ix = std::max(0, cx - r); ix <= std::min(free_space.width - 1, cx + r); ++ix) {
-      const Eigen::Vector2d c(free_space.origin_x_m + (ix + 0.5) * res,
-                              free_space.origin_y_m + (iy + 0.5) * res);
-      if ((c - estimate_.translation()).norm() <= own) free_space.cell(ix, iy) = io::GrayMap::kFree;
+      if ((free_space.Center(ix, iy) - estimate_.translation()).norm() <= own) {
+        free_space.cell(ix, iy) = planning::Space::kFree;
+      }
     }
   }
   const planning::ClearanceMap clearance(free_space);

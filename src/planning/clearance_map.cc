@@ -48,14 +48,14 @@ std::vector<float> Chamfer(const std::vector<char>& source, int w, int h) {
 
 }  // namespace
 
-ClearanceMap::ClearanceMap(const io::GrayMap& free_space) : map_(free_space) {
+ClearanceMap::ClearanceMap(const FreeSpaceGrid& free_space) : map_(free_space) {
   const int w = map_.width, h = map_.height;
   std::vector<char> blocked(static_cast<size_t>(w) * h), unknown(static_cast<size_t>(w) * h);
   for (int iy = 0; iy < h; ++iy) {
     for (int ix = 0; ix < w; ++ix) {
-      const uint8_t v = map_.cell(ix, iy);
-      blocked[static_cast<size_t>(iy) * w + ix] = v != io::GrayMap::kFree;
-      unknown[static_cast<size_t>(iy) * w + ix] = v == io::GrayMap::kUnknown;
+      const Space v = map_.cell(ix, iy);
+      blocked[static_cast<size_t>(iy) * w + ix] = v != Space::kFree;
+      unknown[static_cast<size_t>(iy) * w + ix] = v == Space::kUnknown;
     }
   }
   clearance_m_ = Chamfer(blocked, w, h);
@@ -65,15 +65,15 @@ ClearanceMap::ClearanceMap(const io::GrayMap& free_space) : map_(free_space) {
 }
 
 bool ClearanceMap::Inside(const Eigen::Vector2d& p) const {
-  const double u = (p.x() - map_.origin_x_m) / map_.resolution_m;
-  const double v = (p.y() - map_.origin_y_m) / map_.resolution_m;
+  const double u = (p.x() - map_.origin.x()) / map_.resolution_m;
+  const double v = (p.y() - map_.origin.y()) / map_.resolution_m;
   return u >= 0 && v >= 0 && u < map_.width && v < map_.height;
 }
 
 double ClearanceMap::Lookup(const std::vector<float>& field, const Eigen::Vector2d& p) const {
   if (!Inside(p)) return 0.0;
-  const int ix = static_cast<int>((p.x() - map_.origin_x_m) / map_.resolution_m);
-  const int iy = static_cast<int>((p.y() - map_.origin_y_m) / map_.resolution_m);
+  const int ix = static_cast<int>((p.x() - map_.origin.x()) / map_.resolution_m);
+  const int iy = static_cast<int>((p.y() - map_.origin.y()) / map_.resolution_m);
   return field[static_cast<size_t>(iy) * map_.width + ix];
 }
 

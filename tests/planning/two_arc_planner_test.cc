@@ -8,21 +8,21 @@ namespace omninav::planning {
 namespace {
 
 // A 10 m x 10 m free-space map at 5 cm round the origin, all free, with walls drawn in.
-io::GrayMap OpenMap() { return io::GrayMap(200, 200, 0.05, -5.0, -5.0, io::GrayMap::kFree); }
-void Wall(io::GrayMap* m, double x0, double y0, double x1, double y1) {
+FreeSpaceGrid OpenMap() { return FreeSpaceGrid(200, 200, 0.05, {-5.0, -5.0}, Space::kFree); }
+void Wall(FreeSpaceGrid* m, double x0, double y0, double x1, double y1) {
   for (int iy = 0; iy < m->height; ++iy) {
     for (int ix = 0; ix < m->width; ++ix) {
-      const double x = m->origin_x_m + (ix + 0.5) * m->resolution_m;
-      const double y = m->origin_y_m + (iy + 0.5) * m->resolution_m;
-      if (x >= x0 && x <= x1 && y >= y0 && y <= y1) m->cell(ix, iy) = io::GrayMap::kOccupied;
+      const Eigen::Vector2d c = m->Center(ix, iy);
+      const double x = c.x(), y = c.y();
+      if (x >= x0 && x <= x1 && y >= y0 && y <= y1) m->cell(ix, iy) = Space::kOccupied;
     }
   }
 }
 
 TEST(ClearanceMapTest, DistancesToAWallAndToTheUnknown) {
-  io::GrayMap m = OpenMap();
+  FreeSpaceGrid m = OpenMap();
   Wall(&m, 2.0, -5.0, 2.1, 5.0);
-  for (int ix = 0; ix < 200; ++ix) m.cell(ix, 199) = io::GrayMap::kUnknown;  // top row
+  for (int ix = 0; ix < 200; ++ix) m.cell(ix, 199) = Space::kUnknown;  // top row
   const ClearanceMap c(m);
   EXPECT_NEAR(c.Clearance({0.0, 0.0}), 2.0, 0.06);  // to the wall's first cell centre
   EXPECT_NEAR(c.Clearance({1.5, 0.0}), 0.5, 0.04);
@@ -48,7 +48,8 @@ struct Drive {
   double min_clearance = 1e9;
   bool stuck = false;
 };
-Drive DriveTowards(const io::GrayMap& m, Pose2 pose, const Eigen::Vector2d& goal, double seconds) {
+Drive DriveTowards(const FreeSpaceGrid& m, Pose2 pose, const Eigen::Vector2d& goal,
+                   double seconds) {
   const ClearanceMap c(m);
   const RobotLimits robot;
   Drive d;
@@ -81,7 +82,7 @@ Drive DriveTowards(const io::GrayMap& m, Pose2 pose, const Eigen::Vector2d& goal
 
 TEST(PlannerTest, AWallAheadStopsTheRobotBeforeIt) {
   // A dead end: a corridor 1.2 m wide closed 2.5 m ahead, the goal behind the end wall.
-  io::GrayMap m = OpenMap();
+  FreeSpaceGrid m = OpenMap();
   Wall(&m, -5.0, 0.6, 5.0, 0.7);
   Wall(&m, -5.0, -0.7, 5.0, -0.6);
   Wall(&m, 2.5, -5.0, 2.6, 5.0);
@@ -94,7 +95,7 @@ TEST(PlannerTest, AWallAheadStopsTheRobotBeforeIt) {
 
 TEST(PlannerTest, AGapInAWallIsPassedThrough) {
   // A wall across at x = 1.5 with a 1.2 m gap at y = 1.0 .. 2.2; the goal beyond it.
-  io::GrayMap m = OpenMap();
+  FreeSpaceGrid m = OpenMap();
   Wall(&m, 1.5, -5.0, 1.6, 1.0);
   Wall(&m, 1.5, 2.2, 1.6, 5.0);
   const Drive d = DriveTowards(m, Pose2(0.0, 0.0, 0.0), {3.5, 0.0}, 40.0);
@@ -105,7 +106,7 @@ TEST(PlannerTest, AGapInAWallIsPassedThrough) {
 
 TEST(PlannerTest, NoGapNoAdmissiblePath) {
   // Boxed in: 0.9 m wide and 0.9 m long, too tight for any path of the minimum length.
-  io::GrayMap m = OpenMap();
+  FreeSpaceGrid m = OpenMap();
   Wall(&m, -0.55, -0.55, 0.55, -0.45);
   Wall(&m, -0.55, 0.45, 0.55, 0.55);
   Wall(&m, -0.55, -0.55, -0.45, 0.55);

@@ -81,6 +81,8 @@ class Navigator {
   // The odometry at a scan's time: between the last two ODOM records, or a little past the
   // last one at its velocity (a scan arrives before the ODOM record after it).
   std::optional<Pose2> OdometryAt(double time_s) const;
+  // The planning window round the estimate, from the fused free-space map.
+  planning::FreeSpaceGrid PlanningWindow() const;
 
   std::optional<Pose2> first_odom_, odom_;
   std::optional<OdomRecord> odom_last_, odom_before_;

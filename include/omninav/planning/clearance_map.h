@@ -4,17 +4,16 @@
 
 #include <Eigen/Core>
 
-#include "omninav/io/map_server.h"
+#include "omninav/planning/free_space_grid.h"
 
 namespace omninav::planning {
 
-// Distances over a free-space map (map_server values: 254 free, 0 occupied, 205 never
-// observed): for every cell, how far the nearest cell that is not free is, and how far the
-// nearest never-observed one is. Two-pass chamfer distances (3-4 weights, within 6% of the
-// Euclidean), world metres. Cells outside the map count as never observed.
+// Distances over a free-space window: for every cell, how far the nearest cell that is not free is,
+// and how far the nearest never-observed one is. Two-pass chamfer distances (3-4 weights, within 6%
+// of the Euclidean), world metres. Cells outside the map count as never observed.
 class ClearanceMap {
  public:
-  explicit ClearanceMap(const io::GrayMap& free_space);
+  explicit ClearanceMap(const FreeSpaceGrid& free_space);
 
   // Distance from a world point to the nearest non-free cell (0 inside one or off the map).
   double Clearance(const Eigen::Vector2d& world_xy) const;
@@ -22,11 +21,11 @@ class ClearanceMap {
   double ToUnknown(const Eigen::Vector2d& world_xy) const;
   bool Inside(const Eigen::Vector2d& world_xy) const;
 
-  const io::GrayMap& map() const { return map_; }
+  const FreeSpaceGrid& map() const { return map_; }
 
  private:
   double Lookup(const std::vector<float>& field, const Eigen::Vector2d& p) const;
-  io::GrayMap map_;
+  FreeSpaceGrid map_;
   std::vector<float> clearance_m_;  // row-major from the bottom row (cell(ix, iy))
   std::vector<float> unknown_m_;
 };
