@@ -234,10 +234,7 @@ Eigen::Vector2d ParsePoint(const std::string& text, const char* what) {
 omninav::nav::NavOptions NavOptionsFrom(const NavArgs& a) {
   omninav::Config config;
   if (!a.config.empty()) config = omninav::io::LoadConfig(a.config);
-  omninav::nav::NavOptions o;
-  o.mapping = config.mapping;
-  o.simulator = config.simulator;
-  o.egomotion.local_map = config.egomotion.local_map;
+  omninav::nav::NavOptions o = omninav::nav::NavOptionsFrom(config);
   if (!a.visibility.empty()) {
     o.mapping.visibility = omninav::io::ParseVisibilityMode(a.visibility, "--visibility");
   }

@@ -63,11 +63,8 @@ int main(int argc, char** argv) {
       std::vector<double> cycle_ms, stereo_ms, full_ms;
       double min_clearance = 1e9;
       for (int seed = first; seed < first + seeds; ++seed) {
-        nav::NavOptions o;
+        nav::NavOptions o = nav::NavOptionsFrom(config);
         o.goal = goal ? *goal : world.goal.value_or(Eigen::Vector2d(0, 0));
-        o.mapping = config.mapping;
-        o.simulator = config.simulator;
-        o.egomotion.local_map = config.egomotion.local_map;
         o.seed = static_cast<uint64_t>(seed);
         o.simulator.seed = o.seed;
         if (!visibility.empty()) o.mapping.visibility = io::ParseVisibilityMode(visibility, "arg");

@@ -40,6 +40,29 @@ egomotion:                    # beyond the paper: poses a map can trust (docs/de
     closure_reject_chi2: 16.27  # a closure the optimised graph contradicts beyond this is rejected
     max_iterations: 100
     degenerate_ratio: 0.05    # a closure that leaves a direction free (a corridor) is refused
+planning:                     # Sec. V: the two-arc planner and adaptive speed
+  robot:
+    radius_m: 0.3             # the footprint
+    margin_m: 0.1             # kept free beyond it
+    max_speed_mps: 0.6
+    max_omega_deg_s: 57.29577951  # 1 rad/s
+    max_accel_mps2: 0.5
+    max_decel_mps2: 0.5       # the stopping law v = sqrt(2 a d)
+    max_curvature_per_m: 2    # 0.5 m turning radius
+  planner:
+    curvature_samples: 13     # per arc, symmetric, straight included
+    sample_step_m: 0.05       # footprint checks along a path
+    min_length_m: 0.4         # a shorter path is no plan
+    w_goal: 1                 # cost = w_goal * distance left + w_length * length
+    w_length: 0.1             #        - w_clearance * min(clearance, clearance_cap_m)
+    w_clearance: 0.5
+    clearance_cap_m: 0.5
+  navigation:
+    goal_tolerance_m: 0.3
+    look_around_timeout_s: 30 # no path or no 0.1 m of progress for this long: unreachable
+    look_around_rate_deg_s: 28.64788976  # 0.5 rad/s: turning on the spot without a path
+    keep_cells: 400           # window mode (--window): the map kept round the robot
+    forget_every_m: 2         # ... trimmed after this much travel
 mapping:
   grid:
     resolution_m: 0.05        # Sec. V: 5 cm cells

@@ -144,6 +144,34 @@ std::vector<Key> PoseGraphKeys(PoseGraphOptions* o) {
           Real("degenerate_ratio", &o->degenerate_ratio, 0.0, 1.0)};
 }
 
+std::vector<Key> RobotKeys(RobotLimits* o) {
+  return {Real("radius_m", &o->radius_m, 0.01, 10.0),
+          Real("margin_m", &o->margin_m, 0.0, 10.0),
+          Real("max_speed_mps", &o->max_speed_mps, 0.01, 20.0),
+          Degrees("max_omega_deg_s", &o->max_omega_radps, 0.1, 3600.0),
+          Real("max_accel_mps2", &o->max_accel_mps2, 0.01, 100.0),
+          Real("max_decel_mps2", &o->max_decel_mps2, 0.01, 100.0),
+          Real("max_curvature_per_m", &o->max_curvature_per_m, 0.01, 100.0)};
+}
+
+std::vector<Key> PlannerKeys(PlannerOptions* o) {
+  return {Integer("curvature_samples", &o->curvature_samples, 1, 1001),
+          Real("sample_step_m", &o->sample_step_m, 0.005, 1.0),
+          Real("min_length_m", &o->min_length_m, 0.0, 100.0),
+          Real("w_goal", &o->w_goal, 0.0, 1e6),
+          Real("w_length", &o->w_length, 0.0, 1e6),
+          Real("w_clearance", &o->w_clearance, 0.0, 1e6),
+          Real("clearance_cap_m", &o->clearance_cap_m, 0.0, 100.0)};
+}
+
+std::vector<Key> NavigationKeys(NavigationOptions* o) {
+  return {Real("goal_tolerance_m", &o->goal_tolerance_m, 0.01, 100.0),
+          Real("look_around_timeout_s", &o->look_around_timeout_s, 0.1, 1e6),
+          Degrees("look_around_rate_deg_s", &o->look_around_rate_radps, 0.1, 3600.0),
+          Integer("keep_cells", &o->keep_cells, 10, 100000),
+          Real("forget_every_m", &o->forget_every_m, 0.01, 1e6)};
+}
+
 void ReadKeys(YamlMap map, const std::vector<Key>& keys) {
   constexpr double kDeg = M_PI / 180.0;
   for (const Key& k : keys) {
@@ -179,6 +207,13 @@ void WriteKeys(std::ostream& out, const char* indent, const std::vector<Key>& ke
 void ReadEgomotion(YamlMap map, EgomotionOptions* e) {
   ReadKeys(map.Child("local_map"), LocalMapKeys(&e->local_map));
   ReadKeys(map.Child("pose_graph"), PoseGraphKeys(&e->pose_graph));
+  map.Finish();
+}
+
+void ReadPlanning(YamlMap map, PlanningOptions* p) {
+  ReadKeys(map.Child("robot"), RobotKeys(&p->robot));
+  ReadKeys(map.Child("planner"), PlannerKeys(&p->planner));
+  ReadKeys(map.Child("navigation"), NavigationKeys(&p->navigation));
   map.Finish();
 }
 
@@ -292,6 +327,7 @@ Config ReadConfig(const YAML::Node& root, const std::string& file) {
   YamlMap top(root, file);
   ReadInput(top.Child("input"), &config.input);
   ReadEgomotion(top.Child("egomotion"), &config.egomotion);
+  ReadPlanning(top.Child("planning"), &config.planning);
   ReadMapping(top.Child("mapping"), &config.mapping);
   ReadSimulator(top.Child("simulator"), &config.simulator);
   top.Finish();
@@ -316,6 +352,13 @@ std::string ConfigToYaml(const Config& c) {
   WriteKeys(out, "    ", LocalMapKeys(&e.local_map));
   out << "  pose_graph:\n";
   WriteKeys(out, "    ", PoseGraphKeys(&e.pose_graph));
+  PlanningOptions p = c.planning;
+  out << "planning:\n  robot:\n";
+  WriteKeys(out, "    ", RobotKeys(&p.robot));
+  out << "  planner:\n";
+  WriteKeys(out, "    ", PlannerKeys(&p.planner));
+  out << "  navigation:\n";
+  WriteKeys(out, "    ", NavigationKeys(&p.navigation));
   const MappingOptions& m = c.mapping;
   out << "mapping:\n"
       << "  grid:\n"

@@ -54,6 +54,17 @@ double DistanceToObstacles(const sim::World& world, const Eigen::Vector2d& p,
   return best;
 }
 
+NavOptions NavOptionsFrom(const Config& config) {
+  NavOptions o;
+  o.mapping = config.mapping;
+  o.simulator = config.simulator;
+  o.egomotion.local_map = config.egomotion.local_map;
+  o.limits = config.planning.robot;
+  o.planner = config.planning.planner;
+  static_cast<NavigationOptions&>(o) = config.planning.navigation;
+  return o;
+}
+
 NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
                    const NavOptions& options) {
   const SimulatorOptions& so = options.simulator;

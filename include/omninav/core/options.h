@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace omninav {
 
@@ -183,9 +184,57 @@ struct EgomotionOptions {
   PoseGraphOptions pose_graph;
 };
 
+// Planning and speed control (planning::PlanTwoArcs, SpeedCommand).
+// The robot and its limits as planning and speed control need them.
+struct RobotLimits {
+  double radius_m = 0.30;
+  double margin_m = 0.10;  // kept free beyond the radius
+  double max_speed_mps = 0.6;
+  double max_omega_radps = 1.0;
+  double max_accel_mps2 = 0.5;
+  double max_decel_mps2 = 0.5;       // the stopping law uses this
+  double max_curvature_per_m = 2.0;  // 0.5 m turning radius
+};
+
+// Sec. V and its reference [12]: candidate paths of up to two circular arcs from the robot's
+// pose, curvature and length of each sampled within the limits.
+struct PlannerOptions {
+  int curvature_samples = 13;  // per arc, symmetric, including straight
+  std::vector<double> first_lengths{0.4, 0.8, 1.2, 1.8};
+  std::vector<double> second_lengths{0.0, 0.6, 1.2, 1.8};
+  double sample_step_m = 0.05;  // footprint checks along the path
+  double min_length_m = 0.4;    // a shorter path is no plan
+  // cost = w_goal * distance left to the (sub)goal + w_length * length
+  //        - w_clearance * min(clearance beyond the footprint, clearance_cap_m)
+  double w_goal = 1.0;
+  double w_length = 0.1;
+  double w_clearance = 0.5;
+  double clearance_cap_m = 0.5;
+};
+
+// How the navigation loop gives up, and window mode (nav::NavigatorOptions).
+struct NavigationOptions {
+  double goal_tolerance_m = 0.3;
+  // Without a path (turning on the spot to look around), or without getting 0.1 m nearer the
+  // goal, for this long: unreachable.
+  double look_around_timeout_s = 30.0;
+  double look_around_rate_radps = 0.5;
+  // Window mode, for long runs: the map beyond keep_cells x keep_cells round the robot is
+  // freed whenever the robot has moved forget_every_m since the last time (memory stays flat).
+  int keep_cells = 400;  // twice the planning window
+  double forget_every_m = 2.0;
+};
+
+struct PlanningOptions {
+  RobotLimits robot;
+  PlannerOptions planner;
+  NavigationOptions navigation;
+};
+
 struct Config {
   InputOptions input;
   EgomotionOptions egomotion;
+  PlanningOptions planning;
   MappingOptions mapping;
   SimulatorOptions simulator;
 };

@@ -38,6 +38,10 @@ struct NavOptions : NavigatorOptions {
   std::function<void(const CycleView&)> on_cycle;  // after each planning cycle
 };
 
+// The navigation options a configuration gives (its mapping, egomotion.local_map, planning
+// and simulator sections); the rest keep their defaults.
+NavOptions NavOptionsFrom(const Config& config);
+
 struct NavResult {
   std::string outcome;  // reached, collision, timeout, unreachable
   double time_s = 0.0;

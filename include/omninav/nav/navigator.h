@@ -18,9 +18,9 @@ namespace omninav::nav {
 // odometry, or the simulator's truth (an upper bound); kSlam is offline only.
 using NavPose = PoseSource;
 
-// The robot's side: where to go, where its pose comes from, and its mapping, ego-motion,
-// planner and limits - nothing of a simulator.
-struct NavigatorOptions {
+// The robot's side: where to go, where its pose comes from, its mapping, ego-motion, planner
+// and limits, and when it gives up (NavigationOptions) - nothing of a simulator.
+struct NavigatorOptions : NavigationOptions {
   Eigen::Vector2d goal{0.0, 0.0};
   NavPose pose = NavPose::kEgomotion;
   MappingOptions mapping;
@@ -33,16 +33,7 @@ struct NavigatorOptions {
     e.odometry = egomotion::OdometryUse::kFuse;
     return e;
   }();
-  // Window mode, for long runs: the map beyond keep_cells x keep_cells round the robot is
-  // freed whenever the robot has moved forget_every_m since the last time (memory stays flat).
-  bool window_mode = false;
-  int keep_cells = 400;  // twice the planning window
-  double forget_every_m = 2.0;
-  double goal_tolerance_m = 0.3;
-  // Without a path (turning on the spot to look around), or without getting 0.1 m nearer the
-  // goal, for this long: unreachable.
-  double look_around_timeout_s = 30.0;
-  double look_around_rate_radps = 0.5;
+  bool window_mode = false;  // NavigationOptions::keep_cells, forget_every_m
 };
 
 // One planning cycle's outcome.

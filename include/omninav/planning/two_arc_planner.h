@@ -5,37 +5,15 @@
 
 #include <Eigen/Core>
 
+#include "omninav/core/options.h"
 #include "omninav/core/pose2.h"
 #include "omninav/planning/clearance_map.h"
 
 namespace omninav::planning {
 
-// The robot and its limits as planning and speed control need them.
-struct RobotLimits {
-  double radius_m = 0.30;
-  double margin_m = 0.10;  // kept free beyond the radius
-  double max_speed_mps = 0.6;
-  double max_omega_radps = 1.0;
-  double max_accel_mps2 = 0.5;
-  double max_decel_mps2 = 0.5;       // the stopping law uses this
-  double max_curvature_per_m = 2.0;  // 0.5 m turning radius
-};
-
-// Sec. V and its reference [12]: candidate paths of up to two circular arcs from the robot's
-// pose, curvature and length of each sampled within the limits.
-struct PlannerOptions {
-  int curvature_samples = 13;  // per arc, symmetric, including straight
-  std::vector<double> first_lengths{0.4, 0.8, 1.2, 1.8};
-  std::vector<double> second_lengths{0.0, 0.6, 1.2, 1.8};
-  double sample_step_m = 0.05;  // footprint checks along the path
-  double min_length_m = 0.4;    // a shorter path is no plan
-  // cost = w_goal * distance left to the (sub)goal + w_length * length
-  //        - w_clearance * min(clearance beyond the footprint, clearance_cap_m)
-  double w_goal = 1.0;
-  double w_length = 0.1;
-  double w_clearance = 0.5;
-  double clearance_cap_m = 0.5;
-};
+// RobotLimits and PlannerOptions: core/options.h (configuration `planning`).
+using omninav::PlannerOptions;
+using omninav::RobotLimits;
 
 struct Arc {
   double curvature_per_m = 0.0;  // positive: to the left
