@@ -19,6 +19,7 @@
 
 #include "omninav/core/statistics.h"
 #include "omninav/mapping/map_builder.h"
+#include "omninav/mapping/map_export.h"
 #include "omninav/sim/ray_caster.h"
 #include "omninav/sim/sensor_simulators.h"
 #include "omninav/sim/world_io.h"
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
 
   // omninav: every frame in full, timed frame by frame.
   std::vector<double> ours_ms;
-  std::vector<uint8_t> window;
+  io::GrayMap window;
   long points = 0;
   for (int round = 0; round < rounds; ++round) {
     mapping::MapBuilder map(MappingOptions{}, sensors);
@@ -74,7 +75,7 @@ int main(int argc, char** argv) {
       const auto t0 = Clock::now();
       map.InsertStereo(images[i].disparity, poses[i]);
       map.InsertScan(scans[i], poses[i]);
-      map.FreeSpaceBlock(map.Window(poses[i]), &window);
+      window = mapping::FreeSpaceImage(map, map.Window(poses[i]));
       ours_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     }
     points = map.counters().stereo_points / frames;

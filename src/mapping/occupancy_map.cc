@@ -6,7 +6,6 @@
 #include <climits>
 
 #include "column_update.h"
-#include "omninav/io/map_server.h"
 #include "ray_casting.h"
 
 namespace omninav::mapping {
@@ -117,19 +116,6 @@ bool OccupancyMap::Free(const CellIndex& c) const { return FreeOf(grid_.Get(c));
 bool OccupancyMap::Observed(const CellIndex& c) const {
   const MapCell& mc = grid_.Get(c);
   return mc.stereo.touched || mc.lrf.touched;
-}
-
-void OccupancyMap::FreeSpaceBlock(const CellBox& block, std::vector<uint8_t>* out) const {
-  out->resize(static_cast<size_t>(block.width()) * block.height());
-  size_t i = 0;
-  for (int y = block.min.y; y <= block.max.y; ++y) {
-    for (int x = block.min.x; x <= block.max.x; ++x) {
-      const MapCell& mc = grid_.Get({x, y});
-      (*out)[i++] = !(mc.stereo.touched || mc.lrf.touched) ? io::GrayMap::kUnknown
-                    : FreeOf(mc)                           ? io::GrayMap::kFree
-                                                           : io::GrayMap::kOccupied;
-    }
-  }
 }
 
 CellBox OccupancyMap::Window(const Pose2& world_T_robot) const {

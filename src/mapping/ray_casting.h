@@ -132,10 +132,6 @@ void ForEachWedgeCell(const Eigen::Vector2d& origin, double bearing, double widt
   }
 }
 
-}  // namespace omninav::mapping
-
-namespace omninav::mapping {
-
 // The half-side of an observation's event scratch, in cells: the farthest any ray reaches.
 inline int ScratchRadius(const MappingOptions& options) {
   const double reach =

@@ -287,7 +287,7 @@ void StereoInserter::State::SummariseColumns(const ColumnLayout& layout) {
   for (const octomap::OcTreeKey& key : seen_keys) {
     const CellIndex c{static_cast<int>(key[0]) - kKeyCenter, static_cast<int>(key[1]) - kKeyCenter};
     const int level = layout.Level(key[2]);
-    const float z = static_cast<float>(layout.LevelZ(level));
+    const float z = static_cast<float>(layout.KeyCenterZ(key[2]));
     const bool below = level >= 0 && level == layout.below_plane();
     const bool above = level >= 0 && level == layout.above_plane();
     const uint64_t packed =

@@ -23,6 +23,7 @@ class ColumnLayout {
     return l >= 0 && l < levels_ ? l : -1;
   }
   double LevelZ(int level) const { return z0_ + level * res_; }  // its centre
+  double KeyCenterZ(uint16_t key_z) const { return LevelZ(static_cast<int>(key_z) - key_z0_); }
   double resolution() const { return res_; }
   int below_plane() const { return below_plane_; }  // levels just below and above the plane
   int above_plane() const { return above_plane_; }

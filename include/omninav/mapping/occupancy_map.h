@@ -47,10 +47,6 @@ class OccupancyMap {
   // The cell's obstacle height statistics (Sec. III).
   const HeightStats& heights(const CellIndex& c) const { return grid_.Get(c).height; }
 
-  // Fused free-space classes of a block, row-major from block.min, bottom row first:
-  // 254 free, 0 occupied, 205 never seen (map_server values).
-  void FreeSpaceBlock(const CellBox& block, std::vector<uint8_t>* out) const;
-
   // The robot-centred navigation window (window_cells x window_cells) at a pose.
   CellBox Window(const Pose2& world_T_robot) const;
   // The block of every cell ever written.
