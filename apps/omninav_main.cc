@@ -145,16 +145,10 @@ int RunEgomotion(const std::string& log, const std::string& out, const std::stri
       baselines, &trajectories);
   if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
   // Fig. 9: the three trajectories.
-  std::vector<omninav::viz::DrawnTrajectory> drawn;
-  if (!trajectories.reference.empty()) {
-    drawn.push_back({&trajectories.reference, {0, 150, 0}, "reference"});
-  }
-  if (!trajectories.odometry.empty()) {
-    drawn.push_back({&trajectories.odometry, {220, 40, 40}, "odometry"});
-  }
-  drawn.push_back({&trajectories.estimate, {30, 60, 220}, "ego-motion (" + method + ")"});
-  omninav::viz::WriteTrajectoryPlot((std::filesystem::path(dir.path()) / "trajectory.png").string(),
-                                    drawn);
+  omninav::viz::WriteTrajectoryFigure(
+      (std::filesystem::path(dir.path()) / "trajectory.png").string(), trajectories.reference,
+      "reference", trajectories.odometry,
+      {{&trajectories.estimate, "ego-motion (" + method + ")"}});
   dir.Commit();
   std::printf("%s (method %s, odometry %s) -> %s\n%s", log.c_str(), method.c_str(), odom.c_str(),
               out.c_str(), omninav::egomotion::FormatSummary(summary).c_str());

@@ -371,16 +371,14 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   if (!result.truth.empty()) io::WriteTum((d / "reference.tum").string(), result.truth);
   const Pose2 start = poses.empty() ? Pose2() : poses.poses().front().pose;
   const Trajectory odometry_plot = Aligned(result.odometry, start);
-  std::vector<viz::DrawnTrajectory> drawn;
-  if (!result.truth.empty()) drawn.push_back({&result.truth, {0, 150, 0}, "truth / reference"});
-  if (!odometry_plot.empty()) drawn.push_back({&odometry_plot, {220, 40, 40}, "odometry"});
+  std::vector<viz::Estimate> estimates;
   if (options.pose == mapping::PoseSource::kSlam) {
-    drawn.push_back({&track.online, {230, 150, 0}, "online ego-motion (before the pose graph)"});
+    estimates.push_back({&track.online, "online ego-motion (before the pose graph)"});
   }
-  drawn.push_back({&poses,
-                   {30, 60, 220},
-                   std::string("map poses (") + mapping::PoseSourceName(options.pose) + ")"});
-  viz::WriteTrajectoryPlot((d / "trajectory.png").string(), drawn);
+  estimates.push_back(
+      {&poses, std::string("map poses (") + mapping::PoseSourceName(options.pose) + ")"});
+  viz::WriteTrajectoryFigure((d / "trajectory.png").string(), result.truth, "truth / reference",
+                             odometry_plot, estimates);
 
   BuildSummary s;
   s.out_dir = out;

@@ -42,6 +42,22 @@ void WriteMapPicture(const std::string& png_path, const io::GrayMap& map,
   io::WriteFileAtomic(png_path, std::string(bytes.begin(), bytes.end()));
 }
 
+void WriteTrajectoryFigure(const std::string& png_path, const Trajectory& reference,
+                           const std::string& reference_label, const Trajectory& odometry,
+                           const std::vector<Estimate>& estimates) {
+  std::vector<DrawnTrajectory> drawn;
+  if (!reference.empty()) drawn.push_back({&reference, {0, 150, 0}, reference_label});
+  if (!odometry.empty()) drawn.push_back({&odometry, {220, 40, 40}, "odometry"});
+  for (size_t i = 0; i < estimates.size(); ++i) {
+    const bool last = i + 1 == estimates.size();
+    drawn.push_back(
+        {estimates[i].trajectory,
+         last ? std::array<uint8_t, 3>{30, 60, 220} : std::array<uint8_t, 3>{230, 150, 0},
+         estimates[i].label});
+  }
+  WriteTrajectoryPlot(png_path, drawn);
+}
+
 void WriteTrajectoryPlot(const std::string& png_path,
                          const std::vector<DrawnTrajectory>& trajectories, int width_px) {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;

@@ -27,6 +27,17 @@ void WriteMapPicture(const std::string& png_path, const io::GrayMap& map,
 void WriteTrajectoryPlot(const std::string& png_path,
                          const std::vector<DrawnTrajectory>& trajectories, int width_px = 900);
 
+// The trajectories figure of `build` and `egomotion` (Fig. 9) in one style: the reference
+// (green, when not empty), odometry (red, when not empty), then the estimates, the last in
+// blue (the one the output is about), any before it in orange.
+struct Estimate {
+  const Trajectory* trajectory = nullptr;
+  std::string label;
+};
+void WriteTrajectoryFigure(const std::string& png_path, const Trajectory& reference,
+                           const std::string& reference_label, const Trajectory& odometry,
+                           const std::vector<Estimate>& estimates);
+
 // For a simulated log: its truth map with the true and the odometry trajectories, written
 // to `png_path`. Throws like io::OpenLog.
 void WriteLogPreview(const std::string& log_dir, const std::string& png_path);
