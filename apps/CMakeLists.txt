@@ -1,14 +1,16 @@
 # The pipelines behind the subcommands (build; navigate later): not installed, the CLI is
 # their user.
-add_library(omninav_pipeline STATIC ${PROJECT_SOURCE_DIR}/src/pipeline/build.cc)
+add_library(omninav_pipeline STATIC ${PROJECT_SOURCE_DIR}/src/pipeline/build.cc
+  ${PROJECT_SOURCE_DIR}/src/pipeline/navigate.cc)
 add_library(omninav::pipeline ALIAS omninav_pipeline)
 target_include_directories(omninav_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(omninav_pipeline PUBLIC omninav::mapping omninav::egomotion omninav::io
+  omninav::nav
   PRIVATE omninav::viz nlohmann_json::nlohmann_json)
 omninav_set_warnings(omninav_pipeline)
 
 add_executable(omninav omninav_main.cc)
 target_link_libraries(omninav PRIVATE omninav::core omninav::io omninav::sim omninav::viz
-  omninav::egomotion omninav::pipeline omninav::nav nlohmann_json::nlohmann_json CLI11::CLI11)
+  omninav::egomotion omninav::pipeline omninav::nav CLI11::CLI11)
 omninav_set_warnings(omninav)
 install(TARGETS omninav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

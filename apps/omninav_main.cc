@@ -11,7 +11,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
 
@@ -26,6 +25,7 @@
 #include "omninav/nav/navigate.h"
 #include "omninav/nav/navigator.h"
 #include "omninav/pipeline/build.h"
+#include "omninav/pipeline/navigate.h"
 #include "omninav/sim/simulate.h"
 #include "omninav/sim/world_io.h"
 #include "omninav/viz/map_picture.h"
@@ -268,26 +268,17 @@ int RunLive(const NavArgs& a) {
   std::istream& in = a.input == "-" ? std::cin : file;
   omninav::io::LiveInput live(in, sensors, a.input_dir, a.input == "-" ? "stdin" : a.input,
                               ReadOptionsFor(a.config, false).clock);
-  omninav::nav::Navigator robot(sensors, o, start);
-  long cycles = 0;
-  bool unreachable = false;
-  while (auto r = live.Next()) {
-    ThrowIfStopped();
-    if (const auto* odom = std::get_if<omninav::OdomRecord>(&*r)) robot.AddOdometry(*odom);
-    if (const auto* st = std::get_if<omninav::StereoRecord>(&*r)) robot.AddStereo(*st);
-    if (const auto* scan = std::get_if<omninav::LaserRecord>(&*r)) {
-      const auto c = robot.AddScan(*scan);
-      std::printf("CMD %.6f %.4f %.4f\n", scan->time_s, c.command.v_mps, c.command.omega_radps);
-      std::fflush(stdout);
-      ++cycles;
-      unreachable = unreachable || c.unreachable;
-    }
-  }
-  const omninav::Pose2 end = robot.Estimate();
-  const double to_goal = (end.translation() - o.goal).norm();
+  const auto live_run = omninav::pipeline::NavigateLive(
+      live, sensors, o, start,
+      [](double t, const omninav::planning::Command& c) {
+        std::printf("CMD %.6f %.4f %.4f\n", t, c.v_mps, c.omega_radps);
+        std::fflush(stdout);
+      },
+      ThrowIfStopped);
   if (!a.quiet) {
     std::fprintf(stderr, "live: %ld cycles, estimate (%.2f, %.2f), %.2f m from the goal%s\n",
-                 cycles, end.x, end.y, to_goal, unreachable ? " (reported unreachable)" : "");
+                 live_run.cycles, live_run.end.x, live_run.end.y, live_run.to_goal_m,
+                 live_run.unreachable ? " (reported unreachable)" : "");
   }
   return kExitOk;
 }
@@ -326,28 +317,14 @@ int RunNavigate(const NavArgs& a) {
   const auto r = omninav::nav::Navigate(world, sensors, o);
   if (view && !a.screenshot.empty()) view->SaveLast(a.screenshot);
   if (!a.quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
-  std::vector<double> ms = r.cycle_ms;
-  std::sort(ms.begin(), ms.end());
-  const double median = ms.empty() ? 0.0 : ms[ms.size() / 2];
   std::printf(
       "%s: %s after %.1f s, path %.2f m, minimum clearance %.3f m, %ld cycles "
       "(median %.2f ms)\n",
       world.name.c_str(), r.outcome.c_str(), r.time_s, r.path_length_m, r.min_clearance_m, r.cycles,
-      median);
+      omninav::pipeline::MedianCycleMs(r));
   if (!a.report.empty()) {
-    nlohmann::json j = {{"world", world.name},
-                        {"seed", a.seed},
-                        {"pose_source", a.pose},
-                        {"visibility", omninav::io::VisibilityModeName(o.mapping.visibility)},
-                        {"goal", {o.goal.x(), o.goal.y()}},
-                        {"outcome", r.outcome},
-                        {"time_s", r.time_s},
-                        {"path_length_m", r.path_length_m},
-                        {"min_clearance_m", r.min_clearance_m},
-                        {"final_xy", {r.final_xy.x(), r.final_xy.y()}},
-                        {"cycles", r.cycles},
-                        {"cycle_median_ms", median}};
-    omninav::io::WriteFileAtomic(a.report, j.dump(2) + "\n");
+    omninav::io::WriteFileAtomic(a.report,
+                                 omninav::pipeline::NavigateReport(world.name, a.seed, o, r));
   }
   return r.outcome == "reached" ? kExitOk : 3;
 }

@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
   // omninav: every frame in full, timed frame by frame.
   std::vector<double> ours_ms;
   io::GrayMap window;
-  long points = 0;
+  long points = 0, hits = 0, misses = 0;
   for (int round = 0; round < rounds; ++round) {
     mapping::MapBuilder map(MappingOptions{}, sensors);
     for (int i = 0; i < frames; ++i) {
@@ -79,6 +79,8 @@ int main(int argc, char** argv) {
       ours_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     }
     points = map.counters().stereo_points / frames;
+    hits = map.counters().obstacle_voxels_inserted / frames;
+    misses = map.counters().voxels_looked_through / frames;
   }
 
   // OctoMap's insertPointCloud of the same reprojected cloud, from the stereo viewpoint.
@@ -119,8 +121,10 @@ int main(int argc, char** argv) {
   if (obstacle_ms.empty()) obstacle_ms.push_back(0.0);
   const double theirs = Median(octomap_ms);
   const double obstacles_only = Median(obstacle_ms);
-  std::printf("frames: %d x %d rounds of the lab, %ld stereo points per frame\n", frames, rounds,
-              points);
+  std::printf(
+      "frames: %d x %d rounds of the lab, %ld stereo points per frame, tree updates per frame: "
+      "%ld hits, %ld misses\n",
+      frames, rounds, points, hits, misses);
   std::printf("%-44s %10s %10s\n", "per frame (one core)", "median ms", "p95 ms");
   std::printf("%-44s %10.2f %10.2f\n", "omninav full update (stereo+LRF+fusion)", ours,
               Percentile(ours_ms, 0.95));

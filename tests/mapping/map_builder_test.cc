@@ -159,6 +159,30 @@ TEST_F(StereoWallTest, APhantomLookedThroughLeavesTheTreeAndTheStatistics) {
   EXPECT_TRUE(map.octree().isNodeOccupied(wall));
 }
 
+// Sec. III's statistics over frames: noisy views of a table top from several places give,
+// at its cells, a mean at the top voxel and a spread within two voxels.
+TEST(HeightStatisticsTest, FramesOfATableGiveAMeanAtItsTop) {
+  sim::World world;
+  world.objects = {Box(2.4, 0.0, 0.8, 1.2, 0.55, 0.75)};  // a table top with a 20 cm skirt
+  const sim::RayCaster caster(world);
+  const SensorConfig sensors;
+  sim::StereoSimulator sim(caster, sensors.stereo, SimulatorOptions{}, 3);
+  MapBuilder map(MappingOptions{}, sensors);
+  for (int i = 0; i < 12; ++i) {
+    const Pose2 pose(0.05 * i, 0.02 * (i % 3), 0.0);
+    map.InsertStereo(sim.Frame(0.1 * i, pose).disparity, pose);
+  }
+  int cells = 0;
+  for (double y = -0.4; y <= 0.4; y += 0.05) {
+    const HeightStats& h = map.cell(WorldToCell({2.025, y}, 0.05)).height;
+    if (h.n < 3) continue;
+    ++cells;
+    EXPECT_NEAR(h.mean_m, 0.725, 0.05) << y;  // the top voxel [0.70, 0.75], not the skirt
+    EXPECT_LT(h.sigma(), 0.10) << y;
+  }
+  EXPECT_GT(cells, 8);
+}
+
 // The statistics follow the tree: clearing a column's voxels in the tree drops its heights.
 TEST_F(StereoWallTest, ClearingAColumnInTheTreeDropsItsHeights) {
   MappingOptions follow;
