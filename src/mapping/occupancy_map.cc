@@ -51,17 +51,26 @@ void OccupancyMap::Apply(const EventScratch& events, LayerCell MapCell::*layer,
 }
 
 void OccupancyMap::ApplyColumns(const ColumnUpdate& update) {
-  for (const octomap::OcTreeKey& key : update.misses) {
-    Track(key, octree_->updateNode(key, false, /*lazy_eval=*/true));
-  }
-  for (const octomap::OcTreeKey& key : update.hits) {
-    Track(key, octree_->updateNode(key, true, /*lazy_eval=*/true));
-  }
+  for (const octomap::OcTreeKey& key : update.misses) Track(key, UpdateVoxel(key, false));
+  for (const octomap::OcTreeKey& key : update.hits) Track(key, UpdateVoxel(key, true));
   for (const ColumnUpdate::Column& c : update.columns) {
     HeightStats& h = grid_.Mutable(c.cell).height;
     h.Add(c.top, c.bottom);
     if (c.across_plane && h.at_plane_n < UINT16_MAX) ++h.at_plane_n;
   }
+}
+
+const octomap::OcTreeNode* OccupancyMap::UpdateVoxel(const octomap::OcTreeKey& key, bool hit) {
+  // A voxel the tree holds at full depth is updated in place - what updateNode does at the
+  // leaf with lazy evaluation, without descending from the root a second time. A new one, or
+  // one inside a pruned node (after Finish), goes through updateNode.
+  if (!pruned_) {
+    if (octomap::OcTreeNode* node = octree_->search(key)) {
+      octree_->updateNodeLogOdds(node, hit ? octree_->getProbHitLog() : octree_->getProbMissLog());
+      return node;
+    }
+  }
+  return octree_->updateNode(key, hit, /*lazy_eval=*/true);
 }
 
 void OccupancyMap::SetVoxel(double x, double y, double z, float log_odds) {
@@ -150,11 +159,13 @@ void OccupancyMap::ForgetOutside(const CellBox& keep) {
   }
   kept->updateInnerOccupancy();
   octree_ = std::move(kept);
+  pruned_ = false;  // every voxel was set at full depth
 }
 
 void OccupancyMap::Finish() {
   octree_->updateInnerOccupancy();
   octree_->prune();
+  pruned_ = true;
 }
 
 }  // namespace omninav::mapping

@@ -86,6 +86,8 @@ class OccupancyMap {
   // Keeps the cell's column masks true to the tree after a voxel's update (and, with
   // heights_follow_tree, drops the statistics of a column left without an occupied voxel).
   void Track(const octomap::OcTreeKey& key, const octomap::OcTreeNode* node);
+  // One voxel's hit or miss (lazy, as OctoMap's updateNode).
+  const octomap::OcTreeNode* UpdateVoxel(const octomap::OcTreeKey& key, bool hit);
 
   MappingOptions options_;
   SensorConfig sensors_;
@@ -94,6 +96,7 @@ class OccupancyMap {
   TiledGrid<MapCell> grid_;
   std::unique_ptr<octomap::OcTree> octree_;
   std::unique_ptr<ColumnLayout> layout_;
+  bool pruned_ = false;  // Finish() pruned the tree: voxels may sit inside coarser leaves
 };
 
 }  // namespace omninav::mapping
