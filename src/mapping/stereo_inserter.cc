@@ -1,8 +1,8 @@
 // The stereo inserter, step by step (Sec. II-B.1 and III): reproject the disparity image,
 // pick the obstacle points, snap each surface's pixels to its range, update the tree's
 // columns (hits where the points fall, misses where lines of sight pass through voxels in
-// front of their ranges), build each column's span from the tree (its range interval; the
-// LRF's range where it resolves it), cast the wedges with the visibility check of eq. (3),
+// front of their ranges), build each column's span (its range interval; the LRF's range
+// where it resolves it), cast the wedges with the visibility check of eq. (3),
 // apply the events to the stereo layer.
 
 #include <octomap/OcTree.h>

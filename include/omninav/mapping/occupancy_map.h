@@ -24,9 +24,10 @@ struct ColumnUpdate;
 
 // The map of Secs. II and III, passive (Cartographer's ProbabilityGrid to its inserters):
 // one probabilistic occupancy layer per sensor on a world-aligned grid, the OctoMap tree
-// that holds the obstacle geometry, each cell's height statistics from the voxels of its
-// tree column (Sec. III), and the classification and fusion into a free-space map. The inserters
-// (StereoInserter, LrfInserter) compute what an observation says; the map applies it.
+// that holds the obstacle geometry, each cell's height statistics over the frames' voxels in
+// its tree column (Sec. III), and the classification and fusion into a free-space map. The
+// inserters (StereoInserter, LrfInserter) compute what an observation says; the map applies
+// it.
 class OccupancyMap {
  public:
   OccupancyMap(const MappingOptions& options, const SensorConfig& sensors);
