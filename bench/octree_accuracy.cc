@@ -24,6 +24,7 @@
 #include "omninav/io/config_io.h"
 #include "omninav/io/record_source.h"
 #include "omninav/mapping/log_mapper.h"
+#include "omninav/mapping/voxels.h"
 #include "omninav/sim/simulate.h"
 #include "omninav/sim/world_io.h"
 
@@ -60,25 +61,20 @@ Figures Measure(const omninav::sim::World& world, const octomap::OcTree& tree) {
   const double res = tree.getResolution();
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
-    const int n = static_cast<int>(std::lround(it.getSize() / res));
-    const octomap::point3d c = it.getCoordinate();
-    for (int a = 0; a < n; ++a)
-      for (int b = 0; b < n; ++b)
-        for (int k = 0; k < n; ++k) {
-          const double h = it.getSize() / 2;
-          const Eigen::Vector3d p(c.x() - h + (a + 0.5) * res, c.y() - h + (b + 0.5) * res,
-                                  c.z() - h + (k + 0.5) * res);
-          ++f.voxels;
-          double nearest = 1e9;
-          for (size_t i = 0; i < world.objects.size(); ++i) {
-            const double d = Distance(world.objects[i], p);
-            nearest = std::min(nearest, d);
-            if (d <= 0.10) hit[i] = 1;
-          }
-          f.off += nearest > 0.10;
-          f.within_20cm += nearest <= 0.20;
-          f.beyond_30cm += nearest > 0.30;
-        }
+    omninav::mapping::ForEachVoxel(it.getCoordinate(), it.getSize(), res,
+                                   [&](const octomap::point3d& c) {
+                                     const Eigen::Vector3d p(c.x(), c.y(), c.z());
+                                     ++f.voxels;
+                                     double nearest = 1e9;
+                                     for (size_t i = 0; i < world.objects.size(); ++i) {
+                                       const double d = Distance(world.objects[i], p);
+                                       nearest = std::min(nearest, d);
+                                       if (d <= 0.10) hit[i] = 1;
+                                     }
+                                     f.off += nearest > 0.10;
+                                     f.within_20cm += nearest <= 0.20;
+                                     f.beyond_30cm += nearest > 0.30;
+                                   });
   }
   if (std::getenv("OCTREE_ACCURACY_MISSED")) {
     for (size_t i = 0; i < hit.size(); ++i) {

@@ -1,5 +1,7 @@
 #include "omninav/mapping/map_export.h"
 
+#include "omninav/mapping/voxels.h"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -131,18 +133,9 @@ void WriteObstacleCloud(const MapBuilder& map, const std::string& path) {
   const octomap::OcTree& tree = map.octree();
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
-    const double size = it.getSize();
-    const double res = tree.getResolution();
-    // A pruned leaf stands for several voxels: emit each voxel centre.
-    const int n = static_cast<int>(std::lround(size / res));
-    const octomap::point3d c = it.getCoordinate();
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        for (int k = 0; k < n; ++k) {
-          cloud.push_back(pcl::PointXYZ(static_cast<float>(c.x() - size / 2 + (i + 0.5) * res),
-                                        static_cast<float>(c.y() - size / 2 + (j + 0.5) * res),
-                                        static_cast<float>(c.z() - size / 2 + (k + 0.5) * res)));
-        }
+    ForEachVoxel(
+        it.getCoordinate(), it.getSize(), tree.getResolution(),
+        [&](const octomap::point3d& p) { cloud.push_back(pcl::PointXYZ(p.x(), p.y(), p.z())); });
   }
   SaveCloud(&cloud, path);
 }

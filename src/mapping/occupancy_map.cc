@@ -1,5 +1,7 @@
 #include "omninav/mapping/occupancy_map.h"
 
+#include "omninav/mapping/voxels.h"
+
 #include <octomap/OcTree.h>
 
 #include <algorithm>
@@ -144,18 +146,9 @@ void OccupancyMap::ForgetOutside(const CellBox& keep) {
                              static_cast<float>((keep.max.y + 1) * res), 1000.0f);
   for (auto it = octree_->begin_leafs_bbx(min, max), end = octree_->end_leafs_bbx(); it != end;
        ++it) {
-    const double size = it.getSize();
-    const int n = static_cast<int>(std::lround(size / res));
-    const octomap::point3d c = it.getCoordinate();
-    // A pruned leaf stands for n^3 voxels.
-    for (int a = 0; a < n; ++a)
-      for (int b = 0; b < n; ++b)
-        for (int k = 0; k < n; ++k) {
-          const octomap::point3d p(static_cast<float>(c.x() - size / 2 + (a + 0.5) * res),
-                                   static_cast<float>(c.y() - size / 2 + (b + 0.5) * res),
-                                   static_cast<float>(c.z() - size / 2 + (k + 0.5) * res));
-          kept->setNodeValue(p, it->getLogOdds(), /*lazy_eval=*/true);
-        }
+    ForEachVoxel(it.getCoordinate(), it.getSize(), res, [&](const octomap::point3d& p) {
+      kept->setNodeValue(p, it->getLogOdds(), /*lazy_eval=*/true);
+    });
   }
   kept->updateInnerOccupancy();
   octree_ = std::move(kept);
