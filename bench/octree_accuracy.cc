@@ -23,6 +23,7 @@
 #include "omninav/core/options.h"
 #include "omninav/io/config_io.h"
 #include "omninav/io/record_source.h"
+#include "omninav/mapping/height_tree.h"
 #include "omninav/mapping/log_mapper.h"
 #include "omninav/mapping/voxels.h"
 #include "omninav/sim/simulate.h"
@@ -129,7 +130,7 @@ int main(int argc, char** argv) {
         run.pose_source = mapping::PoseSource::kTruth;
         mapping::MapLog(*source, &map, run);
         map.Finish();
-        const Figures f = Measure(world, map.octree());
+        const Figures f = Measure(world, *map.octree().ToOcTree());  // what map.bt holds
         const double share = f.voxels ? static_cast<double>(f.off) / f.voxels : 0.0;
         worst = std::max(worst, share);
         auto pct = [&](long n) { return f.voxels ? 100.0 * n / f.voxels : 0.0; };

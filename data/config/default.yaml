@@ -93,7 +93,10 @@ mapping:
                               # goes where the LRF layer has an obstacle inside its interval
   stereo_snap_to_range: true  # beyond the paper: a column's surface pixels go into OctoMap at its R
   fusion_height_check: true   # beyond the paper: LRF free beats a stereo obstacle whose heights span its plane
-  heights_follow_tree: false  # a column the tree's misses emptied loses its heights (on: lab false-free 0.28-0.35%)
+  octree_prob_hit: 0.7        # the OctoMap tree's sensor model (octomap_server's hit, miss,
+  octree_prob_miss: 0.4       # min, max): an obstacle point's voxel is a hit, a voxel a
+  octree_clamp_min: 0.1192    # line of sight passes through a miss
+  octree_clamp_max: 0.971
   octree_max_halfwidth_m: 0.15  # a surface goes into the tree only where its range interval is this tight
   lrf_max_range_m: 15.0       # LRF returns farther than this only clear space up to it
   floor_free_evidence: true   # beyond the paper: free floor seen beyond obstacles

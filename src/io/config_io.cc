@@ -47,7 +47,10 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("stereo_snap_to_range", &m->stereo_snap_to_range);
   map.Get("lrf_resolves_stereo_range", &m->lrf_resolves_stereo_range);
   map.Get("fusion_height_check", &m->fusion_height_check);
-  map.Get("heights_follow_tree", &m->heights_follow_tree);
+  map.Get("octree_prob_hit", &m->octree_prob_hit);
+  map.Get("octree_prob_miss", &m->octree_prob_miss);
+  map.Get("octree_clamp_min", &m->octree_clamp_min);
+  map.Get("octree_clamp_max", &m->octree_clamp_max);
   map.Get("octree_max_halfwidth_m", &m->octree_max_halfwidth_m);
   map.Get("lrf_max_range_m", &m->lrf_max_range_m);
   map.Get("floor_free_evidence", &m->floor_free_evidence);
@@ -75,6 +78,10 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.CheckRange("stereo_interval_pixels", m->stereo_interval_pixels, 1, 1000);
   map.CheckRange("stereo_interval_ref_m", m->stereo_interval_ref_m, 0.0, 100.0);
   map.CheckRange("octree_max_halfwidth_m", m->octree_max_halfwidth_m, 0.0, 100.0);
+  map.CheckRange("octree_prob_hit", m->octree_prob_hit, 0.5, 0.999);
+  map.CheckRange("octree_prob_miss", m->octree_prob_miss, 0.001, 0.5);
+  map.CheckRange("octree_clamp_min", m->octree_clamp_min, 0.001, 0.5);
+  map.CheckRange("octree_clamp_max", m->octree_clamp_max, 0.5, 0.999);
   map.CheckRange("lrf_max_range_m", m->lrf_max_range_m, 0.5, 200.0);
   map.CheckRange("no_return_range_m", m->no_return_range_m, 0.0, 100.0);
   map.CheckRange("stereo_blank_share", m->stereo_blank_share, 0.0, 1.0);
@@ -383,7 +390,10 @@ std::string ConfigToYaml(const Config& c) {
       << "  stereo_snap_to_range: " << (m.stereo_snap_to_range ? "true" : "false") << "\n"
       << "  lrf_resolves_stereo_range: " << (m.lrf_resolves_stereo_range ? "true" : "false") << "\n"
       << "  fusion_height_check: " << (m.fusion_height_check ? "true" : "false") << "\n"
-      << "  heights_follow_tree: " << (m.heights_follow_tree ? "true" : "false") << "\n"
+      << "  octree_prob_hit: " << m.octree_prob_hit << "\n"
+      << "  octree_prob_miss: " << m.octree_prob_miss << "\n"
+      << "  octree_clamp_min: " << m.octree_clamp_min << "\n"
+      << "  octree_clamp_max: " << m.octree_clamp_max << "\n"
       << "  octree_max_halfwidth_m: " << m.octree_max_halfwidth_m << "\n"
 
       << "  lrf_max_range_m: " << m.lrf_max_range_m << "\n"

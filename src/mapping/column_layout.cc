@@ -1,11 +1,11 @@
 #include "omninav/mapping/column_layout.h"
 
-#include <octomap/OcTree.h>
+#include "omninav/mapping/height_tree.h"
 
 #include <algorithm>
 
 namespace omninav::mapping {
-ColumnLayout::ColumnLayout(const octomap::OcTree& tree, double floor_m, double top_m,
+ColumnLayout::ColumnLayout(const HeightOcTree& tree, double floor_m, double top_m,
                            double lrf_plane_m)
     : res_(tree.getResolution()) {
   key_z0_ = tree.coordToKey(floor_m);

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>  // before OcTreeKey.h, which uses uint16_t without it
+
 #include <octomap/OcTreeKey.h>
 
 #include <vector>
@@ -15,11 +17,12 @@ namespace omninav::mapping {
 struct ColumnUpdate {
   std::vector<octomap::OcTreeKey> hits;
   std::vector<octomap::OcTreeKey> misses;
-  // Per column the frame saw obstacle points in: their top and bottom voxel centres, and whether
-  // its voxels cross the LRF's scan plane (one just below and one just above it).
+  // Per column the frame saw obstacle points in (one view of it, Sec. III): the level of
+  // their top voxel (capped at the robot's height), and whether their voxels cross the
+  // LRF's scan plane (one just below and one just above it).
   struct Column {
     CellIndex cell;
-    float top, bottom;
+    int top_level;
     bool across_plane;
   };
   std::vector<Column> columns;

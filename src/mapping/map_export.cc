@@ -6,11 +6,13 @@
 #include <unistd.h>
 
 #include <octomap/OcTree.h>
+
 #include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <unistd.h>
+#include "omninav/mapping/height_tree.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -83,7 +85,7 @@ void WriteOctree(const MapBuilder& map, const std::string& path) {
   const int saved = ::dup(STDERR_FILENO);
   const int null = ::open("/dev/null", O_WRONLY);
   if (null >= 0) ::dup2(null, STDERR_FILENO);
-  const bool ok = const_cast<octomap::OcTree&>(map.octree()).writeBinaryConst(tmp);
+  const bool ok = map.octree().ToOcTree()->writeBinaryConst(tmp);
   std::fflush(stderr);
   if (saved >= 0) {
     ::dup2(saved, STDERR_FILENO);
@@ -130,7 +132,7 @@ void WriteFrameCloud(const SensorConfig& sensors, const DisparityImage& image,
 
 void WriteObstacleCloud(const MapBuilder& map, const std::string& path) {
   pcl::PointCloud<pcl::PointXYZ> cloud;
-  const octomap::OcTree& tree = map.octree();
+  const HeightOcTree& tree = map.octree();
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
     ForEachVoxel(

@@ -1,8 +1,7 @@
 #include "omninav/mapping/occupancy_map.h"
 
+#include "omninav/mapping/height_tree.h"
 #include "omninav/mapping/voxels.h"
-
-#include <octomap/OcTree.h>
 
 #include <algorithm>
 #include <climits>
@@ -25,7 +24,11 @@ OccupancyMap::OccupancyMap(const MappingOptions& options, const SensorConfig& se
       sensors_(sensors),
       stereo_bayes_(options.stereo, options),
       lrf_bayes_(options.lrf, options),
-      octree_(std::make_unique<octomap::OcTree>(options.grid.resolution_m)) {
+      octree_(std::make_unique<HeightOcTree>(options.grid.resolution_m)) {
+  octree_->setProbHit(options.octree_prob_hit);
+  octree_->setProbMiss(options.octree_prob_miss);
+  octree_->setClampingThresMin(options.octree_clamp_min);
+  octree_->setClampingThresMax(options.octree_clamp_max);
   layout_ = std::make_unique<ColumnLayout>(*octree_, options.floor_margin_m, sensors.robot.height_m,
                                            sensors.lrf.mount.z);
 }
@@ -55,22 +58,16 @@ void OccupancyMap::Apply(const EventScratch& events, LayerCell MapCell::*layer,
 void OccupancyMap::ApplyColumns(const ColumnUpdate& update) {
   for (const octomap::OcTreeKey& key : update.misses) Track(key, UpdateVoxel(key, false));
   for (const octomap::OcTreeKey& key : update.hits) Track(key, UpdateVoxel(key, true));
-  for (const ColumnUpdate::Column& c : update.columns) {
-    HeightStats& h = grid_.Mutable(c.cell).height;
-    h.Add(c.top, c.bottom);
-    if (c.across_plane && h.at_plane_n < UINT16_MAX) ++h.at_plane_n;
-  }
+  for (const ColumnUpdate::Column& c : update.columns) AddView(c.cell, c.top_level, c.across_plane);
 }
 
-const octomap::OcTreeNode* OccupancyMap::UpdateVoxel(const octomap::OcTreeKey& key, bool hit) {
-  // A voxel the tree holds at full depth is updated in place - what updateNode does at the
-  // leaf with lazy evaluation, without descending from the root a second time. A new one, or
-  // one inside a pruned node (after Finish), goes through updateNode.
-  if (!pruned_) {
-    if (octomap::OcTreeNode* node = octree_->search(key)) {
-      octree_->updateNodeLogOdds(node, hit ? octree_->getProbHitLog() : octree_->getProbMissLog());
-      return node;
-    }
+const HeightNode* OccupancyMap::UpdateVoxel(const octomap::OcTreeKey& key, bool hit) {
+  // A voxel the tree holds is updated in place - what updateNode does at the leaf with lazy
+  // evaluation, without descending from the root a second time (the tree is never pruned:
+  // every voxel is a leaf at full depth). A new one goes through updateNode.
+  if (HeightNode* node = octree_->search(key)) {
+    octree_->updateNodeLogOdds(node, hit ? octree_->getProbHitLog() : octree_->getProbMissLog());
+    return node;
   }
   return octree_->updateNode(key, hit, /*lazy_eval=*/true);
 }
@@ -81,18 +78,40 @@ void OccupancyMap::SetVoxel(double x, double y, double z, float log_odds) {
   Track(key, octree_->setNodeValue(key, log_odds, /*lazy_eval=*/true));
 }
 
-void OccupancyMap::Track(const octomap::OcTreeKey& key, const octomap::OcTreeNode* node) {
+void OccupancyMap::Track(const octomap::OcTreeKey& key, const HeightNode* node) {
   const int level = layout_->Level(key[2]);
   if (level < 0 || node == nullptr) return;
   MapCell& mc = grid_.Mutable(KeyCell(key));
   const uint64_t bit = uint64_t{1} << level;
   mc.column_present |= bit;
+  const bool was = mc.column_occupied != 0;
   if (octree_->isNodeOccupied(node)) {
     mc.column_occupied |= bit;
-    return;
+  } else {
+    mc.column_occupied &= ~bit;
   }
-  mc.column_occupied &= ~bit;
-  if (mc.column_occupied == 0 && options_.heights_follow_tree) mc.height = HeightStats{};
+  if (was != (mc.column_occupied != 0)) {
+    mc.height.Derive(mc.column_occupied != 0, layout_->LevelZ(0), layout_->resolution());
+  }
+}
+
+void OccupancyMap::AddView(const CellIndex& cell, int top_level, bool across_plane) {
+  MapCell& mc = grid_.Mutable(cell);
+  // The view counts at the column's highest voxel at or below its top that the tree holds
+  // (occupied or not), else at the lowest above it.
+  const uint64_t bit = top_level >= 63 ? ~uint64_t{0} : (uint64_t{2} << top_level) - 1;
+  const uint64_t below = mc.column_present & bit, above = mc.column_present & ~bit;
+  if (below == 0 && above == 0) return;  // the tree holds none of the column
+  const int level = below ? 63 - __builtin_clzll(below) : __builtin_ctzll(above);
+  const octomap::OcTreeKey key(static_cast<octomap::key_type>(cell.x + kKeyCenter),
+                               static_cast<octomap::key_type>(cell.y + kKeyCenter),
+                               layout_->KeyZ(level));
+  HeightNode* node = octree_->search(key);
+  if (node == nullptr || node->views == UINT16_MAX) return;
+  ++node->views;
+  node->views_across_plane += across_plane;
+  mc.height.Change(+1, level, 1, across_plane);
+  mc.height.Derive(mc.column_occupied != 0, layout_->LevelZ(0), layout_->resolution());
 }
 
 bool OccupancyMap::FreeOf(const MapCell& mc) const {
@@ -136,29 +155,28 @@ CellBox OccupancyMap::Window(const Pose2& world_T_robot) const {
 
 void OccupancyMap::ForgetOutside(const CellBox& keep) {
   grid_.EraseTilesOutside(keep);
-  // Rebuild the OcTree from the leaves inside the kept block (deleting nodes one by one
-  // from a lazily updated tree is not supported by OctoMap).
+  // Rebuild the tree from the voxels inside the kept block, with their views (deleting
+  // nodes one by one from a lazily updated tree is not supported by OctoMap).
   const double res = options_.grid.resolution_m;
-  auto kept = std::make_unique<octomap::OcTree>(res);
+  auto kept = std::make_unique<HeightOcTree>(res);
+  kept->setProbHit(octree_->getProbHit());
+  kept->setProbMiss(octree_->getProbMiss());
+  kept->setClampingThresMin(octree_->getClampingThresMin());
+  kept->setClampingThresMax(octree_->getClampingThresMax());
   const octomap::point3d min(static_cast<float>(keep.min.x * res),
                              static_cast<float>(keep.min.y * res), -1000.0f);
   const octomap::point3d max(static_cast<float>((keep.max.x + 1) * res),
                              static_cast<float>((keep.max.y + 1) * res), 1000.0f);
   for (auto it = octree_->begin_leafs_bbx(min, max), end = octree_->end_leafs_bbx(); it != end;
        ++it) {
-    ForEachVoxel(it.getCoordinate(), it.getSize(), res, [&](const octomap::point3d& p) {
-      kept->setNodeValue(p, it->getLogOdds(), /*lazy_eval=*/true);
-    });
+    HeightNode* node = kept->setNodeValue(it.getKey(), it->getLogOdds(), /*lazy_eval=*/true);
+    node->views = it->views;
+    node->views_across_plane = it->views_across_plane;
   }
   kept->updateInnerOccupancy();
   octree_ = std::move(kept);
-  pruned_ = false;  // every voxel was set at full depth
 }
 
-void OccupancyMap::Finish() {
-  octree_->updateInnerOccupancy();
-  octree_->prune();
-  pruned_ = true;
-}
+void OccupancyMap::Finish() { octree_->updateInnerOccupancy(); }
 
 }  // namespace omninav::mapping

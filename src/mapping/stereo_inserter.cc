@@ -5,14 +5,13 @@
 // where it resolves it), cast the wedges with the visibility check of eq. (3),
 // apply the events to the stereo layer.
 
-#include <octomap/OcTree.h>
-
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
 #include <vector>
 
 #include "column_update.h"
+#include "omninav/mapping/height_tree.h"
 #include "omninav/mapping/inserters.h"
 #include "omninav/mapping/occupancy_map.h"
 #include "omninav/mapping/stereo_columns.h"
@@ -245,7 +244,7 @@ void StereoInserter::State::SnapRun(int col, size_t first, size_t last) {
 // misses at the tree's voxels the lines of sight pass in front of their ranges.
 void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
                                                 const OccupancyMap& map) {
-  const octomap::OcTree& tree = map.octree();
+  const HeightOcTree& tree = map.octree();
   stereo::RobotToWorld(points.cloud, world_T_robot, &world_cloud);
   hit_keys.clear();
   seen_keys.clear();
@@ -278,29 +277,28 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
   SummariseColumns(map.columns());
 }
 
-// The frame's heights per column its obstacle points fall in (also where the tree already
-// held the surface and took no hit): its top and bottom voxel, and whether its voxels
-// cross the LRF's scan plane (one just below and one just above it).
+// The frame's view of each column its obstacle points fall in (also where the tree already
+// held the surface and took no hit): its top voxel's level, and whether its voxels cross
+// the LRF's scan plane (one just below and one just above it).
 void StereoInserter::State::SummariseColumns(const ColumnLayout& layout) {
   column_index.clear();
   update.columns.clear();
   for (const octomap::OcTreeKey& key : seen_keys) {
+    const int level = std::min(layout.LevelFromKey(key[2]), layout.levels() - 1);
+    if (level < 0) continue;  // below the floor margin
     const CellIndex c{static_cast<int>(key[0]) - kKeyCenter, static_cast<int>(key[1]) - kKeyCenter};
-    const int level = layout.Level(key[2]);
-    const float z = static_cast<float>(layout.KeyCenterZ(key[2]));
-    const bool below = level >= 0 && level == layout.below_plane();
-    const bool above = level >= 0 && level == layout.above_plane();
+    const bool below = level == layout.below_plane();
+    const bool above = level == layout.above_plane();
     const uint64_t packed =
         (static_cast<uint64_t>(static_cast<uint32_t>(c.x)) << 32) | static_cast<uint32_t>(c.y);
     auto [it, inserted] = column_index.emplace(packed, update.columns.size());
     if (inserted) {
-      update.columns.push_back({c, z, z, false});
+      update.columns.push_back({c, level, false});
       below_above.push_back({below, above});
       continue;
     }
     ColumnUpdate::Column& col = update.columns[it->second];
-    col.top = std::max(col.top, z);
-    col.bottom = std::min(col.bottom, z);
+    col.top_level = std::max(col.top_level, level);
     below_above[it->second].first |= below;
     below_above[it->second].second |= above;
   }

@@ -1,4 +1,5 @@
 #include "omninav/mapping/map_builder.h"
+#include "omninav/mapping/height_tree.h"
 
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
@@ -94,28 +95,22 @@ TEST_F(StereoWallTest, HeightStatisticsComeFromTheOctomapColumn) {
   const CellIndex wall = WorldToCell({3.025, 0.01}, 0.05);
   const HeightStats& h = map.cell(wall).height;
   ASSERT_EQ(h.n, 1);
-  // The highest obstacle pixel below the robot's 1.1 m: row 23 at 1.075 m (voxel [1.05, 1.1]);
-  // the lowest told apart from the floor (3 sigma): row 40 at 0.225 m.
+  // The highest obstacle pixel below the robot's 1.1 m: row 23 at 1.075 m (voxel [1.05, 1.1]).
   EXPECT_NEAR(h.mean_m, 1.075, 1e-6);
-  EXPECT_NEAR(h.bottom_m, 0.225, 1e-6);
-  // Every cell with heights agrees with its OctoMap column: the lowest occupied voxel is the
-  // bottom, the highest is the (single) top.
-  const octomap::OcTree& tree = map.octree();
+  // Every cell with heights agrees with its OctoMap column: one view, counted at the
+  // highest occupied voxel.
+  const HeightOcTree& tree = map.octree();
   int checked = 0;
   const CellBox b = map.ExploredBounds();
   for (int y = b.min.y; y <= b.max.y; ++y) {
     for (int x = b.min.x; x <= b.max.x; ++x) {
       const HeightStats& hs = map.cell({x, y}).height;
       if (hs.n == 0) continue;
-      double lowest = 1e9, highest = -1e9;
+      double highest = -1e9;
       for (double z = 0.025; z < 1.1; z += 0.05) {
-        const octomap::OcTreeNode* node = tree.search((x + 0.5) * 0.05, (y + 0.5) * 0.05, z);
-        if (node != nullptr && tree.isNodeOccupied(node)) {
-          lowest = std::min(lowest, z);
-          highest = std::max(highest, z);
-        }
+        const HeightNode* node = tree.search((x + 0.5) * 0.05, (y + 0.5) * 0.05, z);
+        if (node != nullptr && tree.isNodeOccupied(node)) highest = std::max(highest, z);
       }
-      EXPECT_NEAR(hs.bottom_m, lowest, 1e-4) << x << "," << y;
       EXPECT_NEAR(hs.mean_m, highest, 1e-4) << x << "," << y;
       ++checked;
     }
@@ -126,9 +121,7 @@ TEST_F(StereoWallTest, HeightStatisticsComeFromTheOctomapColumn) {
 // The tree is the store: an obstacle seen in one frame and looked through in the next
 // five leaves the tree (its voxels free), the height statistics and the stereo layer.
 TEST_F(StereoWallTest, APhantomLookedThroughLeavesTheTreeAndTheStatistics) {
-  MappingOptions follow;
-  follow.heights_follow_tree = true;
-  MapBuilder map(follow, sensors_);
+  MapBuilder map(MappingOptions{}, sensors_);
   sim::World with_phantom = world_;
   with_phantom.objects.push_back(Box(1.5, 0.0, 0.1, 0.4, 0.2, 0.6));
   const sim::RayCaster caster(with_phantom);
@@ -183,11 +176,10 @@ TEST(HeightStatisticsTest, FramesOfATableGiveAMeanAtItsTop) {
   EXPECT_GT(cells, 8);
 }
 
-// The statistics follow the tree: clearing a column's voxels in the tree drops its heights.
+// The statistics follow the tree: clearing a column's voxels in the tree drops its heights;
+// one voxel occupied again brings the column's views back.
 TEST_F(StereoWallTest, ClearingAColumnInTheTreeDropsItsHeights) {
-  MappingOptions follow;
-  follow.heights_follow_tree = true;
-  MapBuilder edited(follow, sensors_), untouched(follow, sensors_);
+  MapBuilder edited(MappingOptions{}, sensors_), untouched(MappingOptions{}, sensors_);
   const StereoRecord frame = Frame();
   edited.InsertStereo(frame.disparity, Pose2());
   untouched.InsertStereo(frame.disparity, Pose2());
@@ -196,6 +188,9 @@ TEST_F(StereoWallTest, ClearingAColumnInTheTreeDropsItsHeights) {
   for (double z = 0.075; z < 1.1; z += 0.05) edited.SetVoxel(3.025, 0.025, z, -2.0f);
   EXPECT_EQ(edited.cell(wall).height.n, 0);
   EXPECT_EQ(untouched.cell(wall).height.n, 1);
+  edited.SetVoxel(3.025, 0.025, 0.525, 2.0f);
+  EXPECT_EQ(edited.cell(wall).height.n, 1);
+  EXPECT_NEAR(edited.cell(wall).height.mean_m, 1.075, 1e-6);  // the view, where it was counted
 }
 
 }  // namespace

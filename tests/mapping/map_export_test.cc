@@ -9,6 +9,7 @@
 
 #include "helpers/test_helpers.h"
 #include "omninav/io/map_server.h"
+#include "omninav/mapping/height_tree.h"
 #include "omninav/sim/ray_caster.h"
 #include "omninav/sim/sensor_simulators.h"
 #include "omninav/viz/map_panel.h"
@@ -45,7 +46,7 @@ TEST(MapExportTest, OctreeReadsBackWithOctomap) {
   octomap::OcTree back(0.1);
   ASSERT_TRUE(back.readBinary(dir / "map.bt"));
   EXPECT_DOUBLE_EQ(back.getResolution(), 0.05);
-  EXPECT_EQ(back.size(), map->octree().size());
+  EXPECT_EQ(back.size(), map->octree().ToOcTree()->size());
   const octomap::OcTreeNode* wall = back.search(3.025, 0.025, 0.525);
   ASSERT_NE(wall, nullptr);
   EXPECT_TRUE(back.isNodeOccupied(wall));
@@ -58,7 +59,7 @@ TEST(MapExportTest, ObstacleCloudReadsBackWithPcl) {
   pcl::PointCloud<pcl::PointXYZ> cloud;
   ASSERT_EQ(pcl::io::loadPCDFile(dir / "obstacles.pcd", cloud), 0);
   long voxels = 0;
-  const octomap::OcTree& tree = map->octree();
+  const HeightOcTree& tree = map->octree();
   for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
     if (tree.isNodeOccupied(*it)) voxels += std::lround(std::pow(it.getSize() / 0.05, 3));
   }

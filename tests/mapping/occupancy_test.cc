@@ -96,16 +96,28 @@ TEST(FusionTest, TheLogicalRulesOfSectionTwoB2) {
   EXPECT_FALSE(FusedFree(C::kFree, C::kUndecidedWithObservation, false));
 }
 
-TEST(HeightStatsTest, MeanVarianceAndBottom) {
+TEST(HeightStatsTest, ViewsAddAndLeaveExactly) {
+  // Levels of 5 cm from z0 = 0.075: views at 0.675 (level 12, twice), 0.725 (13), 0.775 (14).
   HeightStats h;
-  h.Add(0.70, 0.60);
-  h.Add(0.72, 0.65);
-  h.Add(0.74, 0.55);
-  EXPECT_NEAR(h.mean_m, 0.72, 1e-6);
-  EXPECT_NEAR(h.variance(), 0.0004, 1e-8);  // sample variance of 0.70, 0.72, 0.74
-  EXPECT_NEAR(h.bottom_m, 0.55, 1e-6);
-  EXPECT_NEAR(h.bottom_mean_m, 0.60, 1e-6);
+  h.Change(+1, 12, 2, 1);
+  h.Change(+1, 13, 1, 0);
+  h.Change(+1, 14, 1, 1);
+  h.Derive(true, 0.075, 0.05);
+  EXPECT_EQ(h.n, 4);
+  EXPECT_EQ(h.at_plane_n, 2);
+  EXPECT_NEAR(h.mean_m, 0.7125, 1e-6);
+  EXPECT_NEAR(h.variance(), 0.0025 * 11.0 / 12.0, 1e-7);  // sample variance of the four views
+  // A column without an occupied voxel has no statistics; its views come back with one.
+  h.Derive(false, 0.075, 0.05);
+  EXPECT_EQ(h.n, 0);
+  EXPECT_EQ(h.sigma(), 0.0);
+  // Views taken out leave the rest as if they had never come.
+  h.Change(-1, 14, 1, 1);
+  h.Derive(true, 0.075, 0.05);
   EXPECT_EQ(h.n, 3);
+  EXPECT_EQ(h.at_plane_n, 1);
+  EXPECT_NEAR(h.mean_m, 0.075 + 0.05 * 37.0 / 3.0, 1e-6);
+  EXPECT_NEAR(h.variance(), 0.0025 / 3.0, 1e-7);
 }
 
 }  // namespace

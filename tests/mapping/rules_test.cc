@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "helpers/test_helpers.h"
+#include "omninav/mapping/height_tree.h"
 #include "omninav/mapping/map_builder.h"
 #include "omninav/sim/ray_caster.h"
 #include "omninav/sim/sensor_simulators.h"
@@ -54,7 +55,7 @@ int Count(double x0, double x1, double y0, double y1,
 
 // The tree's occupied voxels in the strip |y| <= 0.5 farther than `tol` from the wall face.
 int VoxelsOffTheWall(const MapBuilder& map, double face, double tol) {
-  const octomap::OcTree& tree = map.octree();
+  const HeightOcTree& tree = map.octree();
   int n = 0;
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it) || std::fabs(it.getY()) > 0.5) continue;

@@ -166,6 +166,49 @@ TEST(ScenarioTest, LowBoxIsErasedWithoutTheVisibilityCheckAndKeptWithIt) {
   }
 }
 
+// The stereo layer's events read the tree: the same log mapped twice, the box's columns
+// cleared in one tree once the box has left the view; from there on eq. (3) has no
+// heights to keep the box by, and the views over it erase it.
+TEST(ScenarioTest, TheBoxClearedInTheTreeIsErasedByTheNextViews) {
+  TempDir dir;
+  const std::string log = dir / "log";
+  sim::SimulateLog(sim::LoadWorld(SourcePath("data/worlds/low_before_tall.yaml")), SensorConfig{},
+                   SimulatorOptions{}, log, false);
+  auto box_share = [](const MapBuilder& map) {
+    return Share(3.8, 4.2, -0.5, 0.5,
+                 [&](const CellIndex& c) { return map.StereoClass(c) == CellClass::kObstacle; });
+  };
+  std::unique_ptr<io::RecordSource> source = io::OpenLog(log);
+  MapBuilder untouched(MappingOptions{}, source->sensors());
+  const MapLogResult whole = MapLog(*source, &untouched, MapLogOptions{});
+  // The time the robot passes x = 2.3 m (1.5 m before the box: out of the view, from 1.7 m).
+  double t_edit = 0.0;
+  for (const StampedPose& s : whole.truth.poses()) {
+    if (s.pose.translation().x() >= 2.3) {
+      t_edit = s.time_s;
+      break;
+    }
+  }
+  ASSERT_GT(t_edit, 0.0);
+  MapBuilder edited(MappingOptions{}, source->sensors());
+  MapLogOptions before, after;
+  before.to_s = t_edit;
+  after.from_s = std::nextafter(t_edit, 1e300);
+  MapLog(*io::OpenLog(log), &edited, before);
+  const double box_before = box_share(edited);
+  for (double y = -0.475; y < 0.5; y += 0.05)
+    for (double x = 3.825; x < 4.2; x += 0.05)
+      for (double z = 0.075; z < 1.1; z += 0.05) edited.SetVoxel(x, y, z, -2.0f);
+  MapLog(*io::OpenLog(log), &edited, after);
+  std::printf(
+      "low box, stereo obstacle share: %.1f%% when cleared, %.1f%% at the end as mapped, "
+      "%.1f%% at the end with the tree cleared\n",
+      100 * box_before, 100 * box_share(untouched), 100 * box_share(edited));
+  EXPECT_GT(box_before, 0.95);
+  EXPECT_GT(box_share(untouched), 0.95);
+  EXPECT_LT(box_share(edited), 0.5);
+}
+
 TEST(ScenarioTest, LabMapAccuracyForEveryVisibilityMode) {
   for (VisibilityMode mode : {VisibilityMode::kOff, VisibilityMode::kRay, VisibilityMode::kCell}) {
     const MapAccuracy& a = Lab().at(mode).accuracy;

@@ -46,10 +46,12 @@ struct MappingOptions {
   bool lrf_resolves_stereo_range = true;  // stereo O at the LRF's obstacle in its interval
   bool stereo_snap_to_range = true;       // a column's surface pixels go into OctoMap at R
   bool fusion_height_check = true;        // LRF free beats a stereo obstacle spanning its plane
-  // A column whose every voxel the tree's misses have left free loses its height statistics
-  // (a phantom leaves the statistics with the tree). Off by default: on, the lab's truth-pose
-  // false-free share rises from 0.22-0.25% to 0.28-0.35% (seeds 1-3).
-  bool heights_follow_tree = false;
+  // The OctoMap tree's sensor model (octomap_server's sensor_model/hit, miss, min, max): a
+  // stereo obstacle point's voxel is a hit, a voxel a line of sight passes through a miss.
+  double octree_prob_hit = 0.7;
+  double octree_prob_miss = 0.4;
+  double octree_clamp_min = 0.1192;
+  double octree_clamp_max = 0.971;
   // A surface goes into the tree (hits) only where its range interval is at most this wide
   // either side (with stereo_snap_to_range: the run's interval); farther views of it only
   // look through the tree's voxels in front of it. Wider intervals would smear voxels in

@@ -20,38 +20,55 @@ struct LayerCell {
   bool touched = false;  // ever updated by Bayes' rule (count may grow without it)
 };
 
-// The running mean and variance of the obstacle heights observed at a cell (Sec. III).
+// A cell's obstacle height statistics (Sec. III), derived from its OctoMap column: each
+// stereo view of the column (a frame with obstacle points in it) is counted in the tree at
+// the voxel of the view's top (HeightNode::views); while the column holds an occupied voxel,
+// the statistics are those of the views counted in its voxels, at the voxels' centres; a
+// column the misses have emptied has none (they come back if it is occupied again). The map
+// keeps the sums in step with every update of the tree.
 struct HeightStats {
+  int n = 0;           // views, 0 while the column holds no occupied voxel
+  int at_plane_n = 0;  // ... of which the obstacle crossed the LRF's scan plane
   float mean_m = 0.0f;
-  float m2 = 0.0f;             // sum of squared deviations (Welford)
-  float bottom_m = 1e9f;       // the lowest obstacle voxel ever seen in the column (centre)
-  float bottom_mean_m = 0.0f;  // the mean of the observed bottoms
-  uint16_t n = 0;
-  uint16_t at_plane_n = 0;  // observations with voxels across the LRF's scan plane
-  // One observation: the top of the obstacle in the cell, and its bottom.
-  void Add(double top, double bottom) {
-    bottom_m = std::min(bottom_m, static_cast<float>(bottom));
-    bottom_mean_m = static_cast<float>(bottom_mean_m + (bottom - bottom_mean_m) / (n + 1));
-    Add(top);
+  float sigma_m = 0.0f;  // the views' sample standard deviation
+  // The sums over the column's voxels.
+  int views = 0, views_across = 0;
+  int64_t sum_level = 0;   // sum of views x level (level 0: the column's first voxel)
+  int64_t sum_level2 = 0;  // sum of views x level^2
+
+  // Adds (sign +1) or removes (-1) a voxel's views at a level.
+  void Change(int sign, int level, int v, int across) {
+    const int64_t sv = sign * v, l = level;
+    views += static_cast<int>(sv);
+    views_across += sign * across;
+    sum_level += sv * l;
+    sum_level2 += sv * l * l;
   }
-  void Add(double h) {
-    ++n;
-    const double delta = h - mean_m;
-    mean_m = static_cast<float>(mean_m + delta / n);
-    m2 = static_cast<float>(m2 + delta * (h - mean_m));
+  // The statistics for levels centred at z0 + level * res; none when !column_has_obstacle.
+  void Derive(bool column_has_obstacle, double z0, double res) {
+    if (!column_has_obstacle || views <= 0) {
+      n = at_plane_n = 0;
+      mean_m = sigma_m = 0.0f;
+      return;
+    }
+    n = views;
+    at_plane_n = views_across;
+    const double mean_level = static_cast<double>(sum_level) / n;
+    mean_m = static_cast<float>(z0 + res * mean_level);
+    const double ss = static_cast<double>(sum_level2) - mean_level * sum_level;
+    sigma_m = n > 1 ? static_cast<float>(res * std::sqrt(std::max(0.0, ss / (n - 1)))) : 0.0f;
   }
-  double variance() const { return n > 1 ? m2 / (n - 1) : 0.0; }
-  double sigma() const { return std::sqrt(variance()); }
+  double sigma() const { return sigma_m; }
+  double variance() const { return static_cast<double>(sigma_m) * sigma_m; }
 };
 
 // Everything the map keeps per 2D cell.
 struct MapCell {
   LayerCell stereo;
   LayerCell lrf;
-  // The heights observed in the cell's OctoMap column, frame by frame (reset when later
-  // views have looked through every voxel of the column), and which levels of the column
-  // the tree holds a voxel at (so that lines of sight look up only those), kept by the map
-  // with every update of the tree.
+  // The statistics of the views counted in the cell's OctoMap column, and which levels of
+  // the column the tree holds a voxel at (so that lines of sight look up only those), kept
+  // by the map with every update of the tree.
   HeightStats height;
   uint64_t column_present = 0;
   uint64_t column_occupied = 0;  // ... and which of them are occupied (p > 0.5)

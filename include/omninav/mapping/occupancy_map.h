@@ -1,7 +1,10 @@
 #pragma once
 
+#include <cstdint>  // before OcTreeKey.h, which uses uint16_t without it
 #include <memory>
 #include <vector>
+
+#include <octomap/OcTreeKey.h>
 
 #include "omninav/core/options.h"
 #include "omninav/core/pose2.h"
@@ -11,23 +14,19 @@
 #include "omninav/mapping/occupancy.h"
 #include "omninav/mapping/tiled_grid.h"
 
-namespace octomap {
-class OcTree;
-class OcTreeKey;
-class OcTreeNode;
-}  // namespace octomap
-
 namespace omninav::mapping {
 
 class EventScratch;
+class HeightNode;
+class HeightOcTree;
 struct ColumnUpdate;
 
 // The map of Secs. II and III, passive (Cartographer's ProbabilityGrid to its inserters):
 // one probabilistic occupancy layer per sensor on a world-aligned grid, the OctoMap tree
-// that holds the obstacle geometry, each cell's height statistics over the frames' voxels in
-// its tree column (Sec. III), and the classification and fusion into a free-space map. The
-// inserters (StereoInserter, LrfInserter) compute what an observation says; the map applies
-// it.
+// that is the one store of obstacle geometry and of the views behind each cell's height
+// statistics (Sec. III; the statistics are derived from the tree's column and kept in step
+// with it), and the classification and fusion into a free-space map. The inserters
+// (StereoInserter, LrfInserter) compute what an observation says; the map applies it.
 class OccupancyMap {
  public:
   OccupancyMap(const MappingOptions& options, const SensorConfig& sensors);
@@ -45,7 +44,7 @@ class OccupancyMap {
   // measurement only count, and do not make a cell known).
   bool Observed(const CellIndex& c) const;
   const MapCell& cell(const CellIndex& c) const { return grid_.Get(c); }
-  // The cell's obstacle height statistics (Sec. III).
+  // The cell's obstacle height statistics (Sec. III), from its tree column.
   const HeightStats& heights(const CellIndex& c) const { return grid_.Get(c).height; }
 
   // The robot-centred navigation window (window_cells x window_cells) at a pose.
@@ -56,8 +55,9 @@ class OccupancyMap {
   void ForgetOutside(const CellBox& keep);
 
   // Obstacle geometry. Call Finish() before writing it out: it brings the tree's inner
-  // nodes up to date (updates are lazy for speed).
-  const octomap::OcTree& octree() const { return *octree_; }
+  // nodes up to date (updates are lazy for speed; the tree is never pruned, so that every
+  // voxel keeps its own views).
+  const HeightOcTree& octree() const { return *octree_; }
   const ColumnLayout& columns() const { return *layout_; }
   void Finish();
 
@@ -66,12 +66,11 @@ class OccupancyMap {
   void ApplyStereo(const EventScratch& events) { Apply(events, &MapCell::stereo, stereo_bayes_); }
   void ApplyLrf(const EventScratch& events) { Apply(events, &MapCell::lrf, lrf_bayes_); }
   // One frame's voxel hits and misses into the tree (misses first, as OctoMap's
-  // insertPointCloud; a key in both is a hit), then the frame's heights into the statistics
-  // of the columns it hit; with heights_follow_tree, a column whose every voxel the misses
-  // left free loses them.
+  // insertPointCloud; a key in both is a hit), then its view of each column it saw, counted
+  // at the column's highest occupied voxel at or below the frame's top.
   void ApplyColumns(const ColumnUpdate& update);
-  // Sets one voxel's log-odds (for tools and tests that edit the tree); a column left
-  // without an occupied voxel loses its height statistics.
+  // Sets one voxel's log-odds (for tools and tests that edit the tree); the cell's height
+  // statistics follow (a voxel left free takes its views out of them).
   void SetVoxel(double x, double y, double z, float log_odds);
 
   const BayesUpdater& stereo_bayes() const { return stereo_bayes_; }
@@ -84,20 +83,21 @@ class OccupancyMap {
  private:
   void Apply(const EventScratch& events, LayerCell MapCell::*layer, const BayesUpdater& bayes);
   bool FreeOf(const MapCell& cell) const;
-  // Keeps the cell's column masks true to the tree after a voxel's update (and, with
-  // heights_follow_tree, drops the statistics of a column left without an occupied voxel).
-  void Track(const octomap::OcTreeKey& key, const octomap::OcTreeNode* node);
+  // Keeps the cell's column masks and height statistics true to the tree after a voxel's
+  // update: a voxel that turned free takes its views out, one that turned occupied adds them.
+  void Track(const octomap::OcTreeKey& key, const HeightNode* node);
   // One voxel's hit or miss (lazy, as OctoMap's updateNode).
-  const octomap::OcTreeNode* UpdateVoxel(const octomap::OcTreeKey& key, bool hit);
+  const HeightNode* UpdateVoxel(const octomap::OcTreeKey& key, bool hit);
+  // Counts one view of a column in the tree and in the cell's statistics.
+  void AddView(const CellIndex& cell, int top_level, bool across_plane);
 
   MappingOptions options_;
   SensorConfig sensors_;
   BayesUpdater stereo_bayes_;
   BayesUpdater lrf_bayes_;
   TiledGrid<MapCell> grid_;
-  std::unique_ptr<octomap::OcTree> octree_;
+  std::unique_ptr<HeightOcTree> octree_;
   std::unique_ptr<ColumnLayout> layout_;
-  bool pruned_ = false;  // Finish() pruned the tree: voxels may sit inside coarser leaves
 };
 
 }  // namespace omninav::mapping
