@@ -97,6 +97,7 @@ mapping:
   octree_prob_miss: 0.4       # min, max): an obstacle point's voxel is a hit, a voxel a
   octree_clamp_min: 0.1192    # line of sight passes through a miss
   octree_clamp_max: 0.971
+  octree_free_below: 0.25     # a column's heights hold while a voxel of it is at or above this
   octree_max_halfwidth_m: 0.15  # a surface goes into the tree only where its range interval is this tight
   lrf_max_range_m: 15.0       # LRF returns farther than this only clear space up to it
   floor_free_evidence: true   # beyond the paper: free floor seen beyond obstacles

@@ -51,6 +51,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("octree_prob_miss", &m->octree_prob_miss);
   map.Get("octree_clamp_min", &m->octree_clamp_min);
   map.Get("octree_clamp_max", &m->octree_clamp_max);
+  map.Get("octree_free_below", &m->octree_free_below);
   map.Get("octree_max_halfwidth_m", &m->octree_max_halfwidth_m);
   map.Get("lrf_max_range_m", &m->lrf_max_range_m);
   map.Get("floor_free_evidence", &m->floor_free_evidence);
@@ -82,6 +83,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.CheckRange("octree_prob_miss", m->octree_prob_miss, 0.001, 0.5);
   map.CheckRange("octree_clamp_min", m->octree_clamp_min, 0.001, 0.5);
   map.CheckRange("octree_clamp_max", m->octree_clamp_max, 0.5, 0.999);
+  map.CheckRange("octree_free_below", m->octree_free_below, m->octree_clamp_min, 0.5);
   map.CheckRange("lrf_max_range_m", m->lrf_max_range_m, 0.5, 200.0);
   map.CheckRange("no_return_range_m", m->no_return_range_m, 0.0, 100.0);
   map.CheckRange("stereo_blank_share", m->stereo_blank_share, 0.0, 1.0);
@@ -394,6 +396,7 @@ std::string ConfigToYaml(const Config& c) {
       << "  octree_prob_miss: " << m.octree_prob_miss << "\n"
       << "  octree_clamp_min: " << m.octree_clamp_min << "\n"
       << "  octree_clamp_max: " << m.octree_clamp_max << "\n"
+      << "  octree_free_below: " << m.octree_free_below << "\n"
       << "  octree_max_halfwidth_m: " << m.octree_max_halfwidth_m << "\n"
 
       << "  lrf_max_range_m: " << m.lrf_max_range_m << "\n"

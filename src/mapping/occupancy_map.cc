@@ -24,7 +24,8 @@ OccupancyMap::OccupancyMap(const MappingOptions& options, const SensorConfig& se
       sensors_(sensors),
       stereo_bayes_(options.stereo, options),
       lrf_bayes_(options.lrf, options),
-      octree_(std::make_unique<HeightOcTree>(options.grid.resolution_m)) {
+      octree_(std::make_unique<HeightOcTree>(options.grid.resolution_m)),
+      free_below_(Logit(options.octree_free_below)) {
   octree_->setProbHit(options.octree_prob_hit);
   octree_->setProbMiss(options.octree_prob_miss);
   octree_->setClampingThresMin(options.octree_clamp_min);
@@ -84,14 +85,12 @@ void OccupancyMap::Track(const octomap::OcTreeKey& key, const HeightNode* node) 
   MapCell& mc = grid_.Mutable(KeyCell(key));
   const uint64_t bit = uint64_t{1} << level;
   mc.column_present |= bit;
-  const bool was = mc.column_occupied != 0;
-  if (octree_->isNodeOccupied(node)) {
-    mc.column_occupied |= bit;
-  } else {
-    mc.column_occupied &= ~bit;
-  }
-  if (was != (mc.column_occupied != 0)) {
-    mc.height.Derive(mc.column_occupied != 0, layout_->LevelZ(0), layout_->resolution());
+  const bool was = mc.column_held != 0;
+  const float log_odds = node->getLogOdds();
+  mc.column_occupied = log_odds > 0.0f ? mc.column_occupied | bit : mc.column_occupied & ~bit;
+  mc.column_held = log_odds >= free_below_ ? mc.column_held | bit : mc.column_held & ~bit;
+  if (was != (mc.column_held != 0)) {
+    mc.height.Derive(mc.column_held != 0, layout_->LevelZ(0), layout_->resolution());
   }
 }
 
@@ -111,7 +110,7 @@ void OccupancyMap::AddView(const CellIndex& cell, int top_level, bool across_pla
   ++node->views;
   node->views_across_plane += across_plane;
   mc.height.Change(+1, level, 1, across_plane);
-  mc.height.Derive(mc.column_occupied != 0, layout_->LevelZ(0), layout_->resolution());
+  mc.height.Derive(mc.column_held != 0, layout_->LevelZ(0), layout_->resolution());
 }
 
 bool OccupancyMap::FreeOf(const MapCell& mc) const {

@@ -52,6 +52,12 @@ struct MappingOptions {
   double octree_prob_miss = 0.4;
   double octree_clamp_min = 0.1192;
   double octree_clamp_max = 0.971;
+  // A column's height statistics (the views counted in its voxels) hold while one of its
+  // voxels is at or above this probability: one looked through until all are below it is
+  // observed free and has none. OctoMap's occupied/free threshold is 0.5; a voxel beside a
+  // thin object, hit by some views and looked through by others, hovers around it; 0.25
+  // takes a voxel hit once out after five looks through it.
+  double octree_free_below = 0.25;
   // A surface goes into the tree (hits) only where its range interval is at most this wide
   // either side (with stereo_snap_to_range: the run's interval); farther views of it only
   // look through the tree's voxels in front of it. Wider intervals would smear voxels in

@@ -72,6 +72,7 @@ struct MapCell {
   HeightStats height;
   uint64_t column_present = 0;
   uint64_t column_occupied = 0;  // ... and which of them are occupied (p > 0.5)
+  uint64_t column_held = 0;      // ... and which are not observed free (p >= octree_free_below)
 };
 
 // Sec. II-B.2, first and second step.

@@ -98,6 +98,7 @@ class OccupancyMap {
   TiledGrid<MapCell> grid_;
   std::unique_ptr<HeightOcTree> octree_;
   std::unique_ptr<ColumnLayout> layout_;
+  float free_below_;  // log-odds under which a voxel is observed free
 };
 
 }  // namespace omninav::mapping
