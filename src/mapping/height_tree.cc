@@ -25,17 +25,22 @@ HeightOcTree::HeightOcTree(double resolution) : OccupancyOcTreeBase<HeightNode>(
 
 std::unique_ptr<octomap::OcTree> HeightOcTree::ToOcTree() const {
   auto tree = std::make_unique<octomap::OcTree>(resolution);
-  tree->setProbHit(getProbHit());
-  tree->setProbMiss(getProbMiss());
-  tree->setClampingThresMin(getClampingThresMin());
-  tree->setClampingThresMax(getClampingThresMax());
-  tree->setOccupancyThres(getOccupancyThres());
+  CopySensorModel(*this, tree.get());
   for (auto it = begin_leafs(), end = end_leafs(); it != end; ++it) {
     tree->setNodeValue(it.getKey(), it->getLogOdds(), /*lazy_eval=*/true);
   }
   tree->updateInnerOccupancy();
   tree->prune();
   return tree;
+}
+
+void CopySensorModel(const octomap::AbstractOccupancyOcTree& from,
+                     octomap::AbstractOccupancyOcTree* to) {
+  to->setProbHit(from.getProbHit());
+  to->setProbMiss(from.getProbMiss());
+  to->setClampingThresMin(from.getClampingThresMin());
+  to->setClampingThresMax(from.getClampingThresMax());
+  to->setOccupancyThres(from.getOccupancyThres());
 }
 
 }  // namespace omninav::mapping

@@ -158,10 +158,7 @@ void OccupancyMap::ForgetOutside(const CellBox& keep) {
   // nodes one by one from a lazily updated tree is not supported by OctoMap).
   const double res = options_.grid.resolution_m;
   auto kept = std::make_unique<HeightOcTree>(res);
-  kept->setProbHit(octree_->getProbHit());
-  kept->setProbMiss(octree_->getProbMiss());
-  kept->setClampingThresMin(octree_->getClampingThresMin());
-  kept->setClampingThresMax(octree_->getClampingThresMax());
+  CopySensorModel(*octree_, kept.get());
   const octomap::point3d min(static_cast<float>(keep.min.x * res),
                              static_cast<float>(keep.min.y * res), -1000.0f);
   const octomap::point3d max(static_cast<float>((keep.max.x + 1) * res),

@@ -48,4 +48,8 @@ class HeightOcTree : public octomap::OccupancyOcTreeBase<HeightNode> {
   std::unique_ptr<octomap::OcTree> ToOcTree() const;
 };
 
+// Gives `to` the sensor model of `from` (hit, miss, clamping and occupancy thresholds).
+void CopySensorModel(const octomap::AbstractOccupancyOcTree& from,
+                     octomap::AbstractOccupancyOcTree* to);
+
 }  // namespace omninav::mapping
