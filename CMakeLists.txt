@@ -48,6 +48,23 @@ find_package(Ceres REQUIRED)  # the offline pose graph (egomotion::PoseGraph)
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK TRUE)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io registration kdtree search)
 
+# ROS 1 from Debian 12 (catkin-built packages with CMake configs under /usr): bags through
+# rosbag_storage (no roscore needed) and the message types. Their configs run Python
+# helpers that need Debian's /usr/bin/python3 (scripts/build puts /usr/bin first in PATH).
+option(OMNINAV_WITH_ROS "ROS 1 bags (and nodes): Debian 12's ROS 1 packages" ON)
+if(OMNINAV_WITH_ROS)
+  foreach(pkg rosbag_storage roscpp_serialization rostime sensor_msgs stereo_msgs nav_msgs
+              geometry_msgs tf2_msgs)
+    find_package(${pkg} REQUIRED)
+    list(APPEND OMNINAV_ROS_BAG_INCLUDE_DIRS ${${pkg}_INCLUDE_DIRS})
+    list(APPEND OMNINAV_ROS_BAG_LIBRARIES ${${pkg}_LIBRARIES})
+  endforeach()
+  add_library(omninav_ros_bag INTERFACE)
+  target_include_directories(omninav_ros_bag SYSTEM INTERFACE ${OMNINAV_ROS_BAG_INCLUDE_DIRS})
+  target_link_libraries(omninav_ros_bag INTERFACE ${OMNINAV_ROS_BAG_LIBRARIES})
+  install(TARGETS omninav_ros_bag EXPORT omninavTargets)
+endif()
+
 # omninav_add_library(name SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...)
 # One target per module: headers in include/omninav/<module>/, sources in src/<module>/.
 function(omninav_add_library name)

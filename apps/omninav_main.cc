@@ -18,6 +18,7 @@
 #include "omninav/egomotion/evaluation.h"
 #include "omninav/io/atomic_output.h"
 #include "omninav/io/config_io.h"
+#include "omninav/io/convert.h"
 #include "omninav/io/live_input.h"
 #include "omninav/io/log_summary.h"
 #include "omninav/io/record_source.h"
@@ -102,16 +103,23 @@ void CleanStaleStaging(const std::string& out) {
   }
 }
 
-// How logs are read: --skip-bad and the configuration's input section.
-omninav::io::ReadOptions ReadOptionsFor(const std::string& config_path, bool skip_bad) {
+// How logs are read: --skip-bad, --sensors (bags) and the configuration's input section.
+omninav::io::ReadOptions ReadOptionsFor(const std::string& config_path, bool skip_bad,
+                                        const std::string& sensors_path = "") {
   omninav::io::ReadOptions options;
   options.skip_bad = skip_bad;
-  if (!config_path.empty()) options.clock = omninav::io::LoadConfig(config_path).input.clock;
+  options.sensors_path = sensors_path;
+  if (!config_path.empty()) {
+    const omninav::Config config = omninav::io::LoadConfig(config_path);
+    options.clock = config.input.clock;
+    options.bag = config.input.bag;
+  }
   return options;
 }
 
-int RunInfo(const std::string& log, const std::string& config_path, bool skip_bad) {
-  const omninav::io::ReadOptions options = ReadOptionsFor(config_path, skip_bad);
+int RunInfo(const std::string& log, const std::string& config_path, bool skip_bad,
+            const std::string& sensors_path) {
+  const omninav::io::ReadOptions options = ReadOptionsFor(config_path, skip_bad, sensors_path);
   auto source = omninav::io::OpenLog(log, options);
   const auto summary = omninav::io::SummarizeLog(*source);
   std::fputs(omninav::io::FormatLogSummary(summary).c_str(), stdout);
@@ -156,7 +164,7 @@ int RunEgomotion(const std::string& log, const std::string& out, const std::stri
 }
 
 struct BuildArgs {
-  std::string log, out, config, pose = "slam", visibility;
+  std::string log, out, config, sensors, pose = "slam", visibility;
   double from = -1e300, to = 1e300;
   bool window = false, save_clouds = false, force = false, skip_bad = false, quiet = false;
 };
@@ -164,6 +172,7 @@ struct BuildArgs {
 int RunBuild(const BuildArgs& a) {
   omninav::pipeline::BuildOptions o;
   o.config_path = a.config;
+  o.sensors_path = a.sensors;
   o.pose = a.pose == "truth"       ? omninav::mapping::PoseSource::kTruth
            : a.pose == "odometry"  ? omninav::mapping::PoseSource::kOdometry
            : a.pose == "egomotion" ? omninav::mapping::PoseSource::kEgomotion
@@ -374,18 +383,29 @@ int main(int argc, char** argv) {
   simulate->add_flag("--force", force, "Replace the output directory if it exists");
   simulate->add_flag("-q,--quiet", quiet, "No progress on stderr");
 
-  std::string log, info_config;
+  std::string log, info_config, info_sensors;
   bool skip_bad = false;
   CLI::App* info = app.add_subcommand("info", "Print what a log holds");
-  info->add_option("log", log, "Log v1 directory or Carmen log")->required();
-  info->add_option("--config", info_config, "Configuration YAML (input section: clocks)");
+  info->add_option("log", log, "Log v1 directory, ROS bag or Carmen log")->required();
+  info->add_option("--config", info_config, "Configuration YAML (input section: clocks, bag)");
+  info->add_option("--sensors", info_sensors, "sensors.yaml of a bag (default: beside it)");
   info->add_flag("--skip-bad", skip_bad, "Skip bad records (counted) instead of stopping");
+
+  std::string conv_in, conv_out, conv_config, conv_sensors;
+  bool conv_force = false;
+  CLI::App* convert = app.add_subcommand(
+      "convert", "Write a log as a ROS 1 bag (OUT ends in .bag) or as a log v1 directory");
+  convert->add_option("log", conv_in, "Log v1 directory, ROS bag or Carmen log")->required();
+  convert->add_option("-o,--output", conv_out, "OUT.bag, or a log v1 directory")->required();
+  convert->add_option("--config", conv_config, "Configuration YAML (input section: clocks, bag)");
+  convert->add_option("--sensors", conv_sensors, "sensors.yaml of a bag (default: beside it)");
+  convert->add_flag("--force", conv_force, "Replace OUT if it exists");
 
   std::string ego_log, ego_out, ego_config, method = "hybrid", odom = "none";
   bool ego_force = false, ego_skip_bad = false, ego_quiet = false, no_baselines = false;
   CLI::App* ego =
       app.add_subcommand("egomotion", "Scan-to-scan ego-motion from the LRF, evaluated");
-  ego->add_option("log", ego_log, "Log v1 directory or Carmen log")->required();
+  ego->add_option("log", ego_log, "Log v1 directory, ROS bag or Carmen log")->required();
   ego->add_option("-o,--output", ego_out, "Directory to create")->required();
   ego->add_option("--config", ego_config, "Configuration YAML (input section: clocks)");
   ego->add_option("--method", method, "features, icp or hybrid (default)")
@@ -400,9 +420,10 @@ int main(int argc, char** argv) {
   BuildArgs build_args;
   CLI::App* build =
       app.add_subcommand("build", "Maps from a log: OctoMap, PCD, map_server, pictures");
-  build->add_option("log", build_args.log, "Log v1 directory or Carmen log")->required();
+  build->add_option("log", build_args.log, "Log v1 directory, ROS bag or Carmen log")->required();
   build->add_option("-o,--output", build_args.out, "Directory to create")->required();
   build->add_option("--config", build_args.config, "Configuration YAML (mapping section)");
+  build->add_option("--sensors", build_args.sensors, "sensors.yaml of a bag (default: beside it)");
   AddPoseAndVisibility(build, &build_args.pose, &build_args.visibility, true);
   build->add_option("--from", build_args.from, "Map records from this time (s)");
   build->add_option("--to", build_args.to, "Map records up to this time (s)");
@@ -453,13 +474,21 @@ int main(int argc, char** argv) {
   try {
     if (*simulate) CleanStaleStaging(out);
     if (*build) CleanStaleStaging(build_args.out);
+    if (*convert) CleanStaleStaging(conv_out);
     if (*ego) CleanStaleStaging(ego_out);
     if (*navigate) CleanStaleStaging(nav_args.record);
     if (*simulate) {
       return RunSimulate(world_path, out, seed, seed_opt->count() > 0, config_path, sensors_path,
                          no_noise, faults, force, quiet);
     }
-    if (*info) return RunInfo(log, info_config, skip_bad);
+    if (*info) return RunInfo(log, info_config, skip_bad, info_sensors);
+    if (*convert) {
+      const auto r = omninav::io::ConvertLog(
+          conv_in, ReadOptionsFor(conv_config, false, conv_sensors), conv_out, conv_force);
+      std::printf("%ld records of the %s written to %s (%s)\n", r.records, r.from_format.c_str(),
+                  conv_out.c_str(), r.to_format.c_str());
+      return kExitOk;
+    }
     if (*build) return RunBuild(build_args);
     if (*navigate) return RunNavigate(nav_args);
     if (*ego)

@@ -2,12 +2,20 @@ omninav_add_library(core
   SOURCES core/pose2.cc core/errors.cc core/trajectory.cc core/trajectory_metrics.cc
   PUBLIC_DEPS Eigen3::Eigen)
 
+if(OMNINAV_WITH_ROS)
+  set(OMNINAV_IO_BAG_SOURCES io/bag_reader.cc io/bag_writer.cc io/bag_messages.cc)
+  set(OMNINAV_IO_BAG_DEPS omninav_ros_bag)
+else()
+  set(OMNINAV_IO_BAG_SOURCES io/bag_none.cc)
+  set(OMNINAV_IO_BAG_DEPS)
+endif()
 omninav_add_library(io
   SOURCES io/yaml_reader.cc io/line_reader.cc io/tokenize.cc io/config_io.cc io/sensor_config_io.cc io/disparity_png.cc
           io/log_reader.cc io/log_writer.cc io/carmen_reader.cc io/record_source.cc
-          io/atomic_output.cc io/map_server.cc io/log_summary.cc io/tum.cc io/live_input.cc io/record_clock.cc
+          io/atomic_output.cc io/map_server.cc io/log_summary.cc io/tum.cc io/live_input.cc io/record_clock.cc io/convert.cc
+          ${OMNINAV_IO_BAG_SOURCES}
   PUBLIC_DEPS omninav::core
-  PRIVATE_DEPS yaml-cpp opencv_core opencv_imgcodecs ZLIB::ZLIB)
+  PRIVATE_DEPS yaml-cpp opencv_core opencv_imgcodecs ZLIB::ZLIB ${OMNINAV_IO_BAG_DEPS})
 
 omninav_add_library(stereo
   SOURCES stereo/omni_stereo_model.cc stereo/disparity_cloud.cc

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "omninav/core/errors.h"
 
@@ -133,6 +134,26 @@ void StagedDirectory::Commit() {
     if (ec) throw IoError(target_, "cannot move the output into place: " + ec.message());
   }
   committed_ = true;
+}
+
+std::string ReadWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path, "cannot open for reading");
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) throw IoError(path, "cannot read");
+  return s.str();
+}
+
+void WriteBeside(const std::string& path, const std::string& content,
+                 const std::string& what_differs) {
+  std::error_code ec;
+  if (fs::exists(path, ec)) {
+    if (ReadWholeFile(path) == content) return;
+    throw IoError(path, what_differs);
+  }
+  fs::create_directories(fs::path(path).parent_path(), ec);
+  WriteFileAtomic(path, content);
 }
 
 }  // namespace omninav::io

@@ -231,8 +231,25 @@ std::vector<Key> ClockKeys(ClockOptions* o) {
           Real("nominal_rate_hz", &o->nominal_rate_hz, 0.01, 10000.0)};
 }
 
+// The bag section's keys: name and field, for reading and writing.
+std::vector<std::pair<const char*, std::string*>> BagKeys(BagOptions* b) {
+  return {{"scan_topic", &b->scan_topic},           {"disparity_topic", &b->disparity_topic},
+          {"odom_topic", &b->odom_topic},           {"tf_topic", &b->tf_topic},
+          {"tf_static_topic", &b->tf_static_topic}, {"base_frame", &b->base_frame},
+          {"odom_frame", &b->odom_frame},           {"laser_frame", &b->laser_frame},
+          {"camera_frame", &b->camera_frame},       {"truth_parent_frame", &b->truth_parent_frame},
+          {"truth_frame", &b->truth_frame}};
+}
+
 void ReadInput(YamlMap map, InputOptions* in) {
   ReadKeys(map.Child("clock"), ClockKeys(&in->clock));
+  YamlMap bag = map.Child("bag");
+  for (auto& [name, value] : BagKeys(&in->bag)) {
+    bag.Get(name, value);
+    if (value->empty())
+      throw InputError(map.file(), std::string("input.bag.") + name + " is empty");
+  }
+  bag.Finish();
   map.Finish();
 }
 
@@ -356,6 +373,10 @@ std::string ConfigToYaml(const Config& c) {
   ClockOptions clock = c.input.clock;  // copies: the key tables point into them
   out << "input:\n  clock:\n";
   WriteKeys(out, "    ", ClockKeys(&clock));
+  BagOptions bag = c.input.bag;
+  out << "  bag:\n";
+  for (const auto& [name, value] : BagKeys(&bag))
+    out << "    " << name << ": \"" << *value << "\"\n";
   EgomotionOptions e = c.egomotion;
   out << "egomotion:\n  local_map:\n";
   WriteKeys(out, "    ", LocalMapKeys(&e.local_map));

@@ -58,6 +58,7 @@ LogSummary SummarizeLog(RecordSource& source) {
   s.dropped = source.dropped_count();
   s.dropped_reason = source.dropped_reason();
   s.skipped_examples = source.skipped();
+  s.topics = source.topics();
   return s;
 }
 
@@ -85,6 +86,12 @@ std::string FormatLogSummary(const LogSummary& s) {
     out << buf;
   } else {
     out << "stereo:    none (LRF-only log)\n";
+  }
+  if (!s.topics.empty()) out << "topics:\n";
+  for (const TopicSummary& t : s.topics) {
+    std::snprintf(buf, sizeof(buf), "  %-24s %-28s %8ld  %6.2f Hz\n", t.name.c_str(),
+                  t.type.c_str(), t.count, t.rate_hz);
+    out << buf;
   }
   out << "records:\n";
   for (const StreamSummary& st : s.streams) {

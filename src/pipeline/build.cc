@@ -15,6 +15,7 @@
 
 #include "omninav/core/errors.h"
 #include "omninav/io/atomic_output.h"
+#include "omninav/io/bag.h"
 #include "omninav/io/config_io.h"
 #include "omninav/io/log_summary.h"
 #include "omninav/io/map_server.h"
@@ -271,6 +272,8 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   io::ReadOptions read;
   read.skip_bad = options.skip_bad;
   read.clock = config.input.clock;
+  read.bag = config.input.bag;
+  read.sensors_path = options.sensors_path;
   // A first pass without images: the time span for the progress, and what the log holds.
   read.load_images = false;
   io::LogSummary contents;
@@ -469,9 +472,12 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
       }
     }
   }
-  // Map accuracy against the simulator's truth map, when the log has one.
-  const fs::path truth_map = fs::path(log) / "truth" / "occupancy.yaml";
-  if (fs::is_directory(log) && fs::exists(truth_map) && !result.truth.empty()) {
+  // Map accuracy against the simulator's truth map, when the log has one (a log v1's
+  // truth/, or the truth/ beside a bag).
+  const fs::path truth_map = (io::IsBagPath(log) ? fs::path(log).parent_path() : fs::path(log)) /
+                             "truth" / "occupancy.yaml";
+  if ((fs::is_directory(log) || io::IsBagPath(log)) && fs::exists(truth_map) &&
+      !result.truth.empty()) {
     const io::GrayMap truth = io::ReadMapServer(truth_map.string());
     const mapping::MapAccuracy acc = mapping::EvaluateMap(map, truth, result.truth);
     s.false_free_share = acc.false_free_share();

@@ -129,8 +129,28 @@ struct ClockOptions {
   double nominal_rate_hz = 5.0;
 };
 
+// ROS 1 bags (io/bag.h, docs/formats.md "ROS bags"): the topics read and written, and the
+// tf frames. Frame names are compared without a leading '/'.
+struct BagOptions {
+  std::string scan_topic = "/scan";  // sensor_msgs/LaserScan
+  std::string disparity_topic =
+      "/stereo/disparity";                     // stereo_msgs/DisparityImage, or
+                                               // sensor_msgs/Image (16UC1 as log v1, 32FC1 px)
+  std::string odom_topic = "/odom";            // nav_msgs/Odometry
+  std::string tf_topic = "/tf";                // tf2_msgs/TFMessage
+  std::string tf_static_topic = "/tf_static";  // ... the sensors' mounting, when present
+  std::string base_frame = "base_link";
+  std::string odom_frame = "odom";
+  std::string laser_frame = "laser";
+  std::string camera_frame = "stereo";  // the reference (lower) viewpoint
+  // A reference pose (truth) when /tf holds truth_parent_frame -> truth_frame.
+  std::string truth_parent_frame = "world";
+  std::string truth_frame = "base_link_truth";
+};
+
 struct InputOptions {
   ClockOptions clock;
+  BagOptions bag;
 };
 
 // Scan-to-map matching in the tracker (egomotion::LocalScanMap, egomotion/local_map.h).

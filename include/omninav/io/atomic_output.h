@@ -8,6 +8,12 @@ namespace omninav::io {
 // Writes `content` to a temporary file beside `path`, then renames it over `path`, so
 // that a reader sees either the old file or the whole new one. Throws IoError.
 void WriteFileAtomic(const std::string& path, const std::string& content);
+// The whole file as bytes. Throws IoError when it cannot be read.
+std::string ReadWholeFile(const std::string& path);
+// Writes `content` at `path` when there is no file there, leaves one with the same bytes,
+// and throws IoError (`what_differs`) for a different one: files that go beside an output.
+void WriteBeside(const std::string& path, const std::string& content,
+                 const std::string& what_differs);
 
 // Cleans up after runs killed outright (SIGKILL, power loss) whose process no longer
 // exists: removes their staging directories beside `target` (".NAME.partial-PID"), and

@@ -23,6 +23,7 @@ struct LogSummary {
   SensorConfig sensors;
   std::vector<StreamSummary> streams;  // ODOM, LASER, STEREO, TRUTH, in that order
   std::vector<StreamClock> clocks;     // the readers' clock notes, for the streams with records
+  std::vector<TopicSummary> topics;    // a bag's topics (all of them, read or not)
   double duration_s = 0.0;             // first to last record
   bool has_truth = false;
   double truth_length_m = 0.0;  // distance travelled by the reference trajectory

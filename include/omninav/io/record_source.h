@@ -24,6 +24,17 @@ struct ReadOptions {
   std::optional<double> carmen_range_max_m;
   // Time stamps: what is held, repaired or rebuilt (configuration `input.clock`).
   ClockOptions clock;
+  // ROS bags: topics and frames (configuration `input.bag`), and the sensors.yaml to use
+  // (empty: the one beside the bag).
+  BagOptions bag;
+  std::string sensors_path;
+};
+
+// One topic of a bag, for `omninav info`.
+struct TopicSummary {
+  std::string name, type;
+  long count = 0;
+  double rate_hz = 0.0;  // mean over the topic's own span
 };
 
 struct SkippedRecord {
@@ -58,6 +69,8 @@ class RecordSource {
   // What the reader did with each stream's clock (the streams that had records; after a
   // first pass over a regular file, complete from the start).
   virtual std::vector<StreamClock> clocks() const = 0;
+  // A container's topics (bags); empty for the line formats.
+  virtual std::vector<TopicSummary> topics() const { return {}; }
 
   int skipped_count() const { return skipped_count_; }
   const std::vector<SkippedRecord>& skipped() const { return skipped_; }
@@ -77,8 +90,9 @@ class RecordSource {
   std::string dropped_reason_;
 };
 
-// Opens a log v1 directory or a Carmen log file (.log, .clf, optionally .gz), by what
-// `path` is. Throws IoError when it cannot be opened and InputError when it is neither.
+// Opens a log v1 directory, a ROS 1 bag (.bag, io/bag.h) or a Carmen log file (.log, .clf,
+// optionally .gz), by what `path` is. Throws IoError when it cannot be opened and InputError when
+// it is neither.
 std::unique_ptr<RecordSource> OpenLog(const std::string& path, const ReadOptions& options = {});
 
 }  // namespace omninav::io

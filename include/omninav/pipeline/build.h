@@ -19,7 +19,8 @@ struct BuildProgress {
 };
 
 struct BuildOptions {
-  std::string config_path;  // configuration YAML; empty: the defaults
+  std::string config_path;   // configuration YAML; empty: the defaults
+  std::string sensors_path;  // a bag's sensors.yaml; empty: the one beside it
   // slam: the online ego-motion optimised over a pose graph with loop closures (default).
   mapping::PoseSource pose = mapping::PoseSource::kSlam;
   std::optional<VisibilityMode> visibility;  // overrides the configuration's
