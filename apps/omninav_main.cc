@@ -112,7 +112,7 @@ omninav::io::ReadOptions ReadOptionsFor(const std::string& config_path, bool ski
   if (!config_path.empty()) {
     const omninav::Config config = omninav::io::LoadConfig(config_path);
     options.clock = config.input.clock;
-    options.bag = config.input.bag;
+    options.ros = config.ros;
   }
   return options;
 }

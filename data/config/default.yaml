@@ -5,18 +5,25 @@ input:
     backwards_tolerance_s: 0.1  # a stamp this much earlier than the record before is kept in
                               # file order, held at that record's time; later than that it is unusable
     nominal_rate_hz: 5.0      # a log with no usable clock at all: LRF times rebuilt at this rate
-  bag:                        # ROS 1 bags (docs/formats.md, ROS bags): topics and tf frames
-    scan_topic: "/scan"                   # sensor_msgs/LaserScan
-    disparity_topic: "/stereo/disparity"  # stereo_msgs/DisparityImage or sensor_msgs/Image
-    odom_topic: "/odom"                   # nav_msgs/Odometry
-    tf_topic: "/tf"                       # tf2_msgs/TFMessage: the truth transform, when present
-    tf_static_topic: "/tf_static"         # ... and the sensors' mounting, when present
-    base_frame: "base_link"
-    odom_frame: "odom"
-    laser_frame: "laser"
-    camera_frame: "stereo"                # the lower (reference) viewpoint
-    truth_parent_frame: "world"           # truth: world -> base_link_truth on /tf
-    truth_frame: "base_link_truth"
+ros:                          # ROS 1 bags and nodes (docs/formats.md, ROS bags): topics, tf frames
+  scan_topic: "/scan"                   # sensor_msgs/LaserScan
+  disparity_topic: "/stereo/disparity"  # stereo_msgs/DisparityImage or sensor_msgs/Image
+  odom_topic: "/odom"                   # nav_msgs/Odometry
+  tf_topic: "/tf"                       # tf2_msgs/TFMessage: the truth transform, when present
+  tf_static_topic: "/tf_static"         # ... and the sensors' mounting, when present
+  base_frame: "base_link"
+  odom_frame: "odom"
+  laser_frame: "laser"
+  camera_frame: "stereo"                # the lower (reference) viewpoint
+  truth_parent_frame: "world"           # truth: world -> base_link_truth on /tf
+  truth_frame: "base_link_truth"
+  map_frame: "map"                      # omninav_node: the maps' frame (map -> odom on /tf)
+  goal_topic: "/move_base_simple/goal"  # geometry_msgs/PoseStamped (rviz's 2D Nav Goal)
+  cmd_vel_topic: "/cmd_vel"             # geometry_msgs/Twist
+  node:
+    scan_timeout_s: 0.5       # no scan for this long: zero twist, status "sensors stale"
+    stereo_max_age_s: 0.3     # a stereo frame older than the newest scan by more is dropped
+    map_publish_rate_hz: 1.0  # the maps and the obstacle cloud
 egomotion:                    # beyond the paper: poses a map can trust (docs/design.md, Ego-motion)
   local_map:                  # the tracker matches each scan against key scans of the area
     enabled: true             # false: scan to scan alone, as the paper

@@ -11,7 +11,7 @@ std::unique_ptr<RecordSource> OpenBag(const std::string& path, const ReadOptions
   throw InputError(path, "this omninav was built without ROS 1 (OMNINAV_WITH_ROS=OFF): no bags");
 }
 
-long WriteBag(RecordSource&, const BagOptions&, const std::string& path) {
+long WriteBag(RecordSource&, const RosOptions&, const std::string& path) {
   throw InputError(path, "this omninav was built without ROS 1 (OMNINAV_WITH_ROS=OFF): no bags");
 }
 

@@ -56,9 +56,9 @@ class BagReader : public RecordSource {
     }
     CheckTopics();
     ReadMounts();
-    std::vector<std::string> topics = {bag_options().scan_topic, bag_options().odom_topic,
-                                       bag_options().tf_topic};
-    if (sensors_.has_stereo) topics.push_back(bag_options().disparity_topic);
+    std::vector<std::string> topics = {ros_options().scan_topic, ros_options().odom_topic,
+                                       ros_options().tf_topic};
+    if (sensors_.has_stereo) topics.push_back(ros_options().disparity_topic);
     view_ = std::make_unique<rosbag::View>(bag_, rosbag::TopicQuery(topics), ros::Time(0, 0));
     it_ = view_->begin();
     for (int i = 0; i < 4; ++i) clocks_[i].stream = kStreamNames[i];
@@ -91,7 +91,7 @@ class BagReader : public RecordSource {
   }
 
  private:
-  const BagOptions& bag_options() const { return options_.bag; }
+  const RosOptions& ros_options() const { return options_.ros; }
 
   // Every configured topic is in the bag with its type; the bag's topics for `info`.
   void CheckTopics() {
@@ -114,7 +114,7 @@ class BagReader : public RecordSource {
         for (const auto& [name, type] : types) present += " " + name + " (" + type + ")";
         throw InputError(path_, "no topic " + topic + " in the bag; it has:" +
                                     (present.empty() ? std::string(" nothing") : present) +
-                                    " (topics: configuration input.bag)");
+                                    " (topics: the configuration's ros section)");
       }
       for (const std::string& a : allowed) {
         if (it->second == a) return;
@@ -123,26 +123,26 @@ class BagReader : public RecordSource {
       for (const std::string& a : allowed) names += (names.empty() ? "" : " or ") + a;
       throw InputError(path_, "topic " + topic + " is " + it->second + ", expected " + names);
     };
-    expect(bag_options().scan_topic, {"sensor_msgs/LaserScan"}, true);
-    expect(bag_options().odom_topic, {"nav_msgs/Odometry"}, false);
-    expect(bag_options().tf_topic, {"tf2_msgs/TFMessage"}, false);
-    expect(bag_options().tf_static_topic, {"tf2_msgs/TFMessage"}, false);
-    expect(bag_options().disparity_topic, {"stereo_msgs/DisparityImage", "sensor_msgs/Image"},
+    expect(ros_options().scan_topic, {"sensor_msgs/LaserScan"}, true);
+    expect(ros_options().odom_topic, {"nav_msgs/Odometry"}, false);
+    expect(ros_options().tf_topic, {"tf2_msgs/TFMessage"}, false);
+    expect(ros_options().tf_static_topic, {"tf2_msgs/TFMessage"}, false);
+    expect(ros_options().disparity_topic, {"stereo_msgs/DisparityImage", "sensor_msgs/Image"},
            sensors_.has_stereo);
   }
 
   // The sensors' mounts from /tf_static, where it has base -> laser and base -> camera.
   void ReadMounts() {
-    rosbag::View view(bag_, rosbag::TopicQuery(bag_options().tf_static_topic), ros::Time(0, 0));
+    rosbag::View view(bag_, rosbag::TopicQuery(ros_options().tf_static_topic), ros::Time(0, 0));
     long index = 0;
     for (const rosbag::MessageInstance& m : view) {
       ++index;
       tf2_msgs::TFMessage::ConstPtr tf = Instantiate<tf2_msgs::TFMessage>(m, index);
       for (const geometry_msgs::TransformStamped& t : tf->transforms) {
-        if (FrameName(t.header.frame_id) != bag_options().base_frame) continue;
+        if (FrameName(t.header.frame_id) != ros_options().base_frame) continue;
         const std::string child = FrameName(t.child_frame_id);
-        if (child == bag_options().laser_frame) sensors_.lrf.mount = MountOf(t.transform);
-        if (child == bag_options().camera_frame) sensors_.stereo.mount = MountOf(t.transform);
+        if (child == ros_options().laser_frame) sensors_.lrf.mount = MountOf(t.transform);
+        if (child == ros_options().camera_frame) sensors_.stereo.mount = MountOf(t.transform);
       }
     }
   }
@@ -194,17 +194,17 @@ class BagReader : public RecordSource {
       pending_.emplace(std::make_pair(t, index), std::move(record));
     };
     std::string why;
-    if (topic == bag_options().scan_topic) {
+    if (topic == ros_options().scan_topic) {
       auto scan = Instantiate<sensor_msgs::LaserScan>(m, index);
       LaserRecord r;
       if (!DecodeScan(*scan, sensors_.lrf, &r, &why)) Bad(topic, index, why);
       add(std::move(r), scan->header.stamp);
-    } else if (topic == bag_options().odom_topic) {
+    } else if (topic == ros_options().odom_topic) {
       auto odom = Instantiate<nav_msgs::Odometry>(m, index);
       OdomRecord r;
       if (!DecodeOdometry(*odom, &r, &why)) Bad(topic, index, why);
       add(r, odom->header.stamp);
-    } else if (topic == bag_options().disparity_topic) {
+    } else if (topic == ros_options().disparity_topic) {
       StereoRecord r;
       r.path = "bag:" + topic + "#" + std::to_string(index);
       ros::Time stamp;
@@ -221,11 +221,11 @@ class BagReader : public RecordSource {
       }
       if (!options_.load_images) r.disparity = DisparityImage();
       add(std::move(r), stamp);
-    } else if (topic == bag_options().tf_topic) {
+    } else if (topic == ros_options().tf_topic) {
       auto tf = Instantiate<tf2_msgs::TFMessage>(m, index);
       for (const geometry_msgs::TransformStamped& t : tf->transforms) {
-        if (FrameName(t.header.frame_id) != bag_options().truth_parent_frame ||
-            FrameName(t.child_frame_id) != bag_options().truth_frame) {
+        if (FrameName(t.header.frame_id) != ros_options().truth_parent_frame ||
+            FrameName(t.child_frame_id) != ros_options().truth_frame) {
           continue;
         }
         TruthRecord r;

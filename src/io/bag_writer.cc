@@ -34,7 +34,7 @@ geometry_msgs::TransformStamped Stamped(const Pose2& pose, double z, double t,
 
 class BagWriter {
  public:
-  BagWriter(const std::string& path, const SensorConfig& sensors, const BagOptions& names)
+  BagWriter(const std::string& path, const SensorConfig& sensors, const RosOptions& names)
       : sensors_(sensors), names_(names) {
     bag_.open(path, rosbag::bagmode::Write);
     bag_.setCompression(rosbag::compression::LZ4);
@@ -83,7 +83,7 @@ class BagWriter {
   }
 
   SensorConfig sensors_;
-  BagOptions names_;
+  RosOptions names_;
   rosbag::Bag bag_;
   bool mounts_written_ = false;
   long written_ = 0;
@@ -91,7 +91,7 @@ class BagWriter {
 
 }  // namespace
 
-long WriteBag(RecordSource& source, const BagOptions& names, const std::string& path) {
+long WriteBag(RecordSource& source, const RosOptions& names, const std::string& path) {
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   long written = 0;
   try {

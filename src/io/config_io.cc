@@ -232,24 +232,33 @@ std::vector<Key> ClockKeys(ClockOptions* o) {
 }
 
 // The bag section's keys: name and field, for reading and writing.
-std::vector<std::pair<const char*, std::string*>> BagKeys(BagOptions* b) {
+std::vector<std::pair<const char*, std::string*>> RosKeys(RosOptions* b) {
   return {{"scan_topic", &b->scan_topic},           {"disparity_topic", &b->disparity_topic},
           {"odom_topic", &b->odom_topic},           {"tf_topic", &b->tf_topic},
           {"tf_static_topic", &b->tf_static_topic}, {"base_frame", &b->base_frame},
           {"odom_frame", &b->odom_frame},           {"laser_frame", &b->laser_frame},
           {"camera_frame", &b->camera_frame},       {"truth_parent_frame", &b->truth_parent_frame},
-          {"truth_frame", &b->truth_frame}};
+          {"truth_frame", &b->truth_frame},         {"map_frame", &b->map_frame},
+          {"goal_topic", &b->goal_topic},           {"cmd_vel_topic", &b->cmd_vel_topic}};
+}
+
+std::vector<Key> RosNodeKeys(RosOptions::Node* n) {
+  return {Real("scan_timeout_s", &n->scan_timeout_s, 0.01, 60.0),
+          Real("stereo_max_age_s", &n->stereo_max_age_s, 0.0, 60.0),
+          Real("map_publish_rate_hz", &n->map_publish_rate_hz, 0.01, 100.0)};
 }
 
 void ReadInput(YamlMap map, InputOptions* in) {
   ReadKeys(map.Child("clock"), ClockKeys(&in->clock));
-  YamlMap bag = map.Child("bag");
-  for (auto& [name, value] : BagKeys(&in->bag)) {
-    bag.Get(name, value);
-    if (value->empty())
-      throw InputError(map.file(), std::string("input.bag.") + name + " is empty");
+  map.Finish();
+}
+
+void ReadRos(YamlMap map, RosOptions* ros) {
+  for (auto& [name, value] : RosKeys(ros)) {
+    map.Get(name, value);
+    if (value->empty()) throw InputError(map.file(), std::string("ros.") + name + " is empty");
   }
-  bag.Finish();
+  ReadKeys(map.Child("node"), RosNodeKeys(&ros->node));
   map.Finish();
 }
 
@@ -352,6 +361,7 @@ Config ReadConfig(const YAML::Node& root, const std::string& file) {
   Config config;
   YamlMap top(root, file);
   ReadInput(top.Child("input"), &config.input);
+  ReadRos(top.Child("ros"), &config.ros);
   ReadEgomotion(top.Child("egomotion"), &config.egomotion);
   ReadPlanning(top.Child("planning"), &config.planning);
   ReadMapping(top.Child("mapping"), &config.mapping);
@@ -373,10 +383,13 @@ std::string ConfigToYaml(const Config& c) {
   ClockOptions clock = c.input.clock;  // copies: the key tables point into them
   out << "input:\n  clock:\n";
   WriteKeys(out, "    ", ClockKeys(&clock));
-  BagOptions bag = c.input.bag;
-  out << "  bag:\n";
-  for (const auto& [name, value] : BagKeys(&bag))
-    out << "    " << name << ": \"" << *value << "\"\n";
+  RosOptions ros = c.ros;
+  out << "ros:\n";
+  for (const auto& [name, value] : RosKeys(&ros)) {
+    out << "  " << name << ": \"" << *value << "\"\n";
+  }
+  out << "  node:\n";
+  WriteKeys(out, "    ", RosNodeKeys(&ros.node));
   EgomotionOptions e = c.egomotion;
   out << "egomotion:\n  local_map:\n";
   WriteKeys(out, "    ", LocalMapKeys(&e.local_map));

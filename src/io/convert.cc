@@ -39,7 +39,7 @@ ConvertResult ConvertLog(const std::string& in, const ReadOptions& read, const s
       throw IoError(out, "already exists (--force replaces it)");
     }
     result.to_format = "ROS bag";
-    result.records = WriteBag(*source, read.bag, out);
+    result.records = WriteBag(*source, read.ros, out);
     CopyTruthMapBeside(in, out);
     return result;
   }

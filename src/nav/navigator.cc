@@ -154,4 +154,11 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
   return out;
 }
 
+void Navigator::SetGoal(const Eigen::Vector2d& goal) {
+  options_.goal = goal;
+  best_to_goal_ = 1e300;
+  best_since_ = -1.0;
+  no_path_since_ = -1.0;
+}
+
 }  // namespace omninav::nav

@@ -272,7 +272,7 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   io::ReadOptions read;
   read.skip_bad = options.skip_bad;
   read.clock = config.input.clock;
-  read.bag = config.input.bag;
+  read.ros = config.ros;
   read.sensors_path = options.sensors_path;
   // A first pass without images: the time span for the progress, and what the log holds.
   read.load_images = false;

@@ -149,13 +149,13 @@ TEST(BagTest, BadBagsGetOneClearMessage) {
   ConvertLog(SourcePath("data/sample"), {}, bag, false);
   // A missing topic: the message lists what the bag has.
   ReadOptions missing;
-  missing.bag.scan_topic = "/base_scan";
+  missing.ros.scan_topic = "/base_scan";
   std::string e = ReadError(bag, missing);
   EXPECT_NE(e.find("no topic /base_scan"), std::string::npos) << e;
   EXPECT_NE(e.find("/scan (sensor_msgs/LaserScan)"), std::string::npos) << e;
   // A topic of the wrong type.
   ReadOptions wrong;
-  wrong.bag.scan_topic = "/odom";
+  wrong.ros.scan_topic = "/odom";
   e = ReadError(bag, wrong);
   EXPECT_NE(e.find("topic /odom is nav_msgs/Odometry, expected sensor_msgs/LaserScan"),
             std::string::npos)

@@ -129,9 +129,9 @@ struct ClockOptions {
   double nominal_rate_hz = 5.0;
 };
 
-// ROS 1 bags (io/bag.h, docs/formats.md "ROS bags"): the topics read and written, and the
-// tf frames. Frame names are compared without a leading '/'.
-struct BagOptions {
+// ROS 1 (docs/formats.md "ROS bags", README "ROS"): the topics and tf frames of bags and of
+// the nodes. Frame names are compared without a leading '/'.
+struct RosOptions {
   std::string scan_topic = "/scan";  // sensor_msgs/LaserScan
   std::string disparity_topic =
       "/stereo/disparity";                     // stereo_msgs/DisparityImage, or
@@ -146,11 +146,20 @@ struct BagOptions {
   // A reference pose (truth) when /tf holds truth_parent_frame -> truth_frame.
   std::string truth_parent_frame = "world";
   std::string truth_frame = "base_link_truth";
+  // The navigation node (omninav_node): its map frame, what it listens to and drives.
+  std::string map_frame = "map";
+  std::string goal_topic = "/move_base_simple/goal";  // geometry_msgs/PoseStamped (rviz)
+  std::string cmd_vel_topic = "/cmd_vel";             // geometry_msgs/Twist
+  struct Node {
+    double scan_timeout_s = 0.5;       // no scan for this long: stop, status "sensors stale"
+    double stereo_max_age_s = 0.3;     // a stereo frame older than the newest scan by more
+                                       // is dropped (counted), not mapped late
+    double map_publish_rate_hz = 1.0;  // the maps and the obstacle cloud
+  } node;
 };
 
 struct InputOptions {
   ClockOptions clock;
-  BagOptions bag;
 };
 
 // Scan-to-map matching in the tracker (egomotion::LocalScanMap, egomotion/local_map.h).
@@ -261,6 +270,7 @@ struct PlanningOptions {
 
 struct Config {
   InputOptions input;
+  RosOptions ros;
   EgomotionOptions egomotion;
   PlanningOptions planning;
   MappingOptions mapping;

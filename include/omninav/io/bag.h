@@ -31,6 +31,6 @@ std::unique_ptr<RecordSource> OpenBag(const std::string& path, const ReadOptions
 // with the message types above (disparity as stereo_msgs/DisparityImage, 32FC1), the
 // sensors' mounting on /tf_static and truth on /tf; sensors.yaml is written beside it.
 // Returns the number of messages written.
-long WriteBag(RecordSource& source, const BagOptions& bag, const std::string& path);
+long WriteBag(RecordSource& source, const RosOptions& bag, const std::string& path);
 
 }  // namespace omninav::io

@@ -24,9 +24,9 @@ struct ReadOptions {
   std::optional<double> carmen_range_max_m;
   // Time stamps: what is held, repaired or rebuilt (configuration `input.clock`).
   ClockOptions clock;
-  // ROS bags: topics and frames (configuration `input.bag`), and the sensors.yaml to use
+  // ROS bags: topics and frames (configuration `ros`), and the sensors.yaml to use
   // (empty: the one beside the bag).
-  BagOptions bag;
+  RosOptions ros;
   std::string sensors_path;
 };
 

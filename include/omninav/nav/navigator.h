@@ -59,6 +59,11 @@ class Navigator {
   double AddStereo(const StereoRecord& frame, const std::optional<Pose2>& truth = {});
   CycleResult AddScan(const LaserRecord& scan, const std::optional<Pose2>& truth = {});
 
+  // A new goal (a robot takes goals one after another): the map and the pose stay, the
+  // progress towards the goal starts again.
+  void SetGoal(const Eigen::Vector2d& goal);
+  const Eigen::Vector2d& goal() const { return options_.goal; }
+
   const mapping::MapBuilder& map() const { return map_; }
   // The pose the robot believes it has now (the last scan's, moved on by odometry).
   Pose2 Estimate() const;
