@@ -14,3 +14,12 @@ target_link_libraries(omninav PRIVATE omninav::core omninav::io omninav::sim omn
   omninav::egomotion omninav::pipeline omninav::nav CLI11::CLI11)
 omninav_set_warnings(omninav)
 install(TARGETS omninav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(OMNINAV_WITH_ROS)
+  foreach(node omninav_node omninav_sim_node)
+    add_executable(${node} ${node}.cc)
+    target_link_libraries(${node} PRIVATE omninav_rosnode)
+    omninav_set_warnings(${node})
+    install(TARGETS ${node} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endforeach()
+endif()

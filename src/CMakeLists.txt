@@ -53,3 +53,13 @@ omninav_add_library(planning
 omninav_add_library(nav
   SOURCES nav/navigate.cc nav/navigator.cc
   PUBLIC_DEPS omninav::core omninav::sim omninav::mapping omninav::egomotion omninav::planning)
+
+if(OMNINAV_WITH_ROS)
+  # The ROS 1 nodes (rosnode/nodes.h); they share the bag's message conversions (io).
+  add_library(omninav_rosnode STATIC rosnode/navigation_node.cc rosnode/sim_node.cc)
+  target_include_directories(omninav_rosnode PUBLIC ${PROJECT_SOURCE_DIR}/include
+    PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
+  target_link_libraries(omninav_rosnode PRIVATE omninav::nav omninav::sim omninav::io
+    omninav::mapping pcl_common omninav_ros_node)
+  omninav_set_warnings(omninav_rosnode)
+endif()

@@ -86,3 +86,18 @@ if(OMNINAV_SANITIZE)
 else()
   add_test(NAME soak_short COMMAND soak_test --minutes 3 --warmup 1 --max-growth-mb 8)
 endif()
+
+if(OMNINAV_WITH_ROS)
+  # The closed loop over a real roscore (started by the test on a free port): one process
+  # owns it, so the binary is one ctest test, run alone (it paces the simulation to the
+  # wall clock).
+  add_executable(closed_loop_test rosnode/closed_loop_test.cc)
+  target_link_libraries(closed_loop_test PRIVATE omninav_test_helpers omninav_ros_node GTest::gtest)
+  target_compile_definitions(closed_loop_test PRIVATE
+    OMNINAV_NODE="$<TARGET_FILE:omninav_node>" OMNINAV_SIM_NODE="$<TARGET_FILE:omninav_sim_node>")
+  omninav_set_warnings(closed_loop_test)
+  add_dependencies(closed_loop_test omninav_node omninav_sim_node)
+  add_test(NAME ClosedLoopTest COMMAND closed_loop_test)
+  set_tests_properties(ClosedLoopTest PROPERTIES RUN_SERIAL TRUE TIMEOUT 900
+    ENVIRONMENT "PATH=/usr/bin:$ENV{PATH}")
+endif()

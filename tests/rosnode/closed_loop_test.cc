@@ -1,0 +1,289 @@
+// The closed loop over real ROS transport: a roscore started on a free port for this test
+// binary, omninav_sim_node (the time source, /clock) and omninav_node as processes, goals
+// and observations through topics; outcomes judged on the simulator's truth.
+
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/Twist.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <ros/ros.h>
+#include <signal.h>
+#include <std_msgs/Bool.h>
+#include <std_msgs/Float64.h>
+#include <std_msgs/String.h>
+#include <std_msgs/UInt32.h>
+#include <stereo_msgs/DisparityImage.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <tf2_msgs/TFMessage.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "helpers/test_helpers.h"
+#include "omninav/sim/world_io.h"
+
+namespace {
+
+using omninav::testing::SourcePath;
+using omninav::testing::TempDir;
+
+int FreePort() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr));
+  socklen_t len = sizeof(addr);
+  getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
+  const int port = ntohs(addr.sin_port);
+  close(fd);
+  return port;
+}
+
+// A child process in its own process group, stopped (SIGINT, then SIGKILL) when destroyed.
+class Child {
+ public:
+  explicit Child(std::vector<std::string> argv) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      setpgid(0, 0);
+      std::vector<char*> args;
+      for (std::string& a : argv) args.push_back(a.data());
+      args.push_back(nullptr);
+      execvp(args[0], args.data());
+      _exit(127);
+    }
+  }
+  ~Child() {
+    if (pid_ <= 0) return;
+    kill(-pid_, SIGINT);
+    for (int i = 0; i < 50; ++i) {
+      if (waitpid(pid_, nullptr, WNOHANG) == pid_) return;
+      usleep(100000);
+    }
+    kill(-pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+ private:
+  pid_t pid_ = -1;
+};
+
+// roscore for the whole binary, on a free port, with its logs in a temporary directory.
+class RosCore : public ::testing::Environment {
+ public:
+  void SetUp() override {
+    const std::string uri = "http://127.0.0.1:" + std::to_string(FreePort());
+    setenv("ROS_MASTER_URI", uri.c_str(), 1);
+    setenv("ROS_HOME", home_.path().c_str(), 1);
+    setenv("ROS_LOG_DIR", home_.path().c_str(), 1);
+    setenv("ROS_IP", "127.0.0.1", 1);
+    const std::string port = uri.substr(uri.rfind(':') + 1);
+    core_ = std::make_unique<Child>(std::vector<std::string>{"roscore", "-p", port});
+    int argc = 1;
+    char name[] = "closed_loop_test";
+    char* argv[] = {name, nullptr};
+    ros::init(argc, argv, "closed_loop_test", ros::init_options::NoSigintHandler);
+    for (int i = 0; i < 300 && !ros::master::check(); ++i) usleep(100000);
+    ASSERT_TRUE(ros::master::check()) << "roscore did not come up on " << uri;
+    ros::param::set("/use_sim_time", true);
+    spinner_ = std::make_unique<ros::AsyncSpinner>(2);
+    spinner_->start();
+  }
+  void TearDown() override {
+    spinner_.reset();
+    ros::shutdown();
+    core_.reset();
+  }
+
+ private:
+  TempDir home_;
+  std::unique_ptr<Child> core_;
+  std::unique_ptr<ros::AsyncSpinner> spinner_;
+};
+
+// One closed loop: the simulator in `world` and the navigation node, and what the test sees.
+class ClosedLoop {
+ public:
+  explicit ClosedLoop(const std::string& world) : n_(++runs_) {
+    const std::string suffix = std::to_string(n_);
+    sim_ = std::make_unique<Child>(std::vector<std::string>{
+        OMNINAV_SIM_NODE, "_world:=" + SourcePath("data/worlds/" + world + ".yaml"),
+        "__name:=sim" + suffix});
+    node_ =
+        std::make_unique<Child>(std::vector<std::string>{OMNINAV_NODE, "__name:=omninav" + suffix});
+    status_sub_ = nh_.subscribe<std_msgs::String>("omninav/status", 10,
+                                                  [this](const std_msgs::String::ConstPtr& m) {
+                                                    std::lock_guard<std::mutex> lock(mu_);
+                                                    status_ = m->data;
+                                                  });
+    dropped_sub_ = nh_.subscribe<std_msgs::UInt32>(
+        "omninav/stereo_dropped", 10,
+        [this](const std_msgs::UInt32::ConstPtr& m) { dropped_ = m->data; });
+    clearance_sub_ = nh_.subscribe<std_msgs::Float64>(
+        "omninav_sim/clearance", 100, [this](const std_msgs::Float64::ConstPtr& m) {
+          std::lock_guard<std::mutex> lock(mu_);
+          min_clearance_ = std::min(min_clearance_, m->data);
+        });
+    tf_sub_ = nh_.subscribe<tf2_msgs::TFMessage>("/tf", 100,
+                                                 [this](const tf2_msgs::TFMessage::ConstPtr& m) {
+                                                   for (const auto& t : m->transforms) {
+                                                     if (t.child_frame_id != "base_link_truth")
+                                                       continue;
+                                                     std::lock_guard<std::mutex> lock(mu_);
+                                                     truth_x_ = t.transform.translation.x;
+                                                     truth_y_ = t.transform.translation.y;
+                                                   }
+                                                 });
+    cmd_sub_ = nh_.subscribe<geometry_msgs::Twist>(
+        "/cmd_vel", 100, [this](const geometry_msgs::Twist::ConstPtr& m) {
+          std::lock_guard<std::mutex> lock(mu_);
+          cmds_.push_back({ros::WallTime::now().toSec(), m->linear.x, m->angular.z});
+        });
+    goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("/move_base_simple/goal", 1, true);
+    pause_pub_ = nh_.advertise<std_msgs::Bool>("omninav_sim/pause_scan", 1, true);
+  }
+
+  // Sends the goal until the node says it is driving (false after `timeout_s`).
+  bool Go(double x, double y, double timeout_s = 60.0) {
+    geometry_msgs::PoseStamped goal;
+    goal.header.frame_id = "map";
+    goal.pose.position.x = x;
+    goal.pose.position.y = y;
+    goal.pose.orientation.w = 1.0;
+    return WaitFor([&] { return status() == "driving"; }, timeout_s,
+                   [&] { goal_pub_.publish(goal); });
+  }
+  // Waits (wall time) until `done`, calling `each` every 0.1 s.
+  static bool WaitFor(
+      const std::function<bool()>& done, double timeout_s,
+      const std::function<void()>& each = [] {}) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
+    while (ros::WallTime::now() < end) {
+      each();
+      if (done()) return true;
+      ros::WallDuration(0.1).sleep();
+    }
+    return done();
+  }
+  std::string status() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return status_;
+  }
+  double min_clearance() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return min_clearance_;
+  }
+  double TruthDistanceTo(double x, double y) {
+    std::lock_guard<std::mutex> lock(mu_);
+    return std::hypot(truth_x_ - x, truth_y_ - y);
+  }
+  struct Cmd {
+    double wall_s, v, omega;
+  };
+  std::vector<Cmd> cmds() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return cmds_;
+  }
+  void PauseScans(bool pause) {
+    std_msgs::Bool m;
+    m.data = pause;
+    pause_pub_.publish(m);
+  }
+  unsigned dropped() const { return dropped_; }
+  ros::NodeHandle& nh() { return nh_; }
+
+ private:
+  static inline int runs_ = 0;
+  int n_;
+  ros::NodeHandle nh_;
+  std::unique_ptr<Child> sim_, node_;
+  ros::Subscriber status_sub_, dropped_sub_, clearance_sub_, tf_sub_, cmd_sub_;
+  ros::Publisher goal_pub_, pause_pub_;
+  std::mutex mu_;
+  std::string status_;
+  double min_clearance_ = 1e9, truth_x_ = 0.0, truth_y_ = 0.0;
+  std::vector<Cmd> cmds_;
+  std::atomic<unsigned> dropped_{0};
+};
+
+// The world's goal, sent in the node's map frame (where the robot started).
+void ExpectReaches(const std::string& world) {
+  const omninav::sim::World w =
+      omninav::sim::LoadWorld(SourcePath("data/worlds/" + world + ".yaml"));
+  ASSERT_TRUE(w.goal.has_value());
+  const double x = w.goal->x(), y = w.goal->y();
+  const Eigen::Vector2d in_map = w.start.inverse() * *w.goal;
+  ClosedLoop loop(world);
+  ASSERT_TRUE(loop.Go(in_map.x(), in_map.y())) << "status " << loop.status();
+  ASSERT_TRUE(ClosedLoop::WaitFor(
+      [&] { return loop.status() == "reached" || loop.status() == "unreachable"; }, 180.0))
+      << "status " << loop.status();
+  EXPECT_EQ(loop.status(), "reached");
+  // Judged on the truth: within the goal tolerance (0.3 m) and the estimate's error of it.
+  EXPECT_LT(loop.TruthDistanceTo(x, y), 0.45);
+  EXPECT_GT(loop.min_clearance(), 0.0) << "the robot touched an obstacle";
+  std::printf("%s: reached %.2f m from the goal (truth), minimum clearance %.3f m\n", world.c_str(),
+              loop.TruthDistanceTo(x, y), loop.min_clearance());
+}
+
+TEST(ClosedLoopTest, TheRobotReachesTheLabsGoal) { ExpectReaches("lab"); }
+
+TEST(ClosedLoopTest, TheRobotPassesTheLowBoxWithoutTouchingIt) { ExpectReaches("low_before_tall"); }
+
+// Scans stop: the node's watchdog zeroes the twist within 0.6 s and says why; stale stereo
+// frames flooding in are dropped and counted, and the node keeps pace with the scans.
+TEST(ClosedLoopTest, StaleSensorsStopTheRobotAndStaleFramesAreDropped) {
+  ClosedLoop loop("lab");
+  ASSERT_TRUE(loop.Go(17.5, 0.0)) << "status " << loop.status();
+  ASSERT_TRUE(ClosedLoop::WaitFor(
+      [&] {
+        const auto c = loop.cmds();
+        return c.size() > 20 && std::fabs(c.back().v) > 0.05;
+      },
+      60.0));
+  // A flood of frames stamped long ago (the simulated clock started at 1 s).
+  ros::Publisher flood = loop.nh().advertise<stereo_msgs::DisparityImage>("/stereo/disparity", 100);
+  ros::WallDuration(1.0).sleep();
+  stereo_msgs::DisparityImage old;
+  old.header.stamp = ros::Time(1.0);
+  old.image.encoding = "32FC1";
+  const size_t before = loop.cmds().size();
+  for (int i = 0; i < 200; ++i) flood.publish(old);
+  ASSERT_TRUE(ClosedLoop::WaitFor([&] { return loop.dropped() >= 50; }, 10.0))
+      << "dropped " << loop.dropped();
+  EXPECT_GT(loop.cmds().size(), before);  // still answering scans
+  const double paused_at = ros::WallTime::now().toSec();
+  loop.PauseScans(true);
+  ASSERT_TRUE(ClosedLoop::WaitFor([&] { return loop.status() == "sensors stale"; }, 5.0));
+  double stopped_at = -1.0;
+  for (const auto& c : loop.cmds()) {
+    if (c.wall_s > paused_at && c.v == 0.0 && c.omega == 0.0) {
+      stopped_at = c.wall_s;
+      break;
+    }
+  }
+  ASSERT_GT(stopped_at, 0.0);
+  std::printf("scans paused: zero twist after %.3f s; %u stale frames dropped\n",
+              stopped_at - paused_at, loop.dropped());
+  EXPECT_LE(stopped_at - paused_at, 0.6);
+  loop.PauseScans(false);
+  EXPECT_TRUE(ClosedLoop::WaitFor([&] { return loop.status() == "driving"; }, 5.0));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ::testing::AddGlobalTestEnvironment(new RosCore);
+  return RUN_ALL_TESTS();
+}
