@@ -78,7 +78,7 @@ endif()
 # One target per module: headers in include/omninav/<module>/, sources in src/<module>/.
 function(omninav_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
-  add_library(omninav_${name} ${ARG_SOURCES})
+  add_library(omninav_${name} STATIC ${ARG_SOURCES})  # static, whatever BUILD_SHARED_LIBS says
   add_library(omninav::${name} ALIAS omninav_${name})
   target_include_directories(omninav_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

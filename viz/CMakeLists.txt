@@ -1,6 +1,6 @@
 # Pictures: map panels and trajectory plots. A target of its own so that the core
 # libraries never link OpenCV's drawing and GUI modules.
-add_library(omninav_viz src/map_picture.cc src/map_panel.cc src/nav_view.cc)
+add_library(omninav_viz STATIC src/map_picture.cc src/map_panel.cc src/nav_view.cc)
 add_library(omninav::viz ALIAS omninav_viz)
 target_include_directories(omninav_viz PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
