@@ -92,7 +92,8 @@ if(OMNINAV_WITH_ROS)
   # owns it, so the binary is one ctest test, run alone (it paces the simulation to the
   # wall clock).
   add_executable(closed_loop_test rosnode/closed_loop_test.cc)
-  target_link_libraries(closed_loop_test PRIVATE omninav_test_helpers omninav_ros_node GTest::gtest)
+  target_link_libraries(closed_loop_test PRIVATE omninav_test_helpers omninav_rosnode omninav_ros_node
+    omninav::sim opencv_core opencv_imgcodecs GTest::gtest)
   target_compile_definitions(closed_loop_test PRIVATE
     OMNINAV_NODE="$<TARGET_FILE:omninav_node>" OMNINAV_SIM_NODE="$<TARGET_FILE:omninav_sim_node>")
   omninav_set_warnings(closed_loop_test)

@@ -5,18 +5,15 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
+
 #include <ros/ros.h>
-#include <signal.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 #include <std_msgs/UInt32.h>
 #include <stereo_msgs/DisparityImage.h>
-#include <sys/socket.h>
-#include <sys/wait.h>
 #include <tf2_msgs/TFMessage.h>
-#include <unistd.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include <atomic>
 #include <cmath>
@@ -27,74 +24,26 @@
 #include <vector>
 
 #include "helpers/test_helpers.h"
+#include "omninav/rosnode/ros_master.h"
 #include "omninav/sim/world_io.h"
 
 namespace {
 
 using omninav::testing::SourcePath;
 using omninav::testing::TempDir;
-
-int FreePort() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr));
-  socklen_t len = sizeof(addr);
-  getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
-  const int port = ntohs(addr.sin_port);
-  close(fd);
-  return port;
-}
-
-// A child process in its own process group, stopped (SIGINT, then SIGKILL) when destroyed.
-class Child {
- public:
-  explicit Child(std::vector<std::string> argv) {
-    pid_ = fork();
-    if (pid_ == 0) {
-      setpgid(0, 0);
-      std::vector<char*> args;
-      for (std::string& a : argv) args.push_back(a.data());
-      args.push_back(nullptr);
-      execvp(args[0], args.data());
-      _exit(127);
-    }
-  }
-  ~Child() {
-    if (pid_ <= 0) return;
-    kill(-pid_, SIGINT);
-    for (int i = 0; i < 50; ++i) {
-      if (waitpid(pid_, nullptr, WNOHANG) == pid_) return;
-      usleep(100000);
-    }
-    kill(-pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-
- private:
-  pid_t pid_ = -1;
-};
+using Child = omninav::rosnode::ChildProcess;
 
 // roscore for the whole binary, on a free port, with its logs in a temporary directory.
 class RosCore : public ::testing::Environment {
  public:
   void SetUp() override {
-    const std::string uri = "http://127.0.0.1:" + std::to_string(FreePort());
-    setenv("ROS_MASTER_URI", uri.c_str(), 1);
-    setenv("ROS_HOME", home_.path().c_str(), 1);
-    setenv("ROS_LOG_DIR", home_.path().c_str(), 1);
-    setenv("ROS_IP", "127.0.0.1", 1);
-    const std::string port = uri.substr(uri.rfind(':') + 1);
-    core_ = std::make_unique<Child>(std::vector<std::string>{"roscore", "-p", port});
+    core_ = std::make_unique<omninav::rosnode::RosMaster>(home_.path());
     int argc = 1;
     char name[] = "closed_loop_test";
     char* argv[] = {name, nullptr};
     ros::init(argc, argv, "closed_loop_test", ros::init_options::NoSigintHandler);
     for (int i = 0; i < 300 && !ros::master::check(); ++i) usleep(100000);
-    ASSERT_TRUE(ros::master::check()) << "roscore did not come up on " << uri;
+    ASSERT_TRUE(ros::master::check()) << "roscore did not come up on " << core_->uri();
     ros::param::set("/use_sim_time", true);
     spinner_ = std::make_unique<ros::AsyncSpinner>(2);
     spinner_->start();
@@ -107,7 +56,7 @@ class RosCore : public ::testing::Environment {
 
  private:
   TempDir home_;
-  std::unique_ptr<Child> core_;
+  std::unique_ptr<omninav::rosnode::RosMaster> core_;
   std::unique_ptr<ros::AsyncSpinner> spinner_;
 };
 
@@ -278,6 +227,39 @@ TEST(ClosedLoopTest, StaleSensorsStopTheRobotAndStaleFramesAreDropped) {
   EXPECT_LE(stopped_at - paused_at, 0.6);
   loop.PauseScans(false);
   EXPECT_TRUE(ClosedLoop::WaitFor([&] { return loop.status() == "driving"; }, 5.0));
+}
+
+// rviz with launch/omninav.rviz on an Xvfb display (Mesa's software renderer) while the
+// robot drives: the screenshot shows the fused map's free space, the path and the robot.
+TEST(ClosedLoopTest, RvizShowsTheMapsThePathAndTheRobotUnderXvfb) {
+  ClosedLoop loop("lab");
+  ASSERT_TRUE(loop.Go(17.5, 0.0)) << "status " << loop.status();
+  TempDir dir;
+  const std::string shot = dir / "rviz.png";
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x900x24' sh -c 'rviz -d " +
+                          SourcePath("launch/omninav.rviz") + " >" + (dir / "rviz.log") +
+                          " 2>&1 & pid=$!; sleep 20; import -window root " + shot +
+                          "; kill $pid; wait $pid' >/dev/null 2>&1";
+  ASSERT_NE(std::system(cmd.c_str()), -1);
+  const cv::Mat image = cv::imread(shot, cv::IMREAD_COLOR);
+  ASSERT_FALSE(image.empty()) << "no screenshot; rviz said: "
+                              << omninav::testing::ReadText(dir / "rviz.log");
+  long free = 0, path = 0, robot = 0;
+  for (int r = 0; r < image.rows; ++r) {
+    for (int c = 360; c < image.cols; ++c) {          // right of the displays panel
+      const cv::Vec3b p = image.at<cv::Vec3b>(r, c);  // BGR
+      if (p[0] > 200 && p[1] > 200 && p[2] > 200 && std::abs(p[0] - p[2]) < 8) ++free;
+      auto near = [&](int r, int g, int b) {
+        return std::abs(p[2] - r) <= 12 && std::abs(p[1] - g) <= 12 && std::abs(p[0] - b) <= 12;
+      };
+      path += near(25, 255, 0);   // the Path display's colour (launch/omninav.rviz)
+      robot += near(255, 25, 0);  // the Odometry display's arrow
+    }
+  }
+  std::printf("rviz screenshot: %ld free-space, %ld path, %ld robot pixels\n", free, path, robot);
+  EXPECT_GT(free, 5000);  // the lab's room: about 30 000 pixels at this zoom
+  EXPECT_GT(path, 10);
+  EXPECT_GT(robot, 10);
 }
 
 }  // namespace
