@@ -52,26 +52,25 @@ find_package(PCL 1.12 REQUIRED COMPONENTS common io registration kdtree search)
 # rosbag_storage (no roscore needed) and the message types. Their configs run Python
 # helpers that need Debian's /usr/bin/python3 (scripts/build puts /usr/bin first in PATH).
 option(OMNINAV_WITH_ROS "ROS 1 bags (and nodes): Debian 12's ROS 1 packages" ON)
-if(OMNINAV_WITH_ROS)
-  foreach(pkg rosbag_storage roscpp_serialization rostime sensor_msgs stereo_msgs nav_msgs
-              geometry_msgs tf2_msgs)
+# omninav_ros_target(name pkg ...): an interface target with the catkin packages' include
+# directories and libraries.
+function(omninav_ros_target name)
+  foreach(pkg ${ARGN})
     find_package(${pkg} REQUIRED)
-    list(APPEND OMNINAV_ROS_BAG_INCLUDE_DIRS ${${pkg}_INCLUDE_DIRS})
-    list(APPEND OMNINAV_ROS_BAG_LIBRARIES ${${pkg}_LIBRARIES})
+    list(APPEND dirs ${${pkg}_INCLUDE_DIRS})
+    list(APPEND libs ${${pkg}_LIBRARIES})
   endforeach()
-  add_library(omninav_ros_bag INTERFACE)
-  target_include_directories(omninav_ros_bag SYSTEM INTERFACE ${OMNINAV_ROS_BAG_INCLUDE_DIRS})
-  target_link_libraries(omninav_ros_bag INTERFACE ${OMNINAV_ROS_BAG_LIBRARIES})
+  add_library(${name} INTERFACE)
+  target_include_directories(${name} SYSTEM INTERFACE ${dirs})
+  target_link_libraries(${name} INTERFACE ${libs})
+endfunction()
+if(OMNINAV_WITH_ROS)
+  omninav_ros_target(omninav_ros_bag rosbag_storage roscpp_serialization rostime sensor_msgs
+                     stereo_msgs nav_msgs geometry_msgs tf2_msgs)
   install(TARGETS omninav_ros_bag EXPORT omninavTargets)
   # The nodes: roscpp and the messages they add.
-  foreach(pkg roscpp std_msgs rosgraph_msgs pcl_conversions)
-    find_package(${pkg} REQUIRED)
-    list(APPEND OMNINAV_ROS_NODE_INCLUDE_DIRS ${${pkg}_INCLUDE_DIRS})
-    list(APPEND OMNINAV_ROS_NODE_LIBRARIES ${${pkg}_LIBRARIES})
-  endforeach()
-  add_library(omninav_ros_node INTERFACE)
-  target_include_directories(omninav_ros_node SYSTEM INTERFACE ${OMNINAV_ROS_NODE_INCLUDE_DIRS})
-  target_link_libraries(omninav_ros_node INTERFACE omninav_ros_bag ${OMNINAV_ROS_NODE_LIBRARIES})
+  omninav_ros_target(omninav_ros_node roscpp std_msgs rosgraph_msgs pcl_conversions)
+  target_link_libraries(omninav_ros_node INTERFACE omninav_ros_bag)
 endif()
 
 # omninav_add_library(name SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...)

@@ -156,9 +156,7 @@ nav_msgs::Odometry EncodeOdometry(const OdomRecord& r, const std::string& odom_f
   nav_msgs::Odometry odom;
   odom.header.frame_id = odom_frame;
   odom.child_frame_id = base_frame;
-  odom.pose.pose.position.x = r.odom_T_robot.x;
-  odom.pose.pose.position.y = r.odom_T_robot.y;
-  odom.pose.pose.orientation = YawQuaternion(r.odom_T_robot.theta);
+  odom.pose.pose = EncodePose(r.odom_T_robot);
   return odom;
 }
 
@@ -169,6 +167,25 @@ geometry_msgs::Transform EncodeTransform(const Pose2& pose, double z) {
   t.translation.z = z;
   t.rotation = YawQuaternion(pose.theta);
   return t;
+}
+
+geometry_msgs::TransformStamped EncodeTransformStamped(const Pose2& pose, double z, double time_s,
+                                                       const std::string& parent,
+                                                       const std::string& child) {
+  geometry_msgs::TransformStamped s;
+  s.header.stamp = ros::Time(time_s);
+  s.header.frame_id = parent;
+  s.child_frame_id = child;
+  s.transform = EncodeTransform(pose, z);
+  return s;
+}
+
+geometry_msgs::Pose EncodePose(const Pose2& pose) {
+  geometry_msgs::Pose p;
+  p.position.x = pose.x;
+  p.position.y = pose.y;
+  p.orientation = YawQuaternion(pose.theta);
+  return p;
 }
 
 stereo_msgs::DisparityImage EncodeDisparity(const StereoRecord& r, const StereoConfig& stereo,

@@ -4,7 +4,9 @@
 // target of the reader's decoding). Each Decode* checks the message against the sensors and
 // says what is wrong in `why`.
 
+#include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Transform.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/LaserScan.h>
@@ -39,6 +41,10 @@ sensor_msgs::LaserScan EncodeScan(const LaserRecord& r, const LrfConfig& lrf,
 nav_msgs::Odometry EncodeOdometry(const OdomRecord& r, const std::string& odom_frame,
                                   const std::string& base_frame);
 geometry_msgs::Transform EncodeTransform(const Pose2& pose, double z);
+geometry_msgs::TransformStamped EncodeTransformStamped(const Pose2& pose, double z, double time_s,
+                                                       const std::string& parent,
+                                                       const std::string& child);
+geometry_msgs::Pose EncodePose(const Pose2& pose);
 stereo_msgs::DisparityImage EncodeDisparity(const StereoRecord& r, const StereoConfig& stereo,
                                             const std::string& frame);
 

@@ -22,16 +22,6 @@ namespace {
 // keeps the stamp).
 ros::Time BagTime(double t) { return std::max(ros::Time(t), ros::TIME_MIN); }
 
-geometry_msgs::TransformStamped Stamped(const Pose2& pose, double z, double t,
-                                        const std::string& parent, const std::string& child) {
-  geometry_msgs::TransformStamped s;
-  s.header.stamp = ros::Time(t);
-  s.header.frame_id = parent;
-  s.child_frame_id = child;
-  s.transform = EncodeTransform(pose, z);
-  return s;
-}
-
 class BagWriter {
  public:
   BagWriter(const std::string& path, const SensorConfig& sensors, const RosOptions& names)
@@ -59,8 +49,8 @@ class BagWriter {
       Put(names_.disparity_topic, t, d);
     } else if (const auto* r = std::get_if<TruthRecord>(&record)) {
       tf2_msgs::TFMessage tf;
-      tf.transforms.push_back(
-          Stamped(r->world_T_robot, 0.0, t, names_.truth_parent_frame, names_.truth_frame));
+      tf.transforms.push_back(EncodeTransformStamped(
+          r->world_T_robot, 0.0, t, names_.truth_parent_frame, names_.truth_frame));
       Put(names_.tf_topic, t, tf);
     }
   }
@@ -76,8 +66,10 @@ class BagWriter {
     tf2_msgs::TFMessage tf;
     const Mount& l = sensors_.lrf.mount;
     const Mount& c = sensors_.stereo.mount;
-    tf.transforms.push_back(Stamped(l.planar(), l.z, t, names_.base_frame, names_.laser_frame));
-    tf.transforms.push_back(Stamped(c.planar(), c.z, t, names_.base_frame, names_.camera_frame));
+    tf.transforms.push_back(
+        EncodeTransformStamped(l.planar(), l.z, t, names_.base_frame, names_.laser_frame));
+    tf.transforms.push_back(
+        EncodeTransformStamped(c.planar(), c.z, t, names_.base_frame, names_.camera_frame));
     Put(names_.tf_static_topic, t, tf);
     mounts_written_ = true;
   }

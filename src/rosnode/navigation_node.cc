@@ -59,15 +59,6 @@ int8_t Percent(double p, bool touched) {
   return touched ? static_cast<int8_t>(std::lround(100.0 * p)) : int8_t{-1};
 }
 
-geometry_msgs::Pose PoseMsg(const Pose2& p) {
-  geometry_msgs::Pose m;
-  m.position.x = p.x;
-  m.position.y = p.y;
-  m.orientation.z = std::sin(0.5 * p.theta);
-  m.orientation.w = std::cos(0.5 * p.theta);
-  return m;
-}
-
 enum class Status { kIdle, kDriving, kReached, kUnreachable, kSensorsStale };
 
 const char* StatusName(Status s) {
@@ -244,7 +235,7 @@ class NavigationNode {
     for (const Eigen::Vector2d& q : path) {
       geometry_msgs::PoseStamped s;
       s.header = p.header;
-      s.pose = PoseMsg(Pose2(q.x(), q.y(), 0.0));
+      s.pose = io::EncodePose(Pose2(q.x(), q.y(), 0.0));
       p.poses.push_back(s);
     }
     path_pub_.publish(p);
@@ -255,15 +246,13 @@ class NavigationNode {
     o.header.frame_id = ros_.map_frame;
     o.header.stamp = stamp;
     o.child_frame_id = ros_.base_frame;
-    o.pose.pose = PoseMsg(world_T_robot);
+    o.pose.pose = io::EncodePose(world_T_robot);
     pose_pub_.publish(o);
     const Pose2 odom_T_robot = odom_ ? odom_->odom_T_robot : Pose2();
-    geometry_msgs::TransformStamped t;
-    t.header = o.header;
-    t.child_frame_id = ros_.odom_frame;
-    t.transform = io::EncodeTransform(world_T_robot * odom_T_robot.inverse(), 0.0);
     tf2_msgs::TFMessage tf;
-    tf.transforms.push_back(t);
+    tf.transforms.push_back(io::EncodeTransformStamped(world_T_robot * odom_T_robot.inverse(), 0.0,
+                                                       stamp.toSec(), ros_.map_frame,
+                                                       ros_.odom_frame));
     tf_pub_.publish(tf);
   }
   void Warn(const std::string& what) { ROS_WARN_THROTTLE(5.0, "omninav_node: %s", what.c_str()); }

@@ -32,16 +32,6 @@ namespace {
 // ROS treats a zero stamp as "none": the simulated clock starts at this many seconds.
 constexpr double kEpochS = 1.0;
 
-geometry_msgs::TransformStamped Transform(const Pose2& pose, double z, const ros::Time& stamp,
-                                          const std::string& parent, const std::string& child) {
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = stamp;
-  t.header.frame_id = parent;
-  t.child_frame_id = child;
-  t.transform = io::EncodeTransform(pose, z);
-  return t;
-}
-
 class SimNode {
  public:
   SimNode(ros::NodeHandle nh, const sim::World& world, const Config& config,
@@ -135,20 +125,21 @@ class SimNode {
     odom.header.stamp = stamp;
     odom_pub_.publish(odom);
     tf2_msgs::TFMessage tf;
-    tf.transforms.push_back(
-        Transform(odometry_.odom_T_robot(), 0.0, stamp, ros_.odom_frame, ros_.base_frame));
-    tf.transforms.push_back(
-        Transform(truth_, 0.0, stamp, ros_.truth_parent_frame, ros_.truth_frame));
+    tf.transforms.push_back(io::EncodeTransformStamped(odometry_.odom_T_robot(), 0.0, stamp.toSec(),
+                                                       ros_.odom_frame, ros_.base_frame));
+    tf.transforms.push_back(io::EncodeTransformStamped(truth_, 0.0, stamp.toSec(),
+                                                       ros_.truth_parent_frame, ros_.truth_frame));
     tf_pub_.publish(tf);
   }
 
   void PublishMounts() {
-    const ros::Time stamp(kEpochS);
     tf2_msgs::TFMessage tf;
     const Mount& l = sensors_.lrf.mount;
     const Mount& c = sensors_.stereo.mount;
-    tf.transforms.push_back(Transform(l.planar(), l.z, stamp, ros_.base_frame, ros_.laser_frame));
-    tf.transforms.push_back(Transform(c.planar(), c.z, stamp, ros_.base_frame, ros_.camera_frame));
+    tf.transforms.push_back(
+        io::EncodeTransformStamped(l.planar(), l.z, kEpochS, ros_.base_frame, ros_.laser_frame));
+    tf.transforms.push_back(
+        io::EncodeTransformStamped(c.planar(), c.z, kEpochS, ros_.base_frame, ros_.camera_frame));
     tf_static_pub_.publish(tf);
   }
 
