@@ -6,6 +6,7 @@
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <pcl_conversions/pcl_conversions.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -14,9 +15,10 @@
 #include <stereo_msgs/DisparityImage.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include <atomic>
 #include <cmath>
-#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include "bag_messages.h"
@@ -86,7 +88,12 @@ class NavigationNode {
     goal_tolerance_m_ = options.goal_tolerance_m;
     scan_sub_ = nh_.subscribe(ros_.scan_topic, 5, &NavigationNode::OnScan, this);
     // Queue of one: a frame the node cannot take in time is replaced by the next one.
-    stereo_sub_ = nh_.subscribe(ros_.disparity_topic, 1, &NavigationNode::OnDisparity, this);
+    ros::SubscribeOptions stereo = ros::SubscribeOptions::create<stereo_msgs::DisparityImage>(
+        ros_.disparity_topic, 100,
+        [this](const stereo_msgs::DisparityImage::ConstPtr& m) { OnDisparity(m); }, ros::VoidPtr(),
+        &stereo_queue_);
+    stereo_sub_ = nh_.subscribe(stereo);
+    stereo_spinner_.start();
     odom_sub_ = nh_.subscribe(ros_.odom_topic, 50, &NavigationNode::OnOdometry, this);
     goal_sub_ = nh_.subscribe(ros_.goal_topic, 1, &NavigationNode::OnGoal, this);
     cmd_pub_ = nh_.advertise<geometry_msgs::Twist>(ros_.cmd_vel_topic, 1);
@@ -116,28 +123,38 @@ class NavigationNode {
     odom_ = r;
   }
 
-  void OnDisparity(const ros::MessageEvent<stereo_msgs::DisparityImage const>& event) {
-    const stereo_msgs::DisparityImage::ConstPtr& msg = event.getMessage();
-    // Frames lost in the transport queue (a publisher's sequence gaps), and frames too old
-    // to map now.
-    auto [last, first] = stereo_seq_.emplace(event.getPublisherName(), msg->header.seq);
-    if (!first && msg->header.seq > last->second + 1)
-      dropped_ += msg->header.seq - last->second - 1;
-    last->second = msg->header.seq;
-    const double t = msg->header.stamp.toSec();
-    if (newest_scan_s_ && *newest_scan_s_ - t > ros_.node.stereo_max_age_s) {
+  // The stereo intake (its own thread, never behind a scan's work): keeps the newest frame
+  // for the main thread. A frame older than the newest scan by more than stereo_max_age_s,
+  // or replaced by a newer one before it was mapped, is dropped and counted.
+  void OnDisparity(const stereo_msgs::DisparityImage::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(stereo_mu_);
+    const double newest = newest_scan_s_.load();
+    if (newest > 0.0 && newest - msg->header.stamp.toSec() > ros_.node.stereo_max_age_s) {
       ++dropped_;
-      PublishDropped();
       return;
     }
-    StereoRecord frame;
-    frame.time_s = t;
-    std::string why;
-    if (!io::DecodeDisparity(*msg, sensors_.stereo, &frame.disparity, &why)) {
-      return Warn("disparity: " + why);
+    if (pending_stereo_) ++dropped_;
+    pending_stereo_ = msg;
+  }
+
+  // Maps the newest frame the intake kept (main thread, after a scan's command is out).
+  void MapPendingStereo() {
+    stereo_msgs::DisparityImage::ConstPtr msg;
+    {
+      std::lock_guard<std::mutex> lock(stereo_mu_);
+      msg.swap(pending_stereo_);
     }
-    navigator_->AddStereo(frame);
-    PublishDropped();
+    if (msg) {
+      StereoRecord frame;
+      frame.time_s = msg->header.stamp.toSec();
+      std::string why;
+      if (!io::DecodeDisparity(*msg, sensors_.stereo, &frame.disparity, &why)) {
+        Warn("disparity: " + why);
+      } else {
+        navigator_->AddStereo(frame);
+      }
+    }
+    if (dropped_ != published_dropped_) PublishDropped();
   }
 
   void OnGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
@@ -156,6 +173,11 @@ class NavigationNode {
     if (!io::DecodeScan(*msg, sensors_.lrf, &scan, &why)) return Warn("scan: " + why);
     scan.time_s = msg->header.stamp.toSec();
     newest_scan_s_ = scan.time_s;
+    // The newest stereo frame goes into the map after this scan's command is out.
+    struct MapStereoAfter {
+      NavigationNode* node;
+      ~MapStereoAfter() { node->MapPendingStereo(); }
+    } map_stereo_after{this};
     last_scan_wall_ = ros::WallTime::now();
     const nav::CycleResult c = navigator_->AddScan(scan);
     PublishPose(c.world_T_robot, msg->header.stamp);
@@ -224,8 +246,9 @@ class NavigationNode {
     status_pub_.publish(m);
   }
   void PublishDropped() {
+    published_dropped_ = dropped_;
     std_msgs::UInt32 m;
-    m.data = static_cast<uint32_t>(dropped_);
+    m.data = static_cast<uint32_t>(published_dropped_);
     dropped_pub_.publish(m);
   }
   void PublishPath(const std::vector<Eigen::Vector2d>& path, const ros::Time& stamp) {
@@ -268,11 +291,16 @@ class NavigationNode {
   ros::WallTimer watchdog_, maps_;
   std::optional<Eigen::Vector2d> goal_;
   std::optional<OdomRecord> odom_;
-  std::optional<double> newest_scan_s_;
-  std::map<std::string, uint32_t> stereo_seq_;  // per publisher, the last sequence number
+  std::atomic<double> newest_scan_s_{0.0};  // the newest scan's stamp (0: none yet)
+  ros::CallbackQueue stereo_queue_;
+  std::mutex stereo_mu_;
+  stereo_msgs::DisparityImage::ConstPtr pending_stereo_;  // kept by the intake, not mapped yet
   ros::WallTime last_scan_wall_;
   Status status_ = Status::kIdle;
-  long dropped_ = 0;
+  std::atomic<long> dropped_{0};
+  long published_dropped_ = -1;
+  // Last: stopped first, before what its thread uses goes.
+  ros::AsyncSpinner stereo_spinner_{1, &stereo_queue_};
 };
 
 }  // namespace

@@ -202,7 +202,8 @@ TEST(ClosedLoopTest, StaleSensorsStopTheRobotAndStaleFramesAreDropped) {
       60.0));
   // A flood of frames stamped long ago (the simulated clock started at 1 s).
   ros::Publisher flood = loop.nh().advertise<stereo_msgs::DisparityImage>("/stereo/disparity", 100);
-  ros::WallDuration(1.0).sleep();
+  ASSERT_TRUE(ClosedLoop::WaitFor([&] { return flood.getNumSubscribers() > 0; }, 10.0));
+  ros::WallDuration(0.5).sleep();  // the connection's header exchange
   stereo_msgs::DisparityImage old;
   old.header.stamp = ros::Time(1.0);
   old.image.encoding = "32FC1";
