@@ -96,6 +96,32 @@ TEST(BagTest, TheSampleAsABagAndBackLosesNothing) {
   EXPECT_THROW(ConvertLog(SourcePath("data/sample"), {}, bag, false), IoError);
 }
 
+// The mounts on /tf_static override sensors.yaml's (a robot's URDF is the truth of them).
+TEST(BagTest, TheMountsComeFromTfStatic) {
+  if (!BagSupport()) GTEST_SKIP() << "built without ROS 1";
+  TempDir dir;
+  const std::string bag = dir / "sample.bag";
+  ConvertLog(SourcePath("data/sample"), {}, bag, false);
+  SensorConfig moved = LoadSensorConfig(dir / "sensors.yaml");
+  const SensorConfig written = moved;
+  moved.lrf.mount = Mount{0.5, 0.1, 0.2, 0.3};
+  moved.stereo.mount = Mount{-0.1, 0.0, 1.5, 0.0};
+  WriteFileAtomic(dir / "moved.yaml", SensorConfigToYaml(moved));
+  ReadOptions options;
+  options.sensors_path = dir / "moved.yaml";
+  const SensorConfig read = OpenLog(bag, options)->sensors();
+  EXPECT_NEAR(read.lrf.mount.x, written.lrf.mount.x, 1e-9);
+  EXPECT_NEAR(read.lrf.mount.y, written.lrf.mount.y, 1e-9);
+  EXPECT_NEAR(read.lrf.mount.z, written.lrf.mount.z, 1e-9);
+  EXPECT_NEAR(read.lrf.mount.yaw, written.lrf.mount.yaw, 1e-9);
+  EXPECT_NEAR(read.stereo.mount.z, written.stereo.mount.z, 1e-9);
+  EXPECT_NEAR(read.stereo.mount.x, written.stereo.mount.x, 1e-9);
+  // The rest of the model is the file's.
+  moved.lrf.range_sigma_m = 0.05;
+  WriteFileAtomic(dir / "moved.yaml", SensorConfigToYaml(moved));
+  EXPECT_NEAR(OpenLog(bag, options)->sensors().lrf.range_sigma_m, 0.05, 1e-12);
+}
+
 // LRF scans with the given header stamps, recorded in that order (bag times 0.1 s apart,
 // as a recorder receives them), as a bag at `bag` with the sensors.yaml beside it.
 void WriteScanBag(const std::vector<double>& stamps, const std::string& bag) {
