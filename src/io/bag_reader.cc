@@ -51,16 +51,19 @@ class BagReader : public RecordSource {
       : path_(path), options_(options), sensors_(LoadBagSensors(path, options.sensors_path)) {
     try {
       bag_.open(path, rosbag::bagmode::Read);
-    } catch (const rosbag::BagException& e) {
+      CheckTopics();
+      ReadMounts();
+      std::vector<std::string> topics = {ros_options().scan_topic, ros_options().odom_topic,
+                                         ros_options().tf_topic};
+      if (sensors_.has_stereo) topics.push_back(ros_options().disparity_topic);
+      view_ = std::make_unique<rosbag::View>(bag_, rosbag::TopicQuery(topics), ros::Time(0, 0));
+      it_ = view_->begin();
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      // rosbag's errors, and ros::Time's range errors on a damaged index.
       throw IoError(path, std::string("cannot read the bag: ") + e.what());
     }
-    CheckTopics();
-    ReadMounts();
-    std::vector<std::string> topics = {ros_options().scan_topic, ros_options().odom_topic,
-                                       ros_options().tf_topic};
-    if (sensors_.has_stereo) topics.push_back(ros_options().disparity_topic);
-    view_ = std::make_unique<rosbag::View>(bag_, rosbag::TopicQuery(topics), ros::Time(0, 0));
-    it_ = view_->begin();
     for (int i = 0; i < 4; ++i) clocks_[i].stream = kStreamNames[i];
   }
 
@@ -165,21 +168,23 @@ class BagReader : public RecordSource {
 
   // Reads one message of the view into the pending records (or notes the end).
   void ReadMessage() {
-    if (it_ == view_->end()) {
-      ended_ = true;
-      return;
-    }
-    const rosbag::MessageInstance& m = *it_;
     const long index = ++read_;
     try {
-      Decode(m, index);
+      if (it_ == view_->end()) {
+        ended_ = true;
+        return;
+      }
+      Decode(*it_, index);
+      ++it_;
     } catch (const InputError& e) {
       if (!options_.skip_bad) throw;
       NoteSkipped(static_cast<int>(index), e.what());
-    } catch (const rosbag::BagException& e) {
-      throw IoError(path_, "message " + std::to_string(index) + ": " + e.what());
+      ++it_;
+    } catch (const std::exception& e) {
+      // rosbag's own errors, and what its decoding of a damaged chunk throws (ros::Time's
+      // range errors among them): the bag is corrupt.
+      throw IoError(path_, "corrupt at message " + std::to_string(index) + ": " + e.what());
     }
-    ++it_;
   }
 
   void Decode(const rosbag::MessageInstance& m, long index) {

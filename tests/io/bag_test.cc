@@ -207,6 +207,16 @@ TEST(BagTest, BadBagsGetOneClearMessage) {
   WriteFileAtomic(dir / "corrupt.bag", corrupt);
   e = ReadError(dir / "corrupt.bag");
   EXPECT_NE(e.find("corrupt.bag"), std::string::npos) << e;
+  // Damaged chunks (found at opening or while reading): an I/O error naming the bag, not a
+  // crash or an "internal error".
+  std::string damaged = bytes;
+  for (size_t i = damaged.size() / 3; i < damaged.size() / 2; i += 977) {
+    damaged[i] = static_cast<char>(0xA5);
+  }
+  WriteFileAtomic(dir / "damaged.bag", damaged);
+  e = ReadError(dir / "damaged.bag");
+  EXPECT_NE(e.find("IoError: " + (dir / "damaged.bag") + ": corrupt at message"), std::string::npos)
+      << e;
   // No sensors.yaml beside the bag and none given.
   TempDir alone;
   fs::copy_file(bag, alone / "x.bag");
