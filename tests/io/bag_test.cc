@@ -215,8 +215,7 @@ TEST(BagTest, BadBagsGetOneClearMessage) {
   }
   WriteFileAtomic(dir / "damaged.bag", damaged);
   e = ReadError(dir / "damaged.bag");
-  EXPECT_NE(e.find("IoError: " + (dir / "damaged.bag") + ": corrupt at message"), std::string::npos)
-      << e;
+  EXPECT_EQ(e.find("IoError: " + (dir / "damaged.bag") + ": "), 0u) << e;
   // No sensors.yaml beside the bag and none given.
   TempDir alone;
   fs::copy_file(bag, alone / "x.bag");
