@@ -67,10 +67,11 @@ class OccupancyMap {
   void ApplyLrf(const EventScratch& events) { Apply(events, &MapCell::lrf, lrf_bayes_); }
   // One frame's voxel hits and misses into the tree (misses first, as OctoMap's
   // insertPointCloud; a key in both is a hit), then its view of each column it saw, counted
-  // at the column's highest occupied voxel at or below the frame's top.
+  // at the column's highest voxel in the tree at or below the frame's top (else the lowest
+  // above it).
   void ApplyColumns(const ColumnUpdate& update);
   // Sets one voxel's log-odds (for tools and tests that edit the tree); the cell's height
-  // statistics follow (a voxel left free takes its views out of them).
+  // statistics follow (a column left without a voxel at or above octree_free_below has none).
   void SetVoxel(double x, double y, double z, float log_odds);
 
   const BayesUpdater& stereo_bayes() const { return stereo_bayes_; }
@@ -84,7 +85,8 @@ class OccupancyMap {
   void Apply(const EventScratch& events, LayerCell MapCell::*layer, const BayesUpdater& bayes);
   bool FreeOf(const MapCell& cell) const;
   // Keeps the cell's column masks and height statistics true to the tree after a voxel's
-  // update: a voxel that turned free takes its views out, one that turned occupied adds them.
+  // update: the statistics hold while one voxel of the column is at or above
+  // octree_free_below.
   void Track(const octomap::OcTreeKey& key, const HeightNode* node);
   // One voxel's hit or miss (lazy, as OctoMap's updateNode).
   const HeightNode* UpdateVoxel(const octomap::OcTreeKey& key, bool hit);
