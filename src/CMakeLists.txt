@@ -57,7 +57,7 @@ omninav_add_library(nav
 if(OMNINAV_WITH_ROS)
   # The ROS 1 nodes (rosnode/nodes.h); they share the bag's message conversions (io).
   add_library(omninav_rosnode STATIC rosnode/navigation_node.cc rosnode/sim_node.cc
-    rosnode/ros_master.cc)
+    rosnode/node_setup.cc rosnode/ros_master.cc)
   target_include_directories(omninav_rosnode PUBLIC ${PROJECT_SOURCE_DIR}/include
     PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
   target_link_libraries(omninav_rosnode PRIVATE omninav::nav omninav::sim omninav::io

@@ -22,9 +22,7 @@
 #include <optional>
 
 #include "bag_messages.h"
-#include "omninav/core/errors.h"
-#include "omninav/io/config_io.h"
-#include "omninav/io/sensor_config_io.h"
+#include "node_setup.h"
 #include "omninav/mapping/height_tree.h"
 #include "omninav/nav/navigate.h"
 #include "omninav/nav/navigator.h"
@@ -107,7 +105,7 @@ class NavigationNode {
     lrf_map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("omninav/map_lrf", 1, true);
     cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("omninav/obstacles", 1, true);
     // Wall timers: a stale sensor is stale in wall time, even when /clock stops too.
-    watchdog_ = nh_.createWallTimer(ros::WallDuration(0.05), &NavigationNode::OnWatchdog, this);
+    watchdog_ = nh_.createWallTimer(ros::WallDuration(0.01), &NavigationNode::OnWatchdog, this);
     maps_ = nh_.createWallTimer(ros::WallDuration(1.0 / ros_.node.map_publish_rate_hz),
                                 &NavigationNode::OnMaps, this);
     PublishStatus(Status::kIdle);
@@ -308,23 +306,11 @@ class NavigationNode {
 int RunNavigationNode(int argc, char** argv) {
   ros::init(argc, argv, "omninav_node");
   ros::NodeHandle nh, pnh("~");
-  std::string config_path, sensors_path;
-  pnh.param<std::string>("config", config_path, "");
-  pnh.param<std::string>("sensors", sensors_path, "");
-  try {
-    const Config config = config_path.empty() ? Config{} : io::LoadConfig(config_path);
-    const SensorConfig sensors =
-        sensors_path.empty() ? SensorConfig{} : io::LoadSensorConfig(sensors_path);
-    NavigationNode node(nh, config, sensors);
+  return RunGuarded("omninav_node", [&] {
+    const NodeFiles files = LoadNodeFiles(pnh);
+    NavigationNode node(nh, files.config, files.sensors);
     ros::spin();
-  } catch (const InputError& e) {
-    ROS_FATAL("omninav_node: %s", e.what());
-    return 2;
-  } catch (const IoError& e) {
-    ROS_FATAL("omninav_node: %s", e.what());
-    return 2;
-  }
-  return 0;
+  });
 }
 
 }  // namespace omninav::rosnode

@@ -16,9 +16,8 @@
 #include <thread>
 
 #include "bag_messages.h"
+#include "node_setup.h"
 #include "omninav/core/errors.h"
-#include "omninav/io/config_io.h"
-#include "omninav/io/sensor_config_io.h"
 #include "omninav/nav/navigate.h"
 #include "omninav/rosnode/nodes.h"
 #include "omninav/sim/path_follower.h"
@@ -168,32 +167,22 @@ class SimNode {
 int RunSimNode(int argc, char** argv) {
   ros::init(argc, argv, "omninav_sim_node");
   ros::NodeHandle nh, pnh("~");
-  std::string world_path, config_path, sensors_path;
+  std::string world_path;
   int seed = 1;
   double rate = 1.0;
   pnh.param<std::string>("world", world_path, "");
-  pnh.param<std::string>("config", config_path, "");
-  pnh.param<std::string>("sensors", sensors_path, "");
   pnh.param("seed", seed, 1);
   pnh.param("rate", rate, 1.0);
-  try {
-    if (world_path.empty())
+  return RunGuarded("omninav_sim_node", [&] {
+    if (world_path.empty()) {
       throw InputError("omninav_sim_node", "no ~world parameter (world YAML)");
+    }
     if (!(rate > 0.0)) throw InputError("omninav_sim_node", "~rate must be > 0");
-    const Config config = config_path.empty() ? Config{} : io::LoadConfig(config_path);
-    const SensorConfig sensors =
-        sensors_path.empty() ? SensorConfig{} : io::LoadSensorConfig(sensors_path);
-    SimNode node(nh, sim::LoadWorld(world_path), config, sensors, static_cast<uint64_t>(seed),
-                 rate);
+    const NodeFiles files = LoadNodeFiles(pnh);
+    SimNode node(nh, sim::LoadWorld(world_path), files.config, files.sensors,
+                 static_cast<uint64_t>(seed), rate);
     node.Run();
-  } catch (const InputError& e) {
-    ROS_FATAL("omninav_sim_node: %s", e.what());
-    return 2;
-  } catch (const IoError& e) {
-    ROS_FATAL("omninav_sim_node: %s", e.what());
-    return 2;
-  }
-  return 0;
+  });
 }
 
 }  // namespace omninav::rosnode
