@@ -59,6 +59,17 @@ egomotion:                    # beyond the paper: poses a map can trust (docs/de
     closure_reject_chi2: 16.27  # a closure the optimised graph contradicts beyond this is rejected
     max_iterations: 100
     degenerate_ratio: 0.05    # a closure that leaves a direction free (a corridor) is refused
+    doubt_score: 0.5          # a scan matching its predecessor and the local map below this: a doubtful link
+    global_search_scans: 30   # ... ends the submap; the next this many scans are searched for
+    global_every_scans: 2     # ... every this many, at every heading, in the submaps before it
+    global_window_m: 6        # ... within this half-width at most (growing with the travel since)
+    global_min_agreeing: 3    # ... until this many closures imply the same correction of the chain
+    global_agree_m: 1         # ... within this at the scans
+    global_agree_deg: 5
+    global_far_every_scans: 10  # unresolved then: every this many scans, anywhere in those submaps
+    global_far_window_m: 20   # ... within this half-width at most
+    doubtful_sigma_m: 0.5     # a doubtful link's edge then, once the episode is resolved
+    doubtful_sigma_deg: 90
 planning:                     # Sec. V: the two-arc planner and adaptive speed
   robot:
     radius_m: 0.3             # the footprint

@@ -72,7 +72,10 @@ class Pass {
     }
     AddOnce(&r_.online, scan.time_s, tracker_->world_T_robot());
     if (graph_) {
-      graph_->AddScan(*tracker_->last_scan(), tracker_->world_T_robot() * robot_T_lrf_);
+      graph_->AddScan(*tracker_->last_scan(), tracker_->world_T_robot() * robot_T_lrf_,
+                      tracker_->scans() == 1 ? 1.0
+                      : e                    ? e->score
+                                             : 0.0);
       times_.push_back(scan.time_s);
     }
     if (options_.progress) options_.progress(scan.time_s);

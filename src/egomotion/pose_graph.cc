@@ -65,7 +65,8 @@ struct PoseGraph::Submap {
   double end_travel_m = 0.0;
   Points2 points;  // anchor LRF frame
   std::vector<double> ranges_m;
-  std::unique_ptr<LikelihoodGrid> grid;  // built on demand for the closure search
+  std::unique_ptr<LikelihoodGrid> grid;         // built on demand for the closure search
+  std::unique_ptr<LikelihoodGrid> global_grid;  // ... for the global one (every heading)
   std::unique_ptr<LineTarget> target;
 };
 
@@ -83,12 +84,13 @@ size_t PoseGraph::memory_bytes() const {
   for (const auto& s : submaps_) {
     bytes += s->points.size() * (sizeof(Eigen::Vector2d) + sizeof(double));
     if (s->grid) bytes += s->grid->memory_bytes();
+    if (s->global_grid) bytes += s->global_grid->memory_bytes();
     if (s->target) bytes += s->points.size() * (2 * sizeof(Eigen::Vector2d) + 3 * sizeof(int));
   }
   return bytes;
 }
 
-void PoseGraph::AddScan(const ScanFeatures& scan, const Pose2& world_T_lrf) {
+void PoseGraph::AddScan(const ScanFeatures& scan, const Pose2& world_T_lrf, double link_score) {
   const int node = static_cast<int>(online_.size());
   travel_m_.push_back(node == 0
                           ? 0.0
@@ -96,10 +98,11 @@ void PoseGraph::AddScan(const ScanFeatures& scan, const Pose2& world_T_lrf) {
                                 (world_T_lrf.translation() - online_.back().translation()).norm());
   online_.push_back(world_T_lrf);
   poses_.push_back(world_T_lrf);
+  search_.push_back(correction_ * world_T_lrf);
+  NoteLink(node, link_score);
   if (submaps_.empty() ||
       submaps_.back()->last - submaps_.back()->anchor + 1 >= options_.submap_scans) {
-    submaps_.push_back(std::make_unique<Submap>());
-    submaps_.back()->anchor = node;
+    StartSubmap(node);
   }
   Submap& s = *submaps_.back();
   s.last = node;
@@ -114,29 +117,66 @@ void PoseGraph::AddScan(const ScanFeatures& scan, const Pose2& world_T_lrf) {
   }
   ++summary_.nodes;
   summary_.submaps = static_cast<long>(submaps_.size());
-  if (node % options_.closure_every_scans == 0) {
-    const auto t0 = Clock::now();
-    SearchClosures(scan, node);
-    summary_.search_ms += MsSince(t0);
+  const auto t0 = Clock::now();
+  if (node % options_.closure_every_scans == 0) SearchClosures(scan, node);
+  for (int id = 0; id < static_cast<int>(episodes_.size()); ++id) {
+    const Episode& e = episodes_[id];
+    if (e.resolved) continue;
+    const bool far = node > e.search_end;
+    if ((node - e.start) % (far ? options_.global_far_every_scans : options_.global_every_scans) ==
+        0) {
+      SearchGlobally(scan, node, id, far);
+    }
   }
+  summary_.search_ms += MsSince(t0);
 }
 
-const LikelihoodGrid& PoseGraph::SubmapGrid(int k) {
+void PoseGraph::StartSubmap(int node) {
+  if (!submaps_.empty() && submaps_.back()->anchor == node) return;
+  submaps_.push_back(std::make_unique<Submap>());
+  submaps_.back()->anchor = node;
+  submaps_.back()->last = node;
+}
+
+void PoseGraph::NoteLink(int node, double link_score) {
+  const bool doubtful = node > 0 && link_score < options_.doubt_score;
+  doubtful_.push_back(doubtful);
+  loosened_.push_back(false);
+  if (!doubtful || options_.global_search_scans <= 0) return;
+  if (!episodes_.empty() && !episodes_.back().resolved && node <= episodes_.back().search_end) {
+    episodes_.back().search_end = node + options_.global_search_scans;
+    return;
+  }
+  episodes_.push_back(Episode{node, node + options_.global_search_scans, false});
+  ++summary_.doubt_episodes;
+  StartSubmap(node);  // the chain before the doubt is what the episode's scans are searched in
+}
+
+const LikelihoodGrid& PoseGraph::SubmapGrid(int k, bool global) {
   Submap& s = *submaps_[k];
   grid_lru_.erase(std::remove(grid_lru_.begin(), grid_lru_.end(), k), grid_lru_.end());
   grid_lru_.push_back(k);
-  if (!s.grid) {
+  std::unique_ptr<LikelihoodGrid>& grid = global ? s.global_grid : s.grid;
+  if (!grid) {
     CorrelativeOptions o = grid_options_;
     o.max_range_m = std::numeric_limits<double>::max() / 4;  // already within range
-    s.grid = std::make_unique<LikelihoodGrid>(s.points, o);
+    if (global) {
+      o.window_m = std::max(options_.global_window_m, options_.global_far_window_m);
+      o.window_rad = M_PI;
+    }
+    grid = std::make_unique<LikelihoodGrid>(s.points, o);
+  }
+  if (!s.target) {
     s.target = std::make_unique<LineTarget>(s.points, refine_.max_distance_m, s.ranges_m);
   }
   while (static_cast<int>(grid_lru_.size()) > options_.closure_grids_cached) {
-    submaps_[grid_lru_.front()]->grid.reset();
-    submaps_[grid_lru_.front()]->target.reset();
+    Submap& old = *submaps_[grid_lru_.front()];
+    old.grid.reset();
+    old.global_grid.reset();
+    old.target.reset();
     grid_lru_.erase(grid_lru_.begin());
   }
-  return *s.grid;
+  return *grid;
 }
 
 void PoseGraph::SearchClosures(const ScanFeatures& scan, int node) {
@@ -145,7 +185,7 @@ void PoseGraph::SearchClosures(const ScanFeatures& scan, int node) {
   for (int k = 0; k + 1 < static_cast<int>(submaps_.size()); ++k) {
     const Submap& s = *submaps_[k];
     if (travel_m_[node] - s.end_travel_m < options_.closure_min_travel_m) continue;
-    const double d = Between(online_[s.anchor], online_[node]).translation().norm();
+    const double d = Between(search_[s.anchor], search_[node]).translation().norm();
     if (d <= options_.closure_radius_m) candidates.emplace_back(d, k);
   }
   std::sort(candidates.begin(), candidates.end());
@@ -153,36 +193,123 @@ void PoseGraph::SearchClosures(const ScanFeatures& scan, int node) {
     candidates.resize(options_.closure_submaps);
   }
   for (const auto& [distance, k] : candidates) {
-    const Submap& s = *submaps_[k];
-    const Pose2 guess = Between(online_[s.anchor], online_[node]);
+    const Pose2 guess = Between(search_[submaps_[k]->anchor], search_[node]);
     const LikelihoodGrid& grid = SubmapGrid(k);
     ++summary_.closure_searches;
     const auto found = CorrelativeMatch(grid, scan.sparse, guess, options_.closure_min_score,
                                         options_.closure_window_m, options_.closure_window_rad);
-    if (!found) continue;
-    ++summary_.closures_found;
-    Eigen::Matrix3d jtj;
-    int used = 0;
-    const Pose2 refined = RefinePointToLine(*submaps_[k]->target, scan.points, found->prev_T_cur,
-                                            refine_, &jtj, &used);
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(jtj.topLeftCorner<2, 2>());
-    if (used == 0 || es.eigenvalues()(0) < options_.degenerate_ratio * es.eigenvalues()(1)) {
-      ++summary_.closures_refused;  // a corridor: the match slides along it
-      continue;
-    }
-    // The refinement is continuous, the lattice and the field's cells are not (5 cm, 1 deg):
-    // it stands unless it left the lattice pose's cell for another basin.
-    const Pose2 moved = Between(found->prev_T_cur, refined);
-    const bool stays = moved.translation().norm() <= 2.0 * grid_options_.resolution_m &&
-                       std::fabs(moved.theta) <= 2.0 * grid_options_.angular_step_rad;
     LoopClosure c;
-    c.scan = node;
-    c.submap = k;
-    c.anchor = s.anchor;
-    c.anchor_T_scan = stays ? refined : found->prev_T_cur;
-    c.score = grid.Score(scan.sparse, c.anchor_T_scan);
+    if (found && MakeClosure(scan, node, k, found->prev_T_cur, &c)) closures_.push_back(c);
+  }
+}
+
+void PoseGraph::SearchGlobally(const ScanFeatures& scan, int node, int id, bool far) {
+  const Episode& e = episodes_[id];
+  // Near: a heading wrong by a after the doubt puts a scan d of travel later up to
+  // 2 d sin(a / 2) off, so the window grows with the travel.
+  const double since_m = travel_m_[node] - travel_m_[e.start];
+  const double near_window_m =
+      std::min(options_.global_window_m, options_.closure_window_m + 2.0 * since_m);
+  for (int k = 0; k < static_cast<int>(submaps_.size()) && submaps_[k]->last < e.start; ++k) {
+    const Submap& s = *submaps_[k];
+    Pose2 centre = Between(search_[s.anchor], search_[node]);
+    double window_m = near_window_m;
+    if (far) {
+      Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+      Eigen::Vector2d hi = -lo;
+      for (const auto& p : s.points) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      if (s.points.empty()) continue;
+      centre = Pose2(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.0);
+      window_m = std::min(options_.global_far_window_m, 0.5 * (hi - lo).maxCoeff());
+    } else {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (int i = s.anchor; i <= s.last; ++i) {
+        nearest =
+            std::min(nearest, (search_[i].translation() - search_[node].translation()).norm());
+      }
+      if (nearest > options_.closure_radius_m) continue;
+    }
+    const LikelihoodGrid& grid = SubmapGrid(k, true);
+    ++summary_.global_searches;
+    const auto found =
+        CorrelativeMatch(grid, scan.sparse, centre, options_.closure_min_score, window_m, M_PI);
+    LoopClosure c;
+    if (!found || !MakeClosure(scan, node, k, found->prev_T_cur, &c)) continue;
+    c.episode = id;
     closures_.push_back(c);
   }
+  ResolveEpisode(id, node);
+}
+
+bool PoseGraph::MakeClosure(const ScanFeatures& scan, int node, int k, const Pose2& found,
+                            LoopClosure* closure) {
+  ++summary_.closures_found;
+  const Submap& s = *submaps_[k];
+  Eigen::Matrix3d jtj;
+  int used = 0;
+  const Pose2 refined = RefinePointToLine(*s.target, scan.points, found, refine_, &jtj, &used);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(jtj.topLeftCorner<2, 2>());
+  if (used == 0 || es.eigenvalues()(0) < options_.degenerate_ratio * es.eigenvalues()(1)) {
+    ++summary_.closures_refused;  // a corridor: the match slides along it
+    return false;
+  }
+  // The refinement is continuous, the lattice and the field's cells are not (5 cm, 1 deg):
+  // it stands unless it left the lattice pose's cell for another basin.
+  const Pose2 moved = Between(found, refined);
+  const bool stays = moved.translation().norm() <= 2.0 * grid_options_.resolution_m &&
+                     std::fabs(moved.theta) <= 2.0 * grid_options_.angular_step_rad;
+  closure->scan = node;
+  closure->submap = k;
+  closure->anchor = s.anchor;
+  closure->anchor_T_scan = stays ? refined : found;
+  closure->score = (s.grid ? *s.grid : *s.global_grid).Score(scan.sparse, closure->anchor_T_scan);
+  return true;
+}
+
+Pose2 PoseGraph::Correction(const LoopClosure& c) const {
+  return search_[c.anchor] * c.anchor_T_scan * search_[c.scan].inverse();
+}
+
+void PoseGraph::ResolveEpisode(int id, int node) {
+  Episode& e = episodes_[id];
+  std::vector<int> mine;
+  for (int i = 0; i < static_cast<int>(closures_.size()); ++i) {
+    if (closures_[i].episode == id) mine.push_back(i);
+  }
+  // The closure most others agree with: their corrections move each other's scans alike.
+  std::vector<int> best;
+  Pose2 g;
+  for (int i : mine) {
+    const Pose2 gi = Correction(closures_[i]);
+    std::vector<int> agreeing;
+    for (int j : mine) {
+      const Pose2 d = Between(gi * search_[closures_[j].scan],
+                              Correction(closures_[j]) * search_[closures_[j].scan]);
+      if (d.translation().norm() <= options_.global_agree_m &&
+          std::fabs(d.theta) <= options_.global_agree_rad) {
+        agreeing.push_back(j);
+      }
+    }
+    if (agreeing.size() > best.size()) {
+      best = agreeing;
+      g = gi;
+    }
+  }
+  if (static_cast<int>(best.size()) < options_.global_min_agreeing) return;
+  e.resolved = true;
+  ++summary_.episodes_resolved;
+  for (int i : mine) {
+    closures_[i].inconsistent = std::find(best.begin(), best.end(), i) == best.end();
+    closures_[i].accepted = !closures_[i].inconsistent;
+  }
+  for (int n = e.start; n <= node; ++n) {
+    search_[n] = g * search_[n];
+    loosened_[n] = doubtful_[n] && n <= e.search_end;  // the doubt, not links after it
+  }
+  correction_ = g * correction_;
 }
 
 void PoseGraph::AddClosure(const LoopClosure& closure) {
@@ -201,8 +328,12 @@ bool PoseGraph::Solve(bool first) {
   const PoseGraphOptions& o = options_;
   for (size_t i = 1; i < n; ++i) {
     const Pose2 step = Between(online_[i - 1], online_[i]);
-    const double sm = o.odometry_sigma_m + o.odometry_sigma_per_m * step.translation().norm();
-    const double sr = o.odometry_sigma_rad + o.odometry_sigma_rad_per_rad * std::fabs(step.theta);
+    double sm = o.odometry_sigma_m + o.odometry_sigma_per_m * step.translation().norm();
+    double sr = o.odometry_sigma_rad + o.odometry_sigma_rad_per_rad * std::fabs(step.theta);
+    if (loosened_[i]) {
+      sm = o.doubtful_sigma_m;
+      sr = o.doubtful_sigma_rad;
+    }
     problem.AddResidualBlock(RelativePoseError::Create(step, Eigen::Vector3d(sm, sm, sr)), nullptr,
                              x[i - 1].data(), x[i].data());
   }
@@ -235,6 +366,14 @@ bool PoseGraph::Solve(bool first) {
 
 void PoseGraph::Optimise() {
   const auto t0 = Clock::now();
+  // An episode whose global closures never agreed changes nothing.
+  for (LoopClosure& c : closures_) {
+    if (c.episode >= 0 && !episodes_[c.episode].resolved) {
+      c.inconsistent = true;
+      c.accepted = false;
+    }
+  }
+  poses_ = search_;  // the online poses, corrected by the resolved episodes
   const Eigen::Vector3d closure_sigma(options_.closure_sigma_m, options_.closure_sigma_m,
                                       options_.closure_sigma_rad);
   for (int round = 0;; ++round) {
@@ -248,6 +387,7 @@ void PoseGraph::Optimise() {
     bool rejected = false;
     for (LoopClosure& c : closures_) {
       c.chi2 = Chi2(poses_[c.anchor], poses_[c.scan], c.anchor_T_scan, closure_sigma);
+      if (c.inconsistent) continue;
       if (c.accepted && c.chi2 > options_.closure_reject_chi2) {
         c.accepted = false;
         rejected = true;
@@ -257,8 +397,13 @@ void PoseGraph::Optimise() {
   }
   summary_.closures_accepted = 0;
   summary_.closures_rejected = 0;
+  summary_.closures_inconsistent = 0;
   for (const LoopClosure& c : closures_) {
-    ++(c.accepted ? summary_.closures_accepted : summary_.closures_rejected);
+    if (c.inconsistent) {
+      ++summary_.closures_inconsistent;
+    } else {
+      ++(c.accepted ? summary_.closures_accepted : summary_.closures_rejected);
+    }
   }
   summary_.memory_bytes = memory_bytes();
   summary_.optimise_ms = MsSince(t0);

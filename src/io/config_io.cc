@@ -150,7 +150,18 @@ std::vector<Key> PoseGraphKeys(PoseGraphOptions* o) {
           Real("closure_huber", &o->closure_huber, 1e-3, 1e3),
           Real("closure_reject_chi2", &o->closure_reject_chi2, 0.0, 1e9),
           Integer("max_iterations", &o->max_iterations, 1, 100000),
-          Real("degenerate_ratio", &o->degenerate_ratio, 0.0, 1.0)};
+          Real("degenerate_ratio", &o->degenerate_ratio, 0.0, 1.0),
+          Real("doubt_score", &o->doubt_score, 0.0, 1.0),
+          Integer("global_search_scans", &o->global_search_scans, 0, 100000),
+          Integer("global_every_scans", &o->global_every_scans, 1, 100000),
+          Real("global_window_m", &o->global_window_m, 0.05, 100.0),
+          Integer("global_min_agreeing", &o->global_min_agreeing, 1, 100000),
+          Real("global_agree_m", &o->global_agree_m, 0.0, 100.0),
+          Degrees("global_agree_deg", &o->global_agree_rad, 0.0, 180.0),
+          Integer("global_far_every_scans", &o->global_far_every_scans, 1, 100000),
+          Real("global_far_window_m", &o->global_far_window_m, 0.05, 500.0),
+          Real("doubtful_sigma_m", &o->doubtful_sigma_m, 1e-6, 100.0),
+          Degrees("doubtful_sigma_deg", &o->doubtful_sigma_rad, 1e-6, 1e4)};
 }
 
 std::vector<Key> RobotKeys(RobotLimits* o) {

@@ -249,6 +249,10 @@ json GraphReport(const egomotion::PoseGraphSummary& g) {
           {"closures_accepted", g.closures_accepted},
           {"closures_rejected", g.closures_rejected},
           {"closures_refused_degenerate", g.closures_refused},
+          {"closures_inconsistent", g.closures_inconsistent},
+          {"doubt_episodes", g.doubt_episodes},
+          {"doubt_episodes_resolved", g.episodes_resolved},
+          {"global_searches", g.global_searches},
           {"cost_before", g.cost_before},
           {"cost_after", g.cost_after},
           {"iterations", g.iterations},
@@ -521,6 +525,13 @@ std::string FormatBuildSummary(const BuildSummary& s) {
                "%ld rejected; cost %.4g -> %.4g%s",
                g.nodes, g.submaps, g.closures_found, g.closures_accepted, g.closures_rejected,
                g.cost_before, g.cost_after, g.converged ? "" : " (not converged)"));
+    if (g.doubt_episodes > 0) {
+      add("doubtful links",
+          Printf("%ld episodes, %ld resolved by global closures (%ld searches, %ld closures "
+                 "inconsistent)",
+                 g.doubt_episodes, g.episodes_resolved, g.global_searches,
+                 g.closures_inconsistent));
+    }
   }
   // With slam, each figure of the optimised trajectory has the online one's beside it.
   auto online = [&](const std::optional<double>& v, const char* format) {

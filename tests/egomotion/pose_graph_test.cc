@@ -80,6 +80,60 @@ TEST_F(OfficeLoopTest, ANoiseFreeLogOptimisesToTheTruthWithinOneCentimetre) {
   EXPECT_LT(worst, 0.01);
 }
 
+// The office loop's scans at their true poses, except that one link (a robot spinning
+// among people, say) turned the chain after it by 60 degrees and matched poorly: the doubt
+// episode's global closures find the turn when the loop comes back to the start (far from
+// where the online poses put it), agree on it, and the optimised poses fall back on the truth.
+TEST_F(OfficeLoopTest, AWrongTurnAtADoubtfulLinkIsUndoneByGlobalClosures) {
+  io::ReadOptions read;
+  read.load_images = false;
+  io::LogReader reader(*dir_ / "noisy", read);
+  const LrfConfig& lrf = reader.sensors().lrf;
+  Trajectory truth;
+  std::vector<LaserRecord> scans;
+  while (auto record = reader.Next()) {
+    if (const auto* t = std::get_if<TruthRecord>(&*record)) truth.Add(t->time_s, t->world_T_robot);
+    if (auto* scan = std::get_if<LaserRecord>(&*record)) scans.push_back(std::move(*scan));
+  }
+  const Pose2 robot_T_lrf = lrf.mount.planar();
+  const EstimatorOptions estimator;
+  auto run = [&](double doubt_score) {
+    PoseGraphOptions o;
+    o.doubt_score = doubt_score;
+    PoseGraph graph(o, estimator.correlative, estimator.point_to_line);
+    std::vector<Pose2> reference;
+    std::optional<Pose2> turn;  // about the doubtful link's scan
+    for (size_t i = 0; i < scans.size(); ++i) {
+      const auto t = truth.At(scans[i].time_s);
+      if (!t) continue;
+      reference.push_back(*t * robot_T_lrf);
+      const bool doubtful = reference.size() == 300;
+      if (doubtful) {
+        const Pose2 at = reference.back();
+        turn = at * Pose2(0.0, 0.0, 60.0 * M_PI / 180.0) * at.inverse();
+      }
+      const Pose2 online = turn ? *turn * reference.back() : reference.back();
+      graph.AddScan(ComputeFeatures(scans[i], lrf, estimator), online, doubtful ? 0.2 : 0.8);
+    }
+    graph.Optimise();
+    double worst = 0.0;
+    for (size_t i = 0; i < reference.size(); ++i) {
+      worst = std::max(worst, (reference[i].translation() - graph.poses()[i].translation()).norm());
+    }
+    return std::make_pair(worst, graph.summary());
+  };
+  const auto [worst_m, summary] = run(PoseGraphOptions{}.doubt_score);
+  const auto [unresolved_m, plain] = run(0.0);  // no link is doubtful
+  std::printf(
+      "worst position error %.3f m (%ld episodes, %ld resolved, %ld closures inconsistent); "
+      "%.3f m without\n",
+      worst_m, summary.doubt_episodes, summary.episodes_resolved, summary.closures_inconsistent,
+      unresolved_m);
+  EXPECT_EQ(summary.episodes_resolved, 1);
+  EXPECT_LT(worst_m, 0.10);
+  EXPECT_GT(unresolved_m, 3.0);
+}
+
 // A long corridor ring of featureless walls: nodes 0..99 along x (0.2 m apart) and a
 // closure offered between node 0's submap and node 60 that puts it 2 m off along the
 // corridor, beside a right one between the same submap and node 50.

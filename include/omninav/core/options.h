@@ -214,6 +214,30 @@ struct PoseGraphOptions {
   double closure_reject_chi2 = 16.27;
   int max_iterations = 100;
   double degenerate_ratio = 0.05;  // a closure whose refinement leaves a direction free is refused
+  // Doubtful links (a robot spinning among people, a scan that matches its predecessor
+  // poorly): a consecutive motion aligning below doubt_score (mean likelihood, against the
+  // previous scan and the local map) ends the submap and opens a doubt episode; the next
+  // global_search_scans scans are searched for, every global_every_scans, at every heading
+  // in the submaps finished before it (window growing with the travel since, up to
+  // global_window_m). The episode is resolved when global_min_agreeing of those closures
+  // imply the same correction of the chain after it (within global_agree_m at the scans and
+  // global_agree_rad): they are kept, the others found for it rejected, the closure search
+  // goes on at the corrected poses, and the doubtful links' edges are loosened to
+  // doubtful_sigma_m / doubtful_sigma_rad. An episode left unresolved changes nothing.
+  double doubt_score = 0.5;
+  int global_search_scans = 30;
+  int global_every_scans = 2;
+  double global_window_m = 6.0;
+  int global_min_agreeing = 3;
+  double global_agree_m = 1.0;
+  double global_agree_rad = 5.0 * M_PI / 180.0;
+  // An episode still unresolved after its global_search_scans is searched for farther: every
+  // global_far_every_scans scans, the scan in each submap finished before it, anywhere in
+  // the submap (half-widths up to global_far_window_m), until resolved.
+  int global_far_every_scans = 10;
+  double global_far_window_m = 20.0;
+  double doubtful_sigma_m = 0.5;
+  double doubtful_sigma_rad = 90.0 * M_PI / 180.0;
 };
 
 struct EgomotionOptions {

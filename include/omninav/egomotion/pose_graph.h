@@ -30,6 +30,8 @@ struct LoopClosure {
   double score = 0.0;
   bool accepted = true;
   double chi2 = 0.0;  // squared whitened residual after the last optimisation
+  int episode = -1;   // found by the global search of this doubt episode (-1: the local one)
+  bool inconsistent = false;  // a global closure its episode's agreeing ones contradict
 };
 
 struct PoseGraphSummary {
@@ -40,7 +42,11 @@ struct PoseGraphSummary {
   long closures_accepted = 0;
   long closures_rejected = 0;  // by the optimised graph's residuals
   long closures_refused = 0;   // found, but the refinement left a direction free
-  double cost_before = 0.0;    // Ceres' cost (half the sum of squared whitened residuals)
+  long doubt_episodes = 0;     // doubtful links (PoseGraphOptions::doubt_score) opening a search
+  long episodes_resolved = 0;  // ... whose global closures agreed on a correction
+  long global_searches = 0;    // (scan, submap) pairs searched at every heading
+  long closures_inconsistent = 0;  // global closures disagreeing with their episode's correction
+  double cost_before = 0.0;        // Ceres' cost (half the sum of squared whitened residuals)
   double cost_after = 0.0;
   int iterations = 0;
   bool converged = false;
@@ -60,7 +66,9 @@ class PoseGraph {
   PoseGraph& operator=(const PoseGraph&) = delete;
 
   // The next scan at its online pose (world_T_lrf); searches it in the older submaps.
-  void AddScan(const ScanFeatures& scan, const Pose2& world_T_lrf);
+  // `link_score`: how well its online motion from the scan before aligns with that scan
+  // (mean likelihood); below PoseGraphOptions::doubt_score the link is doubtful.
+  void AddScan(const ScanFeatures& scan, const Pose2& world_T_lrf, double link_score = 1.0);
   // A closure found elsewhere (another matcher, a user's constraint): between the first scan
   // of `closure.submap` and node `closure.scan`. It is checked like the ones found here.
   void AddClosure(const LoopClosure& closure);
@@ -77,8 +85,27 @@ class PoseGraph {
 
  private:
   struct Submap;
+  // A doubt episode: from its first doubtful link, the scans searched for globally.
+  struct Episode {
+    int start = 0;       // the node after the first doubtful link
+    int search_end = 0;  // the last node searched for
+    bool resolved = false;
+  };
+  void StartSubmap(int node);
+  void NoteLink(int node, double link_score);
   void SearchClosures(const ScanFeatures& scan, int node);
-  const LikelihoodGrid& SubmapGrid(int submap);
+  // Searches `node` at every heading in the submaps finished before episode `id`: near its
+  // online pose, or (far) anywhere in them.
+  void SearchGlobally(const ScanFeatures& scan, int node, int id, bool far);
+  // A closure of `node` in submap k from the match `found`, refined; false when refused.
+  bool MakeClosure(const ScanFeatures& scan, int node, int k, const Pose2& found,
+                   LoopClosure* closure);
+  // When enough of the episode's closures agree: keeps them, rejects the rest, corrects the
+  // search poses from the episode's start on.
+  void ResolveEpisode(int id, int node);
+  // The correction of the chain after the episode that closure c implies (search frame).
+  Pose2 Correction(const LoopClosure& c) const;
+  const LikelihoodGrid& SubmapGrid(int submap, bool global = false);
   // Solves once over the accepted closures; returns false when Ceres failed.
   bool Solve(bool first);
 
@@ -87,6 +114,11 @@ class PoseGraph {
   PointToLineOptions refine_;
   std::vector<Pose2> online_;  // world_T_lrf at the online estimate
   std::vector<Pose2> poses_;
+  std::vector<Pose2> search_;   // the online poses corrected by the resolved episodes
+  Pose2 correction_;            // ... the newest node's correction
+  std::vector<bool> doubtful_;  // node's link from the one before
+  std::vector<bool> loosened_;  // ... and its edge loosened by a resolved episode
+  std::vector<Episode> episodes_;
   std::vector<double> travel_m_;  // distance travelled up to each node (online)
   std::vector<std::unique_ptr<Submap>> submaps_;
   std::vector<int> grid_lru_;  // submaps whose fields are built, least recently used first
