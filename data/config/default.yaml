@@ -42,7 +42,7 @@ egomotion:                    # beyond the paper: poses a map can trust (docs/de
   pose_graph:                 # build --pose slam (the default): loop closures, optimised by Ceres
     submap_scans: 40          # consecutive scans per submap
     closure_every_scans: 5    # a scan is searched for in older submaps every this many scans
-    closure_radius_m: 8       # ... in those whose first scan is this near (online poses)
+    closure_radius_m: 8       # ... in those with a scan this near (online poses)
     closure_submaps: 3        # ... the nearest this many
     closure_min_travel_m: 8   # ... that ended at least this much travel before
     closure_window_m: 1.5     # the search's half-widths round the online relative pose
@@ -68,7 +68,7 @@ egomotion:                    # beyond the paper: poses a map can trust (docs/de
     global_agree_deg: 5
     global_far_every_scans: 10  # unresolved then: every this many scans, anywhere in those submaps
     global_far_window_m: 20   # ... within this half-width at most
-    doubtful_sigma_m: 0.5     # a doubtful link's edge then, once the episode is resolved
+    doubtful_sigma_m: 0.5     # the doubtful link the correction happened at, once resolved
     doubtful_sigma_deg: 90
 planning:                     # Sec. V: the two-arc planner and adaptive speed
   robot:

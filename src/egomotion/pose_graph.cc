@@ -79,7 +79,7 @@ PoseGraph::PoseGraph(const PoseGraphOptions& options, const CorrelativeOptions& 
 PoseGraph::~PoseGraph() = default;
 
 size_t PoseGraph::memory_bytes() const {
-  size_t bytes = (online_.size() + poses_.size()) * sizeof(Pose2) +
+  size_t bytes = (online_.size() + poses_.size() + search_.size()) * sizeof(Pose2) +
                  travel_m_.size() * sizeof(double) + closures_.size() * sizeof(LoopClosure);
   for (const auto& s : submaps_) {
     bytes += s->points.size() * (sizeof(Eigen::Vector2d) + sizeof(double));
@@ -100,6 +100,10 @@ void PoseGraph::AddScan(const ScanFeatures& scan, const Pose2& world_T_lrf, doub
   poses_.push_back(world_T_lrf);
   search_.push_back(correction_ * world_T_lrf);
   NoteLink(node, link_score);
+  window_scans_.emplace_back();
+  if (!episodes_.empty() && !episodes_.back().resolved && node <= episodes_.back().search_end) {
+    window_scans_.back() = scan.sparse;
+  }
   if (submaps_.empty() ||
       submaps_.back()->last - submaps_.back()->anchor + 1 >= options_.submap_scans) {
     StartSubmap(node);
@@ -185,7 +189,7 @@ void PoseGraph::SearchClosures(const ScanFeatures& scan, int node) {
   for (int k = 0; k + 1 < static_cast<int>(submaps_.size()); ++k) {
     const Submap& s = *submaps_[k];
     if (travel_m_[node] - s.end_travel_m < options_.closure_min_travel_m) continue;
-    const double d = Between(search_[s.anchor], search_[node]).translation().norm();
+    const double d = NearestScan(s, node);
     if (d <= options_.closure_radius_m) candidates.emplace_back(d, k);
   }
   std::sort(candidates.begin(), candidates.end());
@@ -224,13 +228,8 @@ void PoseGraph::SearchGlobally(const ScanFeatures& scan, int node, int id, bool 
       if (s.points.empty()) continue;
       centre = Pose2(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.0);
       window_m = std::min(options_.global_far_window_m, 0.5 * (hi - lo).maxCoeff());
-    } else {
-      double nearest = std::numeric_limits<double>::infinity();
-      for (int i = s.anchor; i <= s.last; ++i) {
-        nearest =
-            std::min(nearest, (search_[i].translation() - search_[node].translation()).norm());
-      }
-      if (nearest > options_.closure_radius_m) continue;
+    } else if (NearestScan(s, node) > options_.closure_radius_m) {
+      continue;
     }
     const LikelihoodGrid& grid = SubmapGrid(k, true);
     ++summary_.global_searches;
@@ -269,6 +268,14 @@ bool PoseGraph::MakeClosure(const ScanFeatures& scan, int node, int k, const Pos
   return true;
 }
 
+double PoseGraph::NearestScan(const Submap& s, int node) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int i = s.anchor; i <= s.last; ++i) {
+    nearest = std::min(nearest, (search_[i].translation() - search_[node].translation()).norm());
+  }
+  return nearest;
+}
+
 Pose2 PoseGraph::Correction(const LoopClosure& c) const {
   return search_[c.anchor] * c.anchor_T_scan * search_[c.scan].inverse();
 }
@@ -305,11 +312,43 @@ void PoseGraph::ResolveEpisode(int id, int node) {
     closures_[i].inconsistent = std::find(best.begin(), best.end(), i) == best.end();
     closures_[i].accepted = !closures_[i].inconsistent;
   }
-  for (int n = e.start; n <= node; ++n) {
-    search_[n] = g * search_[n];
-    loosened_[n] = doubtful_[n] && n <= e.search_end;  // the doubt, not links after it
-  }
+  // A correction within the agreement's tolerance says the chain was right: its links stay.
+  const Pose2 moved = Between(search_[node], g * search_[node]);
+  const bool wrong = moved.translation().norm() > options_.global_agree_m ||
+                     std::fabs(moved.theta) > options_.global_agree_rad;
+  const int split = wrong ? WrongLink(e, g) : e.start;
+  for (int n = split; n <= node; ++n) search_[n] = g * search_[n];
+  if (wrong) loosened_[split] = true;
+  for (int n = e.start; n <= std::min(e.search_end, node); ++n) Points2().swap(window_scans_[n]);
   correction_ = g * correction_;
+}
+
+int PoseGraph::WrongLink(const Episode& e, const Pose2& g) {
+  // The scans of the episode's window before the wrong link align with the chain before the
+  // doubt at their online poses, those after it at the corrected ones: the link is where the
+  // sum of the better alignments is highest (scored in the last submap before the doubt).
+  int k = 0;
+  while (k + 1 < static_cast<int>(submaps_.size()) && submaps_[k + 1]->last < e.start) ++k;
+  const LikelihoodGrid& grid = SubmapGrid(k);
+  const Pose2& anchor = search_[submaps_[k]->anchor];
+  const int last = std::min(e.search_end, static_cast<int>(search_.size()) - 1);
+  std::vector<double> online(last + 2, 0.0), corrected(last + 2, 0.0);  // prefix sums
+  for (int n = e.start; n <= last; ++n) {
+    const Points2& points = window_scans_[n];
+    online[n + 1] = online[n] + grid.Score(points, Between(anchor, search_[n]));
+    corrected[n + 1] = corrected[n] + grid.Score(points, Between(anchor, g * search_[n]));
+  }
+  int best = e.start;
+  double best_sum = -1.0;
+  for (int j = e.start; j <= last; ++j) {
+    if (!doubtful_[j]) continue;
+    const double sum = (online[j] - online[e.start]) + (corrected[last + 1] - corrected[j]);
+    if (sum > best_sum) {
+      best_sum = sum;
+      best = j;
+    }
+  }
+  return best;
 }
 
 void PoseGraph::AddClosure(const LoopClosure& closure) {

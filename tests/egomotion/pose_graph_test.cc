@@ -81,9 +81,10 @@ TEST_F(OfficeLoopTest, ANoiseFreeLogOptimisesToTheTruthWithinOneCentimetre) {
 }
 
 // The office loop's scans at their true poses, except that one link (a robot spinning
-// among people, say) turned the chain after it by 60 degrees and matched poorly: the doubt
-// episode's global closures find the turn when the loop comes back to the start (far from
-// where the online poses put it), agree on it, and the optimised poses fall back on the truth.
+// among people, say) turned the chain after it by 60 degrees, the fifth of 11 links that
+// matched poorly: the doubt episode's global closures find the turn, agree on it, the turn is
+// placed at the right link (not spread over the doubtful ones, not at a later one), and the
+// optimised poses fall back on the truth.
 TEST_F(OfficeLoopTest, AWrongTurnAtADoubtfulLinkIsUndoneByGlobalClosures) {
   io::ReadOptions read;
   read.load_images = false;
@@ -100,6 +101,7 @@ TEST_F(OfficeLoopTest, AWrongTurnAtADoubtfulLinkIsUndoneByGlobalClosures) {
   auto run = [&](double doubt_score) {
     PoseGraphOptions o;
     o.doubt_score = doubt_score;
+    o.global_min_agreeing = 8;  // the episode stays open past the turn
     PoseGraph graph(o, estimator.correlative, estimator.point_to_line);
     std::vector<Pose2> reference;
     std::optional<Pose2> turn;  // about the doubtful link's scan
@@ -107,8 +109,8 @@ TEST_F(OfficeLoopTest, AWrongTurnAtADoubtfulLinkIsUndoneByGlobalClosures) {
       const auto t = truth.At(scans[i].time_s);
       if (!t) continue;
       reference.push_back(*t * robot_T_lrf);
-      const bool doubtful = reference.size() == 300;
-      if (doubtful) {
+      const bool doubtful = reference.size() >= 300 && reference.size() <= 310;
+      if (reference.size() == 304) {
         const Pose2 at = reference.back();
         turn = at * Pose2(0.0, 0.0, 60.0 * M_PI / 180.0) * at.inverse();
       }
@@ -116,21 +118,24 @@ TEST_F(OfficeLoopTest, AWrongTurnAtADoubtfulLinkIsUndoneByGlobalClosures) {
       graph.AddScan(ComputeFeatures(scans[i], lrf, estimator), online, doubtful ? 0.2 : 0.8);
     }
     graph.Optimise();
-    double worst = 0.0;
+    double worst_m = 0.0, worst_rad = 0.0;
     for (size_t i = 0; i < reference.size(); ++i) {
-      worst = std::max(worst, (reference[i].translation() - graph.poses()[i].translation()).norm());
+      const Pose2 error = Between(reference[i], graph.poses()[i]);
+      worst_m = std::max(worst_m, error.translation().norm());
+      worst_rad = std::max(worst_rad, std::fabs(error.theta));
     }
-    return std::make_pair(worst, graph.summary());
+    return std::make_tuple(worst_m, worst_rad * 180.0 / M_PI, graph.summary());
   };
-  const auto [worst_m, summary] = run(PoseGraphOptions{}.doubt_score);
-  const auto [unresolved_m, plain] = run(0.0);  // no link is doubtful
+  const auto [worst_m, worst_deg, summary] = run(PoseGraphOptions{}.doubt_score);
+  const auto [unresolved_m, unresolved_deg, plain] = run(0.0);  // no link is doubtful
   std::printf(
-      "worst position error %.3f m (%ld episodes, %ld resolved, %ld closures inconsistent); "
-      "%.3f m without\n",
-      worst_m, summary.doubt_episodes, summary.episodes_resolved, summary.closures_inconsistent,
-      unresolved_m);
-  EXPECT_EQ(summary.episodes_resolved, 1);
+      "worst error %.3f m, %.2f deg (%ld episodes, %ld resolved, %ld closures inconsistent); "
+      "%.3f m, %.1f deg without\n",
+      worst_m, worst_deg, summary.doubt_episodes, summary.episodes_resolved,
+      summary.closures_inconsistent, unresolved_m, unresolved_deg);
+  EXPECT_EQ(summary.episodes_resolved, summary.doubt_episodes);
   EXPECT_LT(worst_m, 0.10);
+  EXPECT_LT(worst_deg, 2.0);
   EXPECT_GT(unresolved_m, 3.0);
 }
 

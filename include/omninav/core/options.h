@@ -190,9 +190,9 @@ struct LocalMapOptions {
 // The offline pose graph (egomotion::PoseGraph, egomotion/pose_graph.h).
 struct PoseGraphOptions {
   int submap_scans = 40;  // consecutive scans per submap
-  // Loop closure search: every this many scans, in the submaps whose first scan lies within
-  // the radius of the scan (at the online poses), that ended at least min_travel_m of
-  // travel before it; the nearest closure_submaps of them.
+  // Loop closure search: every this many scans, in the submaps one of whose scans lies
+  // within the radius of the scan (at the online poses), that ended at least min_travel_m
+  // of travel before it; the nearest closure_submaps of them.
   int closure_every_scans = 5;
   double closure_radius_m = 8.0;
   int closure_submaps = 3;
@@ -222,8 +222,11 @@ struct PoseGraphOptions {
   // global_window_m). The episode is resolved when global_min_agreeing of those closures
   // imply the same correction of the chain after it (within global_agree_m at the scans and
   // global_agree_rad): they are kept, the others found for it rejected, the closure search
-  // goes on at the corrected poses, and the doubtful links' edges are loosened to
-  // doubtful_sigma_m / doubtful_sigma_rad. An episode left unresolved changes nothing.
+  // goes on at the corrected poses. A correction beyond that tolerance happened at one of
+  // the episode's doubtful links: the one that best splits the episode's scans into those
+  // aligning with the chain before at their online poses and those aligning at the
+  // corrected ones; its edge is loosened to doubtful_sigma_m / doubtful_sigma_rad. An
+  // episode left unresolved changes nothing.
   double doubt_score = 0.5;
   int global_search_scans = 30;
   int global_every_scans = 2;

@@ -103,6 +103,10 @@ class PoseGraph {
   // When enough of the episode's closures agree: keeps them, rejects the rest, corrects the
   // search poses from the episode's start on.
   void ResolveEpisode(int id, int node);
+  // The doubtful link of episode e at which correction g happened (see the .cc).
+  int WrongLink(const Episode& e, const Pose2& g);
+  // The distance from node to the submap's nearest scan (search poses).
+  double NearestScan(const Submap& s, int node) const;
   // The correction of the chain after the episode that closure c implies (search frame).
   Pose2 Correction(const LoopClosure& c) const;
   const LikelihoodGrid& SubmapGrid(int submap, bool global = false);
@@ -119,7 +123,8 @@ class PoseGraph {
   std::vector<bool> doubtful_;  // node's link from the one before
   std::vector<bool> loosened_;  // ... and its edge loosened by a resolved episode
   std::vector<Episode> episodes_;
-  std::vector<double> travel_m_;  // distance travelled up to each node (online)
+  std::vector<Points2> window_scans_;  // sparse points of the nodes in an open episode's window
+  std::vector<double> travel_m_;       // distance travelled up to each node (online)
   std::vector<std::unique_ptr<Submap>> submaps_;
   std::vector<int> grid_lru_;  // submaps whose fields are built, least recently used first
   std::vector<LoopClosure> closures_;
