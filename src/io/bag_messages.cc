@@ -1,6 +1,7 @@
 #include "bag_messages.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -64,6 +65,18 @@ void FromPixels(const sensor_msgs::Image& image, double min_px, double scale, Di
   }
 }
 
+// A float32 range as the decimal it was most likely written from: the shortest decimal that
+// rounds to it, read as a double. A log's 2.4583 m comes back as 2.4583, not as
+// 2.45829999446868896...; a range a driver computed in float32 keeps its value.
+double ShortestDecimal(float v) {
+  if (!std::isfinite(v)) return v;
+  char buf[32];
+  const auto written = std::to_chars(buf, buf + sizeof(buf), v);
+  double d = v;
+  std::from_chars(buf, written.ptr, d);
+  return d;
+}
+
 }  // namespace
 
 std::string FrameName(const std::string& frame_id) {
@@ -87,7 +100,8 @@ bool DecodeScan(const sensor_msgs::LaserScan& scan, const LrfConfig& lrf, LaserR
       << " rad; sensors.yaml says " << lrf.angle_min_rad << " and " << lrf.angle_increment_rad;
     return Fail(why, s.str());
   }
-  out->ranges_m.assign(scan.ranges.begin(), scan.ranges.end());
+  out->ranges_m.resize(scan.ranges.size());
+  std::transform(scan.ranges.begin(), scan.ranges.end(), out->ranges_m.begin(), ShortestDecimal);
   return true;
 }
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "helpers/test_helpers.h"
+#include "omninav/io/bag.h"
 #include "omninav/io/map_server.h"
 
 namespace omninav {
@@ -148,6 +149,31 @@ TEST(BuildTest, TheDefaultPosesMapAsSafelyAsTruthAndBeatOdometry) {
   EXPECT_GT(false_free[3], 0.2);  // odometry drift smears the walls
 }
 
+// A robot integrator's path: the bundled sample as a ROS bag (`omninav convert`) maps exactly
+// as the log itself, with the default pose source.
+TEST(BuildTest, TheSampleAsABagMapsAsTheLogDoes) {
+  if (!io::BagSupport()) GTEST_SKIP() << "built without ROS 1";
+  TempDir dir;
+  std::string out;
+  ASSERT_EQ(
+      RunCommand(Bin() + " convert " + SourcePath("data/sample") + " -o " + (dir / "sample.bag"),
+                 &out),
+      0)
+      << out;
+  for (const std::string& log : {SourcePath("data/sample"), dir / "sample.bag"}) {
+    const std::string maps = dir / (log == SourcePath("data/sample") ? "from_log" : "from_bag");
+    ASSERT_EQ(RunCommand(Bin() + " build " + log + " -q -o " + maps, &out), 0) << out;
+  }
+  const json a = Report(dir / "from_log"), b = Report(dir / "from_bag");
+  EXPECT_EQ(a["map_accuracy"]["false_free_share"], b["map_accuracy"]["false_free_share"]);
+  EXPECT_EQ(a["map_accuracy"]["free_coverage"], b["map_accuracy"]["free_coverage"]);
+  for (const char* pgm : {"freespace.pgm", "stereo.pgm", "lrf.pgm"}) {
+    EXPECT_EQ(ReadText(dir / ("from_log/" + std::string(pgm))),
+              ReadText(dir / ("from_bag/" + std::string(pgm))))
+        << pgm;
+  }
+}
+
 // Every fault of the simulator at once on the full-rate lab: build finishes, its report
 // names each, and the map stays as safe as the mapping issue asks (false-free <= 1% with
 // truth poses).
@@ -262,8 +288,8 @@ TEST(BuildTest, BadInputIsExitTwoWithOneLineAndNoOutput) {
   // A log with a single scan: no trajectory to optimise (--pose egomotion maps it).
   const size_t first_laser = text.find("\nLASER ") + 1;
   WriteText(log + "/log.tsv",
-            text.substr(0, first_laser) + text.substr(first_laser, text.find('\n', first_laser) -
-                                                                       first_laser + 1));
+            text.substr(0, first_laser) +
+                text.substr(first_laser, text.find('\n', first_laser) - first_laser + 1));
   expect_refused(log, dir / "b3", "too short to optimise");
   WriteText(log + "/log.tsv", text);
   // A sensors.yaml with a wrong key.

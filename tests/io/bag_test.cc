@@ -35,8 +35,8 @@ std::map<size_t, std::vector<Record>> ReadAll(const std::string& path,
   return out;
 }
 
-// Expects the two logs' records equal: times to the nanosecond, LRF ranges to float precision (a
-// LaserScan's ranges are float32), disparities exactly, poses to 1e-9.
+// Expects the two logs' records equal: times to the nanosecond, LRF ranges exactly (a
+// LaserScan's ranges are float32, the log's decimals fit), disparities exactly, poses to 1e-9.
 void ExpectSameRecords(const std::map<size_t, std::vector<Record>>& a,
                        const std::map<size_t, std::vector<Record>>& b) {
   ASSERT_EQ(a.size(), b.size());
@@ -49,9 +49,9 @@ void ExpectSameRecords(const std::map<size_t, std::vector<Record>>& a,
       if (const auto* l = std::get_if<LaserRecord>(&records[i])) {
         const auto& m = std::get<LaserRecord>(other[i]);
         ASSERT_EQ(l->ranges_m.size(), m.ranges_m.size());
-        for (size_t k = 0; k < l->ranges_m.size(); ++k) {
-          EXPECT_NEAR(l->ranges_m[k], m.ranges_m[k], 1e-6 * std::fabs(l->ranges_m[k]));
-        }
+        // float32 in the bag, read back as the shortest decimal that rounds to it: the
+        // log's 0.1 mm decimals come back exactly.
+        for (size_t k = 0; k < l->ranges_m.size(); ++k) EXPECT_EQ(l->ranges_m[k], m.ranges_m[k]);
       } else if (const auto* s = std::get_if<StereoRecord>(&records[i])) {
         EXPECT_EQ(s->disparity.data, std::get<StereoRecord>(other[i]).disparity.data) << i;
       } else if (const auto* o = std::get_if<OdomRecord>(&records[i])) {
