@@ -39,6 +39,13 @@ ChildProcess::ChildProcess(std::vector<std::string> argv) {
   }
 }
 
+bool ChildProcess::Running() {
+  if (pid_ <= 0) return false;
+  if (waitpid(pid_, nullptr, WNOHANG) != pid_) return true;
+  pid_ = -1;
+  return false;
+}
+
 ChildProcess::~ChildProcess() {
   if (pid_ <= 0) return;
   kill(-pid_, SIGINT);

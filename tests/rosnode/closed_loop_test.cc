@@ -5,6 +5,7 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
+#include <nav_msgs/OccupancyGrid.h>
 
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
@@ -18,12 +19,14 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include "helpers/test_helpers.h"
+#include "omninav/io/convert.h"
 #include "omninav/rosnode/ros_master.h"
 #include "omninav/sim/world_io.h"
 
@@ -261,6 +264,41 @@ TEST(ClosedLoopTest, RvizShowsTheMapsThePathAndTheRobotUnderXvfb) {
   EXPECT_GT(free, 5000);  // the lab's room: about 30 000 pixels at this zoom
   EXPECT_GT(path, 10);
   EXPECT_GT(robot, 10);
+}
+
+// launch/replay.launch as a user runs it: `roslaunch` finds the package (a directory on
+// ROS_PACKAGE_PATH holding this checkout's package.xml, launch files, configuration and
+// this build's node), plays the bundled sample converted to a bag on its clock through
+// omninav_node, and ends with the bag; the node publishes the fused map meanwhile.
+TEST(ClosedLoopTest, TheReplayLaunchFilePlaysABagThroughTheNode) {
+  namespace fs = std::filesystem;
+  TempDir dir;
+  const std::string bag = dir / "sample.bag";
+  omninav::io::ConvertLog(SourcePath("data/sample"), {}, bag, false);
+  const fs::path package = dir / "omninav";
+  fs::create_directories(package / "apps");
+  for (const char* entry : {"package.xml", "launch", "data"}) {
+    fs::create_symlink(SourcePath(entry), package / entry);
+  }
+  fs::create_symlink(OMNINAV_NODE, package / "apps" / "omninav_node");
+  setenv("ROS_PACKAGE_PATH", (package.string() + ":/usr/share").c_str(), 1);
+  ros::NodeHandle nh;
+  std::mutex mu;
+  long free_cells = 0, messages = 0;
+  ros::Subscriber map_sub = nh.subscribe<nav_msgs::OccupancyGrid>(
+      "omninav/map", 1, [&](const nav_msgs::OccupancyGrid::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mu);
+        ++messages;
+        free_cells = std::count(m->data.begin(), m->data.end(), 0);
+      });
+  Child launch({"roslaunch", (package / "launch" / "replay.launch").string(), "bag:=" + bag,
+                "sensors:=" + (dir / "sensors.yaml"), "rate:=2"});
+  const bool ended = ClosedLoop::WaitFor([&] { return !launch.Running(); }, 120.0);
+  std::printf("replay: %ld maps, the last with %ld free cells\n", messages, free_cells);
+  EXPECT_TRUE(ended) << "roslaunch did not end with the bag";
+  std::lock_guard<std::mutex> lock(mu);
+  EXPECT_GE(messages, 5);        // 1 Hz over the 26 s the 51.7 s bag takes at rate 2
+  EXPECT_GT(free_cells, 20000);  // `build data/sample --pose egomotion`: 23 327 (the node: 23 247)
 }
 
 }  // namespace

@@ -16,6 +16,8 @@ class ChildProcess {
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
+  // False once the process has ended (reaped here).
+  bool Running();
 
  private:
   pid_t pid_ = -1;
