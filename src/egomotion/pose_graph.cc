@@ -367,12 +367,9 @@ bool PoseGraph::Solve(bool first) {
   const PoseGraphOptions& o = options_;
   for (size_t i = 1; i < n; ++i) {
     const Pose2 step = Between(online_[i - 1], online_[i]);
-    double sm = o.odometry_sigma_m + o.odometry_sigma_per_m * step.translation().norm();
+    const double sm = o.odometry_sigma_m + o.odometry_sigma_per_m * step.translation().norm();
     double sr = o.odometry_sigma_rad + o.odometry_sigma_rad_per_rad * std::fabs(step.theta);
-    if (loosened_[i]) {
-      sm = o.doubtful_sigma_m;
-      sr = o.doubtful_sigma_rad;
-    }
+    if (loosened_[i]) sr = o.doubtful_sigma_rad;  // the turn it hid; its step stands
     problem.AddResidualBlock(RelativePoseError::Create(step, Eigen::Vector3d(sm, sm, sr)), nullptr,
                              x[i - 1].data(), x[i].data());
   }

@@ -160,7 +160,6 @@ std::vector<Key> PoseGraphKeys(PoseGraphOptions* o) {
           Degrees("global_agree_deg", &o->global_agree_rad, 0.0, 180.0),
           Integer("global_far_every_scans", &o->global_far_every_scans, 1, 100000),
           Real("global_far_window_m", &o->global_far_window_m, 0.05, 500.0),
-          Real("doubtful_sigma_m", &o->doubtful_sigma_m, 1e-6, 100.0),
           Degrees("doubtful_sigma_deg", &o->doubtful_sigma_rad, 1e-6, 1e4)};
 }
 

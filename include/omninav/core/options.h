@@ -225,8 +225,8 @@ struct PoseGraphOptions {
   // goes on at the corrected poses. A correction beyond that tolerance happened at one of
   // the episode's doubtful links: the one that best splits the episode's scans into those
   // aligning with the chain before at their online poses and those aligning at the
-  // corrected ones; its edge is loosened to doubtful_sigma_m / doubtful_sigma_rad. An
-  // episode left unresolved changes nothing.
+  // corrected ones; its edge's rotation is loosened to doubtful_sigma_rad (its step keeps
+  // its sigma). An episode left unresolved changes nothing.
   double doubt_score = 0.5;
   int global_search_scans = 30;
   int global_every_scans = 2;
@@ -239,7 +239,6 @@ struct PoseGraphOptions {
   // the submap (half-widths up to global_far_window_m), until resolved.
   int global_far_every_scans = 10;
   double global_far_window_m = 20.0;
-  double doubtful_sigma_m = 0.5;
   double doubtful_sigma_rad = 90.0 * M_PI / 180.0;
 };
 
