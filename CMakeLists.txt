@@ -38,7 +38,7 @@ endfunction()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui calib3d)
 find_package(ZLIB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(octomap REQUIRED)

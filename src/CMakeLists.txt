@@ -18,14 +18,15 @@ omninav_add_library(io
   PRIVATE_DEPS yaml-cpp opencv_core opencv_imgcodecs ZLIB::ZLIB ${OMNINAV_IO_BAG_DEPS})
 
 omninav_add_library(stereo
-  SOURCES stereo/omni_stereo_model.cc stereo/disparity_cloud.cc
-  PUBLIC_DEPS omninav::core pcl_common)
+  SOURCES stereo/omni_stereo_model.cc stereo/disparity_cloud.cc stereo/panorama_matcher.cc
+  PUBLIC_DEPS omninav::core pcl_common opencv_core
+  PRIVATE_DEPS opencv_imgproc opencv_calib3d)
 
 omninav_add_library(sim
   SOURCES sim/world.cc sim/world_io.cc sim/ray_caster.cc sim/lrf_simulator.cc
           sim/stereo_simulator.cc sim/odometry_simulator.cc sim/path_follower.cc
-          sim/truth_map.cc sim/simulate.cc
-  PUBLIC_DEPS omninav::core omninav::io omninav::stereo
+          sim/truth_map.cc sim/simulate.cc sim/panorama_renderer.cc
+  PUBLIC_DEPS omninav::core omninav::io omninav::stereo opencv_core
   PRIVATE_DEPS yaml-cpp)
 
 omninav_add_library(egomotion

@@ -40,6 +40,7 @@ omninav_add_test(sim/truth_map_test)
 omninav_add_test(sim/sensor_simulators_test)
 omninav_add_test(sim/simulate_test)
 omninav_add_test(stereo/omni_stereo_model_test LIBS omninav::stereo omninav::sim)
+omninav_add_test(stereo/panorama_matcher_test LIBS omninav::stereo omninav::sim)
 omninav_add_test(apps/cli_test LIBS opencv_core opencv_imgcodecs)
 omninav_add_test(apps/build_test LIBS octomap octomath pcl_io pcl_common opencv_core opencv_imgcodecs
   nlohmann_json::nlohmann_json)

@@ -168,3 +168,19 @@ simulator:
     stuck_wheel_duration_s: 0.0 # ... for this long (0: never)
     wheel_track_m: 0.5        # distance between the wheels
     timestamp_jitter_s: 0.0   # 1-sigma error of LASER and STEREO time stamps
+  images:                     # the panoramic image pair (sim::PanoramaRenderer; stereo_eval)
+    scale: 2                  # rendered at 2x the panorama: 720 x 100 for 360 x 50
+    texture_cell_m: 0.04      # finest texture detail on the surfaces (fixed in the world)
+    texture_contrast: 0.35    # texture amplitude, share of the mean intensity
+    noise_sigma: 2            # image noise, grey levels
+    upper_gain: 1.06          # the upper camera's gain against the lower one's
+    vignetting: 0.15          # intensity lost at the top and bottom rows
+stereo_matcher:               # image pair -> disparities (stereo::MatchPanoramas), image pixels
+  kind: sgbm                  # OpenCV StereoSGBM (or bm: StereoBM), along the vertical epipolar lines
+  block_size: 5               # odd
+  uniqueness_ratio: 10        # per cent
+  speckle_window: 100         # speckle filter: regions of fewer pixels removed ...
+  speckle_range: 2            # ... neighbours within this disparity form a region
+  disp12_max_diff: 1          # left-right check
+  min_valid_share: 0.5        # of a panorama pixel's block, for it to get a disparity
+  min_texture: 5              # grey levels of standard deviation over the block a match needs (above the noise)

@@ -163,6 +163,25 @@ std::vector<Key> PoseGraphKeys(PoseGraphOptions* o) {
           Degrees("doubtful_sigma_deg", &o->doubtful_sigma_rad, 1e-6, 1e4)};
 }
 
+std::vector<Key> ImageKeys(ImageOptions* o) {
+  return {Integer("scale", &o->scale, 1, 8),
+          Real("texture_cell_m", &o->texture_cell_m, 0.001, 10.0),
+          Real("texture_contrast", &o->texture_contrast, 0.0, 1.0),
+          Real("noise_sigma", &o->noise_sigma, 0.0, 100.0),
+          Real("upper_gain", &o->upper_gain, 0.1, 10.0),
+          Real("vignetting", &o->vignetting, 0.0, 1.0)};
+}
+
+std::vector<Key> MatcherKeys(StereoMatcherOptions* o) {
+  return {Integer("block_size", &o->block_size, 1, 51),
+          Integer("uniqueness_ratio", &o->uniqueness_ratio, 0, 100),
+          Integer("speckle_window", &o->speckle_window, 0, 100000),
+          Integer("speckle_range", &o->speckle_range, 0, 1000),
+          Integer("disp12_max_diff", &o->disp12_max_diff, -1, 1000),
+          Real("min_valid_share", &o->min_valid_share, 0.0, 1.0),
+          Real("min_texture", &o->min_texture, 0.0, 255.0)};
+}
+
 std::vector<Key> RobotKeys(RobotLimits* o) {
   return {Real("radius_m", &o->radius_m, 0.01, 10.0),
           Real("margin_m", &o->margin_m, 0.0, 10.0),
@@ -292,6 +311,22 @@ void ReadFaults(YamlMap map, FaultOptions* f) {
   map.Finish();
 }
 
+const char* MatcherKindName(MatcherKind kind) { return kind == MatcherKind::kBm ? "bm" : "sgbm"; }
+
+void ReadMatcher(YamlMap map, StereoMatcherOptions* o) {
+  std::string kind = MatcherKindName(o->kind);
+  map.Get("kind", &kind);
+  if (kind != "sgbm" && kind != "bm") {
+    throw InputError(map.file(), "stereo_matcher.kind '" + kind + "' is not one of sgbm, bm");
+  }
+  o->kind = kind == "bm" ? MatcherKind::kBm : MatcherKind::kSgbm;
+  ReadKeys(map, MatcherKeys(o));
+  if (o->block_size % 2 == 0) {
+    throw InputError(map.file(),
+                     "stereo_matcher.block_size " + std::to_string(o->block_size) + " is not odd");
+  }
+}
+
 void ReadSimulator(YamlMap map, SimulatorOptions* s) {
   map.Get("noise", &s->noise);
   map.Get("seed", &s->seed);
@@ -315,6 +350,7 @@ void ReadSimulator(YamlMap map, SimulatorOptions* s) {
   map.Get("odom_rot_sigma_per_sqrt_rad", &s->odom_rot_sigma_per_sqrt_rad);
   map.Get("odom_rot_sigma_per_sqrt_m", &s->odom_rot_sigma_per_sqrt_m);
   ReadFaults(map.Child("faults"), &s->faults);
+  ReadKeys(map.Child("images"), ImageKeys(&s->images));
 
   map.CheckRange("speed_mps", s->speed_mps, 0.01, 5.0);
   map.CheckRange("max_turn_rate_rps", s->max_turn_rate_rps, 0.01, 10.0);
@@ -371,6 +407,7 @@ Config ReadConfig(const YAML::Node& root, const std::string& file) {
   Config config;
   YamlMap top(root, file);
   ReadInput(top.Child("input"), &config.input);
+  ReadMatcher(top.Child("stereo_matcher"), &config.matcher);
   ReadRos(top.Child("ros"), &config.ros);
   ReadEgomotion(top.Child("egomotion"), &config.egomotion);
   ReadPlanning(top.Child("planning"), &config.planning);
@@ -484,6 +521,12 @@ std::string ConfigToYaml(const Config& c) {
       << "    stuck_wheel_duration_s: " << f.stuck_wheel_duration_s << "\n"
       << "    wheel_track_m: " << f.wheel_track_m << "\n"
       << "    timestamp_jitter_s: " << f.timestamp_jitter_s << "\n";
+  ImageOptions images = s.images;
+  out << "  images:\n";
+  WriteKeys(out, "    ", ImageKeys(&images));
+  StereoMatcherOptions matcher = c.matcher;
+  out << "stereo_matcher:\n  kind: " << MatcherKindName(matcher.kind) << "\n";
+  WriteKeys(out, "  ", MatcherKeys(&matcher));
   return out.str();
 }
 

@@ -92,6 +92,19 @@ struct FaultOptions {
 };
 
 // The simulator's sensor rates and noise, beyond the geometry in sensors.yaml.
+// The simulator's panoramic intensity images (sim::PanoramaRenderer, issue 16): rendered at
+// `scale` times the stereo configuration's resolution (the matcher works there; its
+// disparities are taken back to the configured panorama), every surface with a texture
+// fixed in the world, and the cameras' faults a real pair has.
+struct ImageOptions {
+  int scale = 2;                   // 720 x 100 pixels for the paper's 360 x 50 panorama
+  double texture_cell_m = 0.04;    // the texture's finest detail on the surfaces
+  double texture_contrast = 0.35;  // its amplitude, as a share of the mean intensity
+  double noise_sigma = 2.0;        // image noise, grey levels (of 255)
+  double upper_gain = 1.06;        // the upper camera's gain against the lower's
+  double vignetting = 0.15;        // intensity lost at the top and bottom rows
+};
+
 struct SimulatorOptions {
   bool noise = true;  // false: exact ranges and disparities, no dropouts, exact odometry
   uint64_t seed = 1;
@@ -115,6 +128,26 @@ struct SimulatorOptions {
   double odom_rot_sigma_per_sqrt_rad = 0.02;    // random walk on the heading, per turned radian
   double odom_rot_sigma_per_sqrt_m = 0.005;     // random walk on the heading, per metre driven
   FaultOptions faults;
+  ImageOptions images;
+};
+
+// The stereo matcher that turns a panoramic image pair into disparities
+// (stereo::MatchPanoramas): OpenCV's semi-global matcher (or block matcher) along the
+// vertical epipolar lines, at the images' resolution. Sizes and ranges in the images'
+// pixels.
+enum class MatcherKind { kSgbm, kBm };
+struct StereoMatcherOptions {
+  MatcherKind kind = MatcherKind::kSgbm;
+  int block_size = 5;
+  int uniqueness_ratio = 10;     // per cent: the best cost must beat the second by this
+  int speckle_window = 100;      // connected regions of fewer pixels are removed
+  int speckle_range = 2;         // ... a region: neighbours within this disparity
+  int disp12_max_diff = 1;       // left-right check: at most this apart
+  double min_valid_share = 0.5;  // of a panorama pixel's block, for it to get a disparity
+  // A match needs texture: the lower image's standard deviation over the block, in grey
+  // levels, at least this (StereoBM's texture threshold in spirit; SGBM has none). Set it
+  // above the camera's noise: uniform surfaces otherwise match their noise.
+  double min_texture = 5.0;
 };
 
 // How the log readers treat time stamps (docs/formats.md "Clocks"). The record order in the
@@ -296,6 +329,7 @@ struct PlanningOptions {
 
 struct Config {
   InputOptions input;
+  StereoMatcherOptions matcher;
   RosOptions ros;
   EgomotionOptions egomotion;
   PlanningOptions planning;

@@ -1,0 +1,104 @@
+// The real matcher on rendered panoramas (issue 16): a textured wall's disparity is found to
+// a fraction of a pixel, a uniform one is refused rather than matched on the cameras' noise
+// (and is matched wrongly when the texture check is off), bad pairs are refused.
+
+#include "omninav/stereo/panorama_matcher.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "omninav/core/errors.h"
+#include "omninav/sim/panorama_renderer.h"
+
+namespace omninav::stereo {
+namespace {
+
+using sim::SurfaceKind;
+
+// A wall 3 m ahead of the robot (x = 3), 8 m wide, 2.5 m tall; the robot at the origin.
+sim::World Wall(bool textured) {
+  sim::World world;
+  sim::WorldObject wall;
+  wall.center = {3.05, 0.0};
+  wall.size = {0.1, 8.0};
+  wall.z_max_m = 2.5;
+  wall.textured = textured;
+  world.objects.push_back(wall);
+  return world;
+}
+
+struct WallFigures {
+  long pixels = 0, valid = 0, off = 0;
+  double median_error = 0.0;
+};
+
+// The matched panorama against the truth, over the pixels that see the wall.
+WallFigures MatchWall(bool textured, const StereoMatcherOptions& matcher) {
+  const sim::World world = Wall(textured);
+  const sim::RayCaster caster(world);
+  const StereoConfig config;
+  ImageOptions images;
+  sim::PanoramaRenderer renderer(caster, config, images, 1);
+  const sim::PanoramaPair pair = renderer.Render(Pose2());
+  const StereoConfig fine = sim::PanoramaRenderer::Scaled(config, images.scale);
+  const cv::Mat d =
+      MatchImagePair(pair.lower, pair.upper, fine.min_disparity_px, fine.max_disparity_px, matcher);
+  const DisparityImage panorama = ToPanorama(d, config, images.scale, matcher);
+  WallFigures f;
+  std::vector<double> errors;
+  const SurfaceKind wall = textured ? SurfaceKind::kTextured : SurfaceKind::kUntextured;
+  for (int r = 0; r < config.height; ++r) {
+    for (int c = 0; c < config.width; ++c) {
+      if (static_cast<SurfaceKind>(pair.kind.at<uint8_t>(r, c)) != wall) continue;
+      ++f.pixels;
+      if (panorama.at(r, c) == 0) continue;
+      ++f.valid;
+      const double e = std::fabs(panorama.at(r, c) / config.disparity_scale -
+                                 pair.truth_disparity.at<float>(r, c));
+      f.off += e > 1.0;
+      errors.push_back(e);
+    }
+  }
+  if (!errors.empty()) {
+    std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+    f.median_error = errors[errors.size() / 2];
+  }
+  return f;
+}
+
+TEST(PanoramaMatcherTest, ATexturedWallIsMatchedToAFractionOfAPixel) {
+  const WallFigures f = MatchWall(true, StereoMatcherOptions{});
+  std::printf("textured wall: %ld pixels, %ld valid, %ld off by > 1 px, median error %.3f px\n",
+              f.pixels, f.valid, f.off, f.median_error);
+  ASSERT_GT(f.pixels, 1000);
+  EXPECT_GT(f.valid, 0.7 * f.pixels);
+  EXPECT_LT(f.off, 0.03 * f.valid);
+  EXPECT_LT(f.median_error, 0.3);
+}
+
+TEST(PanoramaMatcherTest, AUniformWallIsRefusedNotMatchedOnTheNoise) {
+  const WallFigures f = MatchWall(false, StereoMatcherOptions{});
+  StereoMatcherOptions unchecked;
+  unchecked.min_texture = 0.0;
+  const WallFigures g = MatchWall(false, unchecked);
+  std::printf(
+      "uniform wall: %ld of %ld pixels matched (%ld off by > 1 px); without the texture "
+      "check %ld (%ld off)\n",
+      f.valid, f.pixels, f.off, g.valid, g.off);
+  ASSERT_GT(f.pixels, 1000);
+  EXPECT_LT(f.valid, 0.1 * f.pixels);
+  EXPECT_GT(g.off, 0.2 * g.pixels);  // the check is what refuses them
+}
+
+TEST(PanoramaMatcherTest, APairOfDifferentSizesIsRefused) {
+  const cv::Mat a(100, 720, CV_8UC1, cv::Scalar(100)), b(100, 700, CV_8UC1, cv::Scalar(100));
+  EXPECT_THROW(MatchImagePair(a, b, 2.0, 80.0, StereoMatcherOptions{}), InputError);
+  const cv::Mat c(100, 720, CV_16UC1, cv::Scalar(100));
+  EXPECT_THROW(MatchImagePair(a, c, 2.0, 80.0, StereoMatcherOptions{}), InputError);
+}
+
+}  // namespace
+}  // namespace omninav::stereo
