@@ -24,7 +24,7 @@ objects:
   - {type: box, center: [7.500, 1.000], size: [7.000, 0.100], z: [0.00, 2.50], yaw: 0.000, textured: true}   # continued
   - {type: box, center: [13.525, 1.000], size: [3.050, 0.100], z: [0.00, 2.50], yaw: 0.000, textured: true}   # continued
   - {type: box, center: [3.475, 7.000], size: [5.050, 0.100], z: [0.00, 2.50], yaw: 0.000, textured: true}   # core north wall, doors at x 6-7, 13-14
-  - {type: box, center: [10.000, 7.000], size: [6.000, 0.100], z: [0.00, 2.50], yaw: 0.000, textured: true}   # continued
+  - {type: box, center: [10.000, 7.000], size: [6.000, 0.100], z: [0.00, 2.50], yaw: 0.000, textured: true, texture: repetitive}   # continued: horizontal wooden slats (repetitive in the rendered images)
   - {type: box, center: [14.525, 7.000], size: [1.050, 0.100], z: [0.00, 2.50], yaw: 0.000, textured: true}   # continued
   - {type: box, center: [1.000, 4.000], size: [0.100, 5.900], z: [0.00, 2.50], yaw: 0.000, textured: true}   # core west wall
   - {type: box, center: [15.000, 4.000], size: [0.100, 5.900], z: [0.00, 2.50], yaw: 0.000, textured: false}   # core east wall: plain white paint (textureless)

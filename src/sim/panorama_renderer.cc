@@ -44,6 +44,8 @@ const char* SurfaceKindName(SurfaceKind kind) {
       return "none";
     case SurfaceKind::kTextured:
       return "textured";
+    case SurfaceKind::kRepetitive:
+      return "repetitive";
     case SurfaceKind::kUntextured:
       return "untextured";
     case SurfaceKind::kFloor:
@@ -81,6 +83,12 @@ double PanoramaRenderer::Texture(int object, double x, double y, double z) const
   if (!floor && !caster_.world().objects[object].textured) return 128.0;
   const uint64_t salt = 0x5DEECE66Dull * static_cast<uint64_t>(object + 2);
   const double c = options_.texture_cell_m;
+  if (!floor && caster_.world().objects[object].repetitive) {
+    // Stripes 8 cm apart in height, the same all along the surface, a faint noise on them.
+    const double stripe = std::sin(2.0 * M_PI * z / 0.08) > 0.0 ? 1.0 : -1.0;
+    const double faint = 2.0 * ValueNoise(x, y, z, c, salt) - 1.0;
+    return 128.0 * (1.0 + options_.texture_contrast * (0.8 * stripe + 0.2 * faint));
+  }
   const double n = 0.6 * ValueNoise(x, y, z, c, salt) + 0.4 * ValueNoise(x, y, z, 3.0 * c, ~salt);
   const double mean = floor ? 110.0 : 128.0;
   return mean * (1.0 + options_.texture_contrast * (2.0 * n - 1.0));
@@ -129,10 +137,7 @@ void PanoramaRenderer::RenderTruth(const Pose2& world_T_robot, PanoramaPair* pai
       if (!hit) continue;
       pair->truth_disparity.at<float>(row, col) =
           static_cast<float>(model_.DisparityFromRho(hit->rho_m));
-      pair->kind.at<uint8_t>(row, col) =
-          static_cast<uint8_t>(hit->object < 0 ? SurfaceKind::kFloor
-                               : hit->textured ? SurfaceKind::kTextured
-                                               : SurfaceKind::kUntextured);
+      pair->kind.at<uint8_t>(row, col) = static_cast<uint8_t>(Kind(*hit));
     }
   }
   // Depth edges: a 4-neighbour sees a surface (or nothing) at least 1 px of disparity off.
@@ -151,6 +156,13 @@ void PanoramaRenderer::RenderTruth(const Pose2& world_T_robot, PanoramaPair* pai
       }
     }
   }
+}
+
+SurfaceKind PanoramaRenderer::Kind(const RayCaster::Hit& hit) const {
+  if (hit.object < 0) return SurfaceKind::kFloor;
+  if (!hit.textured) return SurfaceKind::kUntextured;
+  return caster_.world().objects[hit.object].repetitive ? SurfaceKind::kRepetitive
+                                                        : SurfaceKind::kTextured;
 }
 
 PanoramaPair PanoramaRenderer::Render(const Pose2& world_T_robot) {

@@ -50,6 +50,12 @@ WorldObject ReadObject(const YAML::Node& node, const std::string& file, int inde
     m.Fail("z", "the height range [z_min, z_max] must have 0 <= z_min < z_max");
   }
   m.Get("textured", &o.textured);
+  std::string texture = "noise";
+  m.Get("texture", &texture);
+  if (texture != "noise" && texture != "repetitive") {
+    m.Fail("texture", "'" + texture + "' is not one of noise, repetitive");
+  }
+  o.repetitive = texture == "repetitive";
   m.Finish();
   return o;
 }

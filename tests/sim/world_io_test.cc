@@ -70,6 +70,8 @@ TEST(WorldIoTest, DegenerateObjectsAreRejectedWithTheirLine) {
       {"  - {type: box, center: [0, 0], size: [1, 1], z: [0, 1], colour: red}",
        "unknown key 'objects[0].colour'"},
       {"  - {type: box, size: [1, 1], z: [0, 1]}", "missing key 'objects[0].center'"},
+      {"  - {type: box, center: [0, 0], size: [1, 1], z: [0, 1], texture: stripes}",
+       "'stripes' is not one of noise, repetitive"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.object);

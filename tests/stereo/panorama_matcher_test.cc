@@ -1,6 +1,7 @@
 // The real matcher on rendered panoramas (issue 16): a textured wall's disparity is found to
 // a fraction of a pixel, a uniform one is refused rather than matched on the cameras' noise
-// (and is matched wrongly when the texture check is off), bad pairs are refused.
+// (and is matched wrongly when the texture check is off), a repetitive one gets the wrong
+// matches it is there for, bad pairs are refused.
 
 #include "omninav/stereo/panorama_matcher.h"
 
@@ -19,13 +20,14 @@ namespace {
 using sim::SurfaceKind;
 
 // A wall 3 m ahead of the robot (x = 3), 8 m wide, 2.5 m tall; the robot at the origin.
-sim::World Wall(bool textured) {
+sim::World Wall(bool textured, bool repetitive) {
   sim::World world;
   sim::WorldObject wall;
   wall.center = {3.05, 0.0};
   wall.size = {0.1, 8.0};
   wall.z_max_m = 2.5;
   wall.textured = textured;
+  wall.repetitive = repetitive;
   world.objects.push_back(wall);
   return world;
 }
@@ -36,8 +38,8 @@ struct WallFigures {
 };
 
 // The matched panorama against the truth, over the pixels that see the wall.
-WallFigures MatchWall(bool textured, const StereoMatcherOptions& matcher) {
-  const sim::World world = Wall(textured);
+WallFigures MatchWall(bool textured, const StereoMatcherOptions& matcher, bool repetitive = false) {
+  const sim::World world = Wall(textured, repetitive);
   const sim::RayCaster caster(world);
   const StereoConfig config;
   ImageOptions images;
@@ -49,7 +51,9 @@ WallFigures MatchWall(bool textured, const StereoMatcherOptions& matcher) {
   const DisparityImage panorama = ToPanorama(d, config, images.scale, matcher);
   WallFigures f;
   std::vector<double> errors;
-  const SurfaceKind wall = textured ? SurfaceKind::kTextured : SurfaceKind::kUntextured;
+  const SurfaceKind wall = !textured    ? SurfaceKind::kUntextured
+                           : repetitive ? SurfaceKind::kRepetitive
+                                        : SurfaceKind::kTextured;
   for (int r = 0; r < config.height; ++r) {
     for (int c = 0; c < config.width; ++c) {
       if (static_cast<SurfaceKind>(pair.kind.at<uint8_t>(r, c)) != wall) continue;
@@ -91,6 +95,26 @@ TEST(PanoramaMatcherTest, AUniformWallIsRefusedNotMatchedOnTheNoise) {
   ASSERT_GT(f.pixels, 1000);
   EXPECT_LT(f.valid, 0.1 * f.pixels);
   EXPECT_GT(g.off, 0.2 * g.pixels);  // the check is what refuses them
+}
+
+// `texture: repetitive` does what it is for: stripes that repeat along the epipolar lines
+// invite wrong matches that the matcher's checks do not catch (SGBM's smoothness makes them
+// consistent), where the noise texture gives none. The mapper must survive them (issue 16).
+TEST(PanoramaMatcherTest, ARepetitiveWallInvitesWrongMatches) {
+  const WallFigures plain = MatchWall(true, StereoMatcherOptions{});
+  const WallFigures f = MatchWall(true, StereoMatcherOptions{}, true);
+  StereoMatcherOptions unchecked;
+  unchecked.uniqueness_ratio = 0;
+  unchecked.disp12_max_diff = -1;
+  const WallFigures g = MatchWall(true, unchecked, true);
+  std::printf(
+      "repetitive wall: %ld of %ld pixels matched, %ld off by > 1 px (noise texture: "
+      "%ld); without the uniqueness and left-right checks %ld matched, %ld off\n",
+      f.valid, f.pixels, f.off, plain.off, g.valid, g.off);
+  ASSERT_GT(f.pixels, 1000);
+  EXPECT_GT(f.off, 0.03 * f.pixels);
+  EXPECT_LT(plain.off, 0.1 * f.off);
+  EXPECT_LT(f.valid, plain.valid);  // the checks refuse part of them
 }
 
 TEST(PanoramaMatcherTest, APairOfDifferentSizesIsRefused) {

@@ -18,6 +18,7 @@ namespace omninav::sim {
 enum class SurfaceKind : uint8_t {
   kNone = 0,    // nothing within the matcher's range
   kTextured,    // an object with a texture
+  kRepetitive,  // an object with a repetitive texture (`texture: repetitive`)
   kUntextured,  // an object of uniform intensity (`textured: false`)
   kFloor,
   kEdge,  // a depth edge: a neighbouring pixel sees a surface at least 1 px of disparity off
@@ -55,6 +56,7 @@ class PanoramaRenderer {
   double Texture(int object, double x, double y, double z) const;
   void RenderView(const Pose2& world_T_robot, double z_camera, double gain, cv::Mat* image);
   void RenderTruth(const Pose2& world_T_robot, PanoramaPair* pair);
+  SurfaceKind Kind(const RayCaster::Hit& hit) const;
 
   const RayCaster& caster_;
   StereoConfig config_;

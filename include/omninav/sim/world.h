@@ -22,6 +22,10 @@ struct WorldObject {
   double z_min_m = 0.0;
   double z_max_m = 1.0;
   bool textured = true;
+  // `texture: repetitive`: horizontal stripes (8 cm) that repeat along the stereo's vertical
+  // epipolar lines and invite wrong matches (rendered images only; the disparity model treats
+  // the object as textured).
+  bool repetitive = false;
   int source_line = 0;  // line of the world file, for messages
 };
 
