@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "omninav/sim/sensor_simulators.h"
@@ -17,8 +18,18 @@ LaserRecord LrfSimulator::Scan(double time_s, const Pose2& world_T_robot) {
   for (int i = 0; i < config_.beams; ++i) {
     const double bearing = world_T_lrf.theta + config_.BeamBearing(i);
     caster_.ColumnCrossings(origin, {std::cos(bearing), std::sin(bearing)}, &crossings_);
+    // Glass (`lrf: false`) is not there for the LRF.
+    crossings_.erase(std::remove_if(crossings_.begin(), crossings_.end(),
+                                    [&](const RayCaster::Crossing& c) {
+                                      return !caster_.world().objects[c.object].lrf_visible;
+                                    }),
+                     crossings_.end());
     const auto hit = caster_.FirstHit(crossings_, config_.mount.z, 0.0, config_.range_max_m, false);
     if (!hit) continue;
+    // A dark surface returns only a share of the beams (drawn only for such surfaces, so
+    // that other worlds keep their random streams).
+    const double returns = caster_.world().objects[hit->object].lrf_return;
+    if (returns < 1.0 && uniform(rng_) >= returns) continue;
     double range = hit->rho_m;
     if (options_.noise) {
       if (uniform(rng_) < options_.lrf_dropout) continue;

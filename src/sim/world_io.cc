@@ -56,6 +56,9 @@ WorldObject ReadObject(const YAML::Node& node, const std::string& file, int inde
     m.Fail("texture", "'" + texture + "' is not one of noise, repetitive");
   }
   o.repetitive = texture == "repetitive";
+  m.Get("lrf", &o.lrf_visible);
+  m.Get("lrf_return", &o.lrf_return);
+  m.CheckRange("lrf_return", o.lrf_return, 0.0, 1.0);
   m.Finish();
   return o;
 }

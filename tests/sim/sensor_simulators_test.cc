@@ -58,6 +58,33 @@ TEST(LrfSimulatorTest, NoiseHasTheConfiguredSigma) {
   EXPECT_NEAR(sigma, 0.02, 0.002);
 }
 
+// A glass panel (lrf: false) 1 m ahead of the wall: the LRF reads the wall through it; a
+// black box (lrf_return: 0.3) there instead returns about 30% of the beams meeting it.
+TEST(LrfSimulatorTest, GlassIsLookedThroughAndADarkSurfaceReturnsAShare) {
+  World world = WallWorld();
+  world.objects.push_back(Box(2.0, 0.0, 0.05, 2.0, 0.0, 2.0, true));
+  world.objects.back().lrf_visible = false;
+  const LrfConfig lrf;
+  {
+    const RayCaster caster(world);
+    LrfSimulator sim(caster, lrf, NoNoise(), 1);
+    EXPECT_NEAR(sim.Scan(0.0, Pose2()).ranges_m[90], 2.8, 1e-9);  // the wall, not the glass
+  }
+  world.objects.back().lrf_visible = true;
+  world.objects.back().lrf_return = 0.3;
+  const RayCaster caster(world);
+  LrfSimulator sim(caster, lrf, NoNoise(), 1);
+  int returned = 0, scans = 200;
+  for (int i = 0; i < scans; ++i) {
+    const double range = sim.Scan(0.1 * i, Pose2()).ranges_m[90];
+    if (lrf.IsReturn(range)) {
+      ++returned;
+      EXPECT_NEAR(range, 1.775, 1e-9);  // the box's near face
+    }
+  }
+  EXPECT_NEAR(returned / double(scans), 0.3, 0.1);
+}
+
 TEST(StereoSimulatorTest, KnownWallGivesTheExactDisparityWithNoiseOff) {
   const World world = WallWorld();
   const RayCaster caster(world);

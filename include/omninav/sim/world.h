@@ -26,6 +26,10 @@ struct WorldObject {
   // epipolar lines and invite wrong matches (rendered images only; the disparity model treats
   // the object as textured).
   bool repetitive = false;
+  // What the LRF makes of it: `lrf: false` (a glass panel) lets its beams through;
+  // `lrf_return` (a black surface) is the share of beams meeting it that return.
+  bool lrf_visible = true;
+  double lrf_return = 1.0;
   int source_line = 0;  // line of the world file, for messages
 };
 
