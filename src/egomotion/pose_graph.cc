@@ -65,6 +65,8 @@ struct PoseGraph::Submap {
   double end_travel_m = 0.0;
   Points2 points;  // anchor LRF frame
   std::vector<double> ranges_m;
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;                     // the points' box
   std::unique_ptr<LikelihoodGrid> grid;         // built on demand for the closure search
   std::unique_ptr<LikelihoodGrid> global_grid;  // ... for the global one (every heading)
   std::unique_ptr<LineTarget> target;
@@ -118,6 +120,8 @@ void PoseGraph::AddScan(const ScanFeatures& scan, const Pose2& world_T_lrf, doub
     if (p.norm() > grid_options_.max_range_m) continue;
     s.points.push_back(R * p + t);
     s.ranges_m.push_back(p.norm());
+    s.lo = s.lo.cwiseMin(s.points.back());
+    s.hi = s.hi.cwiseMax(s.points.back());
   }
   ++summary_.nodes;
   summary_.submaps = static_cast<long>(submaps_.size());
@@ -219,15 +223,9 @@ void PoseGraph::SearchGlobally(const ScanFeatures& scan, int node, int id, bool 
     Pose2 centre = Between(search_[s.anchor], search_[node]);
     double window_m = near_window_m;
     if (far) {
-      Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-      Eigen::Vector2d hi = -lo;
-      for (const auto& p : s.points) {
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
-      }
       if (s.points.empty()) continue;
-      centre = Pose2(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.0);
-      window_m = std::min(options_.global_far_window_m, 0.5 * (hi - lo).maxCoeff());
+      centre = Pose2(0.5 * (s.lo.x() + s.hi.x()), 0.5 * (s.lo.y() + s.hi.y()), 0.0);
+      window_m = std::min(options_.global_far_window_m, 0.5 * (s.hi - s.lo).maxCoeff());
     } else if (NearestScan(s, node) > options_.closure_radius_m) {
       continue;
     }

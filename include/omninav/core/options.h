@@ -248,8 +248,8 @@ struct PoseGraphOptions {
   int max_iterations = 100;
   double degenerate_ratio = 0.05;  // a closure whose refinement leaves a direction free is refused
   // Doubtful links (a robot spinning among people, a scan that matches its predecessor
-  // poorly): a consecutive motion aligning below doubt_score (mean likelihood, against the
-  // previous scan and the local map) ends the submap and opens a doubt episode; the next
+  // poorly): a consecutive motion aligning below doubt_score (mean likelihood against the
+  // previous scan) ends the submap and opens a doubt episode; the next
   // global_search_scans scans are searched for, every global_every_scans, at every heading
   // in the submaps finished before it (window growing with the travel since, up to
   // global_window_m). The episode is resolved when global_min_agreeing of those closures
