@@ -26,6 +26,7 @@
 #include "omninav/nav/navigate.h"
 #include "omninav/nav/navigator.h"
 #include "omninav/pipeline/build.h"
+#include "omninav/pipeline/log_input.h"
 #include "omninav/pipeline/navigate.h"
 #include "omninav/sim/simulate.h"
 #include "omninav/sim/world_io.h"
@@ -55,14 +56,23 @@ std::string ReadText(const std::string& path) {
   return s.str();
 }
 
+std::string Percent(double share) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.1f%%", 100.0 * share);
+  return buf;
+}
+
 int RunSimulate(const std::string& world_path, const std::string& out, uint64_t seed,
                 bool seed_given, const std::string& config_path, const std::string& sensors_path,
-                bool no_noise, const std::vector<std::string>& faults, bool force, bool quiet) {
+                bool no_noise, const std::string& stereo, const std::vector<std::string>& faults,
+                bool force, bool quiet) {
   omninav::Config config;
   if (!config_path.empty()) config = omninav::io::LoadConfig(config_path);
   omninav::SimulatorOptions options = config.simulator;
   if (seed_given) options.seed = seed;
   if (no_noise) options.noise = false;
+  if (stereo == "images") options.stereo = omninav::StereoInput::kImages;
+  if (stereo == "disparity") options.stereo = omninav::StereoInput::kDisparity;
   for (const std::string& f : faults) omninav::sim::ApplyFaultPreset(f, &options.faults);
   omninav::SensorConfig sensors;
   if (!sensors_path.empty()) sensors = omninav::io::LoadSensorConfig(sensors_path);
@@ -78,12 +88,18 @@ int RunSimulate(const std::string& world_path, const std::string& out, uint64_t 
   if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
   omninav::viz::WriteLogPreview(out,
                                 (std::filesystem::path(out) / "truth" / "preview.png").string());
+  const bool pairs = options.stereo == omninav::StereoInput::kImages;
+  const std::string stereo_note =
+      pairs ? "stereo as image pairs of " +
+                  std::to_string(sensors.stereo.width * options.images.scale) + "x" +
+                  std::to_string(sensors.stereo.height * options.images.scale) + " pixels"
+            : "stereo matched " + Percent(result.stereo_match_share) + " of pixels";
   std::printf(
-      "wrote %s: %.1f s, %.2f m travelled; %ld ODOM, %ld LASER, %ld STEREO, %ld TRUTH records; "
-      "stereo matched %.1f%% of pixels; odometry drifted %.3f m and %.2f deg\n",
+      "wrote %s: %.1f s, %.2f m travelled; %ld ODOM, %ld LASER, %ld %s, %ld TRUTH records; %s; "
+      "odometry drifted %.3f m and %.2f deg\n",
       out.c_str(), result.duration_s, result.path_length_m, result.odom_records,
-      result.laser_records, result.stereo_records, result.truth_records,
-      100.0 * result.stereo_match_share, result.odometry_error_m,
+      result.laser_records, result.stereo_records, pairs ? "STEREO_PAIR" : "STEREO",
+      result.truth_records, stereo_note.c_str(), result.odometry_error_m,
       result.odometry_heading_error_rad * 180.0 / M_PI);
   if (options.faults.any()) {
     std::printf(
@@ -106,15 +122,9 @@ void CleanStaleStaging(const std::string& out) {
 // How logs are read: --skip-bad, --sensors (bags) and the configuration's input section.
 omninav::io::ReadOptions ReadOptionsFor(const std::string& config_path, bool skip_bad,
                                         const std::string& sensors_path = "") {
-  omninav::io::ReadOptions options;
-  options.skip_bad = skip_bad;
-  options.sensors_path = sensors_path;
-  if (!config_path.empty()) {
-    const omninav::Config config = omninav::io::LoadConfig(config_path);
-    options.clock = config.input.clock;
-    options.ros = config.ros;
-  }
-  return options;
+  omninav::Config config;
+  if (!config_path.empty()) config = omninav::io::LoadConfig(config_path);
+  return omninav::pipeline::ReadOptionsFor(config, skip_bad, sensors_path);
 }
 
 int RunInfo(const std::string& log, const std::string& config_path, bool skip_bad,
@@ -374,6 +384,12 @@ int main(int argc, char** argv) {
   simulate->add_option("--config", config_path, "Configuration YAML (simulator section)");
   simulate->add_option("--sensors", sensors_path, "sensors.yaml to simulate (default: built in)");
   simulate->add_flag("--no-noise", no_noise, "Exact sensors and odometry");
+  std::string sim_stereo;
+  simulate
+      ->add_option("--stereo", sim_stereo,
+                   "disparity: disparity images from the noise model; images: rendered "
+                   "image pairs, matched by build (default: the configuration's)")
+      ->check(CLI::IsMember({"disparity", "images"}));
   std::vector<std::string> faults;
   simulate
       ->add_option("--fault", faults,
@@ -479,7 +495,7 @@ int main(int argc, char** argv) {
     if (*navigate) CleanStaleStaging(nav_args.record);
     if (*simulate) {
       return RunSimulate(world_path, out, seed, seed_opt->count() > 0, config_path, sensors_path,
-                         no_noise, faults, force, quiet);
+                         no_noise, sim_stereo, faults, force, quiet);
     }
     if (*info) return RunInfo(log, info_config, skip_bad, info_sensors);
     if (*convert) {

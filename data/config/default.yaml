@@ -121,7 +121,12 @@ mapping:
   lrf_resolves_stereo_range: true  # beyond the paper: a stereo obstacle seen down to the LRF plane
                               # goes where the LRF layer has an obstacle inside its interval
   stereo_snap_to_range: true  # beyond the paper: a column's surface pixels go into OctoMap at its R
+  stereo_free_sight_height_m: 0.15  # beyond the paper: a column shows a cell free only where its lines
+                              # of sight pass every height there from this one up to the robot's
+  stereo_free_sight_gap_rows: 8  # ... with no gap of more rows between them (a line clears only the
+                              # heights it passes; 0 m = off, the paper's free space up to R)
   fusion_height_check: true   # beyond the paper: LRF free beats a stereo obstacle whose heights span its plane
+  fusion_min_views: 3         # ... in at least this many of the stereo's views of the cell
   octree_prob_hit: 0.7        # the OctoMap tree's sensor model (octomap_server's hit, miss,
   octree_prob_miss: 0.4       # min, max): an obstacle point's voxel is a hit, a voxel a
   octree_clamp_min: 0.1192    # line of sight passes through a miss
@@ -139,6 +144,7 @@ mapping:
   visibility_conflict_heights: 7  # ... and to make `ray` clear the whole ray when it fails it
 simulator:
   noise: true
+  stereo: disparity           # stereo records: disparity (the noise model) or images (rendered pairs, matched by build)
   seed: 1
   speed_mps: 0.4              # cruise speed while recording a log
   max_turn_rate_rps: 0.8
@@ -184,3 +190,4 @@ stereo_matcher:               # image pair -> disparities (stereo::MatchPanorama
   disp12_max_diff: 1          # left-right check
   min_valid_share: 0.5        # of a panorama pixel's block, for it to get a disparity
   min_texture: 5              # grey levels of standard deviation over the block a match needs (above the noise)
+  disparity_sigma_px: 0.25    # stated 1-sigma error (panorama px) the mapper takes for image-pair logs

@@ -47,6 +47,9 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("stereo_snap_to_range", &m->stereo_snap_to_range);
   map.Get("lrf_resolves_stereo_range", &m->lrf_resolves_stereo_range);
   map.Get("fusion_height_check", &m->fusion_height_check);
+  map.Get("stereo_free_sight_height_m", &m->stereo_free_sight_height_m);
+  map.Get("stereo_free_sight_gap_rows", &m->stereo_free_sight_gap_rows);
+  map.Get("fusion_min_views", &m->fusion_min_views);
   map.Get("octree_prob_hit", &m->octree_prob_hit);
   map.Get("octree_prob_miss", &m->octree_prob_miss);
   map.Get("octree_clamp_min", &m->octree_clamp_min);
@@ -89,6 +92,9 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.CheckRange("stereo_blank_share", m->stereo_blank_share, 0.0, 1.0);
   map.CheckRange("visibility_sigma_factor", m->visibility_sigma_factor, 0.0, 10.0);
   map.CheckRange("visibility_min_heights", m->visibility_min_heights, 1, 65535);
+  map.CheckRange("fusion_min_views", m->fusion_min_views, 1, 65535);
+  map.CheckRange("stereo_free_sight_height_m", m->stereo_free_sight_height_m, 0.0, 10.0);
+  map.CheckRange("stereo_free_sight_gap_rows", m->stereo_free_sight_gap_rows, 0.5, 1000.0);
   map.CheckRange("visibility_conflict_heights", m->visibility_conflict_heights,
                  m->visibility_min_heights, 65535);
   map.Finish();
@@ -179,7 +185,8 @@ std::vector<Key> MatcherKeys(StereoMatcherOptions* o) {
           Integer("speckle_range", &o->speckle_range, 0, 1000),
           Integer("disp12_max_diff", &o->disp12_max_diff, -1, 1000),
           Real("min_valid_share", &o->min_valid_share, 0.0, 1.0),
-          Real("min_texture", &o->min_texture, 0.0, 255.0)};
+          Real("min_texture", &o->min_texture, 0.0, 255.0),
+          Real("disparity_sigma_px", &o->disparity_sigma_px, 0.0, 100.0)};
 }
 
 std::vector<Key> RobotKeys(RobotLimits* o) {
@@ -329,6 +336,14 @@ void ReadMatcher(YamlMap map, StereoMatcherOptions* o) {
 
 void ReadSimulator(YamlMap map, SimulatorOptions* s) {
   map.Get("noise", &s->noise);
+  if (map.Has("stereo")) {
+    std::string stereo;
+    map.Get("stereo", &stereo);
+    if (stereo != "disparity" && stereo != "images") {
+      map.Fail("stereo", "'" + stereo + "' is not one of disparity, images");
+    }
+    s->stereo = stereo == "images" ? StereoInput::kImages : StereoInput::kDisparity;
+  }
   map.Get("seed", &s->seed);
   map.Get("speed_mps", &s->speed_mps);
   map.Get("max_turn_rate_rps", &s->max_turn_rate_rps);
@@ -473,6 +488,9 @@ std::string ConfigToYaml(const Config& c) {
       << "  stereo_snap_to_range: " << (m.stereo_snap_to_range ? "true" : "false") << "\n"
       << "  lrf_resolves_stereo_range: " << (m.lrf_resolves_stereo_range ? "true" : "false") << "\n"
       << "  fusion_height_check: " << (m.fusion_height_check ? "true" : "false") << "\n"
+      << "  fusion_min_views: " << m.fusion_min_views << "\n"
+      << "  stereo_free_sight_height_m: " << m.stereo_free_sight_height_m << "\n"
+      << "  stereo_free_sight_gap_rows: " << m.stereo_free_sight_gap_rows << "\n"
       << "  octree_prob_hit: " << m.octree_prob_hit << "\n"
       << "  octree_prob_miss: " << m.octree_prob_miss << "\n"
       << "  octree_clamp_min: " << m.octree_clamp_min << "\n"
@@ -491,6 +509,7 @@ std::string ConfigToYaml(const Config& c) {
   const SimulatorOptions& s = c.simulator;
   out << "simulator:\n"
       << "  noise: " << (s.noise ? "true" : "false") << "\n"
+      << "  stereo: " << (s.stereo == StereoInput::kImages ? "images" : "disparity") << "\n"
       << "  seed: " << s.seed << "\n"
       << "  speed_mps: " << s.speed_mps << "\n"
       << "  max_turn_rate_rps: " << s.max_turn_rate_rps << "\n"

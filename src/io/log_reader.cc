@@ -42,6 +42,49 @@ bool IsSafeRelativePath(const std::string& p) {
   return true;
 }
 
+// The stereo record's kind must be the one sensors.yaml's `stereo.input` announces.
+void CheckStereoKind(const SensorConfig& sensors, bool pair) {
+  if (!sensors.has_stereo) {
+    throw BadRecord{std::string(pair ? "STEREO_PAIR" : "STEREO") +
+                    " record but sensors.yaml has no stereo"};
+  }
+  const bool images = sensors.stereo.input == StereoInput::kImages;
+  if (pair && !images) {
+    throw BadRecord{"STEREO_PAIR record but sensors.yaml's stereo input is disparity"};
+  }
+  if (!pair && images) throw BadRecord{"STEREO record but sensors.yaml's stereo input is images"};
+}
+
+// `STEREO_PAIR t lower upper`: two 8-bit PNGs of the same size, an integer multiple of the
+// panorama's.
+StereoRecord ParsePair(const std::vector<std::string_view>& f, double t,
+                       const SensorConfig& sensors, const std::string& dir, bool load_images) {
+  ExpectFields(f, 4, "STEREO_PAIR t lower upper");
+  CheckStereoKind(sensors, true);
+  StereoRecord st(t, std::string(f[2]));
+  st.upper_path = std::string(f[3]);
+  for (const std::string* p : {&st.path, &st.upper_path}) {
+    if (!IsSafeRelativePath(*p)) throw BadRecord{"path '" + *p + "' leaves the log directory"};
+  }
+  if (!load_images) return st;
+  st.lower = ReadGrayPng((fs::path(dir) / st.path).string());
+  st.upper = ReadGrayPng((fs::path(dir) / st.upper_path).string());
+  const StereoConfig& c = sensors.stereo;
+  const int scale = st.lower.width / c.width;
+  if (scale < 1 || st.lower.width != scale * c.width || st.lower.height != scale * c.height) {
+    throw BadRecord{"image " + st.path + " is " + std::to_string(st.lower.width) + "x" +
+                    std::to_string(st.lower.height) + " pixels: not a whole multiple of the " +
+                    std::to_string(c.width) + "x" + std::to_string(c.height) +
+                    " panorama (sensors.yaml)"};
+  }
+  if (st.upper.width != st.lower.width || st.upper.height != st.lower.height) {
+    throw BadRecord{"the pair's images differ in size: " + std::to_string(st.lower.width) + "x" +
+                    std::to_string(st.lower.height) + " and " + std::to_string(st.upper.width) +
+                    "x" + std::to_string(st.upper.height)};
+  }
+  return st;
+}
+
 }  // namespace
 
 LogReader::LogReader(const std::string& log_dir, const ReadOptions& options)
@@ -96,6 +139,10 @@ std::optional<Record> LogReader::Next() {
       const auto first = line.find_first_not_of(" \t");
       if (first == std::string::npos || line[first] == '#') continue;
       Record r = ParseLine(line);
+      if (auto* st = std::get_if<StereoRecord>(&r);
+          st && st->is_pair() && options_.load_images && options_.match_pairs) {
+        options_.match_pairs(sensors_.stereo, st);
+      }
       if (clock_) {
         SetRecordTime(
             &r, clock_->Time(lines_->line_number(), static_cast<int>(r.index()), RecordTime(r)));
@@ -104,7 +151,7 @@ std::optional<Record> LogReader::Next() {
     } catch (const BadRecord& bad) {
       if (!options_.skip_bad) throw InputError(tsv_path_, lines_->line_number(), bad.what);
       NoteSkipped(lines_->line_number(), bad.what);
-    } catch (const InputError& e) {  // a bad PNG behind a STEREO record
+    } catch (const InputError& e) {  // a bad PNG behind a STEREO or STEREO_PAIR record
       if (!options_.skip_bad) {
         throw InputError(tsv_path_, lines_->line_number(), std::string("STEREO: ") + e.what());
       }
@@ -152,10 +199,11 @@ Record ParseRecordLine(const std::string& line, const SensorConfig& sensors, con
     for (long i = 0; i < n; ++i) scan.ranges_m.push_back(FieldNumber(f[3 + i], "range", false));
     return scan;
   }
+  if (type == "STEREO_PAIR") return ParsePair(f, t, sensors, dir, load_images);
   if (type == "STEREO") {
     ExpectFields(f, 3, "STEREO t path");
     StereoRecord st{t, std::string(f[2]), {}};
-    if (!sensors.has_stereo) throw BadRecord{"STEREO record but sensors.yaml has no stereo"};
+    CheckStereoKind(sensors, false);
     if (!IsSafeRelativePath(st.path)) {
       throw BadRecord{"path '" + st.path + "' leaves the log directory"};
     }

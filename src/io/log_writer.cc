@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 
 namespace omninav::io {
 
-LogWriter::LogWriter(const std::string& dir, const SensorConfig& sensors) : dir_(dir) {
+LogWriter::LogWriter(const std::string& dir, const SensorConfig& sensors)
+    : dir_(dir), pairs_(sensors.has_stereo && sensors.stereo.input == StereoInput::kImages) {
   WriteFileAtomic((fs::path(dir) / "sensors.yaml").string(), SensorConfigToYaml(sensors));
   if (sensors.has_stereo) {
     std::error_code ec;
@@ -67,12 +68,24 @@ void LogWriter::Write(const LaserRecord& r) {
 }
 
 void LogWriter::Write(const StereoRecord& r) {
-  char name[64];
-  std::snprintf(name, sizeof(name), "stereo/%06d.png", stereo_frames_);
-  WriteDisparityPng((fs::path(dir_) / name).string(), r.disparity);
+  char buf[160];
+  if (pairs_) {
+    if (r.lower.data.empty() || r.upper.data.empty()) {
+      throw IoError(tsv_path_, "a STEREO_PAIR record without its images");
+    }
+    char lower[64], upper[64];
+    std::snprintf(lower, sizeof(lower), "stereo/%06d_lower.png", stereo_frames_);
+    std::snprintf(upper, sizeof(upper), "stereo/%06d_upper.png", stereo_frames_);
+    WriteGrayPng((fs::path(dir_) / lower).string(), r.lower);
+    WriteGrayPng((fs::path(dir_) / upper).string(), r.upper);
+    std::snprintf(buf, sizeof(buf), "STEREO_PAIR %.6f %s %s", r.time_s, lower, upper);
+  } else {
+    char name[64];
+    std::snprintf(name, sizeof(name), "stereo/%06d.png", stereo_frames_);
+    WriteDisparityPng((fs::path(dir_) / name).string(), r.disparity);
+    std::snprintf(buf, sizeof(buf), "STEREO %.6f %s", r.time_s, name);
+  }
   ++stereo_frames_;
-  char buf[128];
-  std::snprintf(buf, sizeof(buf), "STEREO %.6f %s", r.time_s, name);
   Line(buf);
 }
 

@@ -57,6 +57,15 @@ SensorConfig ReadSensorConfig(const YAML::Node& root, const std::string& file) {
     st.Get("disparity_sigma", &c.stereo.disparity_sigma_px);
     st.Get("min_disparity", &c.stereo.min_disparity_px);
     st.Get("max_disparity", &c.stereo.max_disparity_px);
+    if (st.Has("input")) {
+      std::string input;
+      st.Get("input", &input);
+      if (input == "images") {
+        c.stereo.input = StereoInput::kImages;
+      } else if (input != "disparity") {
+        st.Fail("input", "'" + input + "' is neither disparity nor images");
+      }
+    }
     st.CheckRange("width", c.stereo.width, 1, 100000);
     st.CheckRange("height", c.stereo.height, 1, 100000);
     st.CheckPositive("focal", c.stereo.focal_px);
@@ -117,6 +126,7 @@ std::string SensorConfigToYaml(const SensorConfig& c) {
         << "  disparity_sigma: " << s.disparity_sigma_px << "\n"
         << "  min_disparity: " << s.min_disparity_px << "\n"
         << "  max_disparity: " << s.max_disparity_px << "\n";
+    if (s.input == StereoInput::kImages) out << "  input: images\n";
   }
   return out.str();
 }

@@ -121,7 +121,7 @@ bool OccupancyMap::FreeOf(const MapCell& mc) const {
   // cell is one the LRF would see: it is the blur of the stereo's range intervals. Table tops and
   // seats above thin legs, and low boxes, which the LRF cannot see, are not affected.
   if (options_.fusion_height_check && stereo == CellClass::kObstacle && lrf == CellClass::kFree &&
-      2 * mc.height.at_plane_n > mc.height.n) {
+      2 * mc.height.at_plane_n > mc.height.n && mc.height.at_plane_n >= options_.fusion_min_views) {
     stereo = CellClass::kUndecidedWithObservation;
   }
   return FusedFree(stereo, lrf, sensors_.has_stereo);

@@ -39,7 +39,10 @@ enum : uint8_t { kNo = 0, kYes = 1, kIfNew = 2 };
 
 struct Sight {
   float slope;
-  float reach;
+  float reach;   // free up to here: the near end of the range interval
+  float clear;   // ... for CoverColumn: a floor pixel's line reaches the floor (its row says
+                 // where, exactly), so it is clear up to there
+  float beyond;  // its point's range less a cell: clear up to the column's free end if less
 };
 
 }  // namespace
@@ -69,6 +72,7 @@ struct StereoInserter::State {
   std::vector<std::pair<bool, bool>> below_above;
   std::vector<Span> spans;
   std::vector<RayCell> ray_cells;
+  std::vector<uint8_t> covered;  // CastColumn: CoverColumn()
   EventScratch scratch;
   int scratch_radius = 0;
 
@@ -95,6 +99,7 @@ struct StereoInserter::State {
   void CastColumn(const Pose2& world_T_robot, int col, const OccupancyMap& map,
                   MapCounters* counters);
   bool SkipRay(int col, const OccupancyMap& map) const;
+  void CoverColumn(int col, double free_end);
 };
 
 StereoInserter::StereoInserter(const MappingOptions& options, const SensorConfig& sensors)
@@ -323,8 +328,8 @@ bool StereoInserter::State::SurfaceInTree(const Pose2& world_T_robot, int col, d
 
 // Eq. (3) in 3D: a pixel's line of sight runs from the camera (height H) to its point; the
 // voxels of the columns it crosses at the heights it passes, in front of the near end of the
-// pixel's range interval (less one voxel), are seen free. Only voxels the tree holds are
-// looked up (MapCell::column_present), along each column's central ray.
+// pixel's range interval (less one voxel), are seen free (not by mismatches below the floor). Only
+// voxels the tree holds are looked up (MapCell::column_present), along each column's central ray.
 void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const OccupancyMap& map) {
   const int width = sensors.stereo.width;
   const double H = sensors.stereo.mount.z;
@@ -332,12 +337,21 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
   for (auto& v : sights) v.clear();
   sights.resize(width);
   for (size_t i = 0; i < points.cloud.size(); ++i) {
+    // A pixel whose disparity puts its point below the floor is a mismatch: what it saw is
+    // nearer than its range, so its line of sight shows nothing free.
+    if (kinds[i] == static_cast<uint8_t>(stereo::PixelKind::kBelowFloor)) continue;
     const double rho = std::hypot(points.cloud[i].x - sensors.stereo.mount.x,
                                   points.cloud[i].y - sensors.stereo.mount.y);
     const double reach = std::min<double>(near_m[i], options.stereo_max_range_m) - res;
     if (reach <= 0.0) continue;
-    sights[points.column[i]].push_back(
-        {static_cast<float>((points.cloud[i].z - H) / rho), static_cast<float>(reach)});
+    double clear = reach;
+    if (kinds[i] == static_cast<uint8_t>(stereo::PixelKind::kFloor)) {
+      const double down = model.RowSlope(points.row[i]);
+      if (down < 0.0) clear = std::min(H / -down, options.stereo_max_range_m);
+    }
+    sights[points.column[i]].push_back({static_cast<float>((points.cloud[i].z - H) / rho),
+                                        static_cast<float>(reach), static_cast<float>(clear),
+                                        static_cast<float>(rho - res)});
   }
   const ColumnLayout& layout = map.columns();
   const Eigen::Vector2d origin = Origin(world_T_robot);
@@ -469,6 +483,7 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
     occupied_level = std::clamp(static_cast<int>(std::lround(share * BayesUpdater::kLevels)), 1,
                                 BayesUpdater::kLevels);
   }
+  if (options.stereo_free_sight_height_m > 0.0) CoverColumn(col, span.free_end);
   ray_cells.clear();
   auto free_reach = [](const Span& s) { return s.occupied ? s.occ_end : s.free_end; };
   ForEachWedgeCell(origin, bearing, wedge, before, span, after, res, free_reach,
@@ -487,9 +502,53 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
         ++counters->stereo_cells_skipped;
         continue;
       }
+      const size_t k = static_cast<size_t>(rc.t / res);
+      if (options.stereo_free_sight_height_m > 0.0 && (k >= covered.size() || !covered[k])) {
+        scratch.Mark(rc.cell, kNoMeasurement);  // not every height seen: not shown free
+        continue;
+      }
       scratch.Mark(rc.cell, kFreeEvent);
     } else if (rc.occupied) {
       scratch.Mark(rc.cell, kOccupiedEvent, occupied_level);
+    }
+  }
+}
+
+// Beyond the paper (option stereo_free_sight_height_m): a line of sight shows free only the
+// heights it passes. A column shows a cell free only where its lines of sight, at the cell's
+// distance, pass through every height from that one up to the robot's with no gap of more
+// than stereo_free_sight_gap_rows rows: below the lowest line, or in a gap, an obstacle may
+// be unseen - a low box the camera looks over once it is near, a table top it did not
+// match, a plain cabinet. A line is clear up to the near end of its range interval (a floor
+// pixel's up to where its row meets the floor), and up to the column's free end if its point
+// is beyond it. covered[k]: the cells at distance [k res, (k + 1) res).
+void StereoInserter::State::CoverColumn(int col, double free_end) {
+  const double res = options.grid.resolution_m;
+  const double H = sensors.stereo.mount.z;
+  const double low = options.stereo_free_sight_height_m;
+  const double top = sensors.robot.height_m;
+  const double gap_per_m = options.stereo_free_sight_gap_rows / sensors.stereo.focal_px;
+  const std::vector<Sight>& sight = sights[col];
+  covered.assign(static_cast<size_t>(std::ceil(free_end / res)) + 1, 0);
+  for (size_t k = 0; k < covered.size(); ++k) {
+    const double t = (k + 0.5) * res;
+    const double gap = gap_per_m * t;
+    bool started = false;
+    double reached = 0.0;
+    for (const Sight& s : sight) {
+      if (std::max(s.clear, std::min<float>(s.beyond, free_end)) < t) continue;
+      const double h = H + s.slope * t;
+      if (!started) {
+        if (h > low) break;
+        started = true;
+      } else if (h - reached > gap) {
+        break;
+      }
+      reached = h;
+      if (reached >= top) {
+        covered[k] = 1;
+        break;
+      }
     }
   }
 }

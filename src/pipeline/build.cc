@@ -1,8 +1,10 @@
 #include "omninav/pipeline/build.h"
+
 #include "omninav/core/statistics.h"
 #include "omninav/core/trajectory_metrics.h"
 #include "omninav/egomotion/evaluation.h"
 #include "omninav/egomotion/log_tracker.h"
+#include "omninav/pipeline/log_input.h"
 
 #include <algorithm>
 #include <chrono>
@@ -273,11 +275,7 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   if (!options.config_path.empty()) config = io::LoadConfig(options.config_path);
   if (options.visibility) config.mapping.visibility = *options.visibility;
 
-  io::ReadOptions read;
-  read.skip_bad = options.skip_bad;
-  read.clock = config.input.clock;
-  read.ros = config.ros;
-  read.sensors_path = options.sensors_path;
+  io::ReadOptions read = ReadOptionsFor(config, options.skip_bad, options.sensors_path);
   // A first pass without images: the time span for the progress, and what the log holds.
   read.load_images = false;
   io::LogSummary contents;
@@ -305,7 +303,7 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   const fs::path d(dir.path());
   read.load_images = true;
   auto source = io::OpenLog(log, read);
-  mapping::MapBuilder map(config.mapping, source->sensors());
+  mapping::MapBuilder map(config.mapping, MappingSensors(source->sensors(), config));
 
   double t_first = 1e300, t_last = -1e300;
   for (const auto& s : contents.streams) {

@@ -165,11 +165,11 @@ SurfaceKind PanoramaRenderer::Kind(const RayCaster::Hit& hit) const {
                                                         : SurfaceKind::kTextured;
 }
 
-PanoramaPair PanoramaRenderer::Render(const Pose2& world_T_robot) {
+PanoramaPair PanoramaRenderer::Render(const Pose2& world_T_robot, bool with_truth) {
   PanoramaPair pair;
   RenderView(world_T_robot, config_.mount.z, 1.0, &pair.lower);
   RenderView(world_T_robot, config_.mount.z + config_.baseline_m, options_.upper_gain, &pair.upper);
-  RenderTruth(world_T_robot, &pair);
+  if (with_truth) RenderTruth(world_T_robot, &pair);
   return pair;
 }
 

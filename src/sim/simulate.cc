@@ -11,6 +11,7 @@
 #include "omninav/io/atomic_output.h"
 #include "omninav/io/log_writer.h"
 #include "omninav/io/map_server.h"
+#include "omninav/sim/panorama_renderer.h"
 #include "omninav/sim/path_follower.h"
 #include "omninav/sim/ray_caster.h"
 #include "omninav/sim/sensor_simulators.h"
@@ -99,6 +100,20 @@ void CheckPathMoves(const World& world, const SimulatorOptions& options) {
                                            "; the robot would not move");
 }
 
+// A stereo frame as images (SimulatorOptions::stereo images): the rendered pair.
+StereoRecord RenderedPair(PanoramaRenderer* renderer, const Pose2& world_T_robot) {
+  const PanoramaPair pair = renderer->Render(world_T_robot, /*with_truth=*/false);
+  auto gray = [](const cv::Mat& m) {
+    GrayImage g{m.cols, m.rows, {}};
+    g.data.assign(m.datastart, m.dataend);  // CV_8UC1, continuous
+    return g;
+  };
+  StereoRecord r;
+  r.lower = gray(pair.lower);
+  r.upper = gray(pair.upper);
+  return r;
+}
+
 }  // namespace
 
 bool ApplyFaultPreset(const std::string& name, FaultOptions* faults) {
@@ -128,7 +143,10 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
   }
   CheckPathMoves(world, options);
   io::StagedDirectory out(out_dir, overwrite);
-  io::LogWriter writer(out.path(), sensors);
+  const bool pairs = sensors.has_stereo && options.stereo == StereoInput::kImages;
+  SensorConfig written = sensors;
+  if (sensors.has_stereo) written.stereo.input = options.stereo;
+  io::LogWriter writer(out.path(), written);
   writer.Comment("simulated from world '" + world.name + "', seed " + std::to_string(options.seed) +
                  (options.noise ? "" : ", noise off"));
   const FaultOptions& faults = options.faults;
@@ -139,6 +157,7 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
   // not change another's noise.
   LrfSimulator lrf(caster, sensors.lrf, options, options.seed * 4 + 1);
   StereoSimulator stereo(caster, sensors.stereo, options, options.seed * 4 + 2);
+  PanoramaRenderer renderer(caster, sensors.stereo, options.images, options.seed * 4 + 2);
   OdometrySimulator odometry(world.start, options, options.seed * 4 + 3);
   PathFollower follower(world.start.translation(), world.path, options);
   // Each fault draws from its own stream: switching one on leaves the sensors' noise and the
@@ -197,14 +216,16 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
         break;
       }
       case Sensor::kStereo: {
-        StereoRecord frame = stereo.Frame(t, truth);
+        StereoRecord frame = pairs ? RenderedPair(&renderer, truth) : stereo.Frame(t, truth);
         if (stereo_blackout_left == 0 && faults.stereo_blackout_rate > 0 &&
             uniform(stereo_fault_rng) < faults.stereo_blackout_rate) {
           stereo_blackout_left = faults.stereo_blackout_frames;
         }
-        if (stereo_blackout_left > 0) {
+        if (stereo_blackout_left > 0) {  // a dark frame: no match anywhere
           --stereo_blackout_left;
           std::fill(frame.disparity.data.begin(), frame.disparity.data.end(), uint16_t{0});
+          std::fill(frame.lower.data.begin(), frame.lower.data.end(), uint8_t{0});
+          std::fill(frame.upper.data.begin(), frame.upper.data.end(), uint8_t{0});
           ++result.faults.stereo_frames_blacked_out;
         }
         for (uint16_t v : frame.disparity.data) matched += v != 0;

@@ -52,6 +52,21 @@ cv::Ptr<cv::StereoMatcher> MakeMatcher(int min_disparity, int disparities,
                                 o.speckle_range, cv::StereoSGBM::MODE_SGBM);
 }
 
+// A point seen in lower-image row r lies d rows lower in the upper image (d its disparity),
+// and nothing a pixel below the horizon sees is farther than the floor, so its disparity is
+// at least the floor's, B (r - v0) / H. Where even that puts the match below the upper
+// image's last row, the pixel's match is out of the upper camera's view: whatever the
+// matcher found there is wrong (the bottom rows: 45-49 of the paper's 50 at H = 1 m,
+// B = 0.25 m).
+void DropUnmatchableRows(const StereoConfig& config, int scale, cv::Mat* disparity) {
+  const double v0 = (config.v0_px + 0.5) * scale - 0.5;  // the images' (PanoramaRenderer::Scaled)
+  const double last = disparity->rows - 1;
+  for (int r = 0; r < disparity->rows; ++r) {
+    if (r <= v0 || r + config.baseline_m * (r - v0) / config.mount.z <= last) continue;
+    disparity->row(r).setTo(0.0f);
+  }
+}
+
 }  // namespace
 
 cv::Mat MatchImagePair(const cv::Mat& lower, const cv::Mat& upper, double min_disparity_px,
@@ -102,6 +117,22 @@ DisparityImage ToPanorama(const cv::Mat& disparity, const StereoConfig& config, 
     }
   }
   return out;
+}
+
+DisparityImage MatchPair(const GrayImage& lower, const GrayImage& upper, const StereoConfig& config,
+                         const StereoMatcherOptions& options) {
+  const int scale = config.width > 0 ? lower.width / config.width : 0;
+  if (scale < 1 || lower.width != scale * config.width || lower.height != scale * config.height ||
+      upper.width != lower.width || upper.height != lower.height) {
+    throw InputError("stereo pair", "the images are not one whole multiple of the panorama");
+  }
+  auto mat = [](const GrayImage& g) {
+    return cv::Mat(g.height, g.width, CV_8UC1, const_cast<uint8_t*>(g.data.data()));
+  };
+  cv::Mat disparity = MatchImagePair(mat(lower), mat(upper), config.min_disparity_px * scale,
+                                     config.max_disparity_px * scale, options);
+  DropUnmatchableRows(config, scale, &disparity);
+  return ToPanorama(disparity, config, scale, options);
 }
 
 }  // namespace omninav::stereo

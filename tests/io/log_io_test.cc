@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
 
@@ -137,6 +139,104 @@ TEST_F(MalformedLogTest, WrongPngSizeDepthOrChannelsAreErrors) {
   EXPECT_NE(ReadAll("STEREO 0.1 stereo/rgb.png\n").find("3 channel(s)"), std::string::npos);
   EXPECT_NE(ReadAll("STEREO 0.1 stereo/junk.png\n").find("not a PNG"), std::string::npos);
   EXPECT_EQ(ReadAll("STEREO 0.1 stereo/ok.png\n"), "");
+}
+
+GrayImage Gray(int w, int h, int seed) {
+  GrayImage g{w, h, std::vector<uint8_t>(static_cast<size_t>(w) * h)};
+  for (size_t i = 0; i < g.data.size(); ++i) g.data[i] = static_cast<uint8_t>(i * 37 + seed);
+  return g;
+}
+
+SensorConfig PairSensors() {
+  SensorConfig s = SmallSensors();
+  s.stereo.input = StereoInput::kImages;
+  return s;
+}
+
+// A log of image pairs (sensors.yaml: stereo input images): the writer puts each pair's two
+// 8-bit PNGs beside a STEREO_PAIR line; the reader gives them back exactly, and hands them to
+// the matcher hook, whose disparity the record then carries.
+TEST(LogIoTest, ImagePairsRoundTripAndGoThroughTheMatcherHook) {
+  TempDir dir;
+  {
+    LogWriter w(dir.path(), PairSensors());
+    StereoRecord pair(0.05, "");
+    pair.lower = Gray(16, 8, 1);  // twice the 8 x 4 panorama
+    pair.upper = Gray(16, 8, 2);
+    w.Write(pair);
+    w.Close();
+  }
+  EXPECT_EQ(LogReader(dir.path()).sensors().stereo.input, StereoInput::kImages);
+  {
+    LogReader reader(dir.path());
+    const auto r = reader.Next();
+    ASSERT_TRUE(r && std::holds_alternative<StereoRecord>(*r));
+    const auto& st = std::get<StereoRecord>(*r);
+    EXPECT_TRUE(st.is_pair());
+    EXPECT_EQ(st.path, "stereo/000000_lower.png");
+    EXPECT_EQ(st.upper_path, "stereo/000000_upper.png");
+    EXPECT_EQ(st.lower.data, Gray(16, 8, 1).data);
+    EXPECT_EQ(st.upper.data, Gray(16, 8, 2).data);
+    EXPECT_TRUE(st.disparity.data.empty());
+  }
+  ReadOptions hooked;
+  int calls = 0;
+  hooked.match_pairs = [&](const StereoConfig& config, StereoRecord* st) {
+    ++calls;
+    EXPECT_EQ(config.width, 8);
+    st->disparity = Pattern(8, 4);
+  };
+  LogReader reader(dir.path(), hooked);
+  const auto r = reader.Next();
+  ASSERT_TRUE(r);
+  EXPECT_EQ(std::get<StereoRecord>(*r).disparity.data, Pattern(8, 4).data);
+  EXPECT_EQ(calls, 1);
+}
+
+TEST_F(MalformedLogTest, BadImagePairsGiveOneClearMessage) {
+  WriteText(dir_ / "sensors.yaml", SensorConfigToYaml(PairSensors()));
+  WriteGrayPng(dir_ / "stereo/a.png", Gray(16, 8, 1));
+  WriteGrayPng(dir_ / "stereo/b.png", Gray(16, 8, 2));
+  WriteGrayPng(dir_ / "stereo/small.png", Gray(8, 8, 3));
+  WriteGrayPng(dir_ / "stereo/odd.png", Gray(12, 6, 3));
+  WriteGrayPng(dir_ / "stereo/scale3.png", Gray(24, 12, 3));
+  cv::imwrite(dir_ / "stereo/deep.png", cv::Mat(8, 16, CV_16UC1, cv::Scalar(100)));
+  WriteText(dir_ / "stereo/junk.png", "this is not a png");
+  std::string png;
+  {
+    std::ifstream in(dir_ / "stereo/b.png", std::ios::binary);
+    png.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  WriteText(dir_ / "stereo/cut.png", png.substr(0, png.size() / 2));
+  const MalformedCase cases[] = {
+      {"sizes differ", "STEREO_PAIR 0.5 stereo/a.png stereo/scale3.png", "differ in size: 16x8"},
+      {"not a multiple", "STEREO_PAIR 0.5 stereo/odd.png stereo/odd.png",
+       "not a whole multiple of the 8x4 panorama"},
+      {"not a multiple either", "STEREO_PAIR 0.5 stereo/small.png stereo/small.png",
+       "not a whole multiple"},
+      {"missing image", "STEREO_PAIR 0.5 stereo/a.png stereo/none.png", "cannot open the image"},
+      {"16-bit", "STEREO_PAIR 0.5 stereo/deep.png stereo/b.png",
+       "expected an 8-bit single-channel PNG, got 16-bit"},
+      {"not a PNG", "STEREO_PAIR 0.5 stereo/a.png stereo/junk.png", "not a PNG"},
+      {"corrupt PNG", "STEREO_PAIR 0.5 stereo/a.png stereo/cut.png", "stereo/cut.png"},
+      {"one path", "STEREO_PAIR 0.5 stereo/a.png", "truncated record"},
+      {"path escapes", "STEREO_PAIR 0.5 stereo/a.png ../b.png", "leaves the log directory"},
+      {"a disparity record", "STEREO 0.5 stereo/ok.png", "sensors.yaml's stereo input is images"},
+  };
+  for (const MalformedCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    int line = 0;
+    const std::string what =
+        ReadAll(std::string("ODOM 0.1 0 0 0\n") + c.bad_line + "\nODOM 0.9 0 0 0\n", &line);
+    EXPECT_NE(what.find(c.message), std::string::npos) << what;
+    EXPECT_EQ(line, 2) << what;
+  }
+  EXPECT_EQ(ReadAll("STEREO_PAIR 0.5 stereo/a.png stereo/b.png\n"), "");
+  // A disparity log refuses pairs.
+  WriteText(dir_ / "sensors.yaml", SensorConfigToYaml(SmallSensors()));
+  EXPECT_NE(ReadAll("STEREO_PAIR 0.5 stereo/a.png stereo/b.png\n")
+                .find("sensors.yaml's stereo input is disparity"),
+            std::string::npos);
 }
 
 TEST_F(MalformedLogTest, NanAndInfRangesAreNoReturnNotErrors) {

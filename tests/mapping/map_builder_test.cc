@@ -73,8 +73,15 @@ class StereoWallTest : public ::testing::Test {
   SensorConfig sensors_;
 };
 
+// The paper's free space (stereo_free_sight_height_m off).
+MappingOptions PaperFreeSpace() {
+  MappingOptions o;
+  o.stereo_free_sight_height_m = 0.0;
+  return o;
+}
+
 TEST_F(StereoWallTest, FreeBeforeTheIntervalOccupiedInIt) {
-  MapBuilder map(MappingOptions{}, sensors_);
+  MapBuilder map(PaperFreeSpace(), sensors_);
   map.InsertStereo(Frame().disparity, Pose2(0.0, 0.0, 0.0));
   // d = 15 / 3 = 5 px from many rows: R = 3 m, interval from 5 -/+ 2 * 0.3 / sqrt(16) px:
   // [15 / 5.15, 15 / 4.85] = [2.913, 3.093].
@@ -86,6 +93,24 @@ TEST_F(StereoWallTest, FreeBeforeTheIntervalOccupiedInIt) {
   // Looking backwards the floor is seen from 2.45 m on (floor evidence): free out to the
   // near end of the farthest floor point's interval, counted beyond.
   EXPECT_NEAR(map.StereoProbability(WorldToCell({-2.0, 0.01}, 0.05)), 0.3, 1e-6);
+}
+
+// Beyond the paper (stereo_free_sight_height_m 0.15, the default): the lowest row looks down
+// 22 degrees, so from 1 m up no line of sight passes 0.15 m or lower nearer than 2.08 m. A
+// cell there is counted but not shown free; one at 2.875 m, where the floor and the wall's
+// foot are seen, is.
+TEST_F(StereoWallTest, ALineOfSightShowsFreeOnlyTheHeightsItPasses) {
+  MapBuilder map(MappingOptions{}, sensors_);
+  map.InsertStereo(Frame().disparity, Pose2(0.0, 0.0, 0.0));
+  for (double x : {1.5, 2.0}) {
+    const CellIndex c = WorldToCell({x, 0.01}, 0.05);
+    EXPECT_NEAR(map.StereoProbability(c), 0.5, 1e-6) << x;
+    EXPECT_EQ(map.cell(c).stereo.count, 1) << x;
+  }
+  for (double x : {2.175, 2.875}) {
+    EXPECT_NEAR(map.StereoProbability(WorldToCell({x, 0.01}, 0.05)), 0.3, 1e-6) << x;
+  }
+  EXPECT_NEAR(map.StereoProbability(WorldToCell({2.975, 0.01}, 0.05)), 0.7, 1e-6);
 }
 
 TEST_F(StereoWallTest, HeightStatisticsComeFromTheOctomapColumn) {
@@ -121,7 +146,7 @@ TEST_F(StereoWallTest, HeightStatisticsComeFromTheOctomapColumn) {
 // The tree is the store: an obstacle seen in one frame and looked through in the next
 // five leaves the tree (its voxels free), the height statistics and the stereo layer.
 TEST_F(StereoWallTest, APhantomLookedThroughLeavesTheTreeAndTheStatistics) {
-  MapBuilder map(MappingOptions{}, sensors_);
+  MapBuilder map(PaperFreeSpace(), sensors_);  // the phantom's cell is at 1.5 m
   sim::World with_phantom = world_;
   with_phantom.objects.push_back(Box(1.5, 0.0, 0.1, 0.4, 0.2, 0.6));
   const sim::RayCaster caster(with_phantom);

@@ -28,7 +28,9 @@ std::unique_ptr<MapBuilder> WallMap() {
   SimulatorOptions exact;
   exact.noise = false;
   SensorConfig sensors;
-  auto map = std::make_unique<MapBuilder>(MappingOptions{}, sensors);
+  MappingOptions options;
+  options.stereo_free_sight_height_m = 0.0;  // the paper's free space: the cells at 1.5 m free
+  auto map = std::make_unique<MapBuilder>(options, sensors);
   sim::StereoSimulator stereo(caster, sensors.stereo, exact, 1);
   sim::LrfSimulator lrf(caster, sensors.lrf, exact, 1);
   for (int i = 0; i < 3; ++i) {

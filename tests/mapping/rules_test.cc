@@ -118,6 +118,7 @@ TEST(MappingRulesTest, TheLrfFreesTheStereosBlurOfASurfaceItSees) {
     MappingOptions o;
     o.fusion_height_check = rule;
     o.lrf_resolves_stereo_range = false;  // the blur stays over the stereo's interval
+    o.stereo_free_sight_height_m = 0.0;   // the paper's free space up to the interval
     MapBuilder map(o, SensorConfig{});
     for (int i = 0; i < 10; ++i) {
       map.InsertScan(Scan(world, Pose2()), Pose2());

@@ -30,17 +30,18 @@ struct Mapped {
   MapAccuracy accuracy;
 };
 
-// Simulates `world` once (seed 1) and maps it with truth poses in each visibility mode.
+// Simulates `world` once (seed 1) and maps it with truth poses in each visibility mode, the
+// other options as `base`.
 class Scenario {
  public:
-  explicit Scenario(const std::string& world) {
+  explicit Scenario(const std::string& world, const MappingOptions& base = MappingOptions{}) {
     const std::string log = dir_ / "log";
     sim::SimulateLog(sim::LoadWorld(SourcePath("data/worlds/" + world + ".yaml")), SensorConfig{},
                      SimulatorOptions{}, log, false);
     const io::GrayMap truth = io::ReadMapServer(log + "/truth/occupancy.yaml");
     for (VisibilityMode mode :
          {VisibilityMode::kOff, VisibilityMode::kRay, VisibilityMode::kCell}) {
-      MappingOptions options;
+      MappingOptions options = base;
       options.visibility = mode;
       auto source = io::OpenLog(log);
       Mapped& m = mapped_[mode];
@@ -60,8 +61,14 @@ const Scenario& Lab() {
   static const Scenario* lab = new Scenario("lab");
   return *lab;
 }
+// The paper's free space (stereo_free_sight_height_m off): eq. (3) alone keeps the low box.
+MappingOptions PaperFreeSpace() {
+  MappingOptions o;
+  o.stereo_free_sight_height_m = 0.0;
+  return o;
+}
 const Scenario& LowBeforeTall() {
-  static const Scenario* s = new Scenario("low_before_tall");
+  static const Scenario* s = new Scenario("low_before_tall", PaperFreeSpace());
   return *s;
 }
 
@@ -164,11 +171,21 @@ TEST(ScenarioTest, LowBoxIsErasedWithoutTheVisibilityCheckAndKeptWithIt) {
     EXPECT_GT(stereo_obstacle[mode], 0.95) << io::VisibilityModeName(mode);
     EXPECT_GT(not_free[mode], 0.95) << io::VisibilityModeName(mode);
   }
+  // Beyond the paper, without eq. (3): the lines of sight over the box to the wall pass above
+  // the box, so they do not show its cells free (stereo_free_sight_height_m, the default).
+  MappingOptions sight_rule;
+  sight_rule.visibility = VisibilityMode::kOff;
+  const Scenario kept("low_before_tall", sight_rule);
+  const MapBuilder& map = *kept.at(VisibilityMode::kOff).map;
+  EXPECT_GT(Share(x0, x1, y0, y1,
+                  [&](const CellIndex& c) { return map.StereoClass(c) == CellClass::kObstacle; }),
+            0.95);
 }
 
 // The stereo layer's events read the tree: the same log mapped twice, the box's columns
 // cleared in one tree once the box has left the view; from there on eq. (3) has no
-// heights to keep the box by, and the views over it erase it.
+// heights to keep the box by, and the views over it erase it (with the paper's free space:
+// the sight rule would keep it without heights).
 TEST(ScenarioTest, TheBoxClearedInTheTreeIsErasedByTheNextViews) {
   TempDir dir;
   const std::string log = dir / "log";
@@ -179,7 +196,7 @@ TEST(ScenarioTest, TheBoxClearedInTheTreeIsErasedByTheNextViews) {
                  [&](const CellIndex& c) { return map.StereoClass(c) == CellClass::kObstacle; });
   };
   std::unique_ptr<io::RecordSource> source = io::OpenLog(log);
-  MapBuilder untouched(MappingOptions{}, source->sensors());
+  MapBuilder untouched(PaperFreeSpace(), source->sensors());
   const MapLogResult whole = MapLog(*source, &untouched, MapLogOptions{});
   // The time the robot passes x = 2.3 m (1.5 m before the box: out of the view, from 1.7 m).
   double t_edit = 0.0;
@@ -190,7 +207,7 @@ TEST(ScenarioTest, TheBoxClearedInTheTreeIsErasedByTheNextViews) {
     }
   }
   ASSERT_GT(t_edit, 0.0);
-  MapBuilder edited(MappingOptions{}, source->sensors());
+  MapBuilder edited(PaperFreeSpace(), source->sensors());
   MapLogOptions before, after;
   before.to_s = t_edit;
   after.from_s = std::nextafter(t_edit, 1e300);

@@ -126,3 +126,37 @@ TEST(PanoramaMatcherTest, APairOfDifferentSizesIsRefused) {
 
 }  // namespace
 }  // namespace omninav::stereo
+
+namespace omninav::stereo {
+namespace {
+
+// A pixel in the bottom rows looks at things whose match lies below the upper image (even
+// the floor's, the farthest it can see, at B (r - v0) / H rows): MatchPair leaves them
+// without a disparity instead of taking what the matcher found there. The paper's geometry
+// (H 1 m, B 0.25 m, v0 24.5 of 50 rows): rows 45-49. Before a textured wall 1.5 m away
+// (10 px of disparity: rows from 40 on cannot match it), rows 30-39 match, 45-49 do not.
+TEST(PanoramaMatcherTest, RowsWhoseMatchIsOutOfTheUpperViewGetNone) {
+  sim::World world = Wall(true, false);
+  world.objects[0].center = {1.55, 0.0};
+  const sim::RayCaster caster(world);
+  const StereoConfig config;
+  sim::PanoramaRenderer renderer(caster, config, ImageOptions{}, 1);
+  const sim::PanoramaPair pair = renderer.Render(Pose2());
+  auto gray = [](const cv::Mat& m) { return GrayImage{m.cols, m.rows, {m.datastart, m.dataend}}; };
+  const DisparityImage d =
+      MatchPair(gray(pair.lower), gray(pair.upper), config, StereoMatcherOptions{});
+  long above = 0, bottom = 0;
+  for (int c = -20; c <= 20; ++c) {  // the columns facing the wall
+    const int col = (c + config.width) % config.width;
+    for (int r = 30; r < 40; ++r) above += d.at(r, col) != 0;
+    for (int r = 45; r < config.height; ++r) bottom += d.at(r, col) != 0;
+  }
+  EXPECT_GT(above, 41 * 10 * 7 / 10);
+  EXPECT_EQ(bottom, 0);
+  EXPECT_THROW(MatchPair(GrayImage{10, 4, std::vector<uint8_t>(40)}, gray(pair.upper), config,
+                         StereoMatcherOptions{}),
+               InputError);
+}
+
+}  // namespace
+}  // namespace omninav::stereo

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "omninav/core/sensor_config.h"
+
 namespace omninav {
 
 // Every tunable of omninav, as plain data with the defaults the paper gives (section
@@ -45,7 +47,13 @@ struct MappingOptions {
   double stereo_interval_ref_m = 0.0;     // O over a wider interval is weaker (0: the paper)
   bool lrf_resolves_stereo_range = true;  // stereo O at the LRF's obstacle in its interval
   bool stereo_snap_to_range = true;       // a column's surface pixels go into OctoMap at R
-  bool fusion_height_check = true;        // LRF free beats a stereo obstacle spanning its plane
+  // A stereo column shows a cell free only where its lines of sight pass through every height
+  // there from this one up to the robot's, with no gap of more than this many rows between
+  // them (0 m: off, the paper's free space up to R).
+  double stereo_free_sight_height_m = 0.15;
+  double stereo_free_sight_gap_rows = 8.0;
+  bool fusion_height_check = true;  // LRF free beats a stereo obstacle spanning its plane
+  int fusion_min_views = 3;         // ... in at least this many views
   // The OctoMap tree's sensor model (octomap_server's sensor_model/hit, miss, min, max): a
   // stereo obstacle point's voxel is a hit, a voxel a line of sight passes through a miss.
   double octree_prob_hit = 0.7;
@@ -107,6 +115,9 @@ struct ImageOptions {
 
 struct SimulatorOptions {
   bool noise = true;  // false: exact ranges and disparities, no dropouts, exact odometry
+  // What the stereo records carry: disparities from the noise model, or the rendered image
+  // pairs (ImageOptions) that `build` matches (StereoMatcherOptions).
+  StereoInput stereo = StereoInput::kDisparity;
   uint64_t seed = 1;
   double speed_mps = 0.4;          // cruise speed of the unicycle
   double max_turn_rate_rps = 0.8;  // angular speed limit
@@ -148,6 +159,11 @@ struct StereoMatcherOptions {
   // levels, at least this (StereoBM's texture threshold in spirit; SGBM has none). Set it
   // above the camera's noise: uniform surfaces otherwise match their noise.
   double min_texture = 5.0;
+  // The matcher's stated 1-sigma disparity error, in panorama pixels (its 1/16 px subpixel
+  // step, 1/32 panorama px at scale 2, is inside it): what the mapper takes for a log of
+  // image pairs in place of sensors.yaml's disparity_sigma. 0.25: 1.48 times the largest
+  // median error on textured surfaces bench/stereo_eval measured (0.16 px, office_loop).
+  double disparity_sigma_px = 0.25;
 };
 
 // How the log readers treat time stamps (docs/formats.md "Clocks"). The record order in the

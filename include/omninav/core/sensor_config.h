@@ -33,6 +33,10 @@ struct LrfConfig {
 // elevation atan((v0 - r) / focal), row 0 highest. The upper viewpoint is `baseline`
 // straight above the reference (lower) one, so a point at horizontal distance rho from
 // the common axis has disparity d = focal * baseline / rho.
+// What a log's stereo records carry: disparity images (STEREO), or the panoramic image
+// pairs that omninav's matcher turns into disparities (STEREO_PAIR).
+enum class StereoInput { kDisparity, kImages };
+
 struct StereoConfig {
   Mount mount{0.0, 0.0, 1.00, 0.0};  // the reference (lower) viewpoint
   int width = 360;
@@ -44,6 +48,9 @@ struct StereoConfig {
   double disparity_sigma_px = 0.3;
   double min_disparity_px = 1.0;  // the matcher's search range
   double max_disparity_px = 40.0;
+  // kImages: disparity_sigma_px is not the log's to state; the mapper takes the configured
+  // matcher's (StereoMatcherOptions::disparity_sigma_px).
+  StereoInput input = StereoInput::kDisparity;
 };
 
 // Everything in a log's sensors.yaml.

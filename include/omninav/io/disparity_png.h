@@ -23,4 +23,11 @@ std::vector<uint8_t> EncodeDisparityPng(const DisparityImage& image);
 // Writes atomically (temporary name, then rename). Throws IoError.
 void WriteDisparityPng(const std::string& path, const DisparityImage& image);
 
+// The images of a stereo pair are 8-bit single-channel PNGs (docs/formats.md). Reads and
+// checks one; throws IoError when missing or unreadable and InputError when it is not an
+// 8-bit single-channel PNG.
+GrayImage ReadGrayPng(const std::string& path);
+GrayImage DecodeGrayPng(const std::vector<uint8_t>& bytes, const std::string& name);
+void WriteGrayPng(const std::string& path, const GrayImage& image);
+
 }  // namespace omninav::io

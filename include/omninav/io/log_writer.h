@@ -20,7 +20,9 @@ class LogWriter {
 
   void Write(const OdomRecord& r);
   void Write(const LaserRecord& r);
-  // Writes the PNG of r.disparity and a STEREO line naming it; r.path is ignored.
+  // Writes the PNG of r.disparity and a STEREO line naming it, or, when the sensors' stereo
+  // input is images, the PNGs of r.lower and r.upper and a STEREO_PAIR line; r's paths are
+  // ignored.
   void Write(const StereoRecord& r);
   void Write(const TruthRecord& r);
   void Write(const Record& r);
@@ -36,6 +38,7 @@ class LogWriter {
   std::string dir_;
   std::string tsv_path_;
   FILE* tsv_ = nullptr;
+  bool pairs_ = false;  // stereo frames are image pairs
   int stereo_frames_ = 0;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,8 +16,13 @@ struct ReadOptions {
   // false: the first bad record throws InputError (file, line, what is wrong).
   // true: a bad record is skipped, counted and kept in skipped() (the first 100).
   bool skip_bad = false;
-  // Load and check each STEREO record's PNG (a missing or wrong PNG is then a bad record).
+  // Load and check each STEREO record's PNG, or a STEREO_PAIR record's two (a missing or wrong
+  // PNG is then a bad record).
   bool load_images = true;
+  // Turns a loaded STEREO_PAIR record's images into its disparity for the log's stereo
+  // (the configured matcher: pipeline::ReadOptionsFor); an InputError it throws makes the
+  // record bad. Unset: a pair's disparity stays empty.
+  std::function<void(const StereoConfig&, StereoRecord*)> match_pairs;
   // Carmen logs only: the LRF's bearings, when the default convention does not fit
   // (FLASER n: 180 degrees starting at -90 degrees).
   std::optional<double> carmen_angle_min_rad;

@@ -44,7 +44,8 @@ class PanoramaRenderer {
  public:
   PanoramaRenderer(const RayCaster& caster, const StereoConfig& config, const ImageOptions& options,
                    uint64_t seed);
-  PanoramaPair Render(const Pose2& world_T_robot);
+  // with_truth false: the images only (truth_disparity and kind stay empty).
+  PanoramaPair Render(const Pose2& world_T_robot, bool with_truth = true);
 
   // The stereo configuration of the rendered images: the same geometry at `scale` times
   // the resolution (pixel centres at the panorama's subpixel positions).

@@ -27,4 +27,10 @@ cv::Mat MatchImagePair(const cv::Mat& lower, const cv::Mat& upper, double min_di
 DisparityImage ToPanorama(const cv::Mat& disparity, const StereoConfig& config, int scale,
                           const StereoMatcherOptions& options);
 
+// A log's STEREO_PAIR images (lower = the reference viewpoint; both `scale` times the
+// panorama of `config` in each direction, the reader has checked) matched and taken to the
+// panorama: MatchImagePair over the scaled search range, then ToPanorama.
+DisparityImage MatchPair(const GrayImage& lower, const GrayImage& upper, const StereoConfig& config,
+                         const StereoMatcherOptions& options);
+
 }  // namespace omninav::stereo

@@ -1,0 +1,20 @@
+#pragma once
+
+#include "omninav/core/options.h"
+#include "omninav/core/sensor_config.h"
+#include "omninav/io/record_source.h"
+
+namespace omninav::pipeline {
+
+// How the commands read logs under a configuration: its clock rules and bag topics, and a
+// log's STEREO_PAIR images matched into disparities by its stereo matcher (stereo::MatchPair
+// with `stereo_matcher`), so that every reader after this sees disparities.
+io::ReadOptions ReadOptionsFor(const Config& config, bool skip_bad = false,
+                               const std::string& sensors_path = "");
+
+// The sensors the mapper works with: the log's, but for a log of image pairs the disparity
+// uncertainty is the configured matcher's stated one (StereoMatcherOptions::
+// disparity_sigma_px), not one the log states.
+SensorConfig MappingSensors(const SensorConfig& log_sensors, const Config& config);
+
+}  // namespace omninav::pipeline

@@ -1,0 +1,67 @@
+// Issue 16: a log of rendered image pairs, matched by OpenCV's SGBM as `build` does
+// (pipeline::ReadOptionsFor), mapped with truth poses.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <functional>
+
+#include "helpers/test_helpers.h"
+#include "omninav/io/record_source.h"
+#include "omninav/mapping/log_mapper.h"
+#include "omninav/pipeline/log_input.h"
+#include "omninav/sim/simulate.h"
+#include "omninav/sim/world_io.h"
+
+namespace omninav::pipeline {
+namespace {
+
+using omninav::testing::SourcePath;
+using omninav::testing::TempDir;
+
+int Count(double x0, double x1, double y0, double y1,
+          const std::function<bool(const mapping::CellIndex&)>& pred) {
+  int n = 0;
+  for (double y = y0 + 0.025; y < y1; y += 0.05) {
+    for (double x = x0 + 0.025; x < x1; x += 0.05) n += pred(mapping::WorldToCell({x, y}, 0.05));
+  }
+  return n;
+}
+
+// The low box of low_before_tall (0.4 x 1.0 m, 0.3 m tall) before the tall wall. Near it, the
+// matcher loses it: its bottom rows' matches lie outside the upper camera's view, and the
+// box's slanted top and thin face are ambiguous. The columns then see only the wall behind,
+// whose lines of sight pass above the box: they must not clear it
+// (stereo_free_sight_height_m). Without the rule most of the box is freed.
+TEST(StereoImagesTest, TheLowBoxSurvivesTheMatcherLosingItNearby) {
+  TempDir dir;
+  SimulatorOptions sim;
+  sim.stereo = StereoInput::kImages;
+  sim::SimulateLog(sim::LoadWorld(SourcePath("data/worlds/low_before_tall.yaml")), SensorConfig{},
+                   sim, dir / "log", false);
+  int obstacle[2], free[2];
+  for (bool rule : {false, true}) {
+    Config config;
+    if (!rule) config.mapping.stereo_free_sight_height_m = 0.0;
+    auto source = io::OpenLog(dir / "log", ReadOptionsFor(config));
+    const SensorConfig sensors = MappingSensors(source->sensors(), config);
+    EXPECT_EQ(sensors.stereo.input, StereoInput::kImages);
+    EXPECT_EQ(sensors.stereo.disparity_sigma_px, config.matcher.disparity_sigma_px);
+    mapping::MapBuilder map(config.mapping, sensors);
+    const mapping::MapLogResult run = mapping::MapLog(*source, &map, mapping::MapLogOptions{});
+    EXPECT_GT(run.stereo_frames, 100);
+    obstacle[rule] = Count(3.8, 4.2, -0.5, 0.5, [&](const mapping::CellIndex& c) {
+      return map.StereoClass(c) == mapping::CellClass::kObstacle;
+    });
+    free[rule] = Count(3.8, 4.2, -0.5, 0.5, [&](const mapping::CellIndex& c) { return map.Free(c); });
+  }
+  // 8 x 20 cells; the two its south edge row's matches miss most often may go.
+  EXPECT_GE(obstacle[true], 152) << "at least 95% stereo obstacle";
+  EXPECT_LE(free[true], 2);
+  EXPECT_GT(free[false], 40) << "without the rule the matcher's losses free the box";
+  std::printf("low box: %d / 160 cells stereo obstacle, %d free (without the rule: %d, %d)\n",
+              obstacle[true], free[true], obstacle[false], free[false]);
+}
+
+}  // namespace
+}  // namespace omninav::pipeline
