@@ -13,7 +13,7 @@ function(omninav_add_bench name)
 endfunction()
 
 omninav_add_bench(bench_simulator LIBS omninav::sim benchmark::benchmark SOURCE_DIR)
-omninav_add_bench(map_accuracy LIBS omninav::mapping omninav::io omninav::viz)
+omninav_add_bench(map_accuracy LIBS omninav::mapping omninav::io omninav::viz omninav::pipeline)
 omninav_add_bench(bench_map_update LIBS omninav::mapping omninav::sim SOURCE_DIR)
 omninav_add_bench(egomotion_points LIBS omninav::egomotion omninav::io)
 omninav_add_bench(bench_egomotion LIBS omninav::egomotion omninav::io SOURCE_DIR)

@@ -2,9 +2,15 @@
 // share of truth-occupied observed cells (safety) and the share of truth-free cells within
 // 3 m of the path that the free-space map calls free (coverage).
 //
-//   build/bench/map_accuracy LOG [--pose truth|odometry] [--config FILE]
+//   build/bench/map_accuracy LOG [--pose truth|odometry] [--config FILE] [--dump DIR]
+//                            [--box X0 X1 Y0 Y1]
+//
+// A log of image pairs is matched with the configured matcher, as `omninav build` does.
+// --box also prints the share of the box's cells that are stereo obstacles (a low obstacle
+// that must be kept).
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -16,6 +22,7 @@
 #include "omninav/mapping/log_mapper.h"
 #include "omninav/mapping/map_evaluation.h"
 #include "omninav/mapping/map_export.h"
+#include "omninav/pipeline/log_input.h"
 #include "omninav/viz/map_panel.h"
 
 int main(int argc, char** argv) {
@@ -28,8 +35,14 @@ int main(int argc, char** argv) {
   omninav::mapping::PoseSource pose = omninav::mapping::PoseSource::kTruth;
   omninav::Config config;
   std::string dump;
+  double box[4] = {0, 0, 0, 0};
+  bool with_box = false;
   for (int i = 2; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--pose")) {
+    if (!std::strcmp(argv[i], "--box") && i + 4 < argc) {
+      for (int k = 0; k < 4; ++k) box[k] = std::atof(argv[i + 1 + k]);
+      with_box = true;
+      i += 3;
+    } else if (!std::strcmp(argv[i], "--pose")) {
       pose = !std::strcmp(argv[i + 1], "odometry") ? omninav::mapping::PoseSource::kOdometry
                                                    : omninav::mapping::PoseSource::kTruth;
     } else if (!std::strcmp(argv[i], "--dump")) {
@@ -48,8 +61,9 @@ int main(int argc, char** argv) {
                       omninav::VisibilityMode::kCell}) {
       omninav::MappingOptions options = config.mapping;
       options.visibility = mode;
-      auto source = omninav::io::OpenLog(log);
-      omninav::mapping::MapBuilder map(options, source->sensors());
+      auto source = omninav::io::OpenLog(log, omninav::pipeline::ReadOptionsFor(config));
+      omninav::mapping::MapBuilder map(
+          options, omninav::pipeline::MappingSensors(source->sensors(), config));
       omninav::mapping::MapLogOptions run;
       run.pose_source = pose;
       const auto result = omninav::mapping::MapLog(*source, &map, run);
@@ -69,6 +83,18 @@ int main(int argc, char** argv) {
                   omninav::io::VisibilityModeName(mode), 100.0 * acc.false_free_share(),
                   acc.false_free, 100.0 * acc.free_coverage(), acc.free_near_path,
                   result.stereo_frames, map.counters().stereo_rays_skipped);
+      if (with_box) {
+        int n = 0, obstacle = 0;
+        for (double y = box[2] + 0.025; y < box[3]; y += 0.05) {
+          for (double x = box[0] + 0.025; x < box[1]; x += 0.05) {
+            const auto c = omninav::mapping::WorldToCell({x, y}, options.grid.resolution_m);
+            ++n;
+            obstacle += map.StereoClass(c) == omninav::mapping::CellClass::kObstacle;
+          }
+        }
+        std::printf("%-10s box stereo obstacle %.1f%%\n", omninav::io::VisibilityModeName(mode),
+                    n ? 100.0 * obstacle / n : 0.0);
+      }
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "map_accuracy: %s\n", e.what());

@@ -31,8 +31,15 @@ ConvertResult ConvertLog(const std::string& in, const ReadOptions& read, const s
                          bool overwrite) {
   ReadOptions with_images = read;
   with_images.load_images = true;
+  with_images.match_pairs = nullptr;  // a log v1 keeps the pairs as they are
   auto source = OpenLog(in, with_images);
   ConvertResult result{source->format(), "", 0};
+  const SensorConfig& sensors = source->sensors();
+  if (IsBagPath(out) && sensors.has_stereo && sensors.stereo.input == StereoInput::kImages) {
+    throw InputError(in,
+                     "holds stereo image pairs; a bag carries disparity images (map the log "
+                     "itself, or convert it to a log v1)");
+  }
   if (IsBagPath(out)) {
     std::error_code ec;
     if (fs::exists(out, ec) && !overwrite) {

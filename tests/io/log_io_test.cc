@@ -11,6 +11,7 @@
 
 #include "helpers/test_helpers.h"
 #include "omninav/core/errors.h"
+#include "omninav/io/convert.h"
 #include "omninav/io/disparity_png.h"
 #include "omninav/io/log_reader.h"
 #include "omninav/io/log_writer.h"
@@ -73,6 +74,12 @@ TEST(LogIoTest, RoundTripsEveryRecordType) {
   EXPECT_EQ(reader.skipped_count(), 0);
 }
 
+struct MalformedCase {
+  const char* name;
+  const char* bad_line;
+  const char* message;
+};
+
 // A log whose log.tsv is `body`, with one good 8x4 PNG at stereo/ok.png.
 class MalformedLogTest : public ::testing::Test {
  protected:
@@ -95,13 +102,20 @@ class MalformedLogTest : public ::testing::Test {
     }
     return "";
   }
+  // Each case's bad line as line 3 of a log, between two good records: its message, there.
+  template <size_t N>
+  void ExpectEachBad(const MalformedCase (&cases)[N]) {
+    for (const MalformedCase& c : cases) {
+      SCOPED_TRACE(c.name);
+      int line = 0;
+      const std::string body =
+          std::string("# header\nODOM 0.1 0 0 0\n") + c.bad_line + "\nODOM 0.9 0 0 0\n";
+      const std::string what = ReadAll(body, &line);
+      EXPECT_NE(what.find(c.message), std::string::npos) << what;
+      EXPECT_EQ(line, 3) << what;
+    }
+  }
   TempDir dir_;
-};
-
-struct MalformedCase {
-  const char* name;
-  const char* bad_line;
-  const char* message;
 };
 
 TEST_F(MalformedLogTest, EachBadRecordGivesItsDocumentedError) {
@@ -118,15 +132,7 @@ TEST_F(MalformedLogTest, EachBadRecordGivesItsDocumentedError) {
       {"absolute path", "STEREO 0.5 /etc/passwd", "leaves the log directory"},
       {"unknown type", "SONAR 0.5 1 2 3", "unknown record type 'SONAR'"},
   };
-  for (const MalformedCase& c : cases) {
-    SCOPED_TRACE(c.name);
-    int line = 0;
-    const std::string body =
-        std::string("# header\nODOM 0.1 0 0 0\n") + c.bad_line + "\nODOM 0.9 0 0 0\n";
-    const std::string what = ReadAll(body, &line);
-    EXPECT_NE(what.find(c.message), std::string::npos) << what;
-    EXPECT_EQ(line, 3) << what;
-  }
+  ExpectEachBad(cases);
 }
 
 TEST_F(MalformedLogTest, WrongPngSizeDepthOrChannelsAreErrors) {
@@ -191,6 +197,15 @@ TEST(LogIoTest, ImagePairsRoundTripAndGoThroughTheMatcherHook) {
   ASSERT_TRUE(r);
   EXPECT_EQ(std::get<StereoRecord>(*r).disparity.data, Pattern(8, 4).data);
   EXPECT_EQ(calls, 1);
+  // convert copies the pairs to a log v1 (the matcher hook is not used) and refuses a bag.
+  TempDir out;
+  EXPECT_EQ(ConvertLog(dir.path(), hooked, out / "copy", false).records, 1);
+  EXPECT_EQ(calls, 1);
+  const auto copied = LogReader(out / "copy").Next();
+  ASSERT_TRUE(copied);
+  EXPECT_EQ(std::get<StereoRecord>(*copied).upper.data, Gray(16, 8, 2).data);
+  EXPECT_THROW(ConvertLog(dir.path(), hooked, out / "pairs.bag", false), InputError);
+  EXPECT_FALSE(std::filesystem::exists(out / "pairs.bag"));
 }
 
 TEST_F(MalformedLogTest, BadImagePairsGiveOneClearMessage) {
@@ -223,14 +238,7 @@ TEST_F(MalformedLogTest, BadImagePairsGiveOneClearMessage) {
       {"path escapes", "STEREO_PAIR 0.5 stereo/a.png ../b.png", "leaves the log directory"},
       {"a disparity record", "STEREO 0.5 stereo/ok.png", "sensors.yaml's stereo input is images"},
   };
-  for (const MalformedCase& c : cases) {
-    SCOPED_TRACE(c.name);
-    int line = 0;
-    const std::string what =
-        ReadAll(std::string("ODOM 0.1 0 0 0\n") + c.bad_line + "\nODOM 0.9 0 0 0\n", &line);
-    EXPECT_NE(what.find(c.message), std::string::npos) << what;
-    EXPECT_EQ(line, 2) << what;
-  }
+  ExpectEachBad(cases);
   EXPECT_EQ(ReadAll("STEREO_PAIR 0.5 stereo/a.png stereo/b.png\n"), "");
   // A disparity log refuses pairs.
   WriteText(dir_ / "sensors.yaml", SensorConfigToYaml(SmallSensors()));
