@@ -111,14 +111,17 @@ TEST(MappingRulesTest, TheLrfsRangeNarrowsTheStereosInterval) {
 // fusion_height_check: in front of a wall the stereo's blurred intervals say obstacle where
 // the LRF sees free space; the wall's material crosses the LRF's plane, so with the rule
 // those cells are free, and the wall itself stays an obstacle either way.
+// With fusion_min_views 3 (the default) a cell needs three such views: the blur here has a
+// view or two per cell (ten frames from one pose), and stays.
 TEST(MappingRulesTest, TheLrfFreesTheStereosBlurOfASurfaceItSees) {
   const sim::World world = Wall(3.0);
-  int free_in_front[2], free_wall[2];
-  for (bool rule : {false, true}) {
+  int free_in_front[3], free_wall[3];
+  for (int rule : {0, 1, 2}) {  // off, on with one view, on with the default three
     MappingOptions o;
-    o.fusion_height_check = rule;
+    o.fusion_height_check = rule > 0;
     o.lrf_resolves_stereo_range = false;  // the blur stays over the stereo's interval
     o.stereo_free_sight_height_m = 0.0;   // the paper's free space up to the interval
+    if (rule == 1) o.fusion_min_views = 1;
     MapBuilder map(o, SensorConfig{});
     for (int i = 0; i < 10; ++i) {
       map.InsertScan(Scan(world, Pose2()), Pose2());
@@ -128,9 +131,9 @@ TEST(MappingRulesTest, TheLrfFreesTheStereosBlurOfASurfaceItSees) {
     free_in_front[rule] = Count(2.80, 2.925, -0.2, 0.2, is_free);
     free_wall[rule] = Count(3.025, 3.025, -0.2, 0.2, is_free);
   }
-  EXPECT_GT(free_in_front[true], free_in_front[false]);
-  EXPECT_EQ(free_wall[false], 0);
-  EXPECT_EQ(free_wall[true], 0);
+  EXPECT_GT(free_in_front[1], free_in_front[0]);
+  EXPECT_EQ(free_in_front[2], free_in_front[0]);
+  for (int rule : {0, 1, 2}) EXPECT_EQ(free_wall[rule], 0);
 }
 
 // Eq. (3) in `ray` mode, the conflict branch: a low box seen from afar and a box behind it
