@@ -73,6 +73,7 @@ struct StereoInserter::State {
   std::vector<Span> spans;
   std::vector<RayCell> ray_cells;
   std::vector<uint8_t> covered;  // CastColumn: CoverColumn()
+  std::vector<std::pair<float, float>> lines;
   EventScratch scratch;
   int scratch_radius = 0;
 
@@ -528,16 +529,22 @@ void StereoInserter::State::CoverColumn(int col, double free_end) {
   const double low = options.stereo_free_sight_height_m;
   const double top = sensors.robot.height_m;
   const double gap_per_m = options.stereo_free_sight_gap_rows / sensors.stereo.focal_px;
-  const std::vector<Sight>& sight = sights[col];
   covered.assign(static_cast<size_t>(std::ceil(free_end / res)) + 1, 0);
-  for (size_t k = 0; k < covered.size(); ++k) {
+  lines.clear();  // (slope, clear to), by slope
+  for (const Sight& s : sights[col]) {
+    lines.push_back({s.slope, std::max(s.clear, std::min(s.beyond, static_cast<float>(free_end)))});
+  }
+  if (lines.empty() || lines[0].first >= 0.0f) return;
+  // Nearer than where the lowest line of all comes down to `low`, nothing is covered.
+  const size_t first = static_cast<size_t>(std::max(0.0, (H - low) / -lines[0].first / res - 0.5));
+  for (size_t k = first; k < covered.size(); ++k) {
     const double t = (k + 0.5) * res;
     const double gap = gap_per_m * t;
     bool started = false;
     double reached = 0.0;
-    for (const Sight& s : sight) {
-      if (std::max(s.clear, std::min<float>(s.beyond, free_end)) < t) continue;
-      const double h = H + s.slope * t;
+    for (const auto& [slope, clear] : lines) {
+      if (clear < t) continue;
+      const double h = H + slope * t;
       if (!started) {
         if (h > low) break;
         started = true;
