@@ -83,6 +83,11 @@ std::optional<Record> LiveInput::Next() {
     try {
       Record r;
       const std::vector<std::string_view> f = SplitFields(line);
+      // Matching a pair takes 20-30 ms, more than a live cycle has: the live input takes the
+      // disparity images a rig's own matcher gives.
+      if (!f.empty() && f[0] == "STEREO_PAIR") {
+        throw BadRecord{"STEREO_PAIR: the live input takes disparity images (STEREO), not pairs"};
+      }
       if (f.size() == 3 && f[0] == "STEREO" && f[2].substr(0, 7) == "base64:") {
         if (!sensors_.has_stereo) throw BadRecord{"STEREO record but the sensors have no stereo"};
         const auto png = DecodeBase64(std::string(f[2].substr(7)));

@@ -140,6 +140,15 @@ TEST(NavigateCliTest, LiveInputFromARecordedLogGivesACommandPerScan) {
       2);
   EXPECT_NE(out.find("stdin:2"), std::string::npos) << out;
   EXPECT_NE(out.find("wrong beam count 3"), std::string::npos) << out;
+  // Image pairs are for logs: the live input refuses them.
+  omninav::testing::WriteText(dir / "pair.tsv", "ODOM 0 0 0 0\nSTEREO_PAIR 0.1 a.png b.png\n");
+  EXPECT_EQ(
+      RunCommand("cat " + (dir / "pair.tsv") + " | " + Bin() + " navigate --input - -q --goal 1,0",
+                 &out),
+      2);
+  EXPECT_NE(out.find("stdin:2: STEREO_PAIR: the live input takes disparity images"),
+            std::string::npos)
+      << out;
 }
 
 TEST(NavigateCliTest, TheLiveWindowShowsTheMapsUnderXvfb) {
