@@ -7,7 +7,7 @@
 //
 // A log of image pairs is matched with the configured matcher, as `omninav build` does.
 // --box also prints the share of the box's cells that are stereo obstacles (a low obstacle
-// that must be kept).
+// that must be kept) and how many of them the free-space map calls free.
 
 #include <cstdio>
 #include <cstdlib>
@@ -84,16 +84,17 @@ int main(int argc, char** argv) {
                   acc.false_free, 100.0 * acc.free_coverage(), acc.free_near_path,
                   result.stereo_frames, map.counters().stereo_rays_skipped);
       if (with_box) {
-        int n = 0, obstacle = 0;
+        int n = 0, obstacle = 0, free = 0;
         for (double y = box[2] + 0.025; y < box[3]; y += 0.05) {
           for (double x = box[0] + 0.025; x < box[1]; x += 0.05) {
             const auto c = omninav::mapping::WorldToCell({x, y}, options.grid.resolution_m);
             ++n;
             obstacle += map.StereoClass(c) == omninav::mapping::CellClass::kObstacle;
+            free += map.Free(c);
           }
         }
-        std::printf("%-10s box stereo obstacle %.1f%%\n", omninav::io::VisibilityModeName(mode),
-                    n ? 100.0 * obstacle / n : 0.0);
+        std::printf("%-10s box stereo obstacle %.1f%%, free %d of %d cells\n",
+                    omninav::io::VisibilityModeName(mode), n ? 100.0 * obstacle / n : 0.0, free, n);
       }
     }
   } catch (const std::exception& e) {

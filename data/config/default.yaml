@@ -39,6 +39,8 @@ egomotion:                    # beyond the paper: poses a map can trust (docs/de
     max_score_drop: 0.02      # the refinement may align at most this much worse than the prediction
     match_first_score: 0.75   # matched first from the predicted motion; this good a match is the
                               # estimate, else the scan-to-scan estimator runs (> 1: always)
+    match_first_min_conditioning: 0.15 # ... and only where the map fixes its weakest direction this
+                              # well (smaller / larger eigenvalue): in a corridor the match slides
   pose_graph:                 # build --pose slam (the default): loop closures, optimised by Ceres
     submap_scans: 40          # consecutive scans per submap
     closure_every_scans: 5    # a scan is searched for in older submaps every this many scans
@@ -127,6 +129,9 @@ mapping:
                               # heights it passes; 0 m = off, the paper's free space up to R)
   fusion_height_check: true   # beyond the paper: LRF free beats a stereo obstacle whose heights span its plane
   fusion_min_views: 3         # ... in at least this many of the stereo's views of the cell
+  fusion_surface_radius_m: 0.3  # ... and within this of an LRF obstacle: the blur of a surface the LRF
+                              # sees; stereo evidence far from any (a glass panel the LRF looks through)
+                              # stays (0 = anywhere)
   octree_prob_hit: 0.7        # the OctoMap tree's sensor model (octomap_server's hit, miss,
   octree_prob_miss: 0.4       # min, max): an obstacle point's voxel is a hit, a voxel a
   octree_clamp_min: 0.1192    # line of sight passes through a miss

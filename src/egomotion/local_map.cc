@@ -13,8 +13,9 @@ namespace {
 // The correction from `predicted` to `matched` with its component along a direction the
 // map does not fix (the weak eigenvector of the refinement's J^T J) taken out.
 Pose2 KeepFreeDirection(const Pose2& predicted, const Pose2& matched, const Eigen::Matrix3d& jtj,
-                        double degenerate_ratio, bool* degenerate) {
+                        double degenerate_ratio, bool* degenerate, double* conditioning) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(jtj.topLeftCorner<2, 2>());
+  *conditioning = es.eigenvalues()(1) > 0.0 ? es.eigenvalues()(0) / es.eigenvalues()(1) : 0.0;
   *degenerate = es.eigenvalues()(0) < degenerate_ratio * es.eigenvalues()(1);
   if (!*degenerate) return matched;
   const Eigen::Vector2d v = es.eigenvectors().col(0);
@@ -87,7 +88,8 @@ MapMatch LocalScanMap::Match(const ScanFeatures& scan, const Pose2& predicted) c
   int used = 0;
   Pose2 matched = RefinePointToLine(*target_, scan.points, start, refine_, &jtj, &used);
   if (used == 0) return m;
-  matched = KeepFreeDirection(predicted, matched, jtj, degenerate_ratio_, &m.degenerate);
+  matched =
+      KeepFreeDirection(predicted, matched, jtj, degenerate_ratio_, &m.degenerate, &m.conditioning);
   const Pose2 correction = Between(predicted, matched);
   const double limit_m = m.searched ? options_.search_window_m : options_.max_correction_m;
   const double limit_rad = m.searched ? options_.search_window_rad : options_.max_correction_rad;

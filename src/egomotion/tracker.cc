@@ -49,7 +49,10 @@ std::optional<EgoMotionEstimate> EgoMotionTracker::MatchFirst(
   const bool fused = options_.odometry == OdometryUse::kFuse && odom_motion;
   const Pose2 motion = fused ? *odom_motion : last_motion_;
   const MapMatch m = map_.Match(cur, world_T_lrf_prev * motion);
-  if (!m.accepted || m.degenerate || m.score < o.match_first_score) return std::nullopt;
+  if (!m.accepted || m.degenerate || m.score < o.match_first_score ||
+      m.conditioning < o.match_first_min_conditioning) {
+    return std::nullopt;
+  }
   EgoMotionEstimate e;
   e.prev_T_cur = Between(world_T_lrf_prev, m.world_T_lrf);
   e.scan_to_scan = motion;

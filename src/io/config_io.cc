@@ -50,6 +50,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("stereo_free_sight_height_m", &m->stereo_free_sight_height_m);
   map.Get("stereo_free_sight_gap_rows", &m->stereo_free_sight_gap_rows);
   map.Get("fusion_min_views", &m->fusion_min_views);
+  map.Get("fusion_surface_radius_m", &m->fusion_surface_radius_m);
   map.Get("octree_prob_hit", &m->octree_prob_hit);
   map.Get("octree_prob_miss", &m->octree_prob_miss);
   map.Get("octree_clamp_min", &m->octree_clamp_min);
@@ -93,6 +94,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.CheckRange("visibility_sigma_factor", m->visibility_sigma_factor, 0.0, 10.0);
   map.CheckRange("visibility_min_heights", m->visibility_min_heights, 1, 65535);
   map.CheckRange("fusion_min_views", m->fusion_min_views, 1, 65535);
+  map.CheckRange("fusion_surface_radius_m", m->fusion_surface_radius_m, 0.0, 5.0);
   map.CheckRange("stereo_free_sight_height_m", m->stereo_free_sight_height_m, 0.0, 10.0);
   map.CheckRange("stereo_free_sight_gap_rows", m->stereo_free_sight_gap_rows, 0.5, 1000.0);
   map.CheckRange("visibility_conflict_heights", m->visibility_conflict_heights,
@@ -134,7 +136,8 @@ std::vector<Key> LocalMapKeys(LocalMapOptions* o) {
           Real("search_window_m", &o->search_window_m, 0.0, 10.0),
           Degrees("search_window_deg", &o->search_window_rad, 0.0, 180.0),
           Real("max_score_drop", &o->max_score_drop, 0.0, 1.0),
-          Real("match_first_score", &o->match_first_score, 0.0, 2.0)};
+          Real("match_first_score", &o->match_first_score, 0.0, 2.0),
+          Real("match_first_min_conditioning", &o->match_first_min_conditioning, 0.0, 1.0)};
 }
 
 std::vector<Key> PoseGraphKeys(PoseGraphOptions* o) {
@@ -489,6 +492,7 @@ std::string ConfigToYaml(const Config& c) {
       << "  lrf_resolves_stereo_range: " << (m.lrf_resolves_stereo_range ? "true" : "false") << "\n"
       << "  fusion_height_check: " << (m.fusion_height_check ? "true" : "false") << "\n"
       << "  fusion_min_views: " << m.fusion_min_views << "\n"
+      << "  fusion_surface_radius_m: " << m.fusion_surface_radius_m << "\n"
       << "  stereo_free_sight_height_m: " << m.stereo_free_sight_height_m << "\n"
       << "  stereo_free_sight_gap_rows: " << m.stereo_free_sight_gap_rows << "\n"
       << "  octree_prob_hit: " << m.octree_prob_hit << "\n"

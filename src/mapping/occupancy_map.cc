@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 
 #include "column_update.h"
 #include "ray_casting.h"
@@ -113,15 +114,18 @@ void OccupancyMap::AddView(const CellIndex& cell, int top_level, bool across_pla
   mc.height.Derive(mc.column_held != 0, layout_->LevelZ(0), layout_->resolution());
 }
 
-bool OccupancyMap::FreeOf(const MapCell& mc) const {
+bool OccupancyMap::FreeOf(const CellIndex& c, const MapCell& mc) const {
   CellClass stereo = stereo_bayes_.Classify(mc.stereo);
   const CellClass lrf = lrf_bayes_.Classify(mc.lrf);
   // Beyond the paper (option fusion_height_check): where the LRF sees free space, a stereo
   // obstacle with material across the LRF's scan plane in most of the stereo's views of the
   // cell is one the LRF would see: it is the blur of the stereo's range intervals. Table tops and
-  // seats above thin legs, and low boxes, which the LRF cannot see, are not affected.
+  // seats above thin legs, and low boxes, which the LRF cannot see, are not affected. Blur lies
+  // near the surface it blurs, which the LRF sees: a stereo obstacle far from every LRF
+  // obstacle is one the LRF cannot see (glass) and stays.
   if (options_.fusion_height_check && stereo == CellClass::kObstacle && lrf == CellClass::kFree &&
-      2 * mc.height.at_plane_n > mc.height.n && mc.height.at_plane_n >= options_.fusion_min_views) {
+      2 * mc.height.at_plane_n > mc.height.n && mc.height.at_plane_n >= options_.fusion_min_views &&
+      LrfObstacleNear(c)) {
     stereo = CellClass::kUndecidedWithObservation;
   }
   return FusedFree(stereo, lrf, sensors_.has_stereo);
@@ -140,7 +144,21 @@ double OccupancyMap::LrfProbability(const CellIndex& c) const {
   return lrf_bayes_.Probability(grid_.Get(c).lrf);
 }
 
-bool OccupancyMap::Free(const CellIndex& c) const { return FreeOf(grid_.Get(c)); }
+bool OccupancyMap::Free(const CellIndex& c) const { return FreeOf(c, grid_.Get(c)); }
+
+bool OccupancyMap::LrfObstacleNear(const CellIndex& c) const {
+  if (options_.fusion_surface_radius_m <= 0.0) return true;
+  const double res = options_.grid.resolution_m;
+  const int r = static_cast<int>(std::floor(options_.fusion_surface_radius_m / res + 1e-9));
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      if (dx * dx + dy * dy > r * r) continue;
+      const CellIndex n{c.x + dx, c.y + dy};
+      if (lrf_bayes_.Classify(grid_.Get(n).lrf) == CellClass::kObstacle) return true;
+    }
+  }
+  return false;
+}
 
 bool OccupancyMap::Observed(const CellIndex& c) const {
   const MapCell& mc = grid_.Get(c);

@@ -22,12 +22,10 @@ struct Drift {
 };
 
 // The tracker (scans alone, no odometry) over a simulated log, against its truth.
-Drift TrackLog(const std::string& log, bool local_map) {
+Drift TrackLog(const std::string& log, const EstimatorOptions& options) {
   io::ReadOptions read;
   read.load_images = false;
   io::LogReader reader(log, read);
-  EstimatorOptions options;
-  options.local_map.enabled = local_map;
   std::optional<EgoMotionTracker> tracker;
   Pose2 truth;
   Drift d;
@@ -44,6 +42,12 @@ Drift TrackLog(const std::string& log, bool local_map) {
     d.max_position_error_m = std::max(d.max_position_error_m, error.translation().norm());
   }
   return d;
+}
+
+Drift TrackLog(const std::string& log, bool local_map) {
+  EstimatorOptions options;
+  options.local_map.enabled = local_map;
+  return TrackLog(log, options);
 }
 
 // The lab's room, driven back and forth four times between its door and its far wall
@@ -80,6 +84,27 @@ TEST_F(BackAndForthTest, TheLocalMapKeepsTheHeadingErrorBounded) {
   EXPECT_GT(with_map.map_matched, 300);
   // Scan to scan, the same log's error grows past what the map allows.
   EXPECT_GT(scan_to_scan.max_heading_error_deg, 2.0 * with_map.max_heading_error_deg);
+}
+
+// match_first_min_conditioning: through the lab's door into its plain corridor the key scans
+// fix the motion along the corridor only weakly. Matched first from the last motion, such a
+// match slid back along the corridor and the slide became the next prediction (the bundled
+// lab, seed 4: 10 m off at the end of 17 m, a 6.6% false-free map). A weakly conditioned
+// match now goes to the scan-to-scan estimator first.
+TEST(TrackerCorridorTest, AWeakMatchFromTheLastMotionDoesNotSlideAlongTheCorridor) {
+  TempDir dir;
+  SimulatorOptions sim;
+  sim.seed = 4;
+  sim::SimulateLog(sim::LoadWorld(SourcePath("data/worlds/lab.yaml")), SensorConfig{}, sim,
+                   dir / "log", false);
+  EstimatorOptions without;
+  without.local_map.match_first_min_conditioning = 0.0;
+  const Drift with_rule = TrackLog(dir / "log", EstimatorOptions{});
+  const Drift without_rule = TrackLog(dir / "log", without);
+  std::printf("max position error %.3f m (without the conditioning check %.3f m)\n",
+              with_rule.max_position_error_m, without_rule.max_position_error_m);
+  EXPECT_LT(with_rule.max_position_error_m, 0.1);
+  EXPECT_GT(without_rule.max_position_error_m, 1.0) << "the log does not test the check";
 }
 
 }  // namespace

@@ -136,6 +136,39 @@ TEST(MappingRulesTest, TheLrfFreesTheStereosBlurOfASurfaceItSees) {
   for (int rule : {0, 1, 2}) EXPECT_EQ(free_wall[rule], 0);
 }
 
+// fusion_surface_radius_m: a glass panel the LRF looks through is seen by the stereo (its
+// print, its reflections) down to the floor, across the LRF's plane, in every view (noise-free
+// frames); the height check alone would take the LRF's word and free it. The blur the check is
+// for lies near a surface the LRF sees; the panel is 1 m from the wall behind it, the nearest,
+// and stays blocked.
+TEST(MappingRulesTest, AGlassPanelTheLrfLooksThroughStaysBlocked) {
+  constexpr double kGlass = 2.025;
+  sim::World world = Wall(3.0);
+  sim::WorldObject glass = Box(kGlass, 0.0, 0.05, 1.5, 0.0, 2.0);
+  glass.lrf_visible = false;
+  world.objects.push_back(glass);
+  int free_glass[2], blocked_glass[2], free_in_front[2];
+  for (bool rule : {false, true}) {
+    MappingOptions o;
+    o.fusion_surface_radius_m = rule ? 0.3 : 0.0;
+    MapBuilder map(o, SensorConfig{});
+    for (int i = 0; i < 10; ++i) {
+      const Pose2 pose(0.0, 0.1 * (i % 3 - 1), 0.0);
+      map.InsertScan(Scan(world, pose), pose);
+      map.InsertStereo(StereoFrame(world, pose, false, i + 1).disparity, pose);
+    }
+    ASSERT_EQ(map.LrfClass(WorldToCell({kGlass, 0.01}, kRes)), CellClass::kFree);
+    ASSERT_EQ(map.StereoClass(WorldToCell({kGlass, 0.01}, kRes)), CellClass::kObstacle);
+    auto is_free = [&](const CellIndex& c) { return map.Free(c); };
+    free_glass[rule] = Count(kGlass, kGlass, -0.5, 0.5, is_free);
+    blocked_glass[rule] = 21 - free_glass[rule];
+    free_in_front[rule] = Count(0.5, 1.7, -0.2, 0.2, is_free);
+  }
+  EXPECT_GE(free_glass[false], 10) << "the scene does not test the rule";
+  EXPECT_EQ(blocked_glass[true], 21);
+  EXPECT_EQ(free_in_front[true], free_in_front[false]);  // the free space before it is kept
+}
+
 // Eq. (3) in `ray` mode, the conflict branch: a low box seen from afar and a box behind it
 // seen often are old obstacles; when the box behind is gone and the wall beyond is seen, the
 // box's remains are not below the new line of sight - a conflict, which (measured often

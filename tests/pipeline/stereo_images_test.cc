@@ -53,7 +53,8 @@ TEST(StereoImagesTest, TheLowBoxSurvivesTheMatcherLosingItNearby) {
     obstacle[rule] = Count(3.8, 4.2, -0.5, 0.5, [&](const mapping::CellIndex& c) {
       return map.StereoClass(c) == mapping::CellClass::kObstacle;
     });
-    free[rule] = Count(3.8, 4.2, -0.5, 0.5, [&](const mapping::CellIndex& c) { return map.Free(c); });
+    free[rule] =
+        Count(3.8, 4.2, -0.5, 0.5, [&](const mapping::CellIndex& c) { return map.Free(c); });
   }
   // 8 x 20 cells; the two its south edge row's matches miss most often may go.
   EXPECT_GE(obstacle[true], 152) << "at least 95% stereo obstacle";
@@ -61,6 +62,47 @@ TEST(StereoImagesTest, TheLowBoxSurvivesTheMatcherLosingItNearby) {
   EXPECT_GT(free[false], 40) << "without the rule the matcher's losses free the box";
   std::printf("low box: %d / 160 cells stereo obstacle, %d free (without the rule: %d, %d)\n",
               obstacle[true], free[true], obstacle[false], free[false]);
+}
+
+// A wall of horizontal slats (`texture: repetitive`: stripes that repeat along the vertical
+// epipolar lines) 2 m beside the robot's path: SGBM's wrong matches on it are the matcher's
+// repetitive-texture error (bench/stereo_eval). The matcher's filters - uniqueness ratio,
+// left-right check, speckle filter - keep them from putting obstacles in the free space in
+// front of the wall: at most 1% of the strip's cells (the stated rate; measured: none).
+// Without the three filters the wrong matches put 482 cells there.
+TEST(StereoImagesTest, ARepetitiveWallsWrongMatchesPutNoObstaclesInFrontOfIt) {
+  TempDir dir;
+  sim::World world;
+  world.objects = {omninav::testing::Box(3.0, 2.05, 10.0, 0.1, 0.0, 2.5)};
+  world.objects[0].repetitive = true;
+  world.path = {Eigen::Vector2d(5.0, 0.0)};
+  SimulatorOptions sim;
+  sim.stereo = StereoInput::kImages;
+  sim::SimulateLog(world, SensorConfig{}, sim, dir / "log", false);
+  int phantoms[2], wall[2];
+  for (bool filters : {false, true}) {
+    Config config;
+    if (!filters) {
+      config.matcher.uniqueness_ratio = 0;
+      config.matcher.disp12_max_diff = -1;
+      config.matcher.speckle_window = 0;
+    }
+    auto source = io::OpenLog(dir / "log", ReadOptionsFor(config));
+    mapping::MapBuilder map(config.mapping, MappingSensors(source->sensors(), config));
+    const mapping::MapLogResult run = mapping::MapLog(*source, &map, mapping::MapLogOptions{});
+    EXPECT_GT(run.stereo_frames, 50);
+    auto obstacle = [&](const mapping::CellIndex& c) {
+      return map.StereoClass(c) == mapping::CellClass::kObstacle;
+    };
+    phantoms[filters] = Count(0.0, 5.0, 0.5, 1.7, obstacle);  // 100 x 24 cells in front
+    wall[filters] = Count(0.0, 5.0, 2.0, 2.1, obstacle);      // the wall's 100 x 2 cells
+  }
+  std::printf(
+      "in front of the repetitive wall: %d of 2400 cells stereo obstacle (without the "
+      "filters %d); the wall %d of 200 (%d)\n",
+      phantoms[true], phantoms[false], wall[true], wall[false]);
+  EXPECT_LE(phantoms[true], 24) << "at most 1% of the strip";
+  EXPECT_GT(phantoms[false], 2 * phantoms[true] + 24) << "the scene does not test the filters";
 }
 
 }  // namespace

@@ -52,8 +52,9 @@ struct MappingOptions {
   // them (0 m: off, the paper's free space up to R).
   double stereo_free_sight_height_m = 0.15;
   double stereo_free_sight_gap_rows = 8.0;
-  bool fusion_height_check = true;  // LRF free beats a stereo obstacle spanning its plane
-  int fusion_min_views = 3;         // ... in at least this many views
+  bool fusion_height_check = true;       // LRF free beats a stereo obstacle spanning its plane
+  int fusion_min_views = 3;              // ... in at least this many views
+  double fusion_surface_radius_m = 0.3;  // ... and within this of an LRF obstacle (0 = anywhere)
   // The OctoMap tree's sensor model (octomap_server's sensor_model/hit, miss, min, max): a
   // stereo obstacle point's voxel is a hit, a voxel a line of sight passes through a miss.
   double octree_prob_hit = 0.7;
@@ -234,6 +235,10 @@ struct LocalMapOptions {
   // match that aligns at least this well (mean likelihood) and fixes every direction is
   // the estimate, and the scan-to-scan estimator runs only otherwise (> 1: always).
   double match_first_score = 0.75;
+  // ... and only when the map fixes its weakest direction this well (smaller / larger
+  // eigenvalue of the refinement's normal matrix): from the last motion, a near-degenerate
+  // match (a corridor) slides along the map and the slide feeds the next prediction.
+  double match_first_min_conditioning = 0.15;
 };
 
 // The offline pose graph (egomotion::PoseGraph, egomotion/pose_graph.h).

@@ -27,6 +27,7 @@ struct MapMatch {
   bool accepted = false;         // false: the prediction stands
   bool searched = false;         // the correlative search ran first
   bool degenerate = false;       // the map leaves a direction free: it kept the prediction's value
+  double conditioning = 0.0;     // smaller / larger eigenvalue of the refinement's J^T J (xy)
   double predicted_score = 0.0;  // mean likelihood against the map, of the prediction
   double score = 0.0;            // ... and of the matched pose
 };

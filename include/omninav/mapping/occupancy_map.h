@@ -83,7 +83,9 @@ class OccupancyMap {
 
  private:
   void Apply(const EventScratch& events, LayerCell MapCell::*layer, const BayesUpdater& bayes);
-  bool FreeOf(const MapCell& cell) const;
+  bool FreeOf(const CellIndex& c, const MapCell& cell) const;
+  // Whether the LRF layer has an obstacle within fusion_surface_radius_m of c.
+  bool LrfObstacleNear(const CellIndex& c) const;
   // Keeps the cell's column masks and height statistics true to the tree after a voxel's
   // update: the statistics hold while one voxel of the column is at or above
   // octree_free_below.
