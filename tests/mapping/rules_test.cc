@@ -147,10 +147,10 @@ TEST(MappingRulesTest, AGlassPanelTheLrfLooksThroughStaysBlocked) {
   sim::WorldObject glass = Box(kGlass, 0.0, 0.05, 1.5, 0.0, 2.0);
   glass.lrf_visible = false;
   world.objects.push_back(glass);
-  int free_glass[2], blocked_glass[2], free_in_front[2];
+  int free_glass[2], free_in_front[2];
   for (bool rule : {false, true}) {
-    MappingOptions o;
-    o.fusion_surface_radius_m = rule ? 0.3 : 0.0;
+    MappingOptions o;  // the default radius, 0.3 m
+    if (!rule) o.fusion_surface_radius_m = 0.0;
     MapBuilder map(o, SensorConfig{});
     for (int i = 0; i < 10; ++i) {
       const Pose2 pose(0.0, 0.1 * (i % 3 - 1), 0.0);
@@ -160,12 +160,11 @@ TEST(MappingRulesTest, AGlassPanelTheLrfLooksThroughStaysBlocked) {
     ASSERT_EQ(map.LrfClass(WorldToCell({kGlass, 0.01}, kRes)), CellClass::kFree);
     ASSERT_EQ(map.StereoClass(WorldToCell({kGlass, 0.01}, kRes)), CellClass::kObstacle);
     auto is_free = [&](const CellIndex& c) { return map.Free(c); };
-    free_glass[rule] = Count(kGlass, kGlass, -0.5, 0.5, is_free);
-    blocked_glass[rule] = 21 - free_glass[rule];
+    free_glass[rule] = Count(kGlass, kGlass, -0.5, 0.5, is_free);  // 21 cells
     free_in_front[rule] = Count(0.5, 1.7, -0.2, 0.2, is_free);
   }
   EXPECT_GE(free_glass[false], 10) << "the scene does not test the rule";
-  EXPECT_EQ(blocked_glass[true], 21);
+  EXPECT_EQ(free_glass[true], 0);
   EXPECT_EQ(free_in_front[true], free_in_front[false]);  // the free space before it is kept
 }
 
