@@ -2,6 +2,7 @@
 #include "omninav/core/statistics.h"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <optional>
 #include <sstream>
 
+#include "nearest_points.h"
 #include "omninav/core/errors.h"
 #include "omninav/core/trajectory.h"
 #include "omninav/egomotion/icp.h"
@@ -287,6 +289,50 @@ std::string FormatSummary(const EvaluationSummary& s) {
   std::string out = buf;
   out += FormatTrajectoryFigures(s);
   return out;
+}
+
+namespace {
+
+// The median distance of `cur`'s points (moved by prev_T_cur) to their nearest in `prev`.
+std::optional<double> MedianResidual(const NearestPoints& prev, const Points2& cur,
+                                     const Pose2& prev_T_cur) {
+  std::vector<double> d;
+  const Eigen::Matrix2d R = prev_T_cur.rotation();
+  const Eigen::Vector2d t = prev_T_cur.translation();
+  for (const auto& p : cur) {
+    double d2 = 0.0;
+    if (prev.Nearest(R * p + t, &d2) >= 0) d.push_back(std::sqrt(d2));
+  }
+  if (d.size() < 10) return std::nullopt;
+  return Percentile(d, 0.5);
+}
+
+}  // namespace
+
+PairAlignment ComparePairAlignment(const std::vector<Points2>& scans,
+                                   const std::vector<Pose2>& estimate,
+                                   const std::vector<Pose2>& reference, double max_distance_m) {
+  assert(scans.size() == estimate.size() && scans.size() == reference.size());
+  PairAlignment a;
+  std::vector<double> est, ref;
+  for (size_t i = 1; i < scans.size(); ++i) {
+    const NearestPoints prev(scans[i - 1], max_distance_m);
+    const Pose2 est_motion = Between(estimate[i - 1], estimate[i]);
+    const Pose2 ref_motion = Between(reference[i - 1], reference[i]);
+    const auto e = MedianResidual(prev, scans[i], est_motion);
+    const auto r = MedianResidual(prev, scans[i], ref_motion);
+    if (!e || !r) continue;
+    ++a.pairs;
+    est.push_back(*e);
+    ref.push_back(*r);
+    if (!WithinSuccess(Between(ref_motion, est_motion))) {
+      ++a.misses;
+      a.misses_estimate_tighter += *e < *r;
+    }
+  }
+  a.median_estimate_m = Percentile(est, 0.5);
+  a.median_reference_m = Percentile(ref, 0.5);
+  return a;
 }
 
 }  // namespace omninav::egomotion

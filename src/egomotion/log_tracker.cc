@@ -71,6 +71,10 @@ class Pass {
       }
     }
     AddOnce(&r_.online, scan.time_s, tracker_->world_T_robot());
+    if (options_.keep_scans && !r_.truth.empty()) {
+      r_.scan_points.push_back(tracker_->last_scan()->points);
+      r_.scan_times.push_back(scan.time_s);
+    }
     if (graph_) {
       graph_->AddScan(*tracker_->last_scan(), tracker_->world_T_robot() * robot_T_lrf_,
                       tracker_->scans() == 1 ? 1.0

@@ -163,6 +163,7 @@ egomotion::LogTrackResult TrackPoses(const std::string& log, io::ReadOptions rea
   t.from_s = options.from_s;
   t.to_s = options.to_s;
   t.stop = options.stop;
+  t.keep_scans = true;
   egomotion::LogTrackResult r = egomotion::TrackLog(*source, t);
   if (r.stopped) throw Interrupted();  // before anything was mapped: no output
   if (r.online.empty()) {
@@ -207,6 +208,26 @@ struct PoseFigures {
             {"rpe_10m", rpe(rpe_10m)}};
   }
 };
+
+// The scans the tracker kept, put together by `poses` and by `truth` (ComparePairAlignment).
+std::optional<egomotion::PairAlignment> AlignmentAgainst(const egomotion::LogTrackResult& track,
+                                                         const Trajectory& poses,
+                                                         const Trajectory& truth,
+                                                         const LrfConfig& lrf) {
+  const Pose2 robot_T_lrf = lrf.mount.planar();
+  std::vector<egomotion::Points2> scans;
+  std::vector<Pose2> est, ref;
+  for (size_t i = 0; i < track.scan_times.size(); ++i) {
+    const auto e = poses.At(track.scan_times[i]);
+    const auto r = truth.At(track.scan_times[i]);
+    if (!e || !r) continue;
+    scans.push_back(track.scan_points[i]);
+    est.push_back(*e * robot_T_lrf);
+    ref.push_back(*r * robot_T_lrf);
+  }
+  if (scans.size() < 2) return std::nullopt;
+  return egomotion::ComparePairAlignment(scans, est, ref);
+}
 
 PoseFigures EvaluatePoses(const Trajectory& poses, const Trajectory& truth) {
   PoseFigures f;
@@ -462,6 +483,15 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
     if (f.ate) s.ate_m = f.ate->rmse_m;
     if (f.rpe_1m) s.rpe_1m = {f.rpe_1m->mean_translation_m, f.rpe_1m->mean_rotation_rad};
     report["pose_errors"] = f.ToJson();
+    if (const auto a = AlignmentAgainst(track, poses, result.truth, source->sensors().lrf)) {
+      s.alignment = a;
+      report["pose_errors"]["scan_alignment"] = {
+          {"pairs", a->pairs},
+          {"median_residual_estimate_m", a->median_estimate_m},
+          {"median_residual_reference_m", a->median_reference_m},
+          {"misses", a->misses},
+          {"misses_estimate_aligns_tighter", a->misses_estimate_tighter}};
+    }
     if (options.pose == mapping::PoseSource::kSlam) {
       const PoseFigures online = EvaluatePoses(track.online, result.truth);
       report["pose_errors_online"] = online.ToJson();
@@ -541,6 +571,14 @@ std::string FormatBuildSummary(const BuildSummary& s) {
             online(
                 s.online_success ? std::optional<double>(100.0 * *s.online_success) : std::nullopt,
                 " (online %.1f%%)"));
+  }
+  if (s.alignment && s.alignment->misses > 0) {
+    const egomotion::PairAlignment& a = *s.alignment;
+    add("pairs off the reference",
+        Printf("%ld; on %ld of them the estimate aligns the two scans tighter (median "
+               "nearest-point distance over all pairs: estimate %.1f cm, reference %.1f cm)",
+               a.misses, a.misses_estimate_tighter, 100.0 * a.median_estimate_m,
+               100.0 * a.median_reference_m));
   }
   if (s.ate_m) add("ATE", Printf("%.3f m", *s.ate_m) + online(s.online_ate_m, " (online %.3f m)"));
   if (s.rpe_1m) {

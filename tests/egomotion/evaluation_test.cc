@@ -99,5 +99,46 @@ TEST(EvaluationTest, EvaluateLogMeasuresTheEstimateAndTheBaselinesAgainstTheRefe
   EXPECT_NEAR(alone.estimate_figures.ate->rmse_m, s.estimate_figures.ate->rmse_m, 1e-12);
 }
 
+// A room's walls, densely sampled, seen from a few poses: each scan the points within 8 m of
+// its LRF, in the LRF's frame.
+std::vector<Points2> RoomScans(const std::vector<Pose2>& world_T_lrf) {
+  Points2 walls;
+  for (double u = 0.0; u <= 6.0; u += 0.02) {
+    walls.emplace_back(u, 0.0);
+    walls.emplace_back(u, 4.0);
+    walls.emplace_back(0.0, u * 4.0 / 6.0);
+    walls.emplace_back(6.0, u * 4.0 / 6.0);
+    walls.emplace_back(2.0 + u / 6.0, 2.5);  // a cupboard's front
+  }
+  std::vector<Points2> scans;
+  for (const Pose2& p : world_T_lrf) {
+    const Pose2 inv = p.inverse();
+    Points2 s;
+    for (const auto& w : walls) s.push_back(inv.rotation() * w + inv.translation());
+    scans.push_back(std::move(s));
+  }
+  return scans;
+}
+
+// The true poses put the scans together; poses with one of them 15 cm and 3 degrees off miss
+// the truth on the two pairs it is in, and there the truth aligns the scans tighter - and the
+// other way round when the roles are swapped.
+TEST(EvaluationTest, PairAlignmentTellsWhichTrajectoryPutsTheScansTogether) {
+  const std::vector<Pose2> truth = {Pose2(1.0, 1.0, 0.0), Pose2(1.5, 1.1, 0.1),
+                                    Pose2(2.0, 1.2, 0.2), Pose2(2.5, 1.2, 0.3)};
+  std::vector<Pose2> off = truth;
+  off[2] = off[2] * Pose2(0.15, 0.0, 3.0 * kDeg);
+  const std::vector<Points2> scans = RoomScans(truth);
+  const PairAlignment a = ComparePairAlignment(scans, off, truth);
+  EXPECT_EQ(a.pairs, 3);
+  EXPECT_EQ(a.misses, 2);
+  EXPECT_EQ(a.misses_estimate_tighter, 0);
+  EXPECT_LT(a.median_reference_m, 0.005);
+  const PairAlignment b = ComparePairAlignment(scans, truth, off);
+  EXPECT_EQ(b.misses, 2);
+  EXPECT_EQ(b.misses_estimate_tighter, 2);
+  EXPECT_LT(b.median_estimate_m, 0.005);
+}
+
 }  // namespace
 }  // namespace omninav::egomotion

@@ -78,4 +78,23 @@ EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& 
 
 std::string FormatSummary(const EvaluationSummary& s);
 
+// How well two trajectories align each consecutive pair of scans, without trusting either:
+// per pair, the median distance of the later scan's points to the nearest point of the
+// earlier one (within max_distance_m; a pair with fewer than 10 such points is left out)
+// with each trajectory's relative pose. A reference that is itself the output of a SLAM
+// system (a Carmen log's corrected poses) has errors of its own: where the estimate misses
+// it (egomotion::WithinSuccess), this tells which of the two puts the scans together better.
+struct PairAlignment {
+  long pairs = 0;
+  double median_estimate_m = 0.0;    // the median over pairs of the estimate's residual
+  double median_reference_m = 0.0;   // ... and the reference's
+  long misses = 0;                   // pairs whose estimate misses the reference motion
+  long misses_estimate_tighter = 0;  // ... where the estimate's residual is the smaller
+};
+// `scans[i]` in the LRF frame at `estimate[i]` and `reference[i]` (world_T_lrf each).
+PairAlignment ComparePairAlignment(const std::vector<Points2>& scans,
+                                   const std::vector<Pose2>& estimate,
+                                   const std::vector<Pose2>& reference,
+                                   double max_distance_m = 0.5);
+
 }  // namespace omninav::egomotion

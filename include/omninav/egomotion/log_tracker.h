@@ -19,6 +19,9 @@ struct LogTrackOptions {
   double to_s = 1e300;
   std::function<void(double)> progress;  // with each scan's time; may throw Interrupted
   std::function<bool()> stop;            // true: stop reading (the result says `stopped`)
+  // Keep each scan's points (LRF frame) when the log has TRUTH records, for
+  // ComparePairAlignment (evaluation.h).
+  bool keep_scans = false;
 };
 
 struct LogTrackResult {
@@ -29,6 +32,9 @@ struct LogTrackResult {
   long scans = 0;
   long pairs = 0, failed = 0, degenerate = 0, disagreements = 0, map_matched = 0;
   std::vector<double> ms;  // per scan: the tracker (features, estimate, local map)
+  // With keep_scans and TRUTH records: each tracked scan's points and time stamp.
+  std::vector<Points2> scan_points;
+  std::vector<double> scan_times;
   PoseGraphSummary graph;
   bool stopped = false;
 };

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "omninav/core/options.h"
+#include "omninav/egomotion/evaluation.h"
 #include "omninav/egomotion/pose_graph.h"
 #include "omninav/mapping/log_mapper.h"
 
@@ -46,6 +47,8 @@ struct BuildSummary {
   std::optional<double> egomotion_success, end_error_m, travelled_m;  // when it has truth
   std::optional<double> ate_m;                      // ATE after the best rigid alignment
   std::optional<std::pair<double, double>> rpe_1m;  // RPE over 1 m: metres, radians
+  // Consecutive scans put together by the pose source and by the reference (evaluation.h).
+  std::optional<egomotion::PairAlignment> alignment;
   // slam: the online trajectory's figures beside, and the pose graph.
   std::optional<double> online_success, online_ate_m;
   std::optional<std::pair<double, double>> online_rpe_1m;
