@@ -3,7 +3,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <unordered_map>
 
 #include "omninav/egomotion/estimator.h"
 
@@ -22,6 +24,44 @@ Pose2 KeepFreeDirection(const Pose2& predicted, const Pose2& matched, const Eige
   const Eigen::Vector2d d = matched.translation() - predicted.translation();
   const Eigen::Vector2d t = predicted.translation() + d - v * v.dot(d);
   return Pose2(t.x(), t.y(), matched.theta);
+}
+
+// The points averaged per cell of `cell_m` (their normals too, signs made to agree): the keys'
+// points of one wall, a little apart as the keys' poses are, become one line.
+void AverageInCells(double cell_m, Points2* points, std::vector<Eigen::Vector2d>* normals,
+                    std::vector<char>* has_normal) {
+  std::unordered_map<uint64_t, int> cell_of;
+  Points2 sum;
+  std::vector<Eigen::Vector2d> normal_sum;
+  std::vector<int> count;
+  std::vector<char> any_normal;
+  for (size_t i = 0; i < points->size(); ++i) {
+    const Eigen::Vector2d& p = (*points)[i];
+    const auto ix = static_cast<int32_t>(std::floor(p.x() / cell_m));
+    const auto iy = static_cast<int32_t>(std::floor(p.y() / cell_m));
+    const uint64_t key = (uint64_t(uint32_t(ix)) << 32) | uint32_t(iy);
+    const auto [it, fresh] = cell_of.emplace(key, static_cast<int>(sum.size()));
+    if (fresh) {
+      sum.emplace_back(Eigen::Vector2d::Zero());
+      normal_sum.emplace_back(Eigen::Vector2d::Zero());
+      count.push_back(0);
+      any_normal.push_back(0);
+    }
+    const int c = it->second;
+    sum[c] += p;
+    ++count[c];
+    if (!(*has_normal)[i]) continue;
+    const Eigen::Vector2d& n = (*normals)[i];
+    normal_sum[c] += n.dot(normal_sum[c]) < 0.0 ? -n : n;
+    any_normal[c] = 1;
+  }
+  for (size_t c = 0; c < sum.size(); ++c) {
+    sum[c] /= count[c];
+    if (any_normal[c]) normal_sum[c].normalize();
+  }
+  *points = std::move(sum);
+  *normals = std::move(normal_sum);
+  *has_normal = std::move(any_normal);
 }
 
 }  // namespace
@@ -149,6 +189,9 @@ void LocalScanMap::Rebuild() {
     has_normal.insert(has_normal.end(), k.has_normal.begin(), k.has_normal.end());
   }
   grid_.reset();  // built again when a search needs it
+  if (options_.target_cell_m > 0.0) {
+    AverageInCells(options_.target_cell_m, &points, &normals, &has_normal);
+  }
   target_ = std::make_unique<LineTarget>(std::move(points), std::move(normals),
                                          std::move(has_normal), refine_.max_distance_m);
 }

@@ -97,14 +97,42 @@ TEST(TrackerCorridorTest, AWeakMatchFromTheLastMotionDoesNotSlideAlongTheCorrido
   sim.seed = 4;
   sim::SimulateLog(sim::LoadWorld(SourcePath("data/worlds/lab.yaml")), SensorConfig{}, sim,
                    dir / "log", false);
-  EstimatorOptions without;
+  // With the keys as they are (target_cell_m 0): averaged keys do not slide here even without
+  // the check (0.024 m), so the check is tested where the slide happened.
+  EstimatorOptions with;
+  with.local_map.target_cell_m = 0.0;
+  EstimatorOptions without = with;
   without.local_map.match_first_min_conditioning = 0.0;
-  const Drift with_rule = TrackLog(dir / "log", EstimatorOptions{});
+  const Drift with_rule = TrackLog(dir / "log", with);
   const Drift without_rule = TrackLog(dir / "log", without);
   std::printf("max position error %.3f m (without the conditioning check %.3f m)\n",
               with_rule.max_position_error_m, without_rule.max_position_error_m);
   EXPECT_LT(with_rule.max_position_error_m, 0.1);
   EXPECT_GT(without_rule.max_position_error_m, 1.0) << "the log does not test the check";
+}
+
+// target_cell_m: round the office loop's corners each key scan sees the walls from a pose a
+// little off, and the union of their points is a band a few centimetres thick; its nearest
+// points jittered the refinement by tenths of a degree a scan while turning, and the jitter
+// went into the next keys. Averaged per 3 cm cell, a wall is one line again (seed 2, scans
+// alone: 0.049 m and 0.70 deg at worst round the loop, 0.166 m and 1.18 deg without).
+TEST(TrackerOfficeTest, AveragedKeysKeepTheHeadingRoundTheLoopsCorners) {
+  TempDir dir;
+  SimulatorOptions sim;
+  sim.seed = 2;
+  sim::SimulateLog(sim::LoadWorld(SourcePath("data/worlds/office_loop.yaml")), SensorConfig{}, sim,
+                   dir / "log", false);
+  EstimatorOptions without;
+  without.local_map.target_cell_m = 0.0;
+  const Drift averaged = TrackLog(dir / "log", EstimatorOptions{});
+  const Drift as_they_are = TrackLog(dir / "log", without);
+  std::printf("max heading error %.3f deg, position %.3f m (keys as they are: %.3f deg, %.3f m)\n",
+              averaged.max_heading_error_deg, averaged.max_position_error_m,
+              as_they_are.max_heading_error_deg, as_they_are.max_position_error_m);
+  EXPECT_LT(averaged.max_position_error_m, 0.08);
+  EXPECT_LT(averaged.max_heading_error_deg, 0.9);
+  EXPECT_GT(as_they_are.max_position_error_m, 2.0 * averaged.max_position_error_m)
+      << "the log does not test the averaging";
 }
 
 }  // namespace
