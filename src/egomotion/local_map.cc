@@ -26,42 +26,55 @@ Pose2 KeepFreeDirection(const Pose2& predicted, const Pose2& matched, const Eige
   return Pose2(t.x(), t.y(), matched.theta);
 }
 
-// The points averaged per cell of `cell_m` (their normals too, signs made to agree): the keys'
-// points of one wall, a little apart as the keys' poses are, become one line.
+// The points on lines averaged per cell of `cell_m` and direction of their normal (four bins
+// of 45 degrees; the normals averaged too, signs made to agree): the keys' points of one wall,
+// a little apart as the keys' poses are, become one line. Points without a normal (corners,
+// clutter) stay as they are, and the two walls of a corner in one cell are not mixed: a
+// centroid there would lie on neither (a noise-free log then optimises 1.2 cm off the truth).
 void AverageInCells(double cell_m, Points2* points, std::vector<Eigen::Vector2d>* normals,
                     std::vector<char>* has_normal) {
   std::unordered_map<uint64_t, int> cell_of;
-  Points2 sum;
-  std::vector<Eigen::Vector2d> normal_sum;
+  Points2 out;
+  std::vector<Eigen::Vector2d> out_normals;
+  std::vector<char> out_has;
   std::vector<int> count;
-  std::vector<char> any_normal;
   for (size_t i = 0; i < points->size(); ++i) {
     const Eigen::Vector2d& p = (*points)[i];
-    const auto ix = static_cast<int32_t>(std::floor(p.x() / cell_m));
-    const auto iy = static_cast<int32_t>(std::floor(p.y() / cell_m));
-    const uint64_t key = (uint64_t(uint32_t(ix)) << 32) | uint32_t(iy);
-    const auto [it, fresh] = cell_of.emplace(key, static_cast<int>(sum.size()));
+    const Eigen::Vector2d& n = (*normals)[i];
+    if (!(*has_normal)[i]) {
+      out.push_back(p);
+      out_normals.push_back(n);
+      out_has.push_back(0);
+      count.push_back(1);
+      continue;
+    }
+    const double direction = std::fmod(std::atan2(n.y(), n.x()) + 2.0 * M_PI, M_PI);
+    const auto bin = static_cast<uint64_t>(std::min(3.0, std::floor(direction / (M_PI / 4.0))));
+    const auto ix = static_cast<uint32_t>(static_cast<int32_t>(std::floor(p.x() / cell_m)));
+    const auto iy = static_cast<uint32_t>(static_cast<int32_t>(std::floor(p.y() / cell_m)));
+    // 29 bits a coordinate: unique within 8000 km of the origin at 3 cm.
+    const uint64_t key =
+        (uint64_t(ix & 0x1fffffffu) << 35) | (uint64_t(iy & 0x1fffffffu) << 6) | bin;
+    const auto [it, fresh] = cell_of.emplace(key, static_cast<int>(out.size()));
     if (fresh) {
-      sum.emplace_back(Eigen::Vector2d::Zero());
-      normal_sum.emplace_back(Eigen::Vector2d::Zero());
+      out.emplace_back(Eigen::Vector2d::Zero());
+      out_normals.emplace_back(Eigen::Vector2d::Zero());
+      out_has.push_back(1);
       count.push_back(0);
-      any_normal.push_back(0);
     }
     const int c = it->second;
-    sum[c] += p;
+    out[c] += p;
+    out_normals[c] += n.dot(out_normals[c]) < 0.0 ? -n : n;
     ++count[c];
-    if (!(*has_normal)[i]) continue;
-    const Eigen::Vector2d& n = (*normals)[i];
-    normal_sum[c] += n.dot(normal_sum[c]) < 0.0 ? -n : n;
-    any_normal[c] = 1;
   }
-  for (size_t c = 0; c < sum.size(); ++c) {
-    sum[c] /= count[c];
-    if (any_normal[c]) normal_sum[c].normalize();
+  for (size_t c = 0; c < out.size(); ++c) {
+    if (!out_has[c]) continue;
+    out[c] /= count[c];
+    out_normals[c].normalize();
   }
-  *points = std::move(sum);
-  *normals = std::move(normal_sum);
-  *has_normal = std::move(any_normal);
+  *points = std::move(out);
+  *normals = std::move(out_normals);
+  *has_normal = std::move(out_has);
 }
 
 }  // namespace
