@@ -44,6 +44,15 @@ Drift TrackLog(const std::string& log, const EstimatorOptions& options) {
   return d;
 }
 
+// A bundled world's log (LRF, odometry, truth; no stereo) at `seed`, in `dir`/log.
+std::string SimulatedLog(const TempDir& dir, const std::string& world, uint64_t seed) {
+  SimulatorOptions sim;
+  sim.seed = seed;
+  sim::SimulateLog(sim::LoadWorld(SourcePath("data/worlds/" + world + ".yaml")), SensorConfig{},
+                   sim, dir / "log", false);
+  return dir / "log";
+}
+
 Drift TrackLog(const std::string& log, bool local_map) {
   EstimatorOptions options;
   options.local_map.enabled = local_map;
@@ -93,18 +102,15 @@ TEST_F(BackAndForthTest, TheLocalMapKeepsTheHeadingErrorBounded) {
 // match now goes to the scan-to-scan estimator first.
 TEST(TrackerCorridorTest, AWeakMatchFromTheLastMotionDoesNotSlideAlongTheCorridor) {
   TempDir dir;
-  SimulatorOptions sim;
-  sim.seed = 4;
-  sim::SimulateLog(sim::LoadWorld(SourcePath("data/worlds/lab.yaml")), SensorConfig{}, sim,
-                   dir / "log", false);
+  const std::string log = SimulatedLog(dir, "lab", 4);
   // With the keys as they are (target_cell_m 0): averaged keys do not slide here even without
   // the check (0.024 m), so the check is tested where the slide happened.
   EstimatorOptions with;
   with.local_map.target_cell_m = 0.0;
   EstimatorOptions without = with;
   without.local_map.match_first_min_conditioning = 0.0;
-  const Drift with_rule = TrackLog(dir / "log", with);
-  const Drift without_rule = TrackLog(dir / "log", without);
+  const Drift with_rule = TrackLog(log, with);
+  const Drift without_rule = TrackLog(log, without);
   std::printf("max position error %.3f m (without the conditioning check %.3f m)\n",
               with_rule.max_position_error_m, without_rule.max_position_error_m);
   EXPECT_LT(with_rule.max_position_error_m, 0.1);
@@ -119,14 +125,11 @@ TEST(TrackerCorridorTest, AWeakMatchFromTheLastMotionDoesNotSlideAlongTheCorrido
 // 1.18 deg without).
 TEST(TrackerOfficeTest, AveragedKeysKeepThePoseRoundTheLoopsCorners) {
   TempDir dir;
-  SimulatorOptions sim;
-  sim.seed = 2;
-  sim::SimulateLog(sim::LoadWorld(SourcePath("data/worlds/office_loop.yaml")), SensorConfig{}, sim,
-                   dir / "log", false);
+  const std::string log = SimulatedLog(dir, "office_loop", 2);
   EstimatorOptions without;
   without.local_map.target_cell_m = 0.0;
-  const Drift averaged = TrackLog(dir / "log", EstimatorOptions{});
-  const Drift as_they_are = TrackLog(dir / "log", without);
+  const Drift averaged = TrackLog(log, EstimatorOptions{});
+  const Drift as_they_are = TrackLog(log, without);
   std::printf("max heading error %.3f deg, position %.3f m (keys as they are: %.3f deg, %.3f m)\n",
               averaged.max_heading_error_deg, averaged.max_position_error_m,
               as_they_are.max_heading_error_deg, as_they_are.max_position_error_m);
