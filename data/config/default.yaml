@@ -41,8 +41,9 @@ egomotion:                    # beyond the paper: poses a map can trust (docs/de
                               # estimate, else the scan-to-scan estimator runs (> 1: always)
     match_first_min_conditioning: 0.15 # ... and only where the map fixes its weakest direction this
                               # well (smaller / larger eigenvalue): in a corridor the match slides
-    target_cell_m: 0.03       # the keys' points and normals averaged per cell this size: one wall
-                              # seen by many keys is one line, not a band (0: as they are)
+    target_cell_m: 0.03       # the keys' points on lines averaged per cell this size and normal
+                              # direction: one wall seen by many keys is one line, not a band
+                              # (0: as they are)
   pose_graph:                 # build --pose slam (the default): loop closures, optimised by Ceres
     submap_scans: 40          # consecutive scans per submap
     closure_every_scans: 5    # a scan is searched for in older submaps every this many scans

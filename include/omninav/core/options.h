@@ -239,9 +239,10 @@ struct LocalMapOptions {
   // eigenvalue of the refinement's normal matrix): from the last motion, a near-degenerate
   // match (a corridor) slides along the map and the slide feeds the next prediction.
   double match_first_min_conditioning = 0.15;
-  // The keys' points are averaged per cell of this size (points and normals): a wall that
-  // many keys saw, each at a slightly different pose, is one line in the map, not a band
-  // whose nearest points jitter the refinement (0: every key's points as they are).
+  // The keys' points with a normal are averaged per cell of this size and normal direction
+  // (their normals too): a wall that many keys saw, each at a slightly different pose, is one
+  // line in the map, not a band whose nearest points jitter the refinement. Points without a
+  // normal stay as they are (0: every key's points as they are).
   double target_cell_m = 0.03;
 };
 
