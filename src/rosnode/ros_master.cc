@@ -2,6 +2,7 @@
 
 #include <netinet/in.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -28,9 +29,14 @@ int FreePort() {
 }  // namespace
 
 ChildProcess::ChildProcess(std::vector<std::string> argv) {
+  const pid_t parent = getpid();
   pid_ = fork();
   if (pid_ == 0) {
     setpgid(0, 0);
+    // A parent that dies without its destructor (a crash, an abort under a sanitizer) takes
+    // the child with it: SIGTERM, which roslaunch passes on to the processes it started.
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(127);
     std::vector<char*> args;
     for (std::string& a : argv) args.push_back(a.data());
     args.push_back(nullptr);

@@ -119,6 +119,17 @@ class ClosedLoop {
     pause_pub_ = nh_.advertise<std_msgs::Bool>("omninav_sim/pause_scan", 1, true);
   }
 
+  // The subscribers go first: shutting one down waits for its callback running on the
+  // spinner's threads, which would otherwise write into members already destroyed.
+  ~ClosedLoop() {
+    for (ros::Subscriber* s : {&status_sub_, &dropped_sub_, &clearance_sub_, &tf_sub_, &cmd_sub_,
+                               &estimate_sub_, &map_sub_}) {
+      s->shutdown();
+    }
+  }
+  ClosedLoop(const ClosedLoop&) = delete;
+  ClosedLoop& operator=(const ClosedLoop&) = delete;
+
   // Sends the goal until the node says it is driving (false after `timeout_s`).
   bool Go(double x, double y, double timeout_s = 60.0) {
     geometry_msgs::PoseStamped goal;
