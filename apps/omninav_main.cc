@@ -139,16 +139,23 @@ int RunInfo(const std::string& log, const std::string& config_path, bool skip_ba
 int RunEgomotion(const std::string& log, const std::string& out, const std::string& config_path,
                  const std::string& method, const std::string& odom, bool baselines, bool force,
                  bool skip_bad, bool quiet) {
-  omninav::egomotion::EstimatorOptions options;
-  if (method == "features") {
-    options.method = omninav::egomotion::Method::kFeatures;
-  } else if (method == "icp") {
-    options.method = omninav::egomotion::Method::kIcp;
-  } else {
-    options.method = omninav::egomotion::Method::kHybrid;
+  namespace ego = omninav::egomotion;
+  omninav::Config config;
+  if (!config_path.empty()) config = omninav::io::LoadConfig(config_path);
+  ego::EstimatorOptions options = config.egomotion.estimator;
+  if (!method.empty()) {
+    options.method = method == "features" ? ego::Method::kFeatures
+                     : method == "icp"    ? ego::Method::kIcp
+                                          : ego::Method::kHybrid;
   }
-  options.odometry = odom == "fuse" ? omninav::egomotion::OdometryUse::kFuse
-                                    : omninav::egomotion::OdometryUse::kNone;
+  if (!odom.empty()) {
+    options.odometry = odom == "fuse" ? ego::OdometryUse::kFuse : ego::OdometryUse::kNone;
+  } else if (options.odometry == ego::OdometryUse::kAuto) {
+    options.odometry = ego::OdometryUse::kNone;  // a log: the scans alone
+  }
+  const std::string method_name = omninav::io::MethodName(options.method);
+  const std::string odom_name =
+      options.odometry == ego::OdometryUse::kFuse ? "fuse" : "none";
   omninav::io::ReadOptions read = ReadOptionsFor(config_path, skip_bad);
   read.load_images = false;  // the LRF alone
   auto source = omninav::io::OpenLog(log, read);
@@ -166,9 +173,9 @@ int RunEgomotion(const std::string& log, const std::string& out, const std::stri
   omninav::viz::WriteTrajectoryFigure(
       (std::filesystem::path(dir.path()) / "trajectory.png").string(), trajectories.reference,
       "reference", trajectories.odometry,
-      {{&trajectories.estimate, "ego-motion (" + method + ")"}});
+      {{&trajectories.estimate, "ego-motion (" + method_name + ")"}});
   dir.Commit();
-  std::printf("%s (method %s, odometry %s) -> %s\n%s", log.c_str(), method.c_str(), odom.c_str(),
+  std::printf("%s (method %s, odometry %s) -> %s\n%s", log.c_str(), method_name.c_str(), odom_name.c_str(),
               out.c_str(), omninav::egomotion::FormatSummary(summary).c_str());
   return kExitOk;
 }
@@ -226,7 +233,7 @@ int RunBuild(const BuildArgs& a) {
 
 struct NavArgs {
   std::string world, goal, pose = "egomotion", visibility, record, report, config, video,
-                           screenshot, input, input_dir = ".", sensors, start, odom = "fuse";
+                           screenshot, input, input_dir = ".", sensors, start, odom;
   bool view = false, realtime = false, window_mode = false;
   uint64_t seed = 1;
   double time_limit = 180.0;
@@ -255,8 +262,10 @@ omninav::nav::NavOptions NavOptionsFrom(const NavArgs& a) {
   o.pose = a.pose == "truth"      ? omninav::nav::NavPose::kTruth
            : a.pose == "odometry" ? omninav::nav::NavPose::kOdometry
                                   : omninav::nav::NavPose::kEgomotion;
-  o.egomotion.odometry = a.odom == "none" ? omninav::egomotion::OdometryUse::kNone
-                                          : omninav::egomotion::OdometryUse::kFuse;
+  if (!a.odom.empty()) {
+    o.egomotion.odometry = a.odom == "none" ? omninav::egomotion::OdometryUse::kNone
+                                            : omninav::egomotion::OdometryUse::kFuse;
+  }
   return o;
 }
 
@@ -417,16 +426,19 @@ int main(int argc, char** argv) {
   convert->add_option("--sensors", conv_sensors, "sensors.yaml of a bag (default: beside it)");
   convert->add_flag("--force", conv_force, "Replace OUT if it exists");
 
-  std::string ego_log, ego_out, ego_config, method = "hybrid", odom = "none";
+  std::string ego_log, ego_out, ego_config, method, odom;
   bool ego_force = false, ego_skip_bad = false, ego_quiet = false, no_baselines = false;
   CLI::App* ego =
       app.add_subcommand("egomotion", "Scan-to-scan ego-motion from the LRF, evaluated");
   ego->add_option("log", ego_log, "Log v1 directory, ROS bag or Carmen log")->required();
   ego->add_option("-o,--output", ego_out, "Directory to create")->required();
   ego->add_option("--config", ego_config, "Configuration YAML (input section: clocks)");
-  ego->add_option("--method", method, "features, icp or hybrid (default)")
+  ego->add_option("--method", method,
+                  "features, icp or hybrid (default: the configuration's egomotion.method)")
       ->check(CLI::IsMember({"features", "icp", "hybrid"}));
-  ego->add_option("--odom", odom, "Odometry: none (default, the paper's) or fuse")
+  ego->add_option("--odom", odom,
+                  "Odometry: none (the paper's) or fuse (default: the configuration's "
+                  "egomotion.odometry, auto: none)")
       ->check(CLI::IsMember({"none", "fuse"}));
   ego->add_flag("--no-baselines", no_baselines, "Skip the PCL ICP baselines (half the time)");
   ego->add_flag("--force", ego_force, "Replace the output directory if it exists");
@@ -469,7 +481,8 @@ int main(int argc, char** argv) {
   navigate->add_option("--report", nav_args.report, "Write the outcome as JSON");
   navigate
       ->add_option("--odom", nav_args.odom,
-                   "Ego-motion and odometry: fuse (default) or none (scans alone)")
+                   "Ego-motion and odometry: fuse or none (scans alone); default: the "
+                   "configuration's egomotion.odometry (auto: fuse)")
       ->check(CLI::IsMember({"none", "fuse"}));
   navigate->add_flag("--realtime", nav_args.realtime, "Run the simulation at wall-clock speed");
   navigate->add_flag("--window-mode", nav_args.window_mode,

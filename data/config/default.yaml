@@ -25,6 +25,72 @@ ros:                          # ROS 1 bags and nodes (docs/formats.md, ROS bags)
     stereo_max_age_s: 0.3     # a stereo frame older than the newest scan by more is dropped
     map_publish_rate_hz: 1.0  # the maps and the obstacle cloud
 egomotion:                    # beyond the paper: poses a map can trust (docs/design.md, Ego-motion)
+  method: hybrid              # features (Sec. IV alone), icp (PCL ICP alone) or hybrid
+  odometry: auto              # none, fuse, or auto: fuse on the robot (navigate, the node), none for logs
+  estimator:                  # scan to scan (egomotion::EstimateMotion)
+    corner_points: true       # corners of fitted lines join the legs as point features
+    search_skip_score: 0.9    # hybrid: a feature estimate aligning this well needs no search
+    correlative_search: true  # hybrid: the correlative search may overrule the features
+    odometry_window_m: 0.5    # with odometry the search window shrinks round it to these
+    odometry_window_deg: 15
+    odometry_gate_chi2: 16.27 # fusion refused beyond this disagreement (3 dof, 99.9%)
+    scan_sigma_m: 0.03        # range noise behind the scan estimate's covariance
+    disagreement_m: 0.1       # hybrid: features and the result disagree beyond these (counted)
+    disagreement_deg: 2
+    line_pair_hypotheses: true  # motions from pairs of lines too (beyond the paper)
+    degenerate_ratio: 0.05    # eq. (11)'s normal matrix: smaller / larger eigenvalue below this
+    point_features:           # Sec. IV-A: small isolated segments (legs)
+      jump_m: 0.1             # a range jump beyond jump_m + jump_per_m * r starts a segment
+      jump_per_m: 0.03
+      max_extent_m: 0.2       # a distinctive point's segment is at most this long
+      min_clearance_m: 0.15   # ... standing this much nearer than both neighbours
+    point_match:              # Sec. IV-A's pairs of pairs
+      pair_tolerance_m: 0.1   # the two pairs' inter-point distances agree within this
+      match_distance_m: 0.2   # eq. (4): a correspondence after the motion
+      max_translation_m: 2    # motions beyond these are not considered
+      max_rotation_deg: 45.83662361  # 0.8 rad
+      min_inliers: 3
+    lines:                    # Sec. IV-A: k-curvature runs fitted by total least squares
+      k: 3
+      straight_deg: 15        # a candidate where the angle is within this of 180
+      jump_m: 0.1
+      jump_per_m: 0.03
+      min_points: 8
+      min_length_m: 0.4
+      max_rms_m: 0.02
+    corners:                  # where two fitted lines meet
+      min_angle_deg: 30
+      max_gap_m: 0.3
+      max_reach_m: 0.25
+    line_match:               # Sec. IV-B
+      max_center_distance_m: 0.5
+      max_direction_deg: 10
+    icp:                      # the cross-check's PCL ICP (from near the answer)
+      max_correspondence_m: 0.3
+      max_iterations: 20
+      transformation_epsilon: 1e-06
+    icp_alone:                # method icp: PCL ICP alone from identity (the baseline)
+      max_correspondence_m: 0.5
+      max_iterations: 50
+      transformation_epsilon: 1e-08
+    correlative:              # the branch-and-bound correlative search and its likelihood field
+      resolution_m: 0.05
+      sigma_m: 0.1            # a point's likelihood exp(-d^2 / 2 sigma^2)
+      max_range_m: 20
+      window_m: 1.6           # half-widths of the search window
+      window_deg: 60
+      angular_step_deg: 1
+      search_spacing_m: 0.1   # the search's points at least this far apart
+    point_to_line:            # the refinement (scan to scan and against the local map)
+      max_distance_m: 0.2     # nearest target point within this, else no correspondence
+      iterations: 15
+      cauchy_m: 0.05          # robust weight 1 / (1 + (r / c)^2)
+    odometry_noise:           # odometry fused: its sigma per step
+      sigma_xy_min_m: 0.02
+      sigma_xy_per_m: 0.1
+      sigma_theta_min_deg: 0.5
+      sigma_theta_per_rad: 0.1
+      sigma_theta_deg_per_m: 2
   local_map:                  # the tracker matches each scan against key scans of the area
     enabled: true             # false: scan to scan alone, as the paper
     max_scans: 30             # key scans kept; beyond, the one farthest from the robot goes
@@ -44,6 +110,7 @@ egomotion:                    # beyond the paper: poses a map can trust (docs/de
     target_cell_m: 0.03       # the keys' points on lines averaged per cell this size and normal
                               # direction: one wall seen by many keys is one line, not a band
                               # (0: as they are)
+    fine_distance_m: 0        # > 0: then refined again with the nearest points within this alone
   pose_graph:                 # build --pose slam (the default): loop closures, optimised by Ceres
     submap_scans: 40          # consecutive scans per submap
     closure_every_scans: 5    # a scan is searched for in older submaps every this many scans

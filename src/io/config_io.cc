@@ -138,7 +138,8 @@ std::vector<Key> LocalMapKeys(LocalMapOptions* o) {
           Real("max_score_drop", &o->max_score_drop, 0.0, 1.0),
           Real("match_first_score", &o->match_first_score, 0.0, 2.0),
           Real("match_first_min_conditioning", &o->match_first_min_conditioning, 0.0, 1.0),
-          Real("target_cell_m", &o->target_cell_m, 0.0, 1.0)};
+          Real("target_cell_m", &o->target_cell_m, 0.0, 1.0),
+          Real("fine_distance_m", &o->fine_distance_m, 0.0, 1.0)};
 }
 
 std::vector<Key> PoseGraphKeys(PoseGraphOptions* o) {
@@ -253,10 +254,142 @@ void WriteKeys(std::ostream& out, const char* indent, const std::vector<Key>& ke
   }
 }
 
+using egomotion::EstimatorOptions;
+using egomotion::Method;
+using egomotion::OdometryUse;
+
+// An enum's names, in the order of its values.
+template <typename E>
+struct EnumNames {
+  const char* key;
+  std::vector<std::pair<E, const char*>> names;
+
+  const char* Name(E value) const {
+    for (const auto& [v, n] : names) {
+      if (v == value) return n;
+    }
+    return "?";
+  }
+  void Read(YamlMap& map, E* value) const {
+    std::string name = Name(*value);
+    map.Get(key, &name);
+    for (const auto& [v, n] : names) {
+      if (name == n) {
+        *value = v;
+        return;
+      }
+    }
+    std::string list;
+    for (const auto& [v, n] : names) list += std::string(list.empty() ? "" : ", ") + n;
+    map.Fail(key, "'" + name + "' is not one of " + list);
+  }
+};
+
+const EnumNames<Method> kMethodNames{
+    "method", {{Method::kFeatures, "features"}, {Method::kIcp, "icp"}, {Method::kHybrid, "hybrid"}}};
+const EnumNames<OdometryUse> kOdometryNames{
+    "odometry",
+    {{OdometryUse::kNone, "none"}, {OdometryUse::kFuse, "fuse"}, {OdometryUse::kAuto, "auto"}}};
+
+// The scan-to-scan estimator's sections (configuration egomotion.estimator).
+std::vector<std::pair<const char*, std::vector<Key>>> EstimatorSections(EstimatorOptions* o) {
+  return {
+      {"point_features",
+       {Real("jump_m", &o->points.jump_m, 0.0, 10.0),
+        Real("jump_per_m", &o->points.jump_per_m, 0.0, 1.0),
+        Real("max_extent_m", &o->points.max_extent_m, 0.0, 10.0),
+        Real("min_clearance_m", &o->points.min_clearance_m, 0.0, 10.0)}},
+      {"point_match",
+       {Real("pair_tolerance_m", &o->point_match.pair_tolerance_m, 0.0, 10.0),
+        Real("match_distance_m", &o->point_match.match_distance_m, 0.0, 10.0),
+        Real("max_translation_m", &o->point_match.max_translation_m, 0.0, 100.0),
+        Degrees("max_rotation_deg", &o->point_match.max_rotation_rad, 0.0, 180.0),
+        Integer("min_inliers", &o->point_match.min_inliers, 2, 1000)}},
+      {"lines",
+       {Integer("k", &o->lines.k, 1, 100),
+        Real("straight_deg", &o->lines.straight_deg, 0.0, 90.0),
+        Real("jump_m", &o->lines.jump_m, 0.0, 10.0),
+        Real("jump_per_m", &o->lines.jump_per_m, 0.0, 1.0),
+        Integer("min_points", &o->lines.min_points, 2, 10000),
+        Real("min_length_m", &o->lines.min_length_m, 0.0, 100.0),
+        Real("max_rms_m", &o->lines.max_rms_m, 0.0, 1.0)}},
+      {"corners",
+       {Real("min_angle_deg", &o->corners.min_angle_deg, 0.0, 90.0),
+        Real("max_gap_m", &o->corners.max_gap_m, 0.0, 10.0),
+        Real("max_reach_m", &o->corners.max_reach_m, 0.0, 10.0)}},
+      {"line_match",
+       {Real("max_center_distance_m", &o->line_match.max_center_distance_m, 0.0, 10.0),
+        Real("max_direction_deg", &o->line_match.max_direction_deg, 0.0, 90.0)}},
+      {"icp",
+       {Real("max_correspondence_m", &o->icp.max_correspondence_m, 0.0, 10.0),
+        Integer("max_iterations", &o->icp.max_iterations, 1, 10000),
+        Real("transformation_epsilon", &o->icp.transformation_epsilon, 0.0, 1.0)}},
+      {"icp_alone",
+       {Real("max_correspondence_m", &o->icp_alone.max_correspondence_m, 0.0, 10.0),
+        Integer("max_iterations", &o->icp_alone.max_iterations, 1, 10000),
+        Real("transformation_epsilon", &o->icp_alone.transformation_epsilon, 0.0, 1.0)}},
+      {"correlative",
+       {Real("resolution_m", &o->correlative.resolution_m, 0.005, 1.0),
+        Real("sigma_m", &o->correlative.sigma_m, 0.001, 10.0),
+        Real("max_range_m", &o->correlative.max_range_m, 0.1, 1000.0),
+        Real("window_m", &o->correlative.window_m, 0.0, 50.0),
+        Degrees("window_deg", &o->correlative.window_rad, 0.0, 180.0),
+        Degrees("angular_step_deg", &o->correlative.angular_step_rad, 0.01, 45.0),
+        Real("search_spacing_m", &o->correlative.search_spacing_m, 0.0, 10.0)}},
+      {"point_to_line",
+       {Real("max_distance_m", &o->point_to_line.max_distance_m, 0.001, 10.0),
+        Integer("iterations", &o->point_to_line.iterations, 1, 1000),
+        Real("cauchy_m", &o->point_to_line.cauchy_m, 1e-4, 10.0)}},
+      {"odometry_noise",
+       {Real("sigma_xy_min_m", &o->odometry_noise.sigma_xy_min_m, 0.0, 10.0),
+        Real("sigma_xy_per_m", &o->odometry_noise.sigma_xy_per_m, 0.0, 10.0),
+        Degrees("sigma_theta_min_deg", &o->odometry_noise.sigma_theta_min_rad, 0.0, 90.0),
+        Real("sigma_theta_per_rad", &o->odometry_noise.sigma_theta_per_rad, 0.0, 10.0),
+        Degrees("sigma_theta_deg_per_m", &o->odometry_noise.sigma_theta_per_m, 0.0, 90.0)}},
+  };
+}
+
+// The estimator's own keys (configuration egomotion.estimator).
+std::vector<Key> EstimatorKeys(EstimatorOptions* o) {
+  return {Flag("corner_points", &o->corner_points),
+          Real("search_skip_score", &o->search_skip_score, 0.0, 2.0),
+          Flag("correlative_search", &o->correlative_search),
+          Real("odometry_window_m", &o->odometry_window_m, 0.0, 50.0),
+          Degrees("odometry_window_deg", &o->odometry_window_rad, 0.0, 180.0),
+          Real("odometry_gate_chi2", &o->odometry_gate_chi2, 0.0, 1e9),
+          Real("scan_sigma_m", &o->scan_sigma_m, 1e-4, 10.0),
+          Real("disagreement_m", &o->disagreement_m, 0.0, 10.0),
+          Degrees("disagreement_deg", &o->disagreement_rad, 0.0, 180.0),
+          Flag("line_pair_hypotheses", &o->line_pair_hypotheses),
+          Real("degenerate_ratio", &o->degenerate_ratio, 0.0, 1.0)};
+}
+
+void ReadEstimator(YamlMap map, EstimatorOptions* o) {
+  for (auto& [name, keys] : EstimatorSections(o)) ReadKeys(map.Child(name), keys);
+  ReadKeys(map, EstimatorKeys(o));
+}
+
 void ReadEgomotion(YamlMap map, EgomotionOptions* e) {
-  ReadKeys(map.Child("local_map"), LocalMapKeys(&e->local_map));
+  kMethodNames.Read(map, &e->estimator.method);
+  kOdometryNames.Read(map, &e->estimator.odometry);
+  ReadEstimator(map.Child("estimator"), &e->estimator);
+  ReadKeys(map.Child("local_map"), LocalMapKeys(&e->estimator.local_map));
   ReadKeys(map.Child("pose_graph"), PoseGraphKeys(&e->pose_graph));
   map.Finish();
+}
+
+void WriteEgomotion(std::ostream& out, EgomotionOptions e) {
+  out << "egomotion:\n  method: " << kMethodNames.Name(e.estimator.method)
+      << "\n  odometry: " << kOdometryNames.Name(e.estimator.odometry) << "\n  estimator:\n";
+  WriteKeys(out, "    ", EstimatorKeys(&e.estimator));
+  for (auto& [name, keys] : EstimatorSections(&e.estimator)) {
+    out << "    " << name << ":\n";
+    WriteKeys(out, "      ", keys);
+  }
+  out << "  local_map:\n";
+  WriteKeys(out, "    ", LocalMapKeys(&e.estimator.local_map));
+  out << "  pose_graph:\n";
+  WriteKeys(out, "    ", PoseGraphKeys(&e.pose_graph));
 }
 
 void ReadPlanning(YamlMap map, PlanningOptions* p) {
@@ -402,6 +535,8 @@ void WriteModel(std::ostream& out, const char* name, const SensorModelOptions& m
 
 }  // namespace
 
+const char* MethodName(egomotion::Method method) { return kMethodNames.Name(method); }
+
 const char* VisibilityModeName(VisibilityMode mode) {
   switch (mode) {
     case VisibilityMode::kOff:
@@ -456,11 +591,7 @@ std::string ConfigToYaml(const Config& c) {
   }
   out << "  node:\n";
   WriteKeys(out, "    ", RosNodeKeys(&ros.node));
-  EgomotionOptions e = c.egomotion;
-  out << "egomotion:\n  local_map:\n";
-  WriteKeys(out, "    ", LocalMapKeys(&e.local_map));
-  out << "  pose_graph:\n";
-  WriteKeys(out, "    ", PoseGraphKeys(&e.pose_graph));
+  WriteEgomotion(out, c.egomotion);
   PlanningOptions p = c.planning;
   out << "planning:\n  robot:\n";
   WriteKeys(out, "    ", RobotKeys(&p.robot));

@@ -58,7 +58,12 @@ NavOptions NavOptionsFrom(const Config& config) {
   NavOptions o;
   o.mapping = config.mapping;
   o.simulator = config.simulator;
-  o.egomotion.local_map = config.egomotion.local_map;
+  o.egomotion = config.egomotion.estimator;
+  // A robot has its odometry: fused (and taken along a corridor's unobservable direction)
+  // unless the configuration says none.
+  if (o.egomotion.odometry == egomotion::OdometryUse::kAuto) {
+    o.egomotion.odometry = egomotion::OdometryUse::kFuse;
+  }
   o.limits = config.planning.robot;
   o.planner = config.planning.planner;
   static_cast<NavigationOptions&>(o) = config.planning.navigation;

@@ -157,7 +157,12 @@ egomotion::LogTrackResult TrackPoses(const std::string& log, io::ReadOptions rea
   read.load_images = false;  // the LRF alone
   auto source = io::OpenLog(log, read);
   egomotion::LogTrackOptions t;
-  t.estimator.local_map = config.local_map;
+  t.estimator = config.estimator;
+  // Logs: the scans alone unless the configuration says fuse (the pose graph's edges are
+  // the scans' motions).
+  if (t.estimator.odometry == egomotion::OdometryUse::kAuto) {
+    t.estimator.odometry = egomotion::OdometryUse::kNone;
+  }
   t.graph = config.pose_graph;
   t.optimise = options.pose == mapping::PoseSource::kSlam;
   t.from_s = options.from_s;

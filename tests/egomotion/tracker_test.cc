@@ -138,5 +138,23 @@ TEST(TrackerOfficeTest, AveragedKeysKeepThePoseRoundTheLoopsCorners) {
       << "the log does not test the averaging";
 }
 
+// At the start of a turn the scan sees parts of the next corridor the keys never saw; the
+// refinement's 0.2 m reach pairs them with other surfaces and pulls the heading. The fine
+// pass (only the nearest points within 5 cm, from the first pass's result) keeps it.
+TEST(TrackerOfficeTest, TheFinePassKeepsTheHeadingWhereATurnStarts) {
+  TempDir dir;
+  const std::string log = SimulatedLog(dir, "office_loop", 2);
+  EstimatorOptions with;
+  with.local_map.fine_distance_m = 0.05;
+  const Drift fine = TrackLog(log, with);
+  const Drift coarse = TrackLog(log, EstimatorOptions{});
+  std::printf("max heading error %.3f deg, position %.3f m (no fine pass: %.3f deg, %.3f m)\n",
+              fine.max_heading_error_deg, fine.max_position_error_m, coarse.max_heading_error_deg,
+              coarse.max_position_error_m);
+  EXPECT_LT(fine.max_heading_error_deg, 0.6);
+  EXPECT_GT(coarse.max_heading_error_deg, 1.5 * fine.max_heading_error_deg)
+      << "the log does not test the fine pass";
+}
+
 }  // namespace
 }  // namespace omninav::egomotion

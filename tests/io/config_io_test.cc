@@ -110,12 +110,12 @@ TEST(ConfigIoTest, EgomotionAndClockSectionsReadDegreesAndCheckRanges) {
       "  pose_graph:\n    submap_scans: 12\n    closure_window_deg: 45\n",
       "e.yaml");
   EXPECT_DOUBLE_EQ(c.input.clock.backwards_tolerance_s, 0.25);
-  EXPECT_FALSE(c.egomotion.local_map.enabled);
-  EXPECT_NEAR(c.egomotion.local_map.key_angle_rad, 20.0 * M_PI / 180.0, 1e-12);
+  EXPECT_FALSE(c.egomotion.estimator.local_map.enabled);
+  EXPECT_NEAR(c.egomotion.estimator.local_map.key_angle_rad, 20.0 * M_PI / 180.0, 1e-12);
   EXPECT_EQ(c.egomotion.pose_graph.submap_scans, 12);
   EXPECT_NEAR(c.egomotion.pose_graph.closure_window_rad, M_PI / 4.0, 1e-12);
   const Config back = ParseConfig(ConfigToYaml(c), "round.yaml");
-  EXPECT_NEAR(back.egomotion.local_map.key_angle_rad, c.egomotion.local_map.key_angle_rad, 1e-9);
+  EXPECT_NEAR(back.egomotion.estimator.local_map.key_angle_rad, c.egomotion.estimator.local_map.key_angle_rad, 1e-9);
   EXPECT_EQ(back.egomotion.pose_graph.submap_scans, 12);
   try {
     ParseConfig("egomotion:\n  pose_graph:\n    closure_min_score: 1.5\n", "f.yaml");
@@ -125,6 +125,42 @@ TEST(ConfigIoTest, EgomotionAndClockSectionsReadDegreesAndCheckRanges) {
     EXPECT_NE(std::string(e.what()).find("closure_min_score"), std::string::npos) << e.what();
   }
   EXPECT_THROW(ParseConfig("egomotion:\n  local_map:\n    keys: 3\n", "g.yaml"), InputError);
+}
+
+// The estimator's tunables are the configuration's, as mapping's: build, egomotion and
+// navigate read them from it (they set none in code).
+TEST(ConfigIoTest, TheEstimatorsMethodOdometryAndSectionsAreRead) {
+  const Config defaults;
+  EXPECT_EQ(defaults.egomotion.estimator.odometry, egomotion::OdometryUse::kAuto);
+  const Config c = ParseConfig(
+      "egomotion:\n  method: features\n  odometry: fuse\n  estimator:\n"
+      "    search_skip_score: 0.7\n    point_to_line:\n      max_distance_m: 0.3\n"
+      "    correlative:\n      window_deg: 30\n    odometry_noise:\n"
+      "      sigma_theta_deg_per_m: 4\n",
+      "h.yaml");
+  const egomotion::EstimatorOptions& e = c.egomotion.estimator;
+  EXPECT_EQ(e.method, egomotion::Method::kFeatures);
+  EXPECT_EQ(e.odometry, egomotion::OdometryUse::kFuse);
+  EXPECT_DOUBLE_EQ(e.search_skip_score, 0.7);
+  EXPECT_DOUBLE_EQ(e.point_to_line.max_distance_m, 0.3);
+  EXPECT_NEAR(e.correlative.window_rad, M_PI / 6.0, 1e-12);
+  EXPECT_NEAR(e.odometry_noise.sigma_theta_per_m, 4.0 * M_PI / 180.0, 1e-12);
+  const Config back = ParseConfig(ConfigToYaml(c), "round.yaml");
+  EXPECT_EQ(back.egomotion.estimator.method, egomotion::Method::kFeatures);
+  EXPECT_EQ(back.egomotion.estimator.odometry, egomotion::OdometryUse::kFuse);
+  EXPECT_DOUBLE_EQ(back.egomotion.estimator.point_to_line.max_distance_m, 0.3);
+  try {
+    ParseConfig("egomotion:\n  method: fast\n", "i.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "i.yaml");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("'fast' is not one of features, icp, hybrid"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(ParseConfig("egomotion:\n  estimator:\n    lines:\n    k: 3\n", "j.yaml"),
+               InputError);  // k one level too high: unknown in estimator
 }
 
 }  // namespace

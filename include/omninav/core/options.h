@@ -244,6 +244,11 @@ struct LocalMapOptions {
   // line in the map, not a band whose nearest points jitter the refinement. Points without a
   // normal stay as they are (0: every key's points as they are).
   double target_cell_m = 0.03;
+  // After the refinement, a second pass from its result with only the nearest points within
+  // this (0: none): the first pass's 0.2 m reach takes other surfaces for the scan's at the
+  // edge of what the keys saw. Off by default: better online, but it moves which loop
+  // closures the pose graph finds (docs/design.md, "The fine pass").
+  double fine_distance_m = 0.0;
 };
 
 // The offline pose graph (egomotion::PoseGraph, egomotion/pose_graph.h).
@@ -301,8 +306,128 @@ struct PoseGraphOptions {
   double doubtful_sigma_rad = 90.0 * M_PI / 180.0;
 };
 
-struct EgomotionOptions {
+// The scan-to-scan estimator (egomotion::EstimateMotion, egomotion/estimator.h) and its
+// parts: configuration egomotion (method, odometry, ...) and its sections.
+namespace egomotion {
+
+struct PointFeatureOptions {
+  double jump_m = 0.10;           // consecutive returns further apart than jump_m + jump_per_m * r
+  double jump_per_m = 0.03;       // start a new segment
+  double max_extent_m = 0.20;     // a distinctive point is a segment this small...
+  double min_clearance_m = 0.15;  // ...standing this much nearer than both neighbouring segments
+};
+
+struct PointMatchOptions {
+  double pair_tolerance_m = 0.1;   // step 1: the two pairs' inter-point distances agree
+  double match_distance_m = 0.2;   // eq. (4): sqrt(t_dist), a correspondence after transform
+  double max_translation_m = 2.0;  // motions beyond these are not considered
+  double max_rotation_rad = 0.8;
+  int min_inliers = 3;
+};
+
+struct LineOptions {
+  int k = 3;                   // k-curvature: the points k before and k after
+  double straight_deg = 15.0;  // candidate when the angle there is within this of 180
+  double jump_m = 0.10;        // no range jump inside a run (as for point features)
+  double jump_per_m = 0.03;
+  int min_points = 8;
+  double min_length_m = 0.4;
+  double max_rms_m = 0.02;
+};
+
+struct CornerOptions {
+  double min_angle_deg = 30.0;  // between the two lines' directions
+  double max_gap_m = 0.30;      // between one line's last point and the next one's first
+  double max_reach_m = 0.25;    // from the intersection to either end point
+};
+
+struct LineMatchOptions {
+  double max_center_distance_m = 0.5;  // after applying the motion guess
+  double max_direction_deg = 10.0;
+};
+
+struct IcpOptions {
+  double max_correspondence_m = 0.5;
+  int max_iterations = 50;
+  double transformation_epsilon = 1e-8;
+};
+
+struct PointToLineOptions {
+  double max_distance_m = 0.2;  // nearest previous point within this, else no correspondence
+  int iterations = 15;
+  double cauchy_m = 0.05;  // robust weight 1 / (1 + (r / c)^2): clutter and people count less
+  double gate_m = 0.0;     // > 0: only correspondences within this (a fine pass after a coarse)
+};
+
+struct CorrelativeOptions {
+  double resolution_m = 0.05;
+  double sigma_m = 0.10;      // the likelihood of a point: exp(-d^2 / 2 sigma^2), d to the scan
+  double max_range_m = 20.0;  // farther returns are too sparse to help
+  double window_m = 1.6;      // half-widths of the search window round its centre
+  double window_rad = 60.0 * M_PI / 180.0;
+  double angular_step_rad = 1.0 * M_PI / 180.0;
+  double search_spacing_m = 0.10;  // the search uses current points at least this far apart
+};
+
+// features: the paper's Sec. IV alone. icp: PCL ICP alone, from identity (or odometry).
+// hybrid: the features, a correlative search that can overrule them, PCL ICP from the best,
+// a point-to-line refinement, and the cross-check of features against the result.
+enum class Method { kFeatures, kIcp, kHybrid };
+// none: the paper's default, scans alone. fuse: odometry centres the search and is fused
+// with the scan estimate by their covariances (a Kalman update); it also fills a direction
+// the scans leave free.
+// auto (the configuration's default): fuse on the robot (navigate, the ROS node), none for
+// logs (build, egomotion); the estimator itself takes auto as none.
+enum class OdometryUse { kNone, kFuse, kAuto };
+
+struct OdometryNoise {
+  double sigma_xy_min_m = 0.02;  // per step, and growing with the distance travelled
+  double sigma_xy_per_m = 0.10;
+  double sigma_theta_min_rad = 0.5 * M_PI / 180.0;
+  double sigma_theta_per_rad = 0.10;
+  double sigma_theta_per_m = 2.0 * M_PI / 180.0;
+};
+
+struct EstimatorOptions {
+  Method method = Method::kHybrid;
+  OdometryUse odometry = OdometryUse::kAuto;
+  PointFeatureOptions points;
+  PointMatchOptions point_match;
+  LineOptions lines;
+  CornerOptions corners;
+  bool corner_points = true;  // corners join the legs as point features
+  LineMatchOptions line_match;
+  // The cross-check's ICP starts near the answer and is refined point-to-line after it.
+  IcpOptions icp{0.3, 20, 1e-6};
+  // Method icp: PCL ICP alone, the baseline (0.5 m correspondences from identity).
+  IcpOptions icp_alone{0.5, 50, 1e-8};
+  // Hybrid: a feature estimate aligning this well (mean likelihood) needs no search.
+  double search_skip_score = 0.9;
+  CorrelativeOptions correlative;
+  PointToLineOptions point_to_line;
+  bool correlative_search = true;  // hybrid: the search may overrule the features
+  // With odometry the search window shrinks round it to these half-widths.
+  double odometry_window_m = 0.5;
+  double odometry_window_rad = 15.0 * M_PI / 180.0;
+  // Fusion is refused when odometry and the scans disagree beyond this chi-square (3
+  // degrees of freedom, 99.9%): a wheel that slips or sticks does not drag the estimate.
+  double odometry_gate_chi2 = 16.27;
+  OdometryNoise odometry_noise;
+  double scan_sigma_m = 0.03;    // range noise behind the scan estimate's covariance
+  double disagreement_m = 0.10;  // hybrid: features and the result disagree beyond these
+  double disagreement_rad = 2.0 * M_PI / 180.0;
+  bool line_pair_hypotheses = true;  // beyond the paper: motions from pairs of lines too
+  double degenerate_ratio = 0.05;    // smaller / larger eigenvalue of eq. (11)'s normal matrix
+  // The tracker refines each scan-to-scan estimate against a local map of key scans.
   LocalMapOptions local_map;
+};
+
+}  // namespace egomotion
+
+// Configuration egomotion: method, odometry and the estimator's sections; local_map is the
+// estimator's (estimator.local_map), pose_graph the offline back end's.
+struct EgomotionOptions {
+  egomotion::EstimatorOptions estimator;
   PoseGraphOptions pose_graph;
 };
 

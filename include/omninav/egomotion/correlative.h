@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "omninav/core/options.h"
 #include "omninav/core/pose2.h"
 #include "omninav/egomotion/point_alignment.h"
 
@@ -15,16 +16,6 @@ namespace omninav::egomotion {
 // and Cartographer's branch-and-bound search): the motion within a window that brings most
 // of the current scan onto the previous one, found exhaustively, so that steps too large for
 // nearest-neighbour methods (ICP, the centre-distance matching of lines) are still found.
-struct CorrelativeOptions {
-  double resolution_m = 0.05;
-  double sigma_m = 0.10;      // the likelihood of a point: exp(-d^2 / 2 sigma^2), d to the scan
-  double max_range_m = 20.0;  // farther returns are too sparse to help
-  double window_m = 1.6;      // half-widths of the search window round its centre
-  double window_rad = 60.0 * M_PI / 180.0;
-  double angular_step_rad = 1.0 * M_PI / 180.0;
-  double search_spacing_m = 0.10;  // the search uses current points at least this far apart
-};
-
 // The points within max_range_m, thinned along the scan to at least search_spacing_m apart:
 // near surfaces are sampled far more densely than the likelihood field needs.
 Points2 ThinPoints(const Points2& points, const CorrelativeOptions& options);

@@ -5,16 +5,11 @@
 
 #include <Eigen/Core>
 
+#include "omninav/core/options.h"
 #include "omninav/core/pose2.h"
 #include "omninav/egomotion/point_alignment.h"
 
 namespace omninav::egomotion {
-
-struct IcpOptions {
-  double max_correspondence_m = 0.5;
-  int max_iterations = 50;
-  double transformation_epsilon = 1e-8;
-};
 
 struct IcpResult {
   Pose2 prev_T_cur;
@@ -26,12 +21,6 @@ struct IcpResult {
 // on raw scan points, from `initial` (prev_T_cur).
 IcpResult IcpAlign(const Points2& prev, const Points2& cur, const Pose2& initial,
                    const IcpOptions& options = {});
-
-struct PointToLineOptions {
-  double max_distance_m = 0.2;  // nearest previous point within this, else no correspondence
-  int iterations = 15;
-  double cauchy_m = 0.05;  // robust weight 1 / (1 + (r / c)^2): clutter and people count less
-};
 
 class NearestPoints;
 

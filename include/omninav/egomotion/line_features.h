@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "omninav/core/options.h"
 #include "omninav/core/records.h"
 #include "omninav/core/sensor_config.h"
 #include "omninav/egomotion/point_alignment.h"
@@ -23,34 +24,13 @@ struct LineFeature {
   double rms_m = 0.0;  // residual of the total-least-squares fit
 };
 
-struct LineOptions {
-  int k = 3;                   // k-curvature: the points k before and k after
-  double straight_deg = 15.0;  // candidate when the angle there is within this of 180
-  double jump_m = 0.10;        // no range jump inside a run (as for point features)
-  double jump_per_m = 0.03;
-  int min_points = 8;
-  double min_length_m = 0.4;
-  double max_rms_m = 0.02;
-};
-
 std::vector<LineFeature> ExtractLines(const LaserRecord& scan, const LrfConfig& lrf,
                                       const LineOptions& options = {});
-
-struct CornerOptions {
-  double min_angle_deg = 30.0;  // between the two lines' directions
-  double max_gap_m = 0.30;      // between one line's last point and the next one's first
-  double max_reach_m = 0.25;    // from the intersection to either end point
-};
 
 // Corners (Sec. IV-A: where two fitted lines meet): consecutive lines in scan order whose end
 // points are close and whose directions differ, as the intersection of their equations.
 // Occlusion edges are not corners: a line ending at a range jump has no neighbour there.
 Points2 ExtractCorners(const std::vector<LineFeature>& lines, const CornerOptions& options = {});
-
-struct LineMatchOptions {
-  double max_center_distance_m = 0.5;  // after applying the motion guess
-  double max_direction_deg = 10.0;
-};
 
 // Pairs (prev index, cur index): centres near enough and directions close enough once the
 // current line is moved by the guess prev_T_cur (Sec. IV-B); each line used once.

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "omninav/core/options.h"
 #include "omninav/core/pose2.h"
 
 namespace omninav::egomotion {
@@ -18,14 +19,6 @@ using Points2 = std::vector<Eigen::Vector2d>;
 // M = [[cos, sin], [-sin, cos]], i.e. prev_T_cur = Pose2(dx, dy, -dtheta) in omninav's
 // convention. std::nullopt for fewer than two pairs or coincident points.
 std::optional<Pose2> AlignPoints(const Points2& prev, const Points2& cur);
-
-struct PointMatchOptions {
-  double pair_tolerance_m = 0.1;   // step 1: the two pairs' inter-point distances agree
-  double match_distance_m = 0.2;   // eq. (4): sqrt(t_dist), a correspondence after transform
-  double max_translation_m = 2.0;  // motions beyond these are not considered
-  double max_rotation_rad = 0.8;
-  int min_inliers = 3;
-};
 
 struct PointMatch {
   Pose2 prev_T_cur;

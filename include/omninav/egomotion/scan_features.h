@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "omninav/core/options.h"
 #include "omninav/core/records.h"
 #include "omninav/core/sensor_config.h"
 #include "omninav/egomotion/point_alignment.h"
@@ -12,13 +13,6 @@ namespace omninav::egomotion {
 // index of each point.
 Points2 ScanToPoints(const LaserRecord& scan, const LrfConfig& lrf,
                      std::vector<int>* beams = nullptr);
-
-struct PointFeatureOptions {
-  double jump_m = 0.10;           // consecutive returns further apart than jump_m + jump_per_m * r
-  double jump_per_m = 0.03;       // start a new segment
-  double max_extent_m = 0.20;     // a distinctive point is a segment this small...
-  double min_clearance_m = 0.15;  // ...standing this much nearer than both neighbouring segments
-};
 
 // Distinctive points (Sec. IV-A): small segments isolated in front of what is behind them -
 // legs of tables and chairs - as the centroid of their returns, in the LRF frame. Occlusion

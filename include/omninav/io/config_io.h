@@ -17,6 +17,8 @@ Config ParseConfig(const std::string& yaml_text, const std::string& file_name);
 std::string ConfigToYaml(const Config& config);
 
 const char* VisibilityModeName(VisibilityMode mode);
+// features, icp, hybrid (configuration egomotion.method).
+const char* MethodName(egomotion::Method method);
 // Throws InputError naming `file` for anything but off, ray or cell.
 VisibilityMode ParseVisibilityMode(const std::string& name, const std::string& file);
 
