@@ -154,8 +154,7 @@ int RunEgomotion(const std::string& log, const std::string& out, const std::stri
     options.odometry = ego::OdometryUse::kNone;  // a log: the scans alone
   }
   const std::string method_name = omninav::io::MethodName(options.method);
-  const std::string odom_name =
-      options.odometry == ego::OdometryUse::kFuse ? "fuse" : "none";
+  const std::string odom_name = options.odometry == ego::OdometryUse::kFuse ? "fuse" : "none";
   omninav::io::ReadOptions read = ReadOptionsFor(config_path, skip_bad);
   read.load_images = false;  // the LRF alone
   auto source = omninav::io::OpenLog(log, read);
@@ -175,8 +174,8 @@ int RunEgomotion(const std::string& log, const std::string& out, const std::stri
       "reference", trajectories.odometry,
       {{&trajectories.estimate, "ego-motion (" + method_name + ")"}});
   dir.Commit();
-  std::printf("%s (method %s, odometry %s) -> %s\n%s", log.c_str(), method_name.c_str(), odom_name.c_str(),
-              out.c_str(), omninav::egomotion::FormatSummary(summary).c_str());
+  std::printf("%s (method %s, odometry %s) -> %s\n%s", log.c_str(), method_name.c_str(),
+              odom_name.c_str(), out.c_str(), omninav::egomotion::FormatSummary(summary).c_str());
   return kExitOk;
 }
 

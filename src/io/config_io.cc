@@ -286,10 +286,17 @@ struct EnumNames {
 };
 
 const EnumNames<Method> kMethodNames{
-    "method", {{Method::kFeatures, "features"}, {Method::kIcp, "icp"}, {Method::kHybrid, "hybrid"}}};
+    "method",
+    {{Method::kFeatures, "features"}, {Method::kIcp, "icp"}, {Method::kHybrid, "hybrid"}}};
 const EnumNames<OdometryUse> kOdometryNames{
     "odometry",
     {{OdometryUse::kNone, "none"}, {OdometryUse::kFuse, "fuse"}, {OdometryUse::kAuto, "auto"}}};
+
+std::vector<Key> IcpKeys(egomotion::IcpOptions* o) {
+  return {Real("max_correspondence_m", &o->max_correspondence_m, 0.0, 10.0),
+          Integer("max_iterations", &o->max_iterations, 1, 10000),
+          Real("transformation_epsilon", &o->transformation_epsilon, 0.0, 1.0)};
+}
 
 // The scan-to-scan estimator's sections (configuration egomotion.estimator).
 std::vector<std::pair<const char*, std::vector<Key>>> EstimatorSections(EstimatorOptions* o) {
@@ -306,8 +313,7 @@ std::vector<std::pair<const char*, std::vector<Key>>> EstimatorSections(Estimato
         Degrees("max_rotation_deg", &o->point_match.max_rotation_rad, 0.0, 180.0),
         Integer("min_inliers", &o->point_match.min_inliers, 2, 1000)}},
       {"lines",
-       {Integer("k", &o->lines.k, 1, 100),
-        Real("straight_deg", &o->lines.straight_deg, 0.0, 90.0),
+       {Integer("k", &o->lines.k, 1, 100), Real("straight_deg", &o->lines.straight_deg, 0.0, 90.0),
         Real("jump_m", &o->lines.jump_m, 0.0, 10.0),
         Real("jump_per_m", &o->lines.jump_per_m, 0.0, 1.0),
         Integer("min_points", &o->lines.min_points, 2, 10000),
@@ -320,14 +326,8 @@ std::vector<std::pair<const char*, std::vector<Key>>> EstimatorSections(Estimato
       {"line_match",
        {Real("max_center_distance_m", &o->line_match.max_center_distance_m, 0.0, 10.0),
         Real("max_direction_deg", &o->line_match.max_direction_deg, 0.0, 90.0)}},
-      {"icp",
-       {Real("max_correspondence_m", &o->icp.max_correspondence_m, 0.0, 10.0),
-        Integer("max_iterations", &o->icp.max_iterations, 1, 10000),
-        Real("transformation_epsilon", &o->icp.transformation_epsilon, 0.0, 1.0)}},
-      {"icp_alone",
-       {Real("max_correspondence_m", &o->icp_alone.max_correspondence_m, 0.0, 10.0),
-        Integer("max_iterations", &o->icp_alone.max_iterations, 1, 10000),
-        Real("transformation_epsilon", &o->icp_alone.transformation_epsilon, 0.0, 1.0)}},
+      {"icp", IcpKeys(&o->icp)},
+      {"icp_alone", IcpKeys(&o->icp_alone)},
       {"correlative",
        {Real("resolution_m", &o->correlative.resolution_m, 0.005, 1.0),
         Real("sigma_m", &o->correlative.sigma_m, 0.001, 10.0),

@@ -115,7 +115,8 @@ TEST(ConfigIoTest, EgomotionAndClockSectionsReadDegreesAndCheckRanges) {
   EXPECT_EQ(c.egomotion.pose_graph.submap_scans, 12);
   EXPECT_NEAR(c.egomotion.pose_graph.closure_window_rad, M_PI / 4.0, 1e-12);
   const Config back = ParseConfig(ConfigToYaml(c), "round.yaml");
-  EXPECT_NEAR(back.egomotion.estimator.local_map.key_angle_rad, c.egomotion.estimator.local_map.key_angle_rad, 1e-9);
+  EXPECT_NEAR(back.egomotion.estimator.local_map.key_angle_rad,
+              c.egomotion.estimator.local_map.key_angle_rad, 1e-9);
   EXPECT_EQ(back.egomotion.pose_graph.submap_scans, 12);
   try {
     ParseConfig("egomotion:\n  pose_graph:\n    closure_min_score: 1.5\n", "f.yaml");
