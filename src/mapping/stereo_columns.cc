@@ -7,22 +7,21 @@
 
 namespace omninav::mapping {
 
-void ExtractColumns(const stereo::StereoPoints& points, const stereo::OmniStereoModel& model,
-                    const ColumnOptions& options, std::vector<StereoColumn>* columns,
-                    std::vector<uint8_t>* kinds) {
-  const int width = model.config().width;
-  if (kinds) kinds->assign(points.cloud.size(), 0);
-  columns->assign(width, StereoColumn{});
-  // Obstacle points per column as (rho, z), gathered first, then resolved per column.
-  struct Point {
-    float rho;
-    float z;
-    float disparity;
-  };
-  static thread_local std::vector<std::vector<Point>> per_column;
-  per_column.resize(width);
-  for (auto& v : per_column) v.clear();
+namespace {
 
+struct ColumnPoint {
+  float rho;
+  float z;
+  float disparity;
+};
+// Obstacle points per column as (rho, z, disparity), sorted by rho.
+using PointsByColumn = std::vector<std::vector<ColumnPoint>>;
+
+// The first pass: every pixel classified; floor pixels extend their column's floor, obstacle
+// points below the robot's height are gathered per column.
+void GatherPoints(const stereo::StereoPoints& points, const stereo::OmniStereoModel& model,
+                  const ColumnOptions& options, std::vector<StereoColumn>* columns,
+                  std::vector<uint8_t>* kinds, PointsByColumn* per_column) {
   for (size_t i = 0; i < points.cloud.size(); ++i) {
     const int col = points.column[i];
     StereoColumn& out = (*columns)[col];
@@ -43,64 +42,85 @@ void ExtractColumns(const stereo::StereoPoints& points, const stereo::OmniStereo
       out.has_floor = true;
       out.floor_far_m = std::max(out.floor_far_m, model.config().mount.z / -slope);
     } else if (z < options.robot_height_m) {
-      per_column[col].push_back(
+      (*per_column)[col].push_back(
           {static_cast<float>(rho), static_cast<float>(z), static_cast<float>(d)});
     }
   }
-
-  for (auto& pts : per_column) {
-    std::sort(pts.begin(), pts.end(), [](const Point& a, const Point& b) { return a.rho < b.rho; });
+  for (auto& pts : *per_column) {
+    std::sort(pts.begin(), pts.end(),
+              [](const ColumnPoint& a, const ColumnPoint& b) { return a.rho < b.rho; });
   }
-  // Obstacle points of a column and its two neighbours within [lo, hi], and the lowest of
-  // those in the column itself. Counting the neighbours keeps thin horizontal edges (a
-  // table top seen by a single row from afar spans many columns) while a mismatch, which
-  // is alone, still finds no support.
-  auto support_in = [&](int col, double lo, double hi, double* lowest) {
-    int support = 0;
-    for (int dc = -1; dc <= 1; ++dc) {
-      const std::vector<Point>& pts = per_column[(col + dc + width) % width];
-      auto it = std::lower_bound(pts.begin(), pts.end(), lo,
-                                 [](const Point& p, double v) { return p.rho < v; });
-      for (; it != pts.end() && it->rho <= hi; ++it) {
-        ++support;
-        if (dc == 0) *lowest = std::min(*lowest, static_cast<double>(it->z));
-      }
+}
+
+// Obstacle points of a column and its two neighbours within [lo, hi], and the lowest of
+// those in the column itself. Counting the neighbours keeps thin horizontal edges (a table
+// top seen by a single row from afar spans many columns) while a mismatch, which is alone,
+// still finds no support.
+int SupportIn(const PointsByColumn& per_column, int col, double lo, double hi, double* lowest) {
+  const int width = static_cast<int>(per_column.size());
+  int support = 0;
+  for (int dc = -1; dc <= 1; ++dc) {
+    const std::vector<ColumnPoint>& pts = per_column[(col + dc + width) % width];
+    auto it = std::lower_bound(pts.begin(), pts.end(), lo,
+                               [](const ColumnPoint& p, double v) { return p.rho < v; });
+    for (; it != pts.end() && it->rho <= hi; ++it) {
+      ++support;
+      if (dc == 0) *lowest = std::min(*lowest, static_cast<double>(it->z));
     }
-    return support;
-  };
+  }
+  return support;
+}
+
+// The second pass, for one column: its nearest supported surface (range R, its interval
+// and h, the lowest point seen at R or beyond within it).
+void ResolveColumn(const PointsByColumn& per_column, int col, const stereo::OmniStereoModel& model,
+                   const ColumnOptions& options, StereoColumn* out) {
+  const std::vector<ColumnPoint>& pts = per_column[col];
+  for (const ColumnPoint& p : pts) {
+    const auto [lo, hi] = model.RhoInterval(p.disparity, options.range_k);
+    double lowest = 1e9;
+    if (SupportIn(per_column, col, lo, hi, &lowest) < options.min_support) continue;
+    lowest = 1e9;
+    SupportIn(per_column, col, p.rho, hi, &lowest);
+    // Beyond the paper: the column's own pixels on this surface measure its range
+    // independently, so R is their mean disparity's range and the interval shrinks with
+    // their number (capped: neighbouring pixels' matching errors are not independent).
+    double sum_d = 0.0;
+    int n = 0;
+    for (const ColumnPoint& q : pts) {
+      if (q.rho < lo) continue;
+      if (q.rho > hi) break;
+      sum_d += q.disparity;
+      ++n;
+    }
+    const double mean_d = sum_d / n;
+    const double k = options.range_k / std::sqrt(std::min(n, options.interval_pixels_max));
+    const auto [r_lo, r_hi] = model.RhoInterval(mean_d, k);
+    out->has_obstacle = true;
+    out->range_m = model.RhoFromDisparity(mean_d);
+    // Free space ends before the nearest supported point too: on a surface seen at a slant
+    // (a box top from above) the mean lies inside the object.
+    out->range_min_m = std::min(r_lo, static_cast<double>(p.rho));
+    out->range_max_m = r_hi;
+    out->height_m = lowest;
+    return;
+  }
+}
+
+}  // namespace
+
+void ExtractColumns(const stereo::StereoPoints& points, const stereo::OmniStereoModel& model,
+                    const ColumnOptions& options, std::vector<StereoColumn>* columns,
+                    std::vector<uint8_t>* kinds) {
+  const int width = model.config().width;
+  if (kinds) kinds->assign(points.cloud.size(), 0);
+  columns->assign(width, StereoColumn{});
+  static thread_local PointsByColumn per_column;
+  per_column.resize(width);
+  for (auto& v : per_column) v.clear();
+  GatherPoints(points, model, options, columns, kinds, &per_column);
   for (int col = 0; col < width; ++col) {
-    const std::vector<Point>& pts = per_column[col];
-    StereoColumn& out = (*columns)[col];
-    for (const Point& p : pts) {
-      const auto [lo, hi] = model.RhoInterval(p.disparity, options.range_k);
-      double lowest = 1e9;
-      if (support_in(col, lo, hi, &lowest) < options.min_support) continue;
-      // h is the lowest point seen at R or beyond, within the interval.
-      lowest = 1e9;
-      support_in(col, p.rho, hi, &lowest);
-      // Beyond the paper: the column's own pixels on this surface measure its range
-      // independently, so R is their mean disparity's range and the interval shrinks with
-      // their number (capped: neighbouring pixels' matching errors are not independent).
-      double sum_d = 0.0;
-      int n = 0;
-      for (const Point& q : pts) {
-        if (q.rho < lo) continue;
-        if (q.rho > hi) break;
-        sum_d += q.disparity;
-        ++n;
-      }
-      const double mean_d = sum_d / n;
-      const double k = options.range_k / std::sqrt(std::min(n, options.interval_pixels_max));
-      const auto [r_lo, r_hi] = model.RhoInterval(mean_d, k);
-      out.has_obstacle = true;
-      out.range_m = model.RhoFromDisparity(mean_d);
-      // Free space ends before the nearest supported point too: on a surface seen at a
-      // slant (a box top from above) the mean lies inside the object.
-      out.range_min_m = std::min(r_lo, static_cast<double>(p.rho));
-      out.range_max_m = r_hi;
-      out.height_m = lowest;
-      break;
-    }
+    ResolveColumn(per_column, col, model, options, &(*columns)[col]);
   }
 }
 

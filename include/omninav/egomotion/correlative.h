@@ -16,6 +16,7 @@ namespace omninav::egomotion {
 // and Cartographer's branch-and-bound search): the motion within a window that brings most
 // of the current scan onto the previous one, found exhaustively, so that steps too large for
 // nearest-neighbour methods (ICP, the centre-distance matching of lines) are still found.
+// CorrelativeOptions: core/options.h (configuration egomotion.estimator.correlative).
 // The points within max_range_m, thinned along the scan to at least search_spacing_m apart:
 // near surfaces are sampled far more densely than the likelihood field needs.
 Points2 ThinPoints(const Points2& points, const CorrelativeOptions& options);

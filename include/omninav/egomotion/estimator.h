@@ -18,6 +18,8 @@
 
 namespace omninav::egomotion {
 
+// EstimatorOptions, Method, OdometryUse: core/options.h (configuration egomotion).
+
 // What produced an estimate, for reports.
 struct EgoMotionEstimate {
   Pose2 prev_T_cur;    // the LRF frame's motion between the two scans

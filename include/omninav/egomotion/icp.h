@@ -11,6 +11,8 @@
 
 namespace omninav::egomotion {
 
+// IcpOptions, PointToLineOptions: core/options.h (configuration egomotion.estimator.icp,
+// .icp_alone, .point_to_line).
 struct IcpResult {
   Pose2 prev_T_cur;
   bool converged = false;
