@@ -316,36 +316,55 @@ TEST(ClosedLoopTest, StaleSensorsStopTheRobotAndStaleFramesAreDropped) {
 }
 
 // rviz with launch/omninav.rviz on an Xvfb display (Mesa's software renderer) while the
-// robot drives: the screenshot shows the fused map's free space, the path and the robot.
+// robot drives: a screenshot shows the fused map's free space, the path and the robot. Five
+// shots 4 s apart from 12 s on: on a loaded machine rviz may not have drawn the newest path in
+// one of them (the path is replaced at each scan), so one shot showing all three is enough.
+struct RvizPixels {
+  long free = 0, path = 0, robot = 0;
+  bool AllShown() const { return free > 5000 && path > 10 && robot > 10; }
+};
+
+RvizPixels CountRvizPixels(const cv::Mat& image) {
+  RvizPixels n;
+  for (int r = 0; r < image.rows; ++r) {
+    for (int c = 360; c < image.cols; ++c) {          // right of the displays panel
+      const cv::Vec3b p = image.at<cv::Vec3b>(r, c);  // BGR
+      if (p[0] > 200 && p[1] > 200 && p[2] > 200 && std::abs(p[0] - p[2]) < 8) ++n.free;
+      auto near = [&](int r, int g, int b) {
+        return std::abs(p[2] - r) <= 12 && std::abs(p[1] - g) <= 12 && std::abs(p[0] - b) <= 12;
+      };
+      n.path += near(25, 255, 0);   // the Path display's colour (launch/omninav.rviz)
+      n.robot += near(255, 25, 0);  // the Odometry display's arrow
+    }
+  }
+  return n;
+}
+
 TEST(ClosedLoopTest, RvizShowsTheMapsThePathAndTheRobotUnderXvfb) {
   ClosedLoop loop("lab");
   ASSERT_TRUE(loop.Go(17.5, 0.0)) << "status " << loop.status();
   TempDir dir;
-  const std::string shot = dir / "rviz.png";
-  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x900x24' sh -c 'rviz -d " +
-                          SourcePath("launch/omninav.rviz") + " >" + (dir / "rviz.log") +
-                          " 2>&1 & pid=$!; sleep 20; import -window root " + shot +
-                          "; kill $pid; wait $pid' >/dev/null 2>&1";
+  constexpr int kShots = 5;
+  const std::string cmd =
+      "xvfb-run -a -s '-screen 0 1280x900x24' sh -c 'rviz -d " +
+      SourcePath("launch/omninav.rviz") + " >" + (dir / "rviz.log") +
+      " 2>&1 & pid=$!; sleep 8; for i in $(seq " + std::to_string(kShots) +
+      "); do sleep 4; import -window root " + (dir / "rviz_$i.png") +
+      "; done; kill $pid; wait $pid' >/dev/null 2>&1";
   ASSERT_NE(std::system(cmd.c_str()), -1);
-  const cv::Mat image = cv::imread(shot, cv::IMREAD_COLOR);
-  ASSERT_FALSE(image.empty()) << "no screenshot; rviz said: "
-                              << omninav::testing::ReadText(dir / "rviz.log");
-  long free = 0, path = 0, robot = 0;
-  for (int r = 0; r < image.rows; ++r) {
-    for (int c = 360; c < image.cols; ++c) {          // right of the displays panel
-      const cv::Vec3b p = image.at<cv::Vec3b>(r, c);  // BGR
-      if (p[0] > 200 && p[1] > 200 && p[2] > 200 && std::abs(p[0] - p[2]) < 8) ++free;
-      auto near = [&](int r, int g, int b) {
-        return std::abs(p[2] - r) <= 12 && std::abs(p[1] - g) <= 12 && std::abs(p[0] - b) <= 12;
-      };
-      path += near(25, 255, 0);   // the Path display's colour (launch/omninav.rviz)
-      robot += near(255, 25, 0);  // the Odometry display's arrow
-    }
+  bool any_image = false, shown = false;
+  for (int i = 1; i <= kShots && !shown; ++i) {
+    const cv::Mat image = cv::imread(dir / ("rviz_" + std::to_string(i) + ".png"));
+    if (image.empty()) continue;
+    any_image = true;
+    const RvizPixels n = CountRvizPixels(image);
+    std::printf("rviz screenshot %d: %ld free-space, %ld path, %ld robot pixels\n", i, n.free,
+                n.path, n.robot);
+    shown = n.AllShown();  // the lab's room: about 30 000 free-space pixels at this zoom
   }
-  std::printf("rviz screenshot: %ld free-space, %ld path, %ld robot pixels\n", free, path, robot);
-  EXPECT_GT(free, 5000);  // the lab's room: about 30 000 pixels at this zoom
-  EXPECT_GT(path, 10);
-  EXPECT_GT(robot, 10);
+  ASSERT_TRUE(any_image) << "no screenshot; rviz said: "
+                         << omninav::testing::ReadText(dir / "rviz.log");
+  EXPECT_TRUE(shown) << "no screenshot showed the free space, the path and the robot";
 }
 
 // launch/replay.launch as a user runs it: `roslaunch` finds the package (a directory on
