@@ -1,11 +1,12 @@
-# The pipelines behind the subcommands (build; navigate later): not installed, the CLI is
-# their user.
+# The pipelines behind the subcommands (simulate, egomotion, build, navigate): not installed,
+# the CLI is their user.
 add_library(omninav_pipeline STATIC ${PROJECT_SOURCE_DIR}/src/pipeline/build.cc
-  ${PROJECT_SOURCE_DIR}/src/pipeline/navigate.cc ${PROJECT_SOURCE_DIR}/src/pipeline/log_input.cc)
+  ${PROJECT_SOURCE_DIR}/src/pipeline/navigate.cc ${PROJECT_SOURCE_DIR}/src/pipeline/log_input.cc
+  ${PROJECT_SOURCE_DIR}/src/pipeline/egomotion.cc ${PROJECT_SOURCE_DIR}/src/pipeline/simulate.cc)
 add_library(omninav::pipeline ALIAS omninav_pipeline)
 target_include_directories(omninav_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(omninav_pipeline PUBLIC omninav::mapping omninav::egomotion omninav::io
-  omninav::nav omninav::stereo
+  omninav::nav omninav::stereo omninav::sim
   PRIVATE omninav::viz nlohmann_json::nlohmann_json)
 omninav_set_warnings(omninav_pipeline)
 

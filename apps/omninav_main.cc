@@ -9,13 +9,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "omninav/core/errors.h"
-#include "omninav/egomotion/evaluation.h"
 #include "omninav/io/atomic_output.h"
 #include "omninav/io/config_io.h"
 #include "omninav/io/convert.h"
@@ -26,11 +28,11 @@
 #include "omninav/nav/navigate.h"
 #include "omninav/nav/navigator.h"
 #include "omninav/pipeline/build.h"
+#include "omninav/pipeline/egomotion.h"
 #include "omninav/pipeline/log_input.h"
 #include "omninav/pipeline/navigate.h"
-#include "omninav/sim/simulate.h"
+#include "omninav/pipeline/simulate.h"
 #include "omninav/sim/world_io.h"
-#include "omninav/viz/map_picture.h"
 #include "omninav/viz/nav_view.h"
 
 namespace {
@@ -48,66 +50,31 @@ void ThrowIfStopped() {
   if (g_stop) throw omninav::Interrupted();
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw omninav::IoError(path, "cannot open for reading");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string Percent(double share) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.1f%%", 100.0 * share);
-  return buf;
-}
-
-int RunSimulate(const std::string& world_path, const std::string& out, uint64_t seed,
-                bool seed_given, const std::string& config_path, const std::string& sensors_path,
-                bool no_noise, const std::string& stereo, const std::vector<std::string>& faults,
-                bool force, bool quiet) {
-  omninav::Config config;
-  if (!config_path.empty()) config = omninav::io::LoadConfig(config_path);
-  omninav::SimulatorOptions options = config.simulator;
-  if (seed_given) options.seed = seed;
-  if (no_noise) options.noise = false;
-  if (stereo == "images") options.stereo = omninav::StereoInput::kImages;
-  if (stereo == "disparity") options.stereo = omninav::StereoInput::kDisparity;
-  for (const std::string& f : faults) omninav::sim::ApplyFaultPreset(f, &options.faults);
-  omninav::SensorConfig sensors;
-  if (!sensors_path.empty()) sensors = omninav::io::LoadSensorConfig(sensors_path);
-  const std::string world_text = ReadText(world_path);
-  omninav::sim::World world = omninav::sim::ParseWorld(world_text, world_path);
-  if (world.name.empty()) world.name = world_path;
-
-  const auto result =
-      omninav::sim::SimulateLog(world, sensors, options, out, force, world_text, [quiet](double t) {
-        ThrowIfStopped();
-        if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\rsimulated %.0f s", t);
-      });
-  if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
-  omninav::viz::WriteLogPreview(out,
-                                (std::filesystem::path(out) / "truth" / "preview.png").string());
-  const bool pairs = options.stereo == omninav::StereoInput::kImages;
-  const std::string stereo_note =
-      pairs ? "stereo as image pairs of " +
-                  std::to_string(sensors.stereo.width * options.images.scale) + "x" +
-                  std::to_string(sensors.stereo.height * options.images.scale) + " pixels"
-            : "stereo matched " + Percent(result.stereo_match_share) + " of pixels";
-  std::printf(
-      "wrote %s: %.1f s, %.2f m travelled; %ld ODOM, %ld LASER, %ld %s, %ld TRUTH records; %s; "
-      "odometry drifted %.3f m and %.2f deg\n",
-      out.c_str(), result.duration_s, result.path_length_m, result.odom_records,
-      result.laser_records, result.stereo_records, pairs ? "STEREO_PAIR" : "STEREO",
-      result.truth_records, stereo_note.c_str(), result.odometry_error_m,
-      result.odometry_heading_error_rad * 180.0 / M_PI);
-  if (options.faults.any()) {
-    std::printf(
-        "faults injected: %ld LRF scans dropped, %ld stereo frames blacked out, "
-        "left wheel stuck for %.1f s, time stamp jitter %.3f s (1-sigma)\n",
-        result.faults.lrf_scans_dropped, result.faults.stereo_frames_blacked_out,
-        result.faults.stuck_wheel_s, options.faults.timestamp_jitter_s);
+// Progress on a terminal's stderr ("\rWHAT 12.3 s"), and a signal stops the run; the line is
+// ended by the Progress's destructor.
+class Progress {
+ public:
+  Progress(bool quiet, const char* what) : shown_(!quiet && isatty(STDERR_FILENO)), what_(what) {}
+  ~Progress() {
+    if (shown_) std::fprintf(stderr, "\n");
   }
+  std::function<void(double)> Callback() const {
+    return [shown = shown_, what = what_](double t) {
+      ThrowIfStopped();
+      if (shown) std::fprintf(stderr, "\r%s %.1f s", what, t);
+    };
+  }
+
+ private:
+  bool shown_;
+  const char* what_;
+};
+
+int RunSimulate(const std::string& world_path, const std::string& out,
+                omninav::pipeline::SimulateRunOptions options, bool quiet) {
+  Progress progress(quiet, "simulated");
+  options.progress = progress.Callback();
+  std::fputs(omninav::pipeline::SimulateWorld(world_path, out, options).c_str(), stdout);
   return kExitOk;
 }
 
@@ -136,51 +103,17 @@ int RunInfo(const std::string& log, const std::string& config_path, bool skip_ba
   return kExitOk;
 }
 
-int RunEgomotion(const std::string& log, const std::string& out, const std::string& config_path,
-                 const std::string& method, const std::string& odom, bool baselines, bool force,
-                 bool skip_bad, bool quiet) {
-  namespace ego = omninav::egomotion;
-  omninav::Config config;
-  if (!config_path.empty()) config = omninav::io::LoadConfig(config_path);
-  ego::EstimatorOptions options = config.egomotion.estimator;
-  if (!method.empty()) {
-    options.method = method == "features" ? ego::Method::kFeatures
-                     : method == "icp"    ? ego::Method::kIcp
-                                          : ego::Method::kHybrid;
-  }
-  if (!odom.empty()) {
-    options.odometry = odom == "fuse" ? ego::OdometryUse::kFuse : ego::OdometryUse::kNone;
-  } else if (options.odometry == ego::OdometryUse::kAuto) {
-    options.odometry = ego::OdometryUse::kNone;  // a log: the scans alone
-  }
-  const std::string method_name = omninav::io::MethodName(options.method);
-  const std::string odom_name = options.odometry == ego::OdometryUse::kFuse ? "fuse" : "none";
-  omninav::io::ReadOptions read = ReadOptionsFor(config_path, skip_bad);
-  read.load_images = false;  // the LRF alone
-  auto source = omninav::io::OpenLog(log, read);
-  omninav::io::StagedDirectory dir(out, force);
-  omninav::egomotion::EvaluationTrajectories trajectories;
-  const auto summary = omninav::egomotion::EvaluateLog(
-      *source, options, dir.path(),
-      [quiet](double t) {
-        ThrowIfStopped();
-        if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\rscan at %.1f s", t);
-      },
-      baselines, &trajectories);
-  if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
-  // Fig. 9: the three trajectories.
-  omninav::viz::WriteTrajectoryFigure(
-      (std::filesystem::path(dir.path()) / "trajectory.png").string(), trajectories.reference,
-      "reference", trajectories.odometry,
-      {{&trajectories.estimate, "ego-motion (" + method_name + ")"}});
-  dir.Commit();
-  std::printf("%s (method %s, odometry %s) -> %s\n%s", log.c_str(), method_name.c_str(),
-              odom_name.c_str(), out.c_str(), omninav::egomotion::FormatSummary(summary).c_str());
+int RunEgomotion(const std::string& log, const std::string& out,
+                 omninav::pipeline::EgomotionRunOptions options, bool quiet) {
+  Progress progress(quiet, "scan at");
+  options.progress = progress.Callback();
+  std::fputs(omninav::pipeline::EvaluateEgomotion(log, out, options).c_str(), stdout);
   return kExitOk;
 }
 
 struct BuildArgs {
-  std::string log, out, config, sensors, pose = "slam", visibility;
+  std::string log, out, config, sensors, visibility;
+  omninav::PoseSource pose = omninav::PoseSource::kSlam;
   double from = -1e300, to = 1e300;
   bool window = false, save_clouds = false, force = false, skip_bad = false, quiet = false;
 };
@@ -189,10 +122,7 @@ int RunBuild(const BuildArgs& a) {
   omninav::pipeline::BuildOptions o;
   o.config_path = a.config;
   o.sensors_path = a.sensors;
-  o.pose = a.pose == "truth"       ? omninav::mapping::PoseSource::kTruth
-           : a.pose == "odometry"  ? omninav::mapping::PoseSource::kOdometry
-           : a.pose == "egomotion" ? omninav::mapping::PoseSource::kEgomotion
-                                   : omninav::mapping::PoseSource::kSlam;
+  o.pose = a.pose;
   if (!a.visibility.empty()) {
     o.visibility = omninav::io::ParseVisibilityMode(a.visibility, "--visibility");
   }
@@ -231,8 +161,10 @@ int RunBuild(const BuildArgs& a) {
 }
 
 struct NavArgs {
-  std::string world, goal, pose = "egomotion", visibility, record, report, config, video,
-                           screenshot, input, input_dir = ".", sensors, start, odom;
+  std::string world, goal, visibility, record, report, config, video, screenshot, input,
+      input_dir = ".", sensors, start;
+  omninav::PoseSource pose = omninav::PoseSource::kEgomotion;
+  std::optional<omninav::egomotion::OdometryUse> odom;
   bool view = false, realtime = false, window_mode = false;
   uint64_t seed = 1;
   double time_limit = 180.0;
@@ -258,13 +190,8 @@ omninav::nav::NavOptions NavOptionsFrom(const NavArgs& a) {
     o.mapping.visibility = omninav::io::ParseVisibilityMode(a.visibility, "--visibility");
   }
   o.window_mode = a.window_mode;
-  o.pose = a.pose == "truth"      ? omninav::nav::NavPose::kTruth
-           : a.pose == "odometry" ? omninav::nav::NavPose::kOdometry
-                                  : omninav::nav::NavPose::kEgomotion;
-  if (!a.odom.empty()) {
-    o.egomotion.odometry = a.odom == "none" ? omninav::egomotion::OdometryUse::kNone
-                                            : omninav::egomotion::OdometryUse::kFuse;
-  }
+  o.pose = a.pose;
+  if (a.odom) o.egomotion.odometry = *a.odom;
   return o;
 }
 
@@ -272,7 +199,9 @@ omninav::nav::NavOptions NavOptionsFrom(const NavArgs& a) {
 // LRF scan (docs/formats.md, "Live protocol").
 int RunLive(const NavArgs& a) {
   if (a.goal.empty()) throw omninav::InputError("--goal", "live mode needs --goal X,Y");
-  if (a.pose == "truth") throw omninav::InputError("--pose", "live mode has no truth");
+  if (a.pose == omninav::PoseSource::kTruth) {
+    throw omninav::InputError("--pose", "live mode has no truth");
+  }
   omninav::nav::NavOptions o = NavOptionsFrom(a);
   o.goal = ParsePoint(a.goal, "--goal");
   omninav::SensorConfig sensors;
@@ -328,10 +257,8 @@ int RunNavigate(const NavArgs& a) {
   o.record_dir = a.record;
   o.overwrite = a.force;
   o.realtime = a.realtime;
-  o.progress = [quiet = a.quiet](double t) {
-    ThrowIfStopped();
-    if (!quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\rsimulated %.1f s", t);
-  };
+  auto progress = std::make_unique<Progress>(a.quiet, "simulated");
+  o.progress = progress->Callback();
   std::unique_ptr<omninav::viz::NavView> view;
   if (a.view || !a.video.empty() || !a.screenshot.empty()) {
     view = std::make_unique<omninav::viz::NavView>(a.view, a.video);
@@ -343,7 +270,7 @@ int RunNavigate(const NavArgs& a) {
   omninav::SensorConfig sensors;
   const auto r = omninav::nav::Navigate(world, sensors, o);
   if (view && !a.screenshot.empty()) view->SaveLast(a.screenshot);
-  if (!a.quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+  progress.reset();  // ends the progress line
   std::printf(
       "%s: %s after %.1f s, path %.2f m, minimum clearance %.3f m, %ld cycles "
       "(median %.2f ms)\n",
@@ -356,20 +283,49 @@ int RunNavigate(const NavArgs& a) {
   return r.outcome == "reached" ? kExitOk : 3;
 }
 
+// An option naming one value of an enum: the names in, the enum out; anything else is a
+// usage error that lists the names.
+template <typename E>
+CLI::Validator Choices(const std::map<std::string, E>& names) {
+  std::string list;
+  for (const auto& [name, value] : names) list += (list.empty() ? "" : ", ") + name;
+  CLI::Validator v(
+      [names, list](std::string& text) -> std::string {
+        const auto it = names.find(text);
+        if (it == names.end()) return "'" + text + "' is not one of " + list;
+        text = std::to_string(static_cast<int>(it->second));
+        return {};
+      },
+      "{" + list + "}");
+  return v;
+}
+
 // --pose and --visibility, as `build` and `navigate` share them; `build` also has slam (its
 // default: the online ego-motion optimised over a pose graph with loop closures).
-void AddPoseAndVisibility(CLI::App* app, std::string* pose, std::string* visibility, bool offline) {
-  if (offline) {
-    app->add_option("--pose", *pose,
-                    "slam (default: ego-motion + pose graph with loop closures), egomotion "
-                    "(online only), odometry or truth")
-        ->check(CLI::IsMember({"slam", "egomotion", "odometry", "truth"}));
-  } else {
-    app->add_option("--pose", *pose, "egomotion (default), odometry or truth")
-        ->check(CLI::IsMember({"egomotion", "odometry", "truth"}));
-  }
+void AddPoseAndVisibility(CLI::App* app, omninav::PoseSource* pose, std::string* visibility,
+                          bool offline) {
+  using omninav::PoseSource;
+  std::map<std::string, PoseSource> names{{"egomotion", PoseSource::kEgomotion},
+                                          {"odometry", PoseSource::kOdometry},
+                                          {"truth", PoseSource::kTruth}};
+  if (offline) names.emplace("slam", PoseSource::kSlam);
+  app->add_option("--pose", *pose,
+                  offline ? "slam (default: ego-motion + pose graph with loop closures), "
+                            "egomotion (online only), odometry or truth"
+                          : "egomotion (default), odometry or truth")
+      ->transform(Choices(names));
   app->add_option("--visibility", *visibility, "off, ray or cell (default: config)")
       ->check(CLI::IsMember({"off", "ray", "cell"}));
+}
+
+// --odom: none or fuse, over the configuration's egomotion.odometry.
+void AddOdometry(CLI::App* app, std::optional<omninav::egomotion::OdometryUse>* odom,
+                 const std::string& help) {
+  using omninav::egomotion::OdometryUse;
+  app->add_option_function<OdometryUse>(
+         "--odom", [odom](const OdometryUse& use) { *odom = use; }, help)
+      ->transform(Choices(std::map<std::string, OdometryUse>{{"none", OdometryUse::kNone},
+                                                             {"fuse", OdometryUse::kFuse}}));
 }
 
 }  // namespace
@@ -382,29 +338,33 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "omninav 0.1.0");
 
-  std::string world_path, out, config_path, sensors_path;
-  uint64_t seed = 1;
-  bool no_noise = false, force = false, quiet = false;
+  std::string world_path, out;
+  omninav::pipeline::SimulateRunOptions sim_options;
+  bool quiet = false;
   CLI::App* simulate = app.add_subcommand("simulate", "Record a simulated log v1 from a world");
   simulate->add_option("world", world_path, "World YAML (docs/formats.md)")->required();
   simulate->add_option("-o,--output", out, "Log directory to create")->required();
-  CLI::Option* seed_opt = simulate->add_option("--seed", seed, "Random seed (default 1)");
-  simulate->add_option("--config", config_path, "Configuration YAML (simulator section)");
-  simulate->add_option("--sensors", sensors_path, "sensors.yaml to simulate (default: built in)");
-  simulate->add_flag("--no-noise", no_noise, "Exact sensors and odometry");
-  std::string sim_stereo;
+  simulate->add_option_function<uint64_t>(
+      "--seed", [&](const uint64_t& seed) { sim_options.seed = seed; }, "Random seed (default 1)");
+  simulate->add_option("--config", sim_options.config_path,
+                       "Configuration YAML (simulator section)");
+  simulate->add_option("--sensors", sim_options.sensors_path,
+                       "sensors.yaml to simulate (default: built in)");
+  simulate->add_flag("--no-noise", sim_options.no_noise, "Exact sensors and odometry");
   simulate
-      ->add_option("--stereo", sim_stereo,
-                   "disparity: disparity images from the noise model; images: rendered "
-                   "image pairs, matched by build (default: the configuration's)")
-      ->check(CLI::IsMember({"disparity", "images"}));
-  std::vector<std::string> faults;
+      ->add_option_function<omninav::StereoInput>(
+          "--stereo", [&](const omninav::StereoInput& in) { sim_options.stereo = in; },
+          "disparity: disparity images from the noise model; images: rendered "
+          "image pairs, matched by build (default: the configuration's)")
+      ->transform(Choices(std::map<std::string, omninav::StereoInput>{
+          {"disparity", omninav::StereoInput::kDisparity},
+          {"images", omninav::StereoInput::kImages}}));
   simulate
-      ->add_option("--fault", faults,
+      ->add_option("--fault", sim_options.faults,
                    "Inject a sensor fault (repeatable): lrf-dropout, stereo-blackout, "
                    "stuck-wheel, jitter (preset values; others: --config simulator.faults)")
       ->check(CLI::IsMember({"lrf-dropout", "stereo-blackout", "stuck-wheel", "jitter"}));
-  simulate->add_flag("--force", force, "Replace the output directory if it exists");
+  simulate->add_flag("--force", sim_options.force, "Replace the output directory if it exists");
   simulate->add_flag("-q,--quiet", quiet, "No progress on stderr");
 
   std::string log, info_config, info_sensors;
@@ -425,23 +385,30 @@ int main(int argc, char** argv) {
   convert->add_option("--sensors", conv_sensors, "sensors.yaml of a bag (default: beside it)");
   convert->add_flag("--force", conv_force, "Replace OUT if it exists");
 
-  std::string ego_log, ego_out, ego_config, method, odom;
-  bool ego_force = false, ego_skip_bad = false, ego_quiet = false, no_baselines = false;
+  std::string ego_log, ego_out;
+  omninav::pipeline::EgomotionRunOptions ego_options;
+  bool ego_quiet = false, no_baselines = false;
   CLI::App* ego =
       app.add_subcommand("egomotion", "Scan-to-scan ego-motion from the LRF, evaluated");
   ego->add_option("log", ego_log, "Log v1 directory, ROS bag or Carmen log")->required();
   ego->add_option("-o,--output", ego_out, "Directory to create")->required();
-  ego->add_option("--config", ego_config, "Configuration YAML (input section: clocks)");
-  ego->add_option("--method", method,
-                  "features, icp or hybrid (default: the configuration's egomotion.method)")
-      ->check(CLI::IsMember({"features", "icp", "hybrid"}));
-  ego->add_option("--odom", odom,
-                  "Odometry: none (the paper's) or fuse (default: the configuration's "
-                  "egomotion.odometry, auto: none)")
-      ->check(CLI::IsMember({"none", "fuse"}));
+  ego->add_option("--config", ego_options.config_path,
+                  "Configuration YAML (egomotion; input section: clocks)");
+  {
+    using omninav::egomotion::Method;
+    ego->add_option_function<Method>(
+           "--method", [&](const Method& m) { ego_options.method = m; },
+           "features, icp or hybrid (default: the configuration's egomotion.method)")
+        ->transform(Choices(std::map<std::string, Method>{
+            {"features", Method::kFeatures}, {"icp", Method::kIcp}, {"hybrid", Method::kHybrid}}));
+  }
+  AddOdometry(ego, &ego_options.odometry,
+              "Odometry: none (the paper's) or fuse (default: the configuration's "
+              "egomotion.odometry, auto: none)");
   ego->add_flag("--no-baselines", no_baselines, "Skip the PCL ICP baselines (half the time)");
-  ego->add_flag("--force", ego_force, "Replace the output directory if it exists");
-  ego->add_flag("--skip-bad", ego_skip_bad, "Skip bad records (counted) instead of stopping");
+  ego->add_flag("--force", ego_options.force, "Replace the output directory if it exists");
+  ego->add_flag("--skip-bad", ego_options.skip_bad,
+                "Skip bad records (counted) instead of stopping");
   ego->add_flag("-q,--quiet", ego_quiet, "No progress on stderr");
 
   BuildArgs build_args;
@@ -478,11 +445,9 @@ int main(int argc, char** argv) {
   navigate->add_option("--time-limit", nav_args.time_limit, "Simulated seconds (default 180)");
   navigate->add_option("--record", nav_args.record, "Write the run as a log v1 directory");
   navigate->add_option("--report", nav_args.report, "Write the outcome as JSON");
-  navigate
-      ->add_option("--odom", nav_args.odom,
-                   "Ego-motion and odometry: fuse or none (scans alone); default: the "
-                   "configuration's egomotion.odometry (auto: fuse)")
-      ->check(CLI::IsMember({"none", "fuse"}));
+  AddOdometry(navigate, &nav_args.odom,
+              "Ego-motion and odometry: fuse or none (scans alone); default: the "
+              "configuration's egomotion.odometry (auto: fuse)");
   navigate->add_flag("--realtime", nav_args.realtime, "Run the simulation at wall-clock speed");
   navigate->add_flag("--window-mode", nav_args.window_mode,
                      "Keep only the map round the robot (memory stays flat on long runs)");
@@ -505,10 +470,7 @@ int main(int argc, char** argv) {
     if (*convert) CleanStaleStaging(conv_out);
     if (*ego) CleanStaleStaging(ego_out);
     if (*navigate) CleanStaleStaging(nav_args.record);
-    if (*simulate) {
-      return RunSimulate(world_path, out, seed, seed_opt->count() > 0, config_path, sensors_path,
-                         no_noise, sim_stereo, faults, force, quiet);
-    }
+    if (*simulate) return RunSimulate(world_path, out, sim_options, quiet);
     if (*info) return RunInfo(log, info_config, skip_bad, info_sensors);
     if (*convert) {
       const auto r = omninav::io::ConvertLog(
@@ -519,9 +481,10 @@ int main(int argc, char** argv) {
     }
     if (*build) return RunBuild(build_args);
     if (*navigate) return RunNavigate(nav_args);
-    if (*ego)
-      return RunEgomotion(ego_log, ego_out, ego_config, method, odom, !no_baselines, ego_force,
-                          ego_skip_bad, ego_quiet);
+    if (*ego) {
+      ego_options.baselines = !no_baselines;
+      return RunEgomotion(ego_log, ego_out, ego_options, ego_quiet);
+    }
   } catch (const omninav::Interrupted&) {
     std::fprintf(stderr, "\nomninav: interrupted; nothing was written\n");
     return kExitInterrupted;

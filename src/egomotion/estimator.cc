@@ -7,6 +7,11 @@
 
 namespace omninav::egomotion {
 
+OdometryUse ResolveOdometry(OdometryUse use, bool on_robot) {
+  if (use != OdometryUse::kAuto) return use;
+  return on_robot ? OdometryUse::kFuse : OdometryUse::kNone;
+}
+
 ScanFeatures ComputeFeatures(const LaserRecord& scan, const LrfConfig& lrf,
                              const EstimatorOptions& options) {
   ScanFeatures f;

@@ -309,18 +309,18 @@ std::optional<double> MedianResidual(const NearestPoints& prev, const Points2& c
 
 }  // namespace
 
-PairAlignment ComparePairAlignment(const std::vector<Points2>& scans,
+PairAlignment ComparePairAlignment(const std::vector<const Points2*>& scans,
                                    const std::vector<Pose2>& estimate,
                                    const std::vector<Pose2>& reference, double max_distance_m) {
   assert(scans.size() == estimate.size() && scans.size() == reference.size());
   PairAlignment a;
   std::vector<double> est, ref;
   for (size_t i = 1; i < scans.size(); ++i) {
-    const NearestPoints prev(scans[i - 1], max_distance_m);
+    const NearestPoints prev(*scans[i - 1], max_distance_m);
     const Pose2 est_motion = Between(estimate[i - 1], estimate[i]);
     const Pose2 ref_motion = Between(reference[i - 1], reference[i]);
-    const auto e = MedianResidual(prev, scans[i], est_motion);
-    const auto r = MedianResidual(prev, scans[i], ref_motion);
+    const auto e = MedianResidual(prev, *scans[i], est_motion);
+    const auto r = MedianResidual(prev, *scans[i], ref_motion);
     if (!e || !r) continue;
     ++a.pairs;
     est.push_back(*e);

@@ -536,6 +536,7 @@ void WriteModel(std::ostream& out, const char* name, const SensorModelOptions& m
 }  // namespace
 
 const char* MethodName(egomotion::Method method) { return kMethodNames.Name(method); }
+const char* OdometryUseName(egomotion::OdometryUse use) { return kOdometryNames.Name(use); }
 
 const char* VisibilityModeName(VisibilityMode mode) {
   switch (mode) {

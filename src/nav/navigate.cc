@@ -61,9 +61,7 @@ NavOptions NavOptionsFrom(const Config& config) {
   o.egomotion = config.egomotion.estimator;
   // A robot has its odometry: fused (and taken along a corridor's unobservable direction)
   // unless the configuration says none.
-  if (o.egomotion.odometry == egomotion::OdometryUse::kAuto) {
-    o.egomotion.odometry = egomotion::OdometryUse::kFuse;
-  }
+  o.egomotion.odometry = egomotion::ResolveOdometry(o.egomotion.odometry, /*on_robot=*/true);
   o.limits = config.planning.robot;
   o.planner = config.planning.planner;
   static_cast<NavigationOptions&>(o) = config.planning.navigation;

@@ -29,6 +29,7 @@
 #include "omninav/mapping/sensor_health.h"
 #include "omninav/viz/map_panel.h"
 #include "omninav/viz/map_picture.h"
+#include "printf.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -68,16 +69,6 @@ json TimingJson(const mapping::StreamTiming& s) {
           {"missing_records", s.missing_records},
           {"longest_gap_s", s.longest_gap_s},
           {"stamp_jitter_s", s.stamp_jitter_s}};
-}
-
-std::string Printf(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
-std::string Printf(const char* fmt, ...) {
-  char text[512];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(text, sizeof(text), fmt, args);
-  va_end(args);
-  return text;
 }
 
 // What the log's streams say about the sensors (faults the mapping had to live with), for
@@ -158,11 +149,9 @@ egomotion::LogTrackResult TrackPoses(const std::string& log, io::ReadOptions rea
   auto source = io::OpenLog(log, read);
   egomotion::LogTrackOptions t;
   t.estimator = config.estimator;
-  // Logs: the scans alone unless the configuration says fuse (the pose graph's edges are
+  // A log: the scans alone unless the configuration says fuse (the pose graph's edges are
   // the scans' motions).
-  if (t.estimator.odometry == egomotion::OdometryUse::kAuto) {
-    t.estimator.odometry = egomotion::OdometryUse::kNone;
-  }
+  t.estimator.odometry = egomotion::ResolveOdometry(t.estimator.odometry, /*on_robot=*/false);
   t.graph = config.pose_graph;
   t.optimise = options.pose == mapping::PoseSource::kSlam;
   t.from_s = options.from_s;
@@ -220,13 +209,13 @@ std::optional<egomotion::PairAlignment> AlignmentAgainst(const egomotion::LogTra
                                                          const Trajectory& truth,
                                                          const LrfConfig& lrf) {
   const Pose2 robot_T_lrf = lrf.mount.planar();
-  std::vector<egomotion::Points2> scans;
+  std::vector<const egomotion::Points2*> scans;
   std::vector<Pose2> est, ref;
   for (size_t i = 0; i < track.scan_times.size(); ++i) {
     const auto e = poses.At(track.scan_times[i]);
     const auto r = truth.At(track.scan_times[i]);
     if (!e || !r) continue;
-    scans.push_back(track.scan_points[i]);
+    scans.push_back(&track.scan_points[i]);
     est.push_back(*e * robot_T_lrf);
     ref.push_back(*r * robot_T_lrf);
   }

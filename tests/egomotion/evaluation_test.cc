@@ -128,7 +128,9 @@ TEST(EvaluationTest, PairAlignmentTellsWhichTrajectoryPutsTheScansTogether) {
                                     Pose2(2.0, 1.2, 0.2), Pose2(2.5, 1.2, 0.3)};
   std::vector<Pose2> off = truth;
   off[2] = off[2] * Pose2(0.15, 0.0, 3.0 * kDeg);
-  const std::vector<Points2> scans = RoomScans(truth);
+  const std::vector<Points2> room = RoomScans(truth);
+  std::vector<const Points2*> scans;
+  for (const Points2& s : room) scans.push_back(&s);
   const PairAlignment a = ComparePairAlignment(scans, off, truth);
   EXPECT_EQ(a.pairs, 3);
   EXPECT_EQ(a.misses, 2);

@@ -60,6 +60,10 @@ ScanFeatures ComputeFeatures(const LaserRecord& scan, const LrfConfig& lrf,
 // options.disagreement_rad (EgoMotionEstimate::disagreement_m, disagreement_rad).
 bool Disagrees(const EgoMotionEstimate& e, const EstimatorOptions& options);
 
+// What OdometryUse::kAuto means where the estimator runs: fuse on a robot (navigate, the ROS
+// node), none for a recorded log (build, egomotion). kNone and kFuse stay as they are.
+OdometryUse ResolveOdometry(OdometryUse use, bool on_robot);
+
 // The motion between two scans by the chosen method (Sec. IV and the ICP cross-check).
 // `odometry` is the LRF frame's motion by odometry, used only with OdometryUse::kFuse.
 // std::nullopt when nothing could be estimated (the method is `features` and the features

@@ -91,8 +91,9 @@ struct PairAlignment {
   long misses = 0;                   // pairs whose estimate misses the reference motion
   long misses_estimate_tighter = 0;  // ... where the estimate's residual is the smaller
 };
-// `scans[i]` in the LRF frame at `estimate[i]` and `reference[i]` (world_T_lrf each).
-PairAlignment ComparePairAlignment(const std::vector<Points2>& scans,
+// `*scans[i]` in the LRF frame at `estimate[i]` and `reference[i]` (world_T_lrf each); the
+// scans by pointer, so that a caller's kept scans are not copied.
+PairAlignment ComparePairAlignment(const std::vector<const Points2*>& scans,
                                    const std::vector<Pose2>& estimate,
                                    const std::vector<Pose2>& reference,
                                    double max_distance_m = 0.5);

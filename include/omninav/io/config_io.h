@@ -19,6 +19,8 @@ std::string ConfigToYaml(const Config& config);
 const char* VisibilityModeName(VisibilityMode mode);
 // features, icp, hybrid (configuration egomotion.method).
 const char* MethodName(egomotion::Method method);
+// none, fuse, auto (configuration egomotion.odometry).
+const char* OdometryUseName(egomotion::OdometryUse use);
 // Throws InputError naming `file` for anything but off, ray or cell.
 VisibilityMode ParseVisibilityMode(const std::string& name, const std::string& file);
 
