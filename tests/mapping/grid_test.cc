@@ -73,6 +73,38 @@ TEST(TiledGridTest, SparseStorageWithNegativeIndices) {
   EXPECT_EQ(grid.Get({-1, -1}), 7);
 }
 
+// The dense tile index grows as the map does, in every direction, and every cell written
+// reads back through it; after a window forgets, the index covers the kept tiles only.
+TEST(TiledGridTest, EveryCellReadsBackAsTheIndexGrowsAndShrinks) {
+  TiledGrid<int> grid;
+  std::vector<CellIndex> written;
+  for (int i = 0; i < 400; ++i) {  // a spiral walk out to about 300 cells from the origin
+    const double a = 0.3 * i, r = 0.75 * i;
+    const CellIndex c{static_cast<int>(r * std::cos(a)), static_cast<int>(r * std::sin(a))};
+    grid.Mutable(c) = c.x * 1000 + c.y + 1;
+    written.push_back(c);
+  }
+  for (const CellIndex& c : written) EXPECT_EQ(grid.Get(c), c.x * 1000 + c.y + 1);
+  EXPECT_EQ(grid.Get({5000, 5000}), 0);
+  EXPECT_EQ(grid.Get({-5000, 17}), 0);
+  const size_t tiles_before = grid.tile_count();
+  const size_t bytes_before = grid.MemoryBytes();
+  grid.EraseTilesOutside({{-40, -40}, {40, 40}});
+  EXPECT_LT(grid.tile_count(), tiles_before);
+  EXPECT_LT(grid.MemoryBytes(), bytes_before / 4);
+  for (const CellIndex& c : written) {
+    const bool kept = c.x >= -64 && c.x < 64 && c.y >= -64 && c.y < 64;  // whole tiles
+    if (!kept) {
+      EXPECT_EQ(grid.Get(c), 0);
+    } else if (std::abs(c.x) <= 40 && std::abs(c.y) <= 40) {
+      EXPECT_EQ(grid.Get(c), c.x * 1000 + c.y + 1);
+    }
+  }
+  grid.Mutable({-900, 900}) = 5;  // outside the shrunk index: it grows again
+  EXPECT_EQ(grid.Get({-900, 900}), 5);
+  EXPECT_EQ(grid.Get({0, 0}), 1);
+}
+
 TEST(WindowTest, RobotCentredWindowMovesByWholeCells) {
   const CellBox a = WindowAround({1.0, 2.0}, 200, 0.05);
   EXPECT_EQ(a.width(), 200);
