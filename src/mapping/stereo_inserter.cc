@@ -369,15 +369,18 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
       const uint64_t present = map.cell(it.cell()).column_present;
       if (present == 0) continue;
       const double t0 = std::max(it.t_enter(), 1e-6), t1 = it.t_exit();
-      for (int l = 0; l < layout.levels(); ++l) {
-        if (!(present >> l & 1u)) continue;
+      const double inv0 = 1.0 / t0, inv1 = 1.0 / t1;
+      auto first = sight.begin();
+      for (uint64_t levels = present; levels != 0; levels &= levels - 1) {
+        const int l = __builtin_ctzll(levels);
         // The slopes whose lines pass the voxel's height band [a, b] (relative to the
-        // camera) somewhere within the cell's [t0, t1].
+        // camera) somewhere within the cell's [t0, t1]. Both bounds grow with the level, so
+        // each level's search starts where the one below it ended.
         const double a = layout.LevelZ(l) - 0.5 * res - H, b = a + res;
-        const float lo = static_cast<float>(std::min(a / t0, a / t1));
-        const float hi = static_cast<float>(std::max(b / t0, b / t1));
-        auto first = std::lower_bound(sight.begin(), sight.end(), lo,
-                                      [](const Sight& s, float v) { return s.slope < v; });
+        const float lo = static_cast<float>(std::min(a * inv0, a * inv1));
+        const float hi = static_cast<float>(std::max(b * inv0, b * inv1));
+        first = std::lower_bound(first, sight.end(), lo,
+                                 [](const Sight& s, float v) { return s.slope < v; });
         for (auto s = first; s != sight.end() && s->slope <= hi; ++s) {
           if (s->reach < t1) continue;
           miss_keys.insert(octomap::OcTreeKey(
