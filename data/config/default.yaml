@@ -39,6 +39,8 @@ egomotion:                    # beyond the paper: poses a map can trust (docs/de
     disagreement_deg: 2
     line_pair_hypotheses: true  # motions from pairs of lines too (beyond the paper)
     degenerate_ratio: 0.05    # eq. (11)'s normal matrix: smaller / larger eigenvalue below this
+    degenerate_search_from_features: true  # scans alone: a search result that leaves a direction
+                                           # free is refined from the features' estimate instead
     point_features:           # Sec. IV-A: small isolated segments (legs)
       jump_m: 0.1             # a range jump beyond jump_m + jump_per_m * r starts a segment
       jump_per_m: 0.03

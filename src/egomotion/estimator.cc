@@ -207,6 +207,7 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
   Pose2 start = features ? features->prev_T_cur : centre;
   std::string stage = features ? features->source : "no features";
   double start_score = features ? features->score : Score(prev, cur, centre);
+  bool searched = false;  // the search overruled the features
   if (prev.grid && options.correlative_search && start_score < options.search_skip_score) {
     const double window_m = odometry ? options.odometry_window_m : options.correlative.window_m;
     const double window_rad =
@@ -216,6 +217,7 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
       start = search->prev_T_cur;
       start_score = Score(prev, cur, start);
       stage = "correlative";
+      searched = true;
       e.search_nodes = search->nodes;
     }
   }
@@ -279,6 +281,16 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
       Eigen::Matrix3d keep = Eigen::Matrix3d::Identity();
       keep.topLeftCorner<2, 2>() -= v * v.transpose();
       information = keep * information * keep;
+      // Along a direction the scans leave free the search's best is the score's noise (a
+      // corridor's sampling pattern: tenths of a metre a scan); with the scans alone, the
+      // refinement starts from the features' estimate instead, so that what little the
+      // scans say there (an end wall far down the corridor) decides.
+      if (searched && features && !odometry && options.degenerate_search_from_features) {
+        result = RefinePointToLine(*prev.target, cur.points, features->prev_T_cur,
+                                   options.point_to_line, &hessian, &used);
+        score = Score(prev, cur, result);
+        source = "refined from " + features->source + " (the search was degenerate)";
+      }
     }
   }
   if (odometry && used > 0) {

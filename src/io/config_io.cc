@@ -361,7 +361,8 @@ std::vector<Key> EstimatorKeys(EstimatorOptions* o) {
           Real("disagreement_m", &o->disagreement_m, 0.0, 10.0),
           Degrees("disagreement_deg", &o->disagreement_rad, 0.0, 180.0),
           Flag("line_pair_hypotheses", &o->line_pair_hypotheses),
-          Real("degenerate_ratio", &o->degenerate_ratio, 0.0, 1.0)};
+          Real("degenerate_ratio", &o->degenerate_ratio, 0.0, 1.0),
+          Flag("degenerate_search_from_features", &o->degenerate_search_from_features)};
 }
 
 void ReadEstimator(YamlMap map, EstimatorOptions* o) {

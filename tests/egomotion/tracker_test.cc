@@ -6,6 +6,7 @@
 
 #include "helpers/test_helpers.h"
 #include "omninav/io/log_reader.h"
+#include "omninav/nav/navigate.h"
 #include "omninav/sim/simulate.h"
 #include "omninav/sim/world_io.h"
 
@@ -115,6 +116,31 @@ TEST(TrackerCorridorTest, AWeakMatchFromTheLastMotionDoesNotSlideAlongTheCorrido
               with_rule.max_position_error_m, without_rule.max_position_error_m);
   EXPECT_LT(with_rule.max_position_error_m, 0.1);
   EXPECT_GT(without_rule.max_position_error_m, 1.0) << "the log does not test the check";
+}
+
+// degenerate_search_from_features: the corridor's walls fix nothing along it, and with the
+// scans alone the correlative search's best there was the score's noise - a quarter of a
+// metre forward now and then while the robot moved 1.5 cm a scan (navigate, seed 7, --odom
+// none: 5 m ahead of the truth after 3 m). Refined from the features' estimate instead, the
+// end wall 29 m away decides. The log: the first 20 s of the closed loop as it drives.
+TEST(TrackerCorridorTest, ADegenerateSearchDoesNotRunAheadAlongTheCorridor) {
+  TempDir dir;
+  const sim::World corridor = sim::LoadWorld(SourcePath("data/worlds/corridor.yaml"));
+  nav::NavOptions nav = nav::NavOptionsFrom(Config{});
+  nav.goal = *corridor.goal;
+  nav.seed = nav.simulator.seed = 7;
+  nav.egomotion.odometry = OdometryUse::kNone;
+  nav.time_limit_s = 20.0;
+  nav.record_dir = dir / "log";
+  nav::Navigate(corridor, SensorConfig{}, nav);
+  EstimatorOptions without;
+  without.degenerate_search_from_features = false;
+  const Drift with_rule = TrackLog(dir / "log", EstimatorOptions{});
+  const Drift without_rule = TrackLog(dir / "log", without);
+  std::printf("max position error %.3f m (the search's result kept: %.3f m)\n",
+              with_rule.max_position_error_m, without_rule.max_position_error_m);
+  EXPECT_LT(with_rule.max_position_error_m, 0.6);
+  EXPECT_GT(without_rule.max_position_error_m, 2.0) << "the log does not test the rule";
 }
 
 // target_cell_m: round the office loop's corners each key scan sees the walls from a pose a

@@ -418,6 +418,9 @@ struct EstimatorOptions {
   double disagreement_rad = 2.0 * M_PI / 180.0;
   bool line_pair_hypotheses = true;  // beyond the paper: motions from pairs of lines too
   double degenerate_ratio = 0.05;    // smaller / larger eigenvalue of eq. (11)'s normal matrix
+  // Hybrid, scans alone: where the search's result leaves a direction free (degenerate_ratio),
+  // the refinement starts from the features' estimate instead (a corridor).
+  bool degenerate_search_from_features = true;
   // The tracker refines each scan-to-scan estimate against a local map of key scans.
   LocalMapOptions local_map;
 };
