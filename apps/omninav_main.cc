@@ -50,24 +50,28 @@ void ThrowIfStopped() {
   if (g_stop) throw omninav::Interrupted();
 }
 
-// Progress on a terminal's stderr ("\rWHAT 12.3 s"), and a signal stops the run; the line is
-// ended by the Progress's destructor.
+// Progress on a terminal's stderr ("\rWHAT 12.3 s"), and a signal stops the run; the
+// Progress's destructor ends the line once something was shown.
 class Progress {
  public:
-  Progress(bool quiet, const char* what) : shown_(!quiet && isatty(STDERR_FILENO)), what_(what) {}
+  Progress(bool quiet, const char* what)
+      : tty_(!quiet && isatty(STDERR_FILENO)), what_(what), shown_(std::make_shared<bool>(false)) {}
   ~Progress() {
-    if (shown_) std::fprintf(stderr, "\n");
+    if (*shown_) std::fprintf(stderr, "\n");
   }
   std::function<void(double)> Callback() const {
-    return [shown = shown_, what = what_](double t) {
+    return [tty = tty_, what = what_, shown = shown_](double t) {
       ThrowIfStopped();
-      if (shown) std::fprintf(stderr, "\r%s %.1f s", what, t);
+      if (!tty) return;
+      std::fprintf(stderr, "\r%s %.1f s", what, t);
+      *shown = true;
     };
   }
 
  private:
-  bool shown_;
+  bool tty_;
   const char* what_;
+  std::shared_ptr<bool> shown_;
 };
 
 int RunSimulate(const std::string& world_path, const std::string& out,
