@@ -274,7 +274,7 @@ TEST(ClosedLoopTest, TheRobotPassesTheLowBoxWithoutTouchingIt) {
   ExpectReaches("low_before_tall", Eigen::Vector2d(4.6, 1.5));
 }
 
-// Scans stop: the node's watchdog zeroes the twist within 0.6 s and says why; stale stereo
+// Scans stop: the node's watchdog zeroes the twist within 0.6 s of the last scan and says why; stale stereo
 // frames flooding in are dropped and counted, and the node keeps pace with the scans.
 TEST(ClosedLoopTest, StaleSensorsStopTheRobotAndStaleFramesAreDropped) {
   ClosedLoop loop("lab");
@@ -297,20 +297,27 @@ TEST(ClosedLoopTest, StaleSensorsStopTheRobotAndStaleFramesAreDropped) {
   ASSERT_TRUE(ClosedLoop::WaitFor([&] { return loop.dropped() >= 50; }, 10.0))
       << "dropped " << loop.dropped();
   EXPECT_GT(loop.cmds().size(), before);  // still answering scans
-  const double paused_at = ros::WallTime::now().toSec();
   loop.PauseScans(true);
   ASSERT_TRUE(ClosedLoop::WaitFor([&] { return loop.status() == "sensors stale"; }, 5.0));
-  double stopped_at = -1.0;
-  for (const auto& c : loop.cmds()) {
-    if (c.wall_s > paused_at && c.v == 0.0 && c.omega == 0.0) {
-      stopped_at = c.wall_s;
-      break;
-    }
-  }
-  ASSERT_GT(stopped_at, 0.0);
-  std::printf("scans paused: zero twist after %.3f s; %u stale frames dropped\n",
-              stopped_at - paused_at, loop.dropped());
-  EXPECT_LE(stopped_at - paused_at, 0.6);
+  // The watchdog's zero twist is the last command; the one before it answered the last scan
+  // the node received. Both reach this test the same way, so the pause message's and the
+  // commands' delivery delays cancel: what is left is the timeout (0.5 s) and the watchdog's
+  // own delay.
+  ASSERT_TRUE(ClosedLoop::WaitFor(
+      [&] {
+        const auto c = loop.cmds();
+        return c.back().v == 0.0 && c.back().omega == 0.0;
+      },
+      5.0));
+  const auto cmds = loop.cmds();
+  ASSERT_GT(cmds.size(), before + 1);
+  const double last_scan_answered = cmds[cmds.size() - 2].wall_s;
+  const double stopped_after = cmds.back().wall_s - last_scan_answered;
+  std::printf("scans paused: zero twist %.3f s after the last scan's command; %u stale frames "
+              "dropped\n",
+              stopped_after, loop.dropped());
+  EXPECT_GE(stopped_after, 0.4);  // not before the timeout, less the scan's processing
+  EXPECT_LE(stopped_after, 0.6);
   loop.PauseScans(false);
   EXPECT_TRUE(ClosedLoop::WaitFor([&] { return loop.status() == "driving"; }, 5.0));
 }
