@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include <sstream>
 #include <vector>
 
+#include "omninav/core/enum_names.h"
 #include "omninav/core/errors.h"
 #include "omninav/io/atomic_output.h"
 #include "omninav/io/config_io.h"
@@ -116,7 +118,8 @@ int RunEgomotion(const std::string& log, const std::string& out,
 }
 
 struct BuildArgs {
-  std::string log, out, config, sensors, visibility;
+  std::string log, out, config, sensors;
+  std::optional<omninav::VisibilityMode> visibility;
   omninav::PoseSource pose = omninav::PoseSource::kSlam;
   double from = -1e300, to = 1e300;
   bool window = false, save_clouds = false, force = false, skip_bad = false, quiet = false;
@@ -127,9 +130,7 @@ int RunBuild(const BuildArgs& a) {
   o.config_path = a.config;
   o.sensors_path = a.sensors;
   o.pose = a.pose;
-  if (!a.visibility.empty()) {
-    o.visibility = omninav::io::ParseVisibilityMode(a.visibility, "--visibility");
-  }
+  if (a.visibility) o.visibility = *a.visibility;
   o.from_s = a.from;
   o.to_s = a.to;
   o.window = a.window;
@@ -165,8 +166,9 @@ int RunBuild(const BuildArgs& a) {
 }
 
 struct NavArgs {
-  std::string world, goal, visibility, record, report, config, video, screenshot, input,
-      input_dir = ".", sensors, start;
+  std::string world, goal, record, report, config, video, screenshot, input, input_dir = ".",
+                                                                             sensors, start;
+  std::optional<omninav::VisibilityMode> visibility;
   omninav::PoseSource pose = omninav::PoseSource::kEgomotion;
   std::optional<omninav::egomotion::OdometryUse> odom;
   bool view = false, realtime = false, window_mode = false;
@@ -190,9 +192,7 @@ omninav::nav::NavOptions NavOptionsFrom(const NavArgs& a) {
   omninav::Config config;
   if (!a.config.empty()) config = omninav::io::LoadConfig(a.config);
   omninav::nav::NavOptions o = omninav::nav::NavOptionsFrom(config);
-  if (!a.visibility.empty()) {
-    o.mapping.visibility = omninav::io::ParseVisibilityMode(a.visibility, "--visibility");
-  }
+  if (a.visibility) o.mapping.visibility = *a.visibility;
   o.window_mode = a.window_mode;
   o.pose = a.pose;
   if (a.odom) o.egomotion.odometry = *a.odom;
@@ -287,12 +287,17 @@ int RunNavigate(const NavArgs& a) {
   return r.outcome == "reached" ? kExitOk : 3;
 }
 
-// An option naming one value of an enum: the names in, the enum out; anything else is a
-// usage error that lists the names.
+// An option naming one value of an enum by its names (core/enum_names.h), all of them or
+// those in `only`: the name in, the enum out; anything else is a usage error that lists them.
 template <typename E>
-CLI::Validator Choices(const std::map<std::string, E>& names) {
+CLI::Validator Choices(std::vector<E> only = {}) {
+  std::map<std::string, E> names;
   std::string list;
-  for (const auto& [name, value] : names) list += (list.empty() ? "" : ", ") + name;
+  for (const auto& [value, name] : omninav::NamesOf<E>().entries()) {
+    if (!only.empty() && std::find(only.begin(), only.end(), value) == only.end()) continue;
+    names.emplace(name, value);
+    list += (list.empty() ? "" : ", ") + std::string(name);
+  }
   CLI::Validator v(
       [names, list](std::string& text) -> std::string {
         const auto it = names.find(text);
@@ -304,32 +309,34 @@ CLI::Validator Choices(const std::map<std::string, E>& names) {
   return v;
 }
 
+// An option that sets `*value` to one of an enum's values, named as Choices() says.
+template <typename E>
+CLI::Option* AddEnum(CLI::App* app, const std::string& flag, std::optional<E>* value,
+                     const std::string& help, std::vector<E> only = {}) {
+  return app
+      ->add_option_function<E>(
+          flag, [value](const E& v) { *value = v; }, help)
+      ->transform(Choices<E>(std::move(only)));
+}
+
+// --odom: none or fuse, over the configuration's egomotion.odometry.
+const std::vector<omninav::egomotion::OdometryUse> kOdometryChoices{
+    omninav::egomotion::OdometryUse::kNone, omninav::egomotion::OdometryUse::kFuse};
+
 // --pose and --visibility, as `build` and `navigate` share them; `build` also has slam (its
 // default: the online ego-motion optimised over a pose graph with loop closures).
-void AddPoseAndVisibility(CLI::App* app, omninav::PoseSource* pose, std::string* visibility,
-                          bool offline) {
+void AddPoseAndVisibility(CLI::App* app, omninav::PoseSource* pose,
+                          std::optional<omninav::VisibilityMode>* visibility, bool offline) {
   using omninav::PoseSource;
-  std::map<std::string, PoseSource> names{{"egomotion", PoseSource::kEgomotion},
-                                          {"odometry", PoseSource::kOdometry},
-                                          {"truth", PoseSource::kTruth}};
-  if (offline) names.emplace("slam", PoseSource::kSlam);
+  std::vector<PoseSource> sources{PoseSource::kEgomotion, PoseSource::kOdometry,
+                                  PoseSource::kTruth};
+  if (offline) sources.push_back(PoseSource::kSlam);
   app->add_option("--pose", *pose,
                   offline ? "slam (default: ego-motion + pose graph with loop closures), "
                             "egomotion (online only), odometry or truth"
                           : "egomotion (default), odometry or truth")
-      ->transform(Choices(names));
-  app->add_option("--visibility", *visibility, "off, ray or cell (default: config)")
-      ->check(CLI::IsMember({"off", "ray", "cell"}));
-}
-
-// --odom: none or fuse, over the configuration's egomotion.odometry.
-void AddOdometry(CLI::App* app, std::optional<omninav::egomotion::OdometryUse>* odom,
-                 const std::string& help) {
-  using omninav::egomotion::OdometryUse;
-  app->add_option_function<OdometryUse>(
-         "--odom", [odom](const OdometryUse& use) { *odom = use; }, help)
-      ->transform(Choices(std::map<std::string, OdometryUse>{{"none", OdometryUse::kNone},
-                                                             {"fuse", OdometryUse::kFuse}}));
+      ->transform(Choices(sources));
+  AddEnum(app, "--visibility", visibility, "off, ray or cell (default: config)");
 }
 
 }  // namespace
@@ -355,14 +362,9 @@ int main(int argc, char** argv) {
   simulate->add_option("--sensors", sim_options.sensors_path,
                        "sensors.yaml to simulate (default: built in)");
   simulate->add_flag("--no-noise", sim_options.no_noise, "Exact sensors and odometry");
-  simulate
-      ->add_option_function<omninav::StereoInput>(
-          "--stereo", [&](const omninav::StereoInput& in) { sim_options.stereo = in; },
+  AddEnum(simulate, "--stereo", &sim_options.stereo,
           "disparity: disparity images from the noise model; images: rendered "
-          "image pairs, matched by build (default: the configuration's)")
-      ->transform(Choices(std::map<std::string, omninav::StereoInput>{
-          {"disparity", omninav::StereoInput::kDisparity},
-          {"images", omninav::StereoInput::kImages}}));
+          "image pairs, matched by build (default: the configuration's)");
   simulate
       ->add_option("--fault", sim_options.faults,
                    "Inject a sensor fault (repeatable): lrf-dropout, stereo-blackout, "
@@ -398,17 +400,12 @@ int main(int argc, char** argv) {
   ego->add_option("-o,--output", ego_out, "Directory to create")->required();
   ego->add_option("--config", ego_options.config_path,
                   "Configuration YAML (egomotion; input section: clocks)");
-  {
-    using omninav::egomotion::Method;
-    ego->add_option_function<Method>(
-           "--method", [&](const Method& m) { ego_options.method = m; },
-           "features, icp or hybrid (default: the configuration's egomotion.method)")
-        ->transform(Choices(std::map<std::string, Method>{
-            {"features", Method::kFeatures}, {"icp", Method::kIcp}, {"hybrid", Method::kHybrid}}));
-  }
-  AddOdometry(ego, &ego_options.odometry,
-              "Odometry: none (the paper's) or fuse (default: the configuration's "
-              "egomotion.odometry, auto: none)");
+  AddEnum(ego, "--method", &ego_options.method,
+          "features, icp or hybrid (default: the configuration's egomotion.method)");
+  AddEnum(ego, "--odom", &ego_options.odometry,
+          "Odometry: none (the paper's) or fuse (default: the configuration's "
+          "egomotion.odometry, auto: none)",
+          kOdometryChoices);
   ego->add_flag("--no-baselines", no_baselines, "Skip the PCL ICP baselines (half the time)");
   ego->add_flag("--force", ego_options.force, "Replace the output directory if it exists");
   ego->add_flag("--skip-bad", ego_options.skip_bad,
@@ -449,9 +446,10 @@ int main(int argc, char** argv) {
   navigate->add_option("--time-limit", nav_args.time_limit, "Simulated seconds (default 180)");
   navigate->add_option("--record", nav_args.record, "Write the run as a log v1 directory");
   navigate->add_option("--report", nav_args.report, "Write the outcome as JSON");
-  AddOdometry(navigate, &nav_args.odom,
-              "Ego-motion and odometry: fuse or none (scans alone); default: the "
-              "configuration's egomotion.odometry (auto: fuse)");
+  AddEnum(navigate, "--odom", &nav_args.odom,
+          "Ego-motion and odometry: fuse or none (scans alone); default: the "
+          "configuration's egomotion.odometry (auto: fuse)",
+          kOdometryChoices);
   navigate->add_flag("--realtime", nav_args.realtime, "Run the simulation at wall-clock speed");
   navigate->add_flag("--window-mode", nav_args.window_mode,
                      "Keep only the map round the robot (memory stays flat on long runs)");

@@ -15,6 +15,8 @@
 #include <filesystem>
 #include <string>
 
+#include "enum_arg.h"
+#include "omninav/core/enum_names.h"
 #include "omninav/core/errors.h"
 #include "omninav/io/config_io.h"
 #include "omninav/io/map_server.h"
@@ -43,8 +45,11 @@ int main(int argc, char** argv) {
       with_box = true;
       i += 3;
     } else if (!std::strcmp(argv[i], "--pose")) {
-      pose = !std::strcmp(argv[i + 1], "odometry") ? omninav::mapping::PoseSource::kOdometry
-                                                   : omninav::mapping::PoseSource::kTruth;
+      pose = omninav::bench::EnumArg<omninav::PoseSource>("--pose", argv[i + 1]);
+      if (pose != omninav::PoseSource::kTruth && pose != omninav::PoseSource::kOdometry) {
+        std::fprintf(stderr, "--pose: this bench maps with truth or odometry poses\n");
+        return 64;
+      }
     } else if (!std::strcmp(argv[i], "--dump")) {
       dump = argv[i + 1];
     } else if (!std::strcmp(argv[i], "--config")) {
@@ -54,7 +59,7 @@ int main(int argc, char** argv) {
   try {
     const omninav::io::GrayMap truth = omninav::io::ReadMapServer(
         (std::filesystem::path(log) / "truth" / "occupancy.yaml").string());
-    std::printf("log %s, poses from %s\n", log.c_str(), omninav::mapping::PoseSourceName(pose));
+    std::printf("log %s, poses from %s\n", log.c_str(), NameOf(pose));
     std::printf("%-10s %14s %14s %10s %10s\n", "visibility", "false-free", "coverage", "frames",
                 "rays kept");
     for (auto mode : {omninav::VisibilityMode::kOff, omninav::VisibilityMode::kRay,
@@ -69,7 +74,7 @@ int main(int argc, char** argv) {
       const auto result = omninav::mapping::MapLog(*source, &map, run);
       const auto acc = omninav::mapping::EvaluateMap(map, truth, result.truth);
       if (!dump.empty()) {
-        const std::string dir = dump + "/" + omninav::io::VisibilityModeName(mode);
+        const std::string dir = dump + "/" + NameOf(mode);
         std::filesystem::create_directories(dir);
         map.Finish();
         const auto block = omninav::mapping::ExportBounds(map);
@@ -79,10 +84,9 @@ int main(int argc, char** argv) {
         omninav::viz::WritePanel(dir + "/panel.png", map, block, result.poses.poses().back().pose,
                                  &result.poses);
       }
-      std::printf("%-10s %7.3f%% (%4ld) %7.2f%% (%5ld) %10ld %10ld\n",
-                  omninav::io::VisibilityModeName(mode), 100.0 * acc.false_free_share(),
-                  acc.false_free, 100.0 * acc.free_coverage(), acc.free_near_path,
-                  result.stereo_frames, map.counters().stereo_rays_skipped);
+      std::printf("%-10s %7.3f%% (%4ld) %7.2f%% (%5ld) %10ld %10ld\n", NameOf(mode),
+                  100.0 * acc.false_free_share(), acc.false_free, 100.0 * acc.free_coverage(),
+                  acc.free_near_path, result.stereo_frames, map.counters().stereo_rays_skipped);
       if (with_box) {
         int n = 0, obstacle = 0, free = 0;
         for (double y = box[2] + 0.025; y < box[3]; y += 0.05) {
@@ -93,8 +97,8 @@ int main(int argc, char** argv) {
             free += map.Free(c);
           }
         }
-        std::printf("%-10s box stereo obstacle %.1f%%, free %d of %d cells\n",
-                    omninav::io::VisibilityModeName(mode), n ? 100.0 * obstacle / n : 0.0, free, n);
+        std::printf("%-10s box stereo obstacle %.1f%%, free %d of %d cells\n", NameOf(mode),
+                    n ? 100.0 * obstacle / n : 0.0, free, n);
       }
     }
   } catch (const std::exception& e) {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "enum_arg.h"
 #include "omninav/io/config_io.h"
 #include "omninav/nav/navigate.h"
 #include "omninav/sim/world_io.h"
@@ -23,9 +24,10 @@ int main(int argc, char** argv) {
   using namespace omninav;
   std::vector<std::string> worlds;
   int seeds = 20, first = 1;
-  std::string visibility, pose = "egomotion";
-  bool odom_none = false;  // --odom none: ego-motion from the scans alone
-  Config config;           // --config: mapping, simulator and ego-motion sections
+  std::optional<VisibilityMode> visibility;
+  PoseSource pose = PoseSource::kEgomotion;
+  std::optional<egomotion::OdometryUse> odom;  // none: ego-motion from the scans alone
+  Config config;  // --config: mapping, simulator and ego-motion sections
   std::optional<Eigen::Vector2d> goal;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) {
@@ -33,13 +35,13 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(argv[i], "--first-seed") && i + 1 < argc) {
       first = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--visibility") && i + 1 < argc) {
-      visibility = argv[++i];
+      visibility = bench::EnumArg<VisibilityMode>("--visibility", argv[++i]);
     } else if (!std::strcmp(argv[i], "--pose") && i + 1 < argc) {
-      pose = argv[++i];
+      pose = bench::EnumArg<PoseSource>("--pose", argv[++i]);
     } else if (!std::strcmp(argv[i], "--config") && i + 1 < argc) {
       config = io::LoadConfig(argv[++i]);
     } else if (!std::strcmp(argv[i], "--odom") && i + 1 < argc) {
-      odom_none = !std::strcmp(argv[++i], "none");
+      odom = bench::EnumArg<egomotion::OdometryUse>("--odom", argv[++i]);
     } else if (!std::strcmp(argv[i], "--goal") && i + 1 < argc) {
       double x = 0, y = 0;
       if (std::sscanf(argv[++i], "%lf,%lf", &x, &y) != 2) {
@@ -67,11 +69,9 @@ int main(int argc, char** argv) {
         o.goal = goal ? *goal : world.goal.value_or(Eigen::Vector2d(0, 0));
         o.seed = static_cast<uint64_t>(seed);
         o.simulator.seed = o.seed;
-        if (!visibility.empty()) o.mapping.visibility = io::ParseVisibilityMode(visibility, "arg");
-        o.pose = pose == "truth"      ? nav::NavPose::kTruth
-                 : pose == "odometry" ? nav::NavPose::kOdometry
-                                      : nav::NavPose::kEgomotion;
-        if (odom_none) o.egomotion.odometry = egomotion::OdometryUse::kNone;
+        if (visibility) o.mapping.visibility = *visibility;
+        o.pose = pose;
+        if (odom) o.egomotion.odometry = *odom;
         const nav::NavResult r = nav::Navigate(world, SensorConfig{}, o);
         ++outcomes[r.outcome];
         cycle_ms.insert(cycle_ms.end(), r.cycle_ms.begin(), r.cycle_ms.end());
@@ -87,8 +87,8 @@ int main(int argc, char** argv) {
       std::sort(stereo_ms.begin(), stereo_ms.end());
       std::sort(full_ms.begin(), full_ms.end());
       auto med = [](const std::vector<double>& v) { return v.empty() ? 0.0 : v[v.size() / 2]; };
-      std::printf("== %s (%s poses, visibility %s): ", world.name.c_str(), pose.c_str(),
-                  visibility.empty() ? "cell" : visibility.c_str());
+      std::printf("== %s (%s poses, visibility %s): ", world.name.c_str(), NameOf(pose),
+                  NameOf(visibility.value_or(nav::NavOptionsFrom(config).mapping.visibility)));
       for (const auto& [k, n] : outcomes) std::printf("%s %d/%d  ", k.c_str(), n, seeds);
       std::printf(
           "min clearance %.3f m; per cycle median: LRF (ego-motion, LRF update, planning) %.2f "

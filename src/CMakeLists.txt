@@ -1,5 +1,6 @@
 omninav_add_library(core
   SOURCES core/pose2.cc core/errors.cc core/trajectory.cc core/trajectory_metrics.cc
+    core/enum_names.cc
   PUBLIC_DEPS Eigen3::Eigen)
 
 if(OMNINAV_WITH_ROS)

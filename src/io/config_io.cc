@@ -61,9 +61,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("floor_free_evidence", &m->floor_free_evidence);
   map.Get("no_return_range_m", &m->no_return_range_m);
   map.Get("stereo_blank_share", &m->stereo_blank_share);
-  std::string visibility = VisibilityModeName(m->visibility);
-  map.Get("visibility", &visibility);
-  m->visibility = ParseVisibilityMode(visibility, map.file());
+  map.GetEnum("visibility", &m->visibility);
   map.Get("visibility_sigma_factor", &m->visibility_sigma_factor);
   map.Get("visibility_min_heights", &m->visibility_min_heights);
   map.Get("visibility_conflict_heights", &m->visibility_conflict_heights);
@@ -258,40 +256,6 @@ using egomotion::EstimatorOptions;
 using egomotion::Method;
 using egomotion::OdometryUse;
 
-// An enum's names, in the order of its values.
-template <typename E>
-struct EnumNames {
-  const char* key;
-  std::vector<std::pair<E, const char*>> names;
-
-  const char* Name(E value) const {
-    for (const auto& [v, n] : names) {
-      if (v == value) return n;
-    }
-    return "?";
-  }
-  void Read(YamlMap& map, E* value) const {
-    std::string name = Name(*value);
-    map.Get(key, &name);
-    for (const auto& [v, n] : names) {
-      if (name == n) {
-        *value = v;
-        return;
-      }
-    }
-    std::string list;
-    for (const auto& [v, n] : names) list += std::string(list.empty() ? "" : ", ") + n;
-    map.Fail(key, "'" + name + "' is not one of " + list);
-  }
-};
-
-const EnumNames<Method> kMethodNames{
-    "method",
-    {{Method::kFeatures, "features"}, {Method::kIcp, "icp"}, {Method::kHybrid, "hybrid"}}};
-const EnumNames<OdometryUse> kOdometryNames{
-    "odometry",
-    {{OdometryUse::kNone, "none"}, {OdometryUse::kFuse, "fuse"}, {OdometryUse::kAuto, "auto"}}};
-
 std::vector<Key> IcpKeys(egomotion::IcpOptions* o) {
   return {Real("max_correspondence_m", &o->max_correspondence_m, 0.0, 10.0),
           Integer("max_iterations", &o->max_iterations, 1, 10000),
@@ -371,8 +335,8 @@ void ReadEstimator(YamlMap map, EstimatorOptions* o) {
 }
 
 void ReadEgomotion(YamlMap map, EgomotionOptions* e) {
-  kMethodNames.Read(map, &e->estimator.method);
-  kOdometryNames.Read(map, &e->estimator.odometry);
+  map.GetEnum("method", &e->estimator.method);
+  map.GetEnum("odometry", &e->estimator.odometry);
   ReadEstimator(map.Child("estimator"), &e->estimator);
   ReadKeys(map.Child("local_map"), LocalMapKeys(&e->estimator.local_map));
   ReadKeys(map.Child("pose_graph"), PoseGraphKeys(&e->pose_graph));
@@ -380,8 +344,8 @@ void ReadEgomotion(YamlMap map, EgomotionOptions* e) {
 }
 
 void WriteEgomotion(std::ostream& out, EgomotionOptions e) {
-  out << "egomotion:\n  method: " << kMethodNames.Name(e.estimator.method)
-      << "\n  odometry: " << kOdometryNames.Name(e.estimator.odometry) << "\n  estimator:\n";
+  out << "egomotion:\n  method: " << NameOf(e.estimator.method)
+      << "\n  odometry: " << NameOf(e.estimator.odometry) << "\n  estimator:\n";
   WriteKeys(out, "    ", EstimatorKeys(&e.estimator));
   for (auto& [name, keys] : EstimatorSections(&e.estimator)) {
     out << "    " << name << ":\n";
@@ -456,15 +420,8 @@ void ReadFaults(YamlMap map, FaultOptions* f) {
   map.Finish();
 }
 
-const char* MatcherKindName(MatcherKind kind) { return kind == MatcherKind::kBm ? "bm" : "sgbm"; }
-
 void ReadMatcher(YamlMap map, StereoMatcherOptions* o) {
-  std::string kind = MatcherKindName(o->kind);
-  map.Get("kind", &kind);
-  if (kind != "sgbm" && kind != "bm") {
-    throw InputError(map.file(), "stereo_matcher.kind '" + kind + "' is not one of sgbm, bm");
-  }
-  o->kind = kind == "bm" ? MatcherKind::kBm : MatcherKind::kSgbm;
+  map.GetEnum("kind", &o->kind);
   ReadKeys(map, MatcherKeys(o));
   if (o->block_size % 2 == 0) {
     throw InputError(map.file(),
@@ -474,14 +431,7 @@ void ReadMatcher(YamlMap map, StereoMatcherOptions* o) {
 
 void ReadSimulator(YamlMap map, SimulatorOptions* s) {
   map.Get("noise", &s->noise);
-  if (map.Has("stereo")) {
-    std::string stereo;
-    map.Get("stereo", &stereo);
-    if (stereo != "disparity" && stereo != "images") {
-      map.Fail("stereo", "'" + stereo + "' is not one of disparity, images");
-    }
-    s->stereo = stereo == "images" ? StereoInput::kImages : StereoInput::kDisparity;
-  }
+  map.GetEnum("stereo", &s->stereo);
   map.Get("seed", &s->seed);
   map.Get("speed_mps", &s->speed_mps);
   map.Get("max_turn_rate_rps", &s->max_turn_rate_rps);
@@ -535,28 +485,6 @@ void WriteModel(std::ostream& out, const char* name, const SensorModelOptions& m
 }
 
 }  // namespace
-
-const char* MethodName(egomotion::Method method) { return kMethodNames.Name(method); }
-const char* OdometryUseName(egomotion::OdometryUse use) { return kOdometryNames.Name(use); }
-
-const char* VisibilityModeName(VisibilityMode mode) {
-  switch (mode) {
-    case VisibilityMode::kOff:
-      return "off";
-    case VisibilityMode::kRay:
-      return "ray";
-    case VisibilityMode::kCell:
-      return "cell";
-  }
-  return "?";
-}
-
-VisibilityMode ParseVisibilityMode(const std::string& name, const std::string& file) {
-  if (name == "off") return VisibilityMode::kOff;
-  if (name == "ray") return VisibilityMode::kRay;
-  if (name == "cell") return VisibilityMode::kCell;
-  throw InputError(file, "visibility mode '" + name + "' is not one of off, ray, cell");
-}
 
 namespace {
 Config ReadConfig(const YAML::Node& root, const std::string& file) {
@@ -640,14 +568,14 @@ std::string ConfigToYaml(const Config& c) {
       << "  floor_free_evidence: " << (m.floor_free_evidence ? "true" : "false") << "\n"
       << "  no_return_range_m: " << m.no_return_range_m << "\n"
       << "  stereo_blank_share: " << m.stereo_blank_share << "\n"
-      << "  visibility: " << VisibilityModeName(m.visibility) << "\n"
+      << "  visibility: " << NameOf(m.visibility) << "\n"
       << "  visibility_sigma_factor: " << m.visibility_sigma_factor << "\n"
       << "  visibility_min_heights: " << m.visibility_min_heights << "\n"
       << "  visibility_conflict_heights: " << m.visibility_conflict_heights << "\n";
   const SimulatorOptions& s = c.simulator;
   out << "simulator:\n"
       << "  noise: " << (s.noise ? "true" : "false") << "\n"
-      << "  stereo: " << (s.stereo == StereoInput::kImages ? "images" : "disparity") << "\n"
+      << "  stereo: " << NameOf(s.stereo) << "\n"
       << "  seed: " << s.seed << "\n"
       << "  speed_mps: " << s.speed_mps << "\n"
       << "  max_turn_rate_rps: " << s.max_turn_rate_rps << "\n"
@@ -682,7 +610,7 @@ std::string ConfigToYaml(const Config& c) {
   out << "  images:\n";
   WriteKeys(out, "    ", ImageKeys(&images));
   StereoMatcherOptions matcher = c.matcher;
-  out << "stereo_matcher:\n  kind: " << MatcherKindName(matcher.kind) << "\n";
+  out << "stereo_matcher:\n  kind: " << NameOf(matcher.kind) << "\n";
   WriteKeys(out, "  ", MatcherKeys(&matcher));
   return out.str();
 }

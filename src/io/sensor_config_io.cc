@@ -57,15 +57,7 @@ SensorConfig ReadSensorConfig(const YAML::Node& root, const std::string& file) {
     st.Get("disparity_sigma", &c.stereo.disparity_sigma_px);
     st.Get("min_disparity", &c.stereo.min_disparity_px);
     st.Get("max_disparity", &c.stereo.max_disparity_px);
-    if (st.Has("input")) {
-      std::string input;
-      st.Get("input", &input);
-      if (input == "images") {
-        c.stereo.input = StereoInput::kImages;
-      } else if (input != "disparity") {
-        st.Fail("input", "'" + input + "' is neither disparity nor images");
-      }
-    }
+    st.GetEnum("input", &c.stereo.input);
     st.CheckRange("width", c.stereo.width, 1, 100000);
     st.CheckRange("height", c.stereo.height, 1, 100000);
     st.CheckPositive("focal", c.stereo.focal_px);

@@ -5,10 +5,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "omninav/core/enum_names.h"
 #include "omninav/core/errors.h"
 #include "omninav/core/pose2.h"
 
@@ -35,6 +37,15 @@ class YamlMap {
   void Get(const std::string& key, Mount* value);  // [x, y, z, yaw]
   // A sequence of `n` numbers.
   void GetVector(const std::string& key, size_t n, std::vector<double>* value);
+  // An enum by its names (core/enum_names.h); another name fails with the list.
+  template <typename E>
+  void GetEnum(const std::string& key, E* value) {
+    std::string name = NameOf(*value);
+    Get(key, &name);
+    const std::optional<E> parsed = NamesOf<E>().Parse(name);
+    if (!parsed) Fail(key, "'" + name + "' is not one of " + NamesOf<E>().List());
+    *value = *parsed;
+  }
 
   // The child mapping (empty when absent).
   YamlMap Child(const std::string& key);

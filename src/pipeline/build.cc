@@ -1,4 +1,5 @@
 #include "omninav/pipeline/build.h"
+#include "omninav/core/enum_names.h"
 
 #include "omninav/core/statistics.h"
 #include "omninav/core/trajectory_metrics.h"
@@ -106,7 +107,7 @@ json SensorHealth(const mapping::MapLogResult& result, const mapping::MapBuilder
         mapping::CheckOdometry(result.odometry, reference, result.lrf_times);
     json intervals = json::array();
     for (const auto& [a, b] : c.intervals) intervals.push_back({a, b});
-    const char* ref_name = against_truth ? "truth" : mapping::PoseSourceName(pose_source);
+    const char* ref_name = against_truth ? "truth" : NameOf(pose_source);
     health["odometry"] = {{"reference", ref_name},
                           {"steps", c.steps},
                           {"disagreeing", c.disagreeing},
@@ -395,8 +396,7 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   if (options.pose == mapping::PoseSource::kSlam) {
     estimates.push_back({&track.online, "online ego-motion (before the pose graph)"});
   }
-  estimates.push_back(
-      {&poses, std::string("map poses (") + mapping::PoseSourceName(options.pose) + ")"});
+  estimates.push_back({&poses, std::string("map poses (") + NameOf(options.pose) + ")"});
   viz::WriteTrajectoryFigure((d / "trajectory.png").string(), result.truth, "truth / reference",
                              odometry_plot, estimates);
 
@@ -424,7 +424,7 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   report["inputs"] = {{"log", log},
                       {"format", source->format()},
                       {"config_file", options.config_path},
-                      {"pose_source", mapping::PoseSourceName(options.pose)},
+                      {"pose_source", NameOf(options.pose)},
                       {"from_s", options.from_s > -1e299 ? json(options.from_s) : json()},
                       {"to_s", options.to_s < 1e299 ? json(options.to_s) : json()},
                       {"window", options.window},

@@ -1,4 +1,5 @@
 #include "omninav/pipeline/egomotion.h"
+#include "omninav/core/enum_names.h"
 
 #include <filesystem>
 
@@ -27,13 +28,13 @@ std::string EvaluateEgomotion(const std::string& log, const std::string& out,
   egomotion::EvaluationTrajectories trajectories;
   const egomotion::EvaluationSummary summary = egomotion::EvaluateLog(
       *source, estimator, dir.path(), options.progress, options.baselines, &trajectories);
-  const std::string method = io::MethodName(estimator.method);
+  const std::string method = NameOf(estimator.method);
   viz::WriteTrajectoryFigure((std::filesystem::path(dir.path()) / "trajectory.png").string(),
                              trajectories.reference, "reference", trajectories.odometry,
                              {{&trajectories.estimate, "ego-motion (" + method + ")"}});
   dir.Commit();
-  return log + " (method " + method + ", odometry " + io::OdometryUseName(estimator.odometry) +
-         ") -> " + out + "\n" + egomotion::FormatSummary(summary);
+  return log + " (method " + method + ", odometry " + NameOf(estimator.odometry) + ") -> " + out +
+         "\n" + egomotion::FormatSummary(summary);
 }
 
 }  // namespace omninav::pipeline

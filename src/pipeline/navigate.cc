@@ -1,4 +1,5 @@
 #include "omninav/pipeline/navigate.h"
+#include "omninav/core/enum_names.h"
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
@@ -44,8 +45,8 @@ std::string NavigateReport(const std::string& world, uint64_t seed, const nav::N
                            const nav::NavResult& r) {
   const nlohmann::json j = {{"world", world},
                             {"seed", seed},
-                            {"pose_source", PoseSourceName(options.pose)},
-                            {"visibility", io::VisibilityModeName(options.mapping.visibility)},
+                            {"pose_source", NameOf(options.pose)},
+                            {"visibility", NameOf(options.mapping.visibility)},
                             {"goal", {options.goal.x(), options.goal.y()}},
                             {"outcome", r.outcome},
                             {"time_s", r.time_s},

@@ -85,6 +85,16 @@ TEST(TiledGridTest, EveryCellReadsBackAsTheIndexGrowsAndShrinks) {
     written.push_back(c);
   }
   for (const CellIndex& c : written) EXPECT_EQ(grid.Get(c), c.x * 1000 + c.y + 1);
+  // The bounds are the written cells' block rounded out to whole tiles.
+  CellBox cells{written[0], written[0]};
+  for (const CellIndex& c : written) {
+    cells.min.x = std::min(cells.min.x, c.x), cells.max.x = std::max(cells.max.x, c.x);
+    cells.min.y = std::min(cells.min.y, c.y), cells.max.y = std::max(cells.max.y, c.y);
+  }
+  const auto floor32 = [](int v) { return v >> 5 << 5; };
+  const CellBox b = grid.Bounds();
+  EXPECT_EQ(b.min, (CellIndex{floor32(cells.min.x), floor32(cells.min.y)}));
+  EXPECT_EQ(b.max, (CellIndex{floor32(cells.max.x) + 31, floor32(cells.max.y) + 31}));
   EXPECT_EQ(grid.Get({5000, 5000}), 0);
   EXPECT_EQ(grid.Get({-5000, 17}), 0);
   const size_t tiles_before = grid.tile_count();
@@ -100,8 +110,12 @@ TEST(TiledGridTest, EveryCellReadsBackAsTheIndexGrowsAndShrinks) {
       EXPECT_EQ(grid.Get(c), c.x * 1000 + c.y + 1);
     }
   }
+  EXPECT_EQ(grid.Bounds().min, (CellIndex{-64, -64}));
+  EXPECT_EQ(grid.Bounds().max, (CellIndex{63, 63}));
   grid.Mutable({-900, 900}) = 5;  // outside the shrunk index: it grows again
   EXPECT_EQ(grid.Get({-900, 900}), 5);
+  EXPECT_EQ(grid.Bounds().min, (CellIndex{-928, -64}));
+  EXPECT_EQ(grid.Bounds().max, (CellIndex{63, 927}));
   EXPECT_EQ(grid.Get({0, 0}), 1);
 }
 

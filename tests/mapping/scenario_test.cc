@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "helpers/test_helpers.h"
+#include "omninav/core/enum_names.h"
 #include "omninav/io/config_io.h"
 #include "omninav/io/map_server.h"
 #include "omninav/io/record_source.h"
@@ -160,16 +161,16 @@ TEST(ScenarioTest, LowBoxIsErasedWithoutTheVisibilityCheckAndKeptWithIt) {
       return map.StereoClass(c) == CellClass::kObstacle;
     });
     not_free[mode] = Share(x0, x1, y0, y1, [&](const CellIndex& c) { return !map.Free(c); });
-    std::printf("low box, visibility %-4s: stereo obstacle %.1f%%, not free %.1f%%\n",
-                io::VisibilityModeName(mode), 100 * stereo_obstacle[mode], 100 * not_free[mode]);
+    std::printf("low box, visibility %-4s: stereo obstacle %.1f%%, not free %.1f%%\n", NameOf(mode),
+                100 * stereo_obstacle[mode], 100 * not_free[mode]);
   }
   // Fig. 4: without the check the box fades from the stereo map once it leaves the view.
   EXPECT_LT(stereo_obstacle[VisibilityMode::kOff], 0.05);
   EXPECT_LT(not_free[VisibilityMode::kOff], 0.05);
   // With the check, by ray (the paper) or by cell, it stays.
   for (VisibilityMode mode : {VisibilityMode::kRay, VisibilityMode::kCell}) {
-    EXPECT_GT(stereo_obstacle[mode], 0.95) << io::VisibilityModeName(mode);
-    EXPECT_GT(not_free[mode], 0.95) << io::VisibilityModeName(mode);
+    EXPECT_GT(stereo_obstacle[mode], 0.95) << NameOf(mode);
+    EXPECT_GT(not_free[mode], 0.95) << NameOf(mode);
   }
   // Beyond the paper, without eq. (3): the lines of sight over the box to the wall pass above
   // the box, so they do not show its cells free (stereo_free_sight_height_m, the default).
@@ -232,9 +233,8 @@ TEST(ScenarioTest, LabMapAccuracyForEveryVisibilityMode) {
     std::printf(
         "lab, visibility %-4s: false-free %.3f%% (%ld of %ld truth-occupied observed), "
         "coverage %.2f%% (%ld of %ld truth-free near the path)\n",
-        io::VisibilityModeName(mode), 100 * a.false_free_share(), a.false_free,
-        a.truth_occupied_observed, 100 * a.free_coverage(), a.free_near_path,
-        a.truth_free_near_path);
+        NameOf(mode), 100 * a.false_free_share(), a.false_free, a.truth_occupied_observed,
+        100 * a.free_coverage(), a.free_near_path, a.truth_free_near_path);
     EXPECT_GT(a.truth_occupied_observed, 2000);
     EXPECT_GT(a.truth_free_near_path, 20000);
   }

@@ -7,20 +7,6 @@ namespace omninav {
 // the LRF as the robot has it online (the paper's choice: egomotion::EgoMotionTracker), or
 // that trajectory optimised over a pose graph with loop closures (offline only: the default
 // of `omninav build`).
-enum class PoseSource { kTruth, kOdometry, kEgomotion, kSlam };
-
-inline const char* PoseSourceName(PoseSource source) {
-  switch (source) {
-    case PoseSource::kTruth:
-      return "truth";
-    case PoseSource::kOdometry:
-      return "odometry";
-    case PoseSource::kEgomotion:
-      return "egomotion";
-    case PoseSource::kSlam:
-      return "slam";
-  }
-  return "?";
-}
+enum class PoseSource { kTruth, kOdometry, kEgomotion, kSlam };  // names: core/enum_names.h
 
 }  // namespace omninav

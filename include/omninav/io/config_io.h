@@ -16,12 +16,7 @@ Config ParseConfig(const std::string& yaml_text, const std::string& file_name);
 // LoadConfig reads back to an equal Config.
 std::string ConfigToYaml(const Config& config);
 
-const char* VisibilityModeName(VisibilityMode mode);
-// features, icp, hybrid (configuration egomotion.method).
-const char* MethodName(egomotion::Method method);
-// none, fuse, auto (configuration egomotion.odometry).
-const char* OdometryUseName(egomotion::OdometryUse use);
-// Throws InputError naming `file` for anything but off, ray or cell.
-VisibilityMode ParseVisibilityMode(const std::string& name, const std::string& file);
+// The enums' names (visibility, method, odometry, stereo, the matcher's kind): NamesOf<E>()
+// in core/enum_names.h.
 
 }  // namespace omninav::io

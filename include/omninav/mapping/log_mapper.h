@@ -14,7 +14,6 @@ namespace omninav::mapping {
 // The pose sources (core/pose_source.h); mapping takes kEgomotion and kSlam as a trajectory
 // estimated beforehand.
 using omninav::PoseSource;
-using omninav::PoseSourceName;
 
 struct MapLogOptions {
   PoseSource pose_source = PoseSource::kTruth;

@@ -36,23 +36,10 @@ class TiledGrid {
 
   // The block of cells covered by allocated tiles (empty when nothing was written).
   CellBox Bounds() const {
-    CellBox box{{1, 1}, {0, 0}};
-    bool first = true;
-    for (const auto& [key, tile] : tiles_) {
-      const int tx = TileX(key), ty = TileY(key);
-      const CellBox t{{tx * kTileSize, ty * kTileSize},
-                      {tx * kTileSize + kTileSize - 1, ty * kTileSize + kTileSize - 1}};
-      if (first) {
-        box = t;
-        first = false;
-      } else {
-        box.min.x = std::min(box.min.x, t.min.x);
-        box.min.y = std::min(box.min.y, t.min.y);
-        box.max.x = std::max(box.max.x, t.max.x);
-        box.max.y = std::max(box.max.y, t.max.y);
-      }
-    }
-    return box;
+    if (tiles_.empty()) return CellBox{{1, 1}, {0, 0}};
+    return CellBox{
+        {block_.min.x * kTileSize, block_.min.y * kTileSize},
+        {block_.max.x * kTileSize + kTileSize - 1, block_.max.y * kTileSize + kTileSize - 1}};
   }
 
   // Frees every tile that lies wholly outside `keep` (a moving window's memory stays flat).
@@ -95,6 +82,8 @@ class TiledGrid {
     auto& slot = tiles_[TileKey(tx, ty)];
     slot = std::make_unique<Tile>();
     Tile* tile = slot.get();
+    if (tiles_.size() == 1) block_ = CellBox{{tx, ty}, {tx, ty}};
+    GrowBlock(tx, ty);
     const unsigned ix = static_cast<unsigned>(tx - tx0_), iy = static_cast<unsigned>(ty - ty0_);
     if (ix < static_cast<unsigned>(nx_) && iy < static_cast<unsigned>(ny_)) {
       index_[iy * nx_ + ix] = tile;
@@ -103,19 +92,20 @@ class TiledGrid {
     }
     return tile;
   }
-  // The index rebuilt over the block of the tiles, with a margin of a quarter of the block
+  void GrowBlock(int tx, int ty) {
+    block_.min.x = std::min(block_.min.x, tx), block_.max.x = std::max(block_.max.x, tx);
+    block_.min.y = std::min(block_.min.y, ty), block_.max.y = std::max(block_.max.y, ty);
+  }
+  // The block of tiles and the index over it rebuilt, with a margin of a quarter of the block
   // (at least two tiles) on each side, so that a growing map reindexes rarely and a window
   // that forgets keeps a small one.
   void Reindex() {
     index_.clear();
     nx_ = ny_ = 0;
     if (tiles_.empty()) return;
-    int x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN;
-    for (const auto& [key, tile] : tiles_) {
-      const int tx = TileX(key), ty = TileY(key);
-      x0 = std::min(x0, tx), x1 = std::max(x1, tx);
-      y0 = std::min(y0, ty), y1 = std::max(y1, ty);
-    }
+    block_ = CellBox{{INT32_MAX, INT32_MAX}, {INT32_MIN, INT32_MIN}};
+    for (const auto& [key, tile] : tiles_) GrowBlock(TileX(key), TileY(key));
+    const int x0 = block_.min.x, y0 = block_.min.y, x1 = block_.max.x, y1 = block_.max.y;
     const int mx = (x1 - x0) / 4 + 2, my = (y1 - y0) / 4 + 2;
     tx0_ = x0 - mx;
     ty0_ = y0 - my;
@@ -131,6 +121,7 @@ class TiledGrid {
 
   std::unordered_map<uint64_t, std::unique_ptr<Tile>> tiles_;
   std::vector<Tile*> index_;
+  CellBox block_{{0, 0}, {-1, -1}};  // tile coordinates of the allocated tiles' block
   int tx0_ = 0, ty0_ = 0, nx_ = 0, ny_ = 0;
   T default_{};
 };
