@@ -49,7 +49,7 @@ omninav_add_library(mapping
   PRIVATE_DEPS pcl_io opencv_core opencv_imgcodecs)
 
 omninav_add_library(planning
-  SOURCES planning/clearance_map.cc planning/two_arc_planner.cc
+  SOURCES planning/clearance_map.cc planning/route_field.cc planning/two_arc_planner.cc
   PUBLIC_DEPS omninav::core)
 
 omninav_add_library(nav

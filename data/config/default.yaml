@@ -156,6 +156,9 @@ planning:                     # Sec. V: the two-arc planner and adaptive speed
     curvature_samples: 13     # per arc, symmetric, straight included
     sample_step_m: 0.05       # footprint checks along a path
     min_length_m: 0.4         # a shorter path is no plan
+    route_field: false        # true: the distance left is the cheapest known way to the goal (RouteField)
+    unknown_cost: 2           # ... never-observed cells cost this many times their length
+    near_cost: 1              # ... cells at the footprint's edge 1 + this times (1 at clearance_cap_m beyond)
     w_goal: 1                 # cost = w_goal * distance left + w_length * length
     w_length: 0.1             #        - w_clearance * min(clearance, clearance_cap_m)
     w_clearance: 0.5

@@ -32,22 +32,6 @@ void Navigator::AddOdometry(const OdomRecord& odom) {
   odom_last_ = odom;
 }
 
-planning::FreeSpaceGrid Navigator::PlanningWindow() const {
-  const mapping::CellBox box = map_.Window(estimate_);
-  const double res = options_.mapping.grid.resolution_m;
-  planning::FreeSpaceGrid grid(box.width(), box.height(), res,
-                               Eigen::Vector2d(box.min.x * res, box.min.y * res),
-                               planning::Space::kUnknown);
-  for (int iy = 0; iy < box.height(); ++iy) {
-    for (int ix = 0; ix < box.width(); ++ix) {
-      const mapping::CellIndex c{box.min.x + ix, box.min.y + iy};
-      if (!map_.Observed(c)) continue;
-      grid.cell(ix, iy) = map_.Free(c) ? planning::Space::kFree : planning::Space::kOccupied;
-    }
-  }
-  return grid;
-}
-
 std::optional<Pose2> Navigator::OdometryAt(double time_s) const {
   constexpr double kMaxExtrapolationS = 0.1;
   if (!odom_last_ || !odom_before_) return odom_;
@@ -71,9 +55,29 @@ double Navigator::AddStereo(const StereoRecord& frame, const std::optional<Pose2
 
 CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose2>& truth) {
   const auto t0 = std::chrono::steady_clock::now();
-  const double t = scan.time_s;
   CycleResult out;
-  const std::optional<Pose2> odom_at_scan = OdometryAt(t);
+  const bool doubtful = UpdatePose(scan, truth);
+  UpdateMap(scan);
+  const planning::ClearanceMap clearance(PlanningWindow());
+  std::optional<planning::RouteField> route;
+  if (options_.planner.route_field) {
+    route.emplace(clearance, options_.goal,
+                  planning::RouteCostsOf(options_.limits, options_.planner));
+  }
+  const planning::RouteField* field = route && route->reaches() ? &*route : nullptr;
+  const auto path = planning::PlanTwoArcs(clearance, field, estimate_, options_.goal,
+                                          options_.limits, options_.planner);
+  out.unreachable = NoProgress(scan.time_s, field);
+  out.command = CommandFor(path, clearance, field, doubtful, scan.time_s, &out);
+  current_v_ = out.command.v_mps;
+  last_scan_s_ = scan.time_s;
+  out.world_T_robot = estimate_;
+  out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+bool Navigator::UpdatePose(const LaserRecord& scan, const std::optional<Pose2>& truth) {
+  const std::optional<Pose2> odom_at_scan = OdometryAt(scan.time_s);
   const auto e = tracker_.AddScan(scan, odom_at_scan);
   switch (options_.pose) {
     case NavPose::kEgomotion:
@@ -90,7 +94,11 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
       break;
   }
   if (odom_at_scan) odom_at_estimate_ = *odom_at_scan;
-  const bool doubtful = e && (e->degenerate || egomotion::Disagrees(*e, options_.egomotion));
+  return options_.pose == NavPose::kEgomotion && e &&
+         (e->degenerate || egomotion::Disagrees(*e, options_.egomotion));
+}
+
+void Navigator::UpdateMap(const LaserRecord& scan) {
   map_.InsertScan(scan, estimate_);
   if (options_.window_mode &&
       (estimate_.translation() - forgotten_at_.translation()).norm() >= options_.forget_every_m) {
@@ -98,60 +106,84 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
                                              options_.mapping.grid.resolution_m));
     forgotten_at_ = estimate_;
   }
-  // Plan on the robot-centred window of the free-space map.
-  planning::FreeSpaceGrid free_space = PlanningWindow();
+}
+
+planning::FreeSpaceGrid Navigator::PlanningWindow() const {
+  const mapping::CellBox box = map_.Window(estimate_);
+  const double res = options_.mapping.grid.resolution_m;
+  planning::FreeSpaceGrid grid(box.width(), box.height(), res,
+                               Eigen::Vector2d(box.min.x * res, box.min.y * res),
+                               planning::Space::kUnknown);
+  for (int iy = 0; iy < box.height(); ++iy) {
+    for (int ix = 0; ix < box.width(); ++ix) {
+      const mapping::CellIndex c{box.min.x + ix, box.min.y + iy};
+      if (!map_.Observed(c)) continue;
+      grid.cell(ix, iy) = map_.Free(c) ? planning::Space::kFree : planning::Space::kOccupied;
+    }
+  }
   // The robot stands on its own footprint: free, whatever the map says of it (the sensors do
   // not see under the robot, or right behind it) - else no path could start.
   const double own = options_.limits.radius_m + options_.limits.margin_m + 0.05;
-  const double res = free_space.resolution_m;
-  const int cx = static_cast<int>((estimate_.x - free_space.origin.x()) / res);
-  const int cy = static_cast<int>((estimate_.y - free_space.origin.y()) / res);
+  const int cx = static_cast<int>((estimate_.x - grid.origin.x()) / res);
+  const int cy = static_cast<int>((estimate_.y - grid.origin.y()) / res);
   const int r = static_cast<int>(own / res) + 1;
-  for (int iy = std::max(0, cy - r); iy <= std::min(free_space.height - 1, cy + r); ++iy) {
-    for (int ix = std::max(0, cx - r); ix <= std::min(free_space.width - 1, cx + r); ++ix) {
-      if ((free_space.Center(ix, iy) - estimate_.translation()).norm() <= own) {
-        free_space.cell(ix, iy) = planning::Space::kFree;
+  for (int iy = std::max(0, cy - r); iy <= std::min(grid.height - 1, cy + r); ++iy) {
+    for (int ix = std::max(0, cx - r); ix <= std::min(grid.width - 1, cx + r); ++ix) {
+      if ((grid.Center(ix, iy) - estimate_.translation()).norm() <= own) {
+        grid.cell(ix, iy) = planning::Space::kFree;
       }
     }
   }
-  const planning::ClearanceMap clearance(free_space);
-  const auto path =
-      planning::PlanTwoArcs(clearance, estimate_, options_.goal, options_.limits, options_.planner);
-  // Progress towards the goal: none for look_around_timeout_s (boxed in, or circling in front
-  // of a wall) is unreachable, as is no path at all for that long.
-  const double to_goal = (estimate_.translation() - options_.goal).norm();
+  return grid;
+}
+
+bool Navigator::NoProgress(double t, const planning::RouteField* route) {
+  const double need = options_.limits.radius_m + options_.limits.margin_m;
+  const auto lead = route ? route->LeadFrom(estimate_.translation(), need) : std::nullopt;
+  const double to_goal = lead ? lead->cost_m : (estimate_.translation() - options_.goal).norm();
   if (best_since_ < 0 || to_goal < best_to_goal_ - 0.1) {
     best_to_goal_ = to_goal;
     best_since_ = t;
-  } else if (t - best_since_ > options_.look_around_timeout_s) {
-    out.unreachable = true;
   }
-  if (path) {
-    no_path_since_ = -1.0;
-    planning::SpeedInputs in;
-    in.free_distance_m = planning::FreeDistance(clearance, *path, options_.limits);
-    in.curvature_per_m = path->first.curvature_per_m;
-    in.current_speed_mps = current_v_;
-    for (const Pose2& p : path->samples) {
-      in.unknown_distance_m = std::min(in.unknown_distance_m, clearance.ToUnknown(p.translation()));
-      out.path.push_back(p.translation());
+  return t - best_since_ > options_.look_around_timeout_s;
+}
+
+planning::Command Navigator::CommandFor(const std::optional<planning::PlannedPath>& path,
+                                        const planning::ClearanceMap& clearance,
+                                        const planning::RouteField* route, bool doubtful, double t,
+                                        CycleResult* out) {
+  if (!path) {
+    // No admissible path: stop and look around, turning towards where the route leads when
+    // the look-around starts away from where the last one did (else to the same side as that
+    // one; to the left without a route); unreachable after look_around_timeout_s.
+    if (no_path_since_ < 0) {
+      no_path_since_ = t;
+      const double need = options_.limits.radius_m + options_.limits.margin_m;
+      const auto lead = route ? route->LeadFrom(estimate_.translation(), need) : std::nullopt;
+      if (!lead) {
+        look_around_left_ = true;
+      } else if (!look_around_at_ || (*look_around_at_ - estimate_.translation()).norm() > need) {
+        look_around_left_ = NormalizeAngle(lead->bearing_rad - estimate_.theta) >= 0.0;
+        look_around_at_ = estimate_.translation();
+      }
     }
-    in.egomotion_doubtful = options_.pose == NavPose::kEgomotion && doubtful;
-    // The time since the last command (the first has none: no acceleration yet).
-    in.dt_s = last_scan_s_ < 0.0 ? 0.0 : std::clamp(t - last_scan_s_, 0.0, 1.0);
-    out.command = planning::SpeedCommand(in, options_.limits);
-    out.has_path = true;
-  } else {
-    // No admissible path: stop and look around.
-    if (no_path_since_ < 0) no_path_since_ = t;
-    out.command = {0.0, options_.look_around_rate_radps};
-    if (t - no_path_since_ > options_.look_around_timeout_s) out.unreachable = true;
+    if (t - no_path_since_ > options_.look_around_timeout_s) out->unreachable = true;
+    return {0.0, (look_around_left_ ? 1.0 : -1.0) * options_.look_around_rate_radps};
   }
-  current_v_ = out.command.v_mps;
-  last_scan_s_ = t;
-  out.world_T_robot = estimate_;
-  out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  return out;
+  no_path_since_ = -1.0;
+  planning::SpeedInputs in;
+  in.free_distance_m = planning::FreeDistance(clearance, *path, options_.limits);
+  in.curvature_per_m = path->first.curvature_per_m;
+  in.current_speed_mps = current_v_;
+  for (const Pose2& p : path->samples) {
+    in.unknown_distance_m = std::min(in.unknown_distance_m, clearance.ToUnknown(p.translation()));
+    out->path.push_back(p.translation());
+  }
+  in.egomotion_doubtful = doubtful;
+  // The time since the last command (the first has none: no acceleration yet).
+  in.dt_s = last_scan_s_ < 0.0 ? 0.0 : std::clamp(t - last_scan_s_, 0.0, 1.0);
+  out->has_path = true;
+  return planning::SpeedCommand(in, options_.limits);
 }
 
 void Navigator::SetGoal(const Eigen::Vector2d& goal) {

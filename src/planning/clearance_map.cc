@@ -7,8 +7,9 @@ namespace omninav::planning {
 namespace {
 
 // Chamfer distance transform (weights 3 orthogonal, 4 diagonal), in cells, of the cells
-// where `source` is true; the map's border counts as a source just outside.
-std::vector<float> Chamfer(const std::vector<char>& source, int w, int h) {
+// where `source` is true; with `border_is_source`, the map's border counts as a source just
+// outside.
+std::vector<float> Chamfer(const std::vector<char>& source, int w, int h, bool border_is_source) {
   const float inf = 1e9f;
   std::vector<float> d(static_cast<size_t>(w) * h, inf);
   auto at = [&](int x, int y) -> float& { return d[static_cast<size_t>(y) * w + x]; };
@@ -16,7 +17,7 @@ std::vector<float> Chamfer(const std::vector<char>& source, int w, int h) {
     for (int x = 0; x < w; ++x) {
       if (source[static_cast<size_t>(y) * w + x]) {
         at(x, y) = 0.0f;
-      } else {
+      } else if (border_is_source) {
         // Distance to the outside: one step past the border.
         at(x, y) = 3.0f * static_cast<float>(1 + std::min({x, y, w - 1 - x, h - 1 - y}));
       }
@@ -50,18 +51,19 @@ std::vector<float> Chamfer(const std::vector<char>& source, int w, int h) {
 
 ClearanceMap::ClearanceMap(const FreeSpaceGrid& free_space) : map_(free_space) {
   const int w = map_.width, h = map_.height;
-  std::vector<char> blocked(static_cast<size_t>(w) * h), unknown(static_cast<size_t>(w) * h);
-  for (int iy = 0; iy < h; ++iy) {
-    for (int ix = 0; ix < w; ++ix) {
-      const Space v = map_.cell(ix, iy);
-      blocked[static_cast<size_t>(iy) * w + ix] = v != Space::kFree;
-      unknown[static_cast<size_t>(iy) * w + ix] = v == Space::kUnknown;
-    }
+  const size_t n = static_cast<size_t>(w) * h;
+  std::vector<char> blocked(n), unknown(n), occupied(n);
+  for (size_t i = 0; i < n; ++i) {
+    blocked[i] = map_.cells[i] != Space::kFree;
+    unknown[i] = map_.cells[i] == Space::kUnknown;
+    occupied[i] = map_.cells[i] == Space::kOccupied;
   }
-  clearance_m_ = Chamfer(blocked, w, h);
-  unknown_m_ = Chamfer(unknown, w, h);
-  for (float& v : clearance_m_) v *= static_cast<float>(map_.resolution_m);
-  for (float& v : unknown_m_) v *= static_cast<float>(map_.resolution_m);
+  clearance_m_ = Chamfer(blocked, w, h, true);
+  unknown_m_ = Chamfer(unknown, w, h, true);
+  occupied_m_ = Chamfer(occupied, w, h, false);
+  for (std::vector<float>* field : {&clearance_m_, &unknown_m_, &occupied_m_}) {
+    for (float& v : *field) v *= static_cast<float>(map_.resolution_m);
+  }
 }
 
 bool ClearanceMap::Inside(const Eigen::Vector2d& p) const {

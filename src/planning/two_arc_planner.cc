@@ -16,7 +16,14 @@ Pose2 Advance(const Pose2& p, double k, double s) {
                p.y - (std::cos(th) - std::cos(p.theta)) / k, NormalizeAngle(th));
 }
 
+constexpr double kNoRoutePenalty = 1e6;  // metres: after every arc with a route
+
 }  // namespace
+
+RouteCosts RouteCostsOf(const RobotLimits& robot, const PlannerOptions& options) {
+  return {robot.radius_m + robot.margin_m, options.unknown_cost, options.near_cost,
+          options.clearance_cap_m};
+}
 
 std::vector<Pose2> SampleArcs(const Pose2& start, const Arc& first, const Arc& second,
                               double step_m) {
@@ -43,9 +50,9 @@ Eigen::Vector2d Subgoal(const ClearanceMap& map, const Pose2& world_T_robot,
   return from + s * dir;
 }
 
-std::optional<PlannedPath> PlanTwoArcs(const ClearanceMap& map, const Pose2& world_T_robot,
-                                       const Eigen::Vector2d& goal, const RobotLimits& robot,
-                                       const PlannerOptions& options) {
+std::optional<PlannedPath> PlanTwoArcs(const ClearanceMap& map, const RouteField* route,
+                                       const Pose2& world_T_robot, const Eigen::Vector2d& goal,
+                                       const RobotLimits& robot, const PlannerOptions& options) {
   const double need = robot.radius_m + robot.margin_m;
   const Eigen::Vector2d subgoal = Subgoal(map, world_T_robot, goal, need);
   std::vector<double> curvatures;
@@ -62,6 +69,13 @@ std::optional<PlannedPath> PlanTwoArcs(const ClearanceMap& map, const Pose2& wor
     first_lengths.push_back(to_goal);
     min_length = std::min(min_length, to_goal);
   }
+  if (route && !route->reaches()) route = nullptr;
+  const auto distance_left = [&](const Eigen::Vector2d& end) {
+    const double straight = (end - subgoal).norm();
+    if (!route) return straight;
+    const double known = route->Cost(end);
+    return std::isfinite(known) ? known : kNoRoutePenalty + straight;
+  };
   std::optional<PlannedPath> best;
   for (double k1 : curvatures) {
     for (double l1 : first_lengths) {
@@ -82,7 +96,7 @@ std::optional<PlannedPath> PlanTwoArcs(const ClearanceMap& map, const Pose2& wor
             }
           }
           if (!admissible) continue;
-          const double left = (samples.back().translation() - subgoal).norm();
+          const double left = distance_left(samples.back().translation());
           const double cost =
               options.w_goal * left + options.w_length * (l1 + l2) -
               options.w_clearance * std::min(clearance - need, options.clearance_cap_m);

@@ -48,17 +48,19 @@ struct Drive {
   double min_clearance = 1e9;
   bool stuck = false;
 };
-Drive DriveTowards(const FreeSpaceGrid& m, Pose2 pose, const Eigen::Vector2d& goal,
-                   double seconds) {
+// With `route`, the planner's distance left is the route field's (the map does not change).
+Drive DriveTowards(const FreeSpaceGrid& m, Pose2 pose, const Eigen::Vector2d& goal, double seconds,
+                   bool route = false) {
   const ClearanceMap c(m);
   const RobotLimits robot;
+  const RouteField field(c, goal, RouteCostsOf(robot, PlannerOptions{}));
   Drive d;
   d.pose = pose;
   const double dt = 0.1;
   for (double t = 0; t < seconds; t += dt) {
     d.min_clearance = std::min(d.min_clearance, c.Clearance(d.pose.translation()));
     if ((d.pose.translation() - goal).norm() < 0.3) break;
-    const auto path = PlanTwoArcs(c, d.pose, goal, robot);
+    const auto path = PlanTwoArcs(c, route ? &field : nullptr, d.pose, goal, robot);
     if (!path) {
       d.stuck = true;
       d.v = 0.0;
@@ -112,7 +114,50 @@ TEST(PlannerTest, NoGapNoAdmissiblePath) {
   Wall(&m, -0.55, -0.55, -0.45, 0.55);
   Wall(&m, 0.45, -0.55, 0.55, 0.55);
   const ClearanceMap c(m);
-  EXPECT_FALSE(PlanTwoArcs(c, Pose2(), {3.0, 0.0}, RobotLimits{}).has_value());
+  EXPECT_FALSE(PlanTwoArcs(c, nullptr, Pose2(), {3.0, 0.0}, RobotLimits{}).has_value());
+}
+
+// A cul-de-sac open towards the robot, the goal behind its end wall (issue 17): by the straight
+// distance the best the robot can do is drive in and stop before the end wall; by the route
+// field it drives round the cul-de-sac to the goal.
+TEST(PlannerTest, TheRouteFieldLeadsRoundACulDeSac) {
+  FreeSpaceGrid m = OpenMap();
+  Wall(&m, 2.0, -1.5, 2.1, 1.5);  // the end wall
+  Wall(&m, 0.5, 1.4, 2.1, 1.5);   // the arms
+  Wall(&m, 0.5, -1.5, 2.1, -1.4);
+  const Eigen::Vector2d goal(3.5, 0.0);
+  const Drive straight = DriveTowards(m, Pose2(0.0, 0.0, 0.0), goal, 40.0);
+  EXPECT_GT((straight.pose.translation() - goal).norm(), 1.0) << "in the cul-de-sac";
+  const Drive routed = DriveTowards(m, Pose2(0.0, 0.0, 0.0), goal, 40.0, true);
+  EXPECT_FALSE(routed.stuck) << "at " << routed.pose.x << ", " << routed.pose.y << ", "
+                             << routed.pose.theta;
+  EXPECT_LT((routed.pose.translation() - goal).norm(), 0.3);
+  EXPECT_GE(routed.min_clearance, 0.30 + 0.10 - 0.05);
+}
+
+// The route's length: round a wall (its end widened by the footprint), and through
+// never-observed cells at their stated cost.
+TEST(RouteFieldTest, LengthsRoundAWallAndThroughUnknownCells) {
+  FreeSpaceGrid m = OpenMap();
+  Wall(&m, 1.0, -5.0, 1.05, 1.0);  // a wall from the map's edge to y = 1
+  const ClearanceMap c(m);
+  const RouteField field(c, {2.0, 0.0}, {0.4, 2.0, 0.0, 0.5});  // no cost near obstacles
+  // Round the wall's end at (1.025, 1.0 + 0.4): at least 2 x sqrt(1.025^2 + 1.4^2) = 3.47 m,
+  // the 8-connected steps at most 8% longer, and the way bends round the footprint's circle.
+  EXPECT_GT(field.Cost({0.0, 0.0}), 3.47 - 0.05);
+  EXPECT_LT(field.Cost({0.0, 0.0}), 3.47 * 1.08 + 0.15);  // and round the footprint's circle
+  EXPECT_NEAR(field.Cost({3.0, 0.0}), 1.0, 0.06);
+  EXPECT_FALSE(std::isfinite(field.Cost({1.0, 0.0})));  // in the wall's footprint
+  const auto lead = field.LeadFrom({0.0, 0.0}, 0.5);
+  ASSERT_TRUE(lead.has_value());
+  EXPECT_GT(std::sin(lead->bearing_rad), 0.5);  // towards the wall's end
+  EXPECT_NEAR(lead->cost_m, field.Cost({0.0, 0.0}), 0.1);
+
+  const FreeSpaceGrid unknown(200, 200, 0.05, {-5.0, -5.0}, Space::kUnknown);
+  const ClearanceMap cu(unknown);
+  const RouteField through(cu, {2.0, 0.0}, {0.4, 2.0, 0.0, 0.5});
+  EXPECT_NEAR(through.Cost({-2.0, 0.0}), 2.0 * 4.0, 0.1);
+  EXPECT_NEAR(through.Cost({2.0, 3.0}), 2.0 * 3.0, 0.1);
 }
 
 TEST(SpeedTest, TheStoppingLawAndTheLimits) {

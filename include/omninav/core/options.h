@@ -454,8 +454,16 @@ struct PlannerOptions {
   std::vector<double> second_lengths{0.0, 0.6, 1.2, 1.8};
   double sample_step_m = 0.05;  // footprint checks along the path
   double min_length_m = 0.4;    // a shorter path is no plan
-  // cost = w_goal * distance left to the (sub)goal + w_length * length
+  // cost = w_goal * distance left to the goal + w_length * length
   //        - w_clearance * min(clearance beyond the footprint, clearance_cap_m)
+  // The distance left is the route field's (planning::RouteField: the cheapest known way round
+  // obstacles, never-observed cells at unknown_cost times their length, cells at the
+  // footprint's edge at 1 + near_cost times, falling to 1 at clearance_cap_m beyond), or with
+  // route_field false (the default: see design.md) the straight distance to the goal (or its
+  // direction at the map's edge).
+  bool route_field = false;
+  double unknown_cost = 2.0;
+  double near_cost = 1.0;
   double w_goal = 1.0;
   double w_length = 0.1;
   double w_clearance = 0.5;

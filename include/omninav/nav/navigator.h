@@ -77,8 +77,22 @@ class Navigator {
   // The odometry at a scan's time: between the last two ODOM records, or a little past the
   // last one at its velocity (a scan arrives before the ODOM record after it).
   std::optional<Pose2> OdometryAt(double time_s) const;
-  // The planning window round the estimate, from the fused free-space map.
+  // The steps of a scan's cycle (AddScan), in order.
+  // The pose at the scan from the configured source; true when ego-motion is in doubt.
+  bool UpdatePose(const LaserRecord& scan, const std::optional<Pose2>& truth);
+  // The scan into the map; in window mode, the map beyond the window forgotten now and then.
+  void UpdateMap(const LaserRecord& scan);
+  // The planning window round the estimate, from the fused free-space map, the robot's own
+  // footprint free.
   planning::FreeSpaceGrid PlanningWindow() const;
+  // No progress (by the route's length where there is a route, else the straight distance)
+  // for look_around_timeout_s: unreachable.
+  bool NoProgress(double t, const planning::RouteField* route);
+  // The command along `path`, or turning on the spot (towards where the route leads) without.
+  planning::Command CommandFor(const std::optional<planning::PlannedPath>& path,
+                               const planning::ClearanceMap& clearance,
+                               const planning::RouteField* route, bool doubtful, double t,
+                               CycleResult* out);
 
   std::optional<Pose2> first_odom_, odom_;
   std::optional<OdomRecord> odom_last_, odom_before_;
@@ -87,6 +101,8 @@ class Navigator {
   double current_v_ = 0.0;
   double last_scan_s_ = -1.0;  // the previous scan's time: the command's time step
   double no_path_since_ = -1.0;
+  bool look_around_left_ = true;                   // the side the current look-around turns to
+  std::optional<Eigen::Vector2d> look_around_at_;  // where that side was chosen
   double best_to_goal_ = 1e300, best_since_ = -1.0;
 };
 

@@ -8,6 +8,7 @@
 #include "omninav/core/options.h"
 #include "omninav/core/pose2.h"
 #include "omninav/planning/clearance_map.h"
+#include "omninav/planning/route_field.h"
 
 namespace omninav::planning {
 
@@ -29,6 +30,9 @@ struct PlannedPath {
   Eigen::Vector2d subgoal{0.0, 0.0};  // the goal, or its direction at the map's edge
 };
 
+// What a route pays for this robot and planner (the footprint and margin, the costs).
+RouteCosts RouteCostsOf(const RobotLimits& robot, const PlannerOptions& options);
+
 // The poses along two arcs from `start`, every `step_m` (start included).
 std::vector<Pose2> SampleArcs(const Pose2& start, const Arc& first, const Arc& second,
                               double step_m);
@@ -39,9 +43,13 @@ Eigen::Vector2d Subgoal(const ClearanceMap& map, const Pose2& world_T_robot,
                         const Eigen::Vector2d& goal, double margin_m);
 
 // The best admissible path - the footprint (radius + margin) in free cells all along it -
-// or std::nullopt when there is none.
-std::optional<PlannedPath> PlanTwoArcs(const ClearanceMap& map, const Pose2& world_T_robot,
-                                       const Eigen::Vector2d& goal, const RobotLimits& robot,
+// or std::nullopt when there is none. The distance left at a path's end is the route's
+// length there when `route` is given and leads anywhere (paths ending where it has no way
+// rank after every path where it has one), else the straight distance to the goal (or to its
+// direction at the map's edge).
+std::optional<PlannedPath> PlanTwoArcs(const ClearanceMap& map, const RouteField* route,
+                                       const Pose2& world_T_robot, const Eigen::Vector2d& goal,
+                                       const RobotLimits& robot,
                                        const PlannerOptions& options = {});
 
 // How far the footprint stays free along the path and then on along its last arc, up to
