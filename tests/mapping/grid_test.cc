@@ -91,7 +91,7 @@ TEST(TiledGridTest, EveryCellReadsBackAsTheIndexGrowsAndShrinks) {
     cells.min.x = std::min(cells.min.x, c.x), cells.max.x = std::max(cells.max.x, c.x);
     cells.min.y = std::min(cells.min.y, c.y), cells.max.y = std::max(cells.max.y, c.y);
   }
-  const auto floor32 = [](int v) { return v >> 5 << 5; };
+  const auto floor32 = [](int v) { return (v >> 5) * 32; };  // down to a tile corner
   const CellBox b = grid.Bounds();
   EXPECT_EQ(b.min, (CellIndex{floor32(cells.min.x), floor32(cells.min.y)}));
   EXPECT_EQ(b.max, (CellIndex{floor32(cells.max.x) + 31, floor32(cells.max.y) + 31}));
