@@ -166,8 +166,8 @@ int RunBuild(const BuildArgs& a) {
 }
 
 struct NavArgs {
-  std::string world, goal, record, report, config, video, screenshot, input, input_dir = ".",
-                                                                             sensors, start;
+  std::string world, goal, record, report, config, video, screenshot, input, sensors, start;
+  std::string input_dir = ".";
   std::optional<omninav::VisibilityMode> visibility;
   omninav::PoseSource pose = omninav::PoseSource::kEgomotion;
   std::optional<omninav::egomotion::OdometryUse> odom;

@@ -61,14 +61,16 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
   const planning::ClearanceMap clearance(PlanningWindow());
   std::optional<planning::RouteField> route;
   if (options_.planner.route_field) {
-    route.emplace(clearance, options_.goal,
+    route.emplace(clearance.map(), options_.goal,
                   planning::RouteCostsOf(options_.limits, options_.planner));
   }
   const planning::RouteField* field = route && route->reaches() ? &*route : nullptr;
   const auto path = planning::PlanTwoArcs(clearance, field, estimate_, options_.goal,
                                           options_.limits, options_.planner);
-  out.unreachable = NoProgress(scan.time_s, field);
-  out.command = CommandFor(path, clearance, field, doubtful, scan.time_s, &out);
+  const double need = options_.limits.radius_m + options_.limits.margin_m;
+  const auto lead = field ? field->LeadFrom(estimate_.translation(), need) : std::nullopt;
+  out.unreachable = NoProgress(scan.time_s, lead);
+  out.command = CommandFor(path, clearance, lead, doubtful, scan.time_s, &out);
   current_v_ = out.command.v_mps;
   last_scan_s_ = scan.time_s;
   out.world_T_robot = estimate_;
@@ -137,9 +139,7 @@ planning::FreeSpaceGrid Navigator::PlanningWindow() const {
   return grid;
 }
 
-bool Navigator::NoProgress(double t, const planning::RouteField* route) {
-  const double need = options_.limits.radius_m + options_.limits.margin_m;
-  const auto lead = route ? route->LeadFrom(estimate_.translation(), need) : std::nullopt;
+bool Navigator::NoProgress(double t, const std::optional<planning::RouteField::Lead>& lead) {
   const double to_goal = lead ? lead->cost_m : (estimate_.translation() - options_.goal).norm();
   if (best_since_ < 0 || to_goal < best_to_goal_ - 0.1) {
     best_to_goal_ = to_goal;
@@ -150,8 +150,8 @@ bool Navigator::NoProgress(double t, const planning::RouteField* route) {
 
 planning::Command Navigator::CommandFor(const std::optional<planning::PlannedPath>& path,
                                         const planning::ClearanceMap& clearance,
-                                        const planning::RouteField* route, bool doubtful, double t,
-                                        CycleResult* out) {
+                                        const std::optional<planning::RouteField::Lead>& lead,
+                                        bool doubtful, double t, CycleResult* out) {
   if (!path) {
     // No admissible path: stop and look around, turning towards where the route leads when
     // the look-around starts away from where the last one did (else to the same side as that
@@ -159,7 +159,6 @@ planning::Command Navigator::CommandFor(const std::optional<planning::PlannedPat
     if (no_path_since_ < 0) {
       no_path_since_ = t;
       const double need = options_.limits.radius_m + options_.limits.margin_m;
-      const auto lead = route ? route->LeadFrom(estimate_.translation(), need) : std::nullopt;
       if (!lead) {
         look_around_left_ = true;
       } else if (!look_around_at_ || (*look_around_at_ - estimate_.translation()).norm() > need) {

@@ -4,12 +4,8 @@
 #include <cmath>
 
 namespace omninav::planning {
-namespace {
-
-// Chamfer distance transform (weights 3 orthogonal, 4 diagonal), in cells, of the cells
-// where `source` is true; with `border_is_source`, the map's border counts as a source just
-// outside.
-std::vector<float> Chamfer(const std::vector<char>& source, int w, int h, bool border_is_source) {
+std::vector<float> ChamferDistance(const std::vector<char>& source, int w, int h,
+                                   bool border_is_source) {
   const float inf = 1e9f;
   std::vector<float> d(static_cast<size_t>(w) * h, inf);
   auto at = [&](int x, int y) -> float& { return d[static_cast<size_t>(y) * w + x]; };
@@ -47,21 +43,17 @@ std::vector<float> Chamfer(const std::vector<char>& source, int w, int h, bool b
   return d;
 }
 
-}  // namespace
-
 ClearanceMap::ClearanceMap(const FreeSpaceGrid& free_space) : map_(free_space) {
   const int w = map_.width, h = map_.height;
   const size_t n = static_cast<size_t>(w) * h;
-  std::vector<char> blocked(n), unknown(n), occupied(n);
+  std::vector<char> blocked(n), unknown(n);
   for (size_t i = 0; i < n; ++i) {
     blocked[i] = map_.cells[i] != Space::kFree;
     unknown[i] = map_.cells[i] == Space::kUnknown;
-    occupied[i] = map_.cells[i] == Space::kOccupied;
   }
-  clearance_m_ = Chamfer(blocked, w, h, true);
-  unknown_m_ = Chamfer(unknown, w, h, true);
-  occupied_m_ = Chamfer(occupied, w, h, false);
-  for (std::vector<float>* field : {&clearance_m_, &unknown_m_, &occupied_m_}) {
+  clearance_m_ = ChamferDistance(blocked, w, h, true);
+  unknown_m_ = ChamferDistance(unknown, w, h, true);
+  for (std::vector<float>* field : {&clearance_m_, &unknown_m_}) {
     for (float& v : *field) v *= static_cast<float>(map_.resolution_m);
   }
 }

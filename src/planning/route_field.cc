@@ -1,5 +1,7 @@
 #include "omninav/planning/route_field.h"
 
+#include "omninav/planning/clearance_map.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -20,19 +22,18 @@ struct Frontier {
 using Queue = std::priority_queue<Frontier, std::vector<Frontier>, std::greater<Frontier>>;
 
 // Per cell: 0 impassable, else the factor on its step length.
-std::vector<float> StepFactors(const ClearanceMap& map, const RouteCosts& costs) {
-  const FreeSpaceGrid& g = map.map();
+std::vector<float> StepFactors(const FreeSpaceGrid& g, const RouteCosts& costs) {
+  std::vector<char> occupied(g.cells.size());
+  for (size_t i = 0; i < g.cells.size(); ++i) occupied[i] = g.cells[i] == Space::kOccupied;
+  const std::vector<float> to_occupied = ChamferDistance(occupied, g.width, g.height, false);
   std::vector<float> factor(g.cells.size(), 0.0f);
-  for (int iy = 0; iy < g.height; ++iy) {
-    for (int ix = 0; ix < g.width; ++ix) {
-      const double beyond = map.ToOccupied(ix, iy) - costs.need_m;
-      if (beyond < 0.0) continue;
-      const size_t i = static_cast<size_t>(iy) * g.width + ix;
-      const double near =
-          costs.near_band_m > 0.0 ? std::max(0.0, 1.0 - beyond / costs.near_band_m) : 0.0;
-      factor[i] = static_cast<float>((g.cells[i] == Space::kUnknown ? costs.unknown_cost : 1.0) *
-                                     (1.0 + costs.near_cost * near));
-    }
+  for (size_t i = 0; i < g.cells.size(); ++i) {
+    const double beyond = to_occupied[i] * g.resolution_m - costs.need_m;
+    if (beyond < 0.0) continue;
+    const double near =
+        costs.near_band_m > 0.0 ? std::max(0.0, 1.0 - beyond / costs.near_band_m) : 0.0;
+    factor[i] = static_cast<float>((g.cells[i] == Space::kUnknown ? costs.unknown_cost : 1.0) *
+                                   (1.0 + costs.near_cost * near));
   }
   return factor;
 }
@@ -64,11 +65,13 @@ void Seed(const FreeSpaceGrid& g, const Eigen::Vector2d& goal, const std::vector
 
 }  // namespace
 
-RouteField::RouteField(const ClearanceMap& map, const Eigen::Vector2d& goal,
-                       const RouteCosts& costs)
-    : grid_(map.map()) {
-  const FreeSpaceGrid& g = grid_;
-  const std::vector<float> factor = StepFactors(map, costs);
+RouteField::RouteField(const FreeSpaceGrid& g, const Eigen::Vector2d& goal,
+                       const RouteCosts& costs) {
+  grid_.width = g.width;  // the geometry alone: the field is all it keeps of the window
+  grid_.height = g.height;
+  grid_.resolution_m = g.resolution_m;
+  grid_.origin = g.origin;
+  const std::vector<float> factor = StepFactors(g, costs);
   cost_m_.assign(g.cells.size(), kUnreached);
   Queue queue;
   Seed(g, goal, factor, costs.need_m + g.resolution_m, &cost_m_, &queue);

@@ -53,7 +53,7 @@ Drive DriveTowards(const FreeSpaceGrid& m, Pose2 pose, const Eigen::Vector2d& go
                    bool route = false) {
   const ClearanceMap c(m);
   const RobotLimits robot;
-  const RouteField field(c, goal, RouteCostsOf(robot, PlannerOptions{}));
+  const RouteField field(m, goal, RouteCostsOf(robot, PlannerOptions{}));
   Drive d;
   d.pose = pose;
   const double dt = 0.1;
@@ -140,8 +140,7 @@ TEST(PlannerTest, TheRouteFieldLeadsRoundACulDeSac) {
 TEST(RouteFieldTest, LengthsRoundAWallAndThroughUnknownCells) {
   FreeSpaceGrid m = OpenMap();
   Wall(&m, 1.0, -5.0, 1.05, 1.0);  // a wall from the map's edge to y = 1
-  const ClearanceMap c(m);
-  const RouteField field(c, {2.0, 0.0}, {0.4, 2.0, 0.0, 0.5});  // no cost near obstacles
+  const RouteField field(m, {2.0, 0.0}, {0.4, 2.0, 0.0, 0.5});  // no cost near obstacles
   // Round the wall's end at (1.025, 1.0 + 0.4): at least 2 x sqrt(1.025^2 + 1.4^2) = 3.47 m,
   // the 8-connected steps at most 8% longer, and the way bends round the footprint's circle.
   EXPECT_GT(field.Cost({0.0, 0.0}), 3.47 - 0.05);
@@ -154,8 +153,7 @@ TEST(RouteFieldTest, LengthsRoundAWallAndThroughUnknownCells) {
   EXPECT_NEAR(lead->cost_m, field.Cost({0.0, 0.0}), 0.1);
 
   const FreeSpaceGrid unknown(200, 200, 0.05, {-5.0, -5.0}, Space::kUnknown);
-  const ClearanceMap cu(unknown);
-  const RouteField through(cu, {2.0, 0.0}, {0.4, 2.0, 0.0, 0.5});
+  const RouteField through(unknown, {2.0, 0.0}, {0.4, 2.0, 0.0, 0.5});
   EXPECT_NEAR(through.Cost({-2.0, 0.0}), 2.0 * 4.0, 0.1);
   EXPECT_NEAR(through.Cost({2.0, 3.0}), 2.0 * 3.0, 0.1);
 }

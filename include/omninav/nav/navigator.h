@@ -85,14 +85,14 @@ class Navigator {
   // The planning window round the estimate, from the fused free-space map, the robot's own
   // footprint free.
   planning::FreeSpaceGrid PlanningWindow() const;
-  // No progress (by the route's length where there is a route, else the straight distance)
-  // for look_around_timeout_s: unreachable.
-  bool NoProgress(double t, const planning::RouteField* route);
+  // No progress (by the route's length from the robot where there is a route, `lead`, else
+  // the straight distance) for look_around_timeout_s: unreachable.
+  bool NoProgress(double t, const std::optional<planning::RouteField::Lead>& lead);
   // The command along `path`, or turning on the spot (towards where the route leads) without.
   planning::Command CommandFor(const std::optional<planning::PlannedPath>& path,
                                const planning::ClearanceMap& clearance,
-                               const planning::RouteField* route, bool doubtful, double t,
-                               CycleResult* out);
+                               const std::optional<planning::RouteField::Lead>& lead, bool doubtful,
+                               double t, CycleResult* out);
 
   std::optional<Pose2> first_odom_, odom_;
   std::optional<OdomRecord> odom_last_, odom_before_;

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "omninav/planning/clearance_map.h"
+#include "omninav/planning/free_space_grid.h"
 
 namespace omninav::planning {
 
@@ -30,7 +30,7 @@ struct RouteCosts {
 // the planner).
 class RouteField {
  public:
-  RouteField(const ClearanceMap& map, const Eigen::Vector2d& goal, const RouteCosts& costs);
+  RouteField(const FreeSpaceGrid& window, const Eigen::Vector2d& goal, const RouteCosts& costs);
 
   // The route's length from `world_xy` to the goal; +infinity where no passable way leads
   // there (or outside the window).
@@ -48,7 +48,7 @@ class RouteField {
   std::optional<Lead> LeadFrom(const Eigen::Vector2d& from, double radius_m) const;
 
  private:
-  FreeSpaceGrid grid_;
+  FreeSpaceGrid grid_;         // the window's geometry (no cells)
   std::vector<float> cost_m_;  // row-major from the bottom row
   bool reaches_ = false;
 };
