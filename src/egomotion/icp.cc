@@ -95,22 +95,24 @@ void LineNormals(const Points2& points, std::vector<Eigen::Vector2d>* normals,
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
     if (es.eigenvalues()(0) > 0.05 * es.eigenvalues()(1)) continue;  // a corner or clutter
     (*normals)[i] = es.eigenvectors().col(0);
+    if (ranges_m.empty() && (*normals)[i].dot(prev[i]) > 0.0) (*normals)[i] = -(*normals)[i];
     (*has_normal)[i] = 1;
   }
 }
 
 LineTarget::LineTarget(Points2 points, double max_distance_m, const std::vector<double>& ranges_m)
-    : points_(std::move(points)), max_distance_m_(max_distance_m) {
+    : points_(std::move(points)), max_distance_m_(max_distance_m), oriented_(ranges_m.empty()) {
   LineNormals(points_, &normals_, &has_normal_, ranges_m);
   nearest_ = std::make_unique<NearestPoints>(points_, max_distance_m_);
 }
 
 LineTarget::LineTarget(Points2 points, std::vector<Eigen::Vector2d> normals,
-                       std::vector<char> has_normal, double max_distance_m)
+                       std::vector<char> has_normal, double max_distance_m, bool oriented)
     : points_(std::move(points)),
       max_distance_m_(max_distance_m),
       normals_(std::move(normals)),
-      has_normal_(std::move(has_normal)) {
+      has_normal_(std::move(has_normal)),
+      oriented_(oriented) {
   assert(normals_.size() == points_.size() && has_normal_.size() == points_.size());
   nearest_ = std::make_unique<NearestPoints>(points_, max_distance_m_);
 }
@@ -145,10 +147,15 @@ Pose2 RefinePointToLine(const LineTarget& target, const Points2& cur, const Pose
     const double c = std::cos(m.theta), s = std::sin(m.theta);
     const Eigen::Matrix2d R = m.rotation();
     const Eigen::Vector2d t = m.translation();
+    // Of an oriented target, only the surfaces facing the current sensor (at t) are candidates.
+    const auto faces_sensor = [&](int j) {
+      return !has_normal[j] || normals[j].dot(t - prev[j]) >= 0.0;
+    };
     for (const auto& p : cur) {
       const Eigen::Vector2d q = R * p + t;
       double d2 = 0.0;
-      const int best = nearest.Nearest(q, &d2);
+      const int best =
+          target.oriented_ ? nearest.Nearest(q, &d2, faces_sensor) : nearest.Nearest(q, &d2);
       if (best < 0 || !has_normal[best]) continue;
       if (options.gate_m > 0.0 && d2 > options.gate_m * options.gate_m) continue;
       const Eigen::Vector2d& nr = normals[best];

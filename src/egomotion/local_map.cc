@@ -29,11 +29,12 @@ Pose2 KeepFreeDirection(const Pose2& predicted, const Pose2& matched, const Eige
   return Pose2(t.x(), t.y(), matched.theta);
 }
 
-// The points on lines averaged per cell of `cell_m` and direction of their normal (four bins
-// of 45 degrees; the normals averaged too, signs made to agree): the keys' points of one wall,
-// a little apart as the keys' poses are, become one line. Points without a normal (corners,
-// clutter) stay as they are, and the two walls of a corner in one cell are not mixed: a
-// centroid there would lie on neither (a noise-free log then optimises 1.2 cm off the truth).
+// The points on lines averaged per cell of `cell_m` and direction of their normal (eight bins
+// of 45 degrees; the normals face the keys' sensors and are averaged too): the keys' points of
+// one wall, a little apart as the keys' poses are, become one line. Points without a normal
+// (corners, clutter) stay as they are, and neither the two walls of a corner in one cell nor
+// the two faces of a thin wall are mixed: a centroid there would lie on neither (a noise-free
+// log then optimises 1.2 cm off the truth).
 void AverageInCells(double cell_m, Points2* points, std::vector<Eigen::Vector2d>* normals,
                     std::vector<char>* has_normal) {
   std::unordered_map<uint64_t, int> cell_of;
@@ -51,8 +52,8 @@ void AverageInCells(double cell_m, Points2* points, std::vector<Eigen::Vector2d>
       count.push_back(1);
       continue;
     }
-    const double direction = std::fmod(std::atan2(n.y(), n.x()) + 2.0 * M_PI, M_PI);
-    const auto bin = static_cast<uint64_t>(std::min(3.0, std::floor(direction / (M_PI / 4.0))));
+    const double direction = std::atan2(n.y(), n.x()) + M_PI;  // [0, 2 pi]
+    const auto bin = static_cast<uint64_t>(std::min(7.0, std::floor(direction / (M_PI / 4.0))));
     const auto ix = static_cast<uint32_t>(static_cast<int32_t>(std::floor(p.x() / cell_m)));
     const auto iy = static_cast<uint32_t>(static_cast<int32_t>(std::floor(p.y() / cell_m)));
     // 29 bits a coordinate: unique within 8000 km of the origin at 3 cm.
@@ -67,7 +68,7 @@ void AverageInCells(double cell_m, Points2* points, std::vector<Eigen::Vector2d>
     }
     const int c = it->second;
     out[c] += p;
-    out_normals[c] += n.dot(out_normals[c]) < 0.0 ? -n : n;
+    out_normals[c] += n;
     ++count[c];
   }
   for (size_t c = 0; c < out.size(); ++c) {
@@ -222,7 +223,7 @@ void LocalScanMap::Rebuild() {
     AverageInCells(options_.target_cell_m, &points, &normals, &has_normal);
   }
   target_ = std::make_unique<LineTarget>(std::move(points), std::move(normals),
-                                         std::move(has_normal), refine_.max_distance_m);
+                                         std::move(has_normal), refine_.max_distance_m, true);
 }
 
 }  // namespace omninav::egomotion

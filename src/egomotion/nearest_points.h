@@ -39,6 +39,11 @@ class NearestPoints {
 
   // The index of the nearest point closer than the radius, or -1; `d2` its squared distance.
   int Nearest(const Eigen::Vector2d& q, double* d2 = nullptr) const {
+    return Nearest(q, d2, [](int) { return true; });
+  }
+  // ... among the points `accept(index)` is true of.
+  template <class Accept>
+  int Nearest(const Eigen::Vector2d& q, double* d2, Accept accept) const {
     int best = -1;
     double best_d2 = cell_ * cell_;
     if (w_ == 0) return best;
@@ -49,7 +54,7 @@ class NearestPoints {
         const int b = y * w_ + x;
         for (int k = start_[b]; k < start_[b + 1]; ++k) {
           const double e = (points_[index_[k]] - q).squaredNorm();
-          if (e < best_d2) {
+          if (e < best_d2 && accept(index_[k])) {
             best_d2 = e;
             best = index_[k];
           }

@@ -177,6 +177,36 @@ TEST(PointToLineTest, RecoversARotationOnTheSpot) {
   EXPECT_NEAR(m.y, truth.y, 0.005);
 }
 
+// A wall 10 cm thick: a key in the corridor saw its near face (x = 2, from the origin), a key
+// in the room behind it its far face (x = 2.1, from x = 4), and both are in the map. A scan
+// from the corridor, started 6 cm too far, has the far face nearest: unoriented, the
+// refinement pulls it onto that face; oriented (each normal faces the sensor that saw it),
+// the far face is not one the scan can see, and the near face holds it.
+TEST(PointToLineTest, TheTwoFacesOfAThinWallAreNotTakenForOneAnother) {
+  Points2 points, cur;
+  std::vector<Eigen::Vector2d> normals;
+  for (int i = -20; i <= 20; ++i) {
+    points.emplace_back(2.0, 0.1 * i);  // the near face, facing the corridor (-x)
+    normals.emplace_back(-1.0, 0.0);
+    cur.emplace_back(2.0, 0.1 * i + 0.05);
+  }
+  for (int i = -20; i <= 20; ++i) {
+    points.emplace_back(2.1, 0.1 * i);  // the far face, facing the room (+x)
+    normals.emplace_back(1.0, 0.0);
+  }
+  for (int i = -20; i <= 20; ++i) {  // a cross wall fixes y
+    points.emplace_back(0.1 * i, 2.0);
+    normals.emplace_back(0.0, -1.0);
+    cur.emplace_back(0.1 * i + 0.05, 2.0);
+  }
+  const std::vector<char> has(points.size(), 1);
+  const LineTarget oriented(points, normals, has, 0.2, true);
+  const LineTarget unoriented(points, normals, has, 0.2, false);
+  const Pose2 start(0.06, 0.0, 0.0);
+  EXPECT_NEAR(RefinePointToLine(oriented, cur, start).x, 0.0, 0.005);
+  EXPECT_GT(RefinePointToLine(unoriented, cur, start).x, 0.08) << "the wall does not test it";
+}
+
 }  // namespace
 }  // namespace omninav::egomotion
 

@@ -96,26 +96,23 @@ TEST_F(BackAndForthTest, TheLocalMapKeepsTheHeadingErrorBounded) {
   EXPECT_GT(scan_to_scan.max_heading_error_deg, 2.0 * with_map.max_heading_error_deg);
 }
 
-// match_first_min_conditioning: through the lab's door into its plain corridor the key scans
-// fix the motion along the corridor only weakly. Matched first from the last motion, such a
-// match slid back along the corridor and the slide became the next prediction (the bundled
-// lab, seed 4: 10 m off at the end of 17 m, a 6.6% false-free map). A weakly conditioned
-// match now goes to the scan-to-scan estimator first.
-TEST(TrackerCorridorTest, AWeakMatchFromTheLastMotionDoesNotSlideAlongTheCorridor) {
+// Through the lab's door into its plain corridor the key scans fix the motion along the
+// corridor only weakly. There, matched first from the last motion, the match slid back along
+// the corridor and the slide became the next prediction (the bundled lab, seed 4, keys as they
+// are: 10 m off at the end of 17 m, a 6.6% false-free map): the corridor's points were paired
+// with the far faces of its walls that keys had seen from the rooms beside it. With oriented
+// targets (each surface paired only from the side it was seen) it no longer slides, even
+// without the two guards added against it then (match_first_min_conditioning, and keys
+// averaged per cell).
+TEST(TrackerCorridorTest, AMatchFromTheLastMotionDoesNotSlideAlongTheCorridor) {
   TempDir dir;
   const std::string log = SimulatedLog(dir, "lab", 4);
-  // With the keys as they are (target_cell_m 0): averaged keys do not slide here even without
-  // the check (0.024 m), so the check is tested where the slide happened.
-  EstimatorOptions with;
-  with.local_map.target_cell_m = 0.0;
-  EstimatorOptions without = with;
-  without.local_map.match_first_min_conditioning = 0.0;
-  const Drift with_rule = TrackLog(log, with);
-  const Drift without_rule = TrackLog(log, without);
-  std::printf("max position error %.3f m (without the conditioning check %.3f m)\n",
-              with_rule.max_position_error_m, without_rule.max_position_error_m);
-  EXPECT_LT(with_rule.max_position_error_m, 0.1);
-  EXPECT_GT(without_rule.max_position_error_m, 1.0) << "the log does not test the check";
+  EstimatorOptions unguarded;
+  unguarded.local_map.target_cell_m = 0.0;
+  unguarded.local_map.match_first_min_conditioning = 0.0;
+  const Drift d = TrackLog(log, unguarded);
+  std::printf("max position error %.3f m without the guards\n", d.max_position_error_m);
+  EXPECT_LT(d.max_position_error_m, 0.1);
 }
 
 // degenerate_search_from_features: the corridor's walls fix nothing along it, and with the
@@ -145,10 +142,9 @@ TEST(TrackerCorridorTest, ADegenerateSearchDoesNotRunAheadAlongTheCorridor) {
 
 // target_cell_m: round the office loop's corners each key scan sees the walls from a pose a
 // little off, and the union of their points is a band a few centimetres thick; its nearest
-// points jittered the refinement by tenths of a degree a scan while turning, and the jitter
-// went into the next keys. Averaged per 3 cm cell and normal direction, a wall is one line
-// again (seed 2, scans alone: 0.070 m and 1.05 deg at worst round the loop, 0.166 m and
-// 1.18 deg without).
+// points jitter the refinement while turning, and the jitter goes into the next keys.
+// Averaged per 3 cm cell and normal direction, a wall is one line again (seed 2, scans alone:
+// 0.31 deg at worst round the loop, 0.48 deg without).
 TEST(TrackerOfficeTest, AveragedKeysKeepThePoseRoundTheLoopsCorners) {
   TempDir dir;
   const std::string log = SimulatedLog(dir, "office_loop", 2);
@@ -159,27 +155,24 @@ TEST(TrackerOfficeTest, AveragedKeysKeepThePoseRoundTheLoopsCorners) {
   std::printf("max heading error %.3f deg, position %.3f m (keys as they are: %.3f deg, %.3f m)\n",
               averaged.max_heading_error_deg, averaged.max_position_error_m,
               as_they_are.max_heading_error_deg, as_they_are.max_position_error_m);
-  EXPECT_LT(averaged.max_position_error_m, 0.1);
-  EXPECT_GT(as_they_are.max_position_error_m, 2.0 * averaged.max_position_error_m)
+  EXPECT_LT(averaged.max_position_error_m, 0.05);
+  EXPECT_GT(as_they_are.max_heading_error_deg, 1.3 * averaged.max_heading_error_deg)
       << "the log does not test the averaging";
 }
 
-// At the start of a turn the scan sees parts of the next corridor the keys never saw; the
-// refinement's 0.2 m reach pairs them with other surfaces and pulls the heading. The fine
-// pass (only the nearest points within 5 cm, from the first pass's result) keeps it.
-TEST(TrackerOfficeTest, TheFinePassKeepsTheHeadingWhereATurnStarts) {
+// At the start of a turn round the office loop's first corner the scan sees the next
+// corridor's inner wall, whose far face the keys had seen through the rooms' doors 10 cm
+// behind it; paired with that face, the refinement pulled the heading 0.5 degree in one scan,
+// and the keys kept it (seed 2, scans alone: 1.05 deg at worst round the loop, 4 cm off
+// along the next corridor). Oriented targets pair a point only with surfaces facing the
+// scan's sensor (PointToLineTest.TheTwoFacesOfAThinWallAreNotTakenForOneAnother).
+TEST(TrackerOfficeTest, AWallsFarFaceDoesNotPullTheHeadingWhereATurnStarts) {
   TempDir dir;
-  const std::string log = SimulatedLog(dir, "office_loop", 2);
-  EstimatorOptions with;
-  with.local_map.fine_distance_m = 0.05;
-  const Drift fine = TrackLog(log, with);
-  const Drift coarse = TrackLog(log, EstimatorOptions{});
-  std::printf("max heading error %.3f deg, position %.3f m (no fine pass: %.3f deg, %.3f m)\n",
-              fine.max_heading_error_deg, fine.max_position_error_m, coarse.max_heading_error_deg,
-              coarse.max_position_error_m);
-  EXPECT_LT(fine.max_heading_error_deg, 0.6);
-  EXPECT_GT(coarse.max_heading_error_deg, 1.5 * fine.max_heading_error_deg)
-      << "the log does not test the fine pass";
+  const Drift d = TrackLog(SimulatedLog(dir, "office_loop", 2), EstimatorOptions{});
+  std::printf("max heading error %.3f deg, position %.3f m\n", d.max_heading_error_deg,
+              d.max_position_error_m);
+  EXPECT_LT(d.max_heading_error_deg, 0.45);
+  EXPECT_LT(d.max_position_error_m, 0.04);
 }
 
 }  // namespace

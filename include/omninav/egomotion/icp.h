@@ -27,7 +27,9 @@ IcpResult IcpAlign(const Points2& prev, const Points2& cur, const Pose2& initial
 class NearestPoints;
 
 // The normals LineTarget gives its points (below), without the index: for points in scan
-// order, `has_normal[i]` false where the neighbourhood is not straight.
+// order, `has_normal[i]` false where the neighbourhood is not straight. Without `ranges_m` the
+// points are one scan in its own frame, and each normal faces the sensor (the origin): the
+// side of the surface that scan saw.
 void LineNormals(const Points2& points, std::vector<Eigen::Vector2d>* normals,
                  std::vector<char>* has_normal, const std::vector<double>& ranges_m = {});
 
@@ -39,6 +41,11 @@ void LineNormals(const Points2& points, std::vector<Eigen::Vector2d>* normals,
 // that grows with the range (a far wall, such as a corridor's end, fixes the motion along
 // it; near a wall the points are so dense that range noise would tilt a normal taken from
 // the two next neighbours). Points without a straight neighbourhood get none.
+//
+// Oriented targets (one scan in its own frame, or `oriented` normals given) know which side of
+// each surface was seen: a refinement pairs a point with a target line only when the current
+// sensor is on that side too. The two faces of a thin wall (one seen through a door, the other
+// from the corridor, 10 cm apart) are then not taken for one another.
 class LineTarget {
  public:
   // `points` in scan order (several scans: one after the other), in the target's frame;
@@ -46,9 +53,10 @@ class LineTarget {
   // scan in its own frame).
   LineTarget(Points2 points, double max_distance_m, const std::vector<double>& ranges_m = {});
   // From points with their normals known (`has_normal[i]` false: none), e.g. several scans'
-  // targets moved into one frame: only the index is built.
+  // targets moved into one frame: only the index is built. `oriented`: each normal faces the
+  // sensor that saw its point.
   LineTarget(Points2 points, std::vector<Eigen::Vector2d> normals, std::vector<char> has_normal,
-             double max_distance_m);
+             double max_distance_m, bool oriented);
   ~LineTarget();
   LineTarget(const LineTarget&) = delete;
   LineTarget& operator=(const LineTarget&) = delete;
@@ -57,6 +65,7 @@ class LineTarget {
   const std::vector<Eigen::Vector2d>& normals() const { return normals_; }
   const std::vector<char>& has_normal() const { return has_normal_; }
   double max_distance_m() const { return max_distance_m_; }
+  bool oriented() const { return oriented_; }
   // The index of the target point nearest to `q` within max_distance_m, or -1; `d2` its
   // squared distance.
   int Nearest(const Eigen::Vector2d& q, double* d2 = nullptr) const;
@@ -68,6 +77,7 @@ class LineTarget {
   double max_distance_m_;
   std::vector<Eigen::Vector2d> normals_;
   std::vector<char> has_normal_;
+  bool oriented_ = false;
   std::unique_ptr<NearestPoints> nearest_;
 };
 
