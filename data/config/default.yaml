@@ -202,7 +202,7 @@ mapping:
                               # of sight pass every height there from this one up to the robot's
   stereo_free_sight_gap_rows: 8  # ... with no gap of more rows between them (a line clears only the
                               # heights it passes; 0 m = off, the paper's free space up to R)
-  fusion_height_check: true   # beyond the paper: LRF free beats a stereo obstacle whose heights span its plane
+  fusion_height_check: false  # beyond the paper (off): LRF free beats a stereo obstacle whose heights span its plane
   fusion_min_views: 3         # ... in at least this many of the stereo's views of the cell
   fusion_surface_radius_m: 0.3  # ... and within this of an LRF obstacle: the blur of a surface the LRF
                               # sees; stereo evidence far from any (a glass panel the LRF looks through)

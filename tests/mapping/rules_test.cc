@@ -149,7 +149,8 @@ TEST(MappingRulesTest, AGlassPanelTheLrfLooksThroughStaysBlocked) {
   world.objects.push_back(glass);
   int free_glass[2], free_in_front[2];
   for (bool rule : {false, true}) {
-    MappingOptions o;  // the default radius, 0.3 m
+    MappingOptions o;  // the default radius, 0.3 m, with the height check on
+    o.fusion_height_check = true;
     if (!rule) o.fusion_surface_radius_m = 0.0;
     MapBuilder map(o, SensorConfig{});
     for (int i = 0; i < 10; ++i) {

@@ -52,7 +52,7 @@ struct MappingOptions {
   // them (0 m: off, the paper's free space up to R).
   double stereo_free_sight_height_m = 0.15;
   double stereo_free_sight_gap_rows = 8.0;
-  bool fusion_height_check = true;       // LRF free beats a stereo obstacle spanning its plane
+  bool fusion_height_check = false;      // LRF free beats a stereo obstacle spanning its plane
   int fusion_min_views = 3;              // ... in at least this many views
   double fusion_surface_radius_m = 0.3;  // ... and within this of an LRF obstacle (0 = anywhere)
   // The OctoMap tree's sensor model (octomap_server's sensor_model/hit, miss, min, max): a
