@@ -112,7 +112,6 @@ egomotion:                    # beyond the paper: poses a map can trust (docs/de
     target_cell_m: 0.03       # the keys' points on lines averaged per cell this size and normal
                               # direction: one wall seen by many keys is one line, not a band
                               # (0: as they are)
-    fine_distance_m: 0        # > 0: then refined again with the nearest points within this alone
   pose_graph:                 # build --pose slam (the default): loop closures, optimised by Ceres
     submap_scans: 40          # consecutive scans per submap
     closure_every_scans: 5    # a scan is searched for in older submaps every this many scans

@@ -153,11 +153,9 @@ Pose2 RefinePointToLine(const LineTarget& target, const Points2& cur, const Pose
     };
     for (const auto& p : cur) {
       const Eigen::Vector2d q = R * p + t;
-      double d2 = 0.0;
       const int best =
-          target.oriented_ ? nearest.Nearest(q, &d2, faces_sensor) : nearest.Nearest(q, &d2);
+          target.oriented_ ? nearest.Nearest(q, nullptr, faces_sensor) : nearest.Nearest(q);
       if (best < 0 || !has_normal[best]) continue;
-      if (options.gate_m > 0.0 && d2 > options.gate_m * options.gate_m) continue;
       const Eigen::Vector2d& nr = normals[best];
       const double r = nr.dot(q - prev[best]);
       // d q / d theta = R' p.

@@ -12,9 +12,6 @@
 namespace omninav::egomotion {
 namespace {
 
-// The fine pass's result stands when it kept at least this many correspondences.
-constexpr int kMinFineCorrespondences = 20;
-
 // The correction from `predicted` to `matched` with its component along a direction the
 // map does not fix (the weak eigenvector of the refinement's J^T J) taken out.
 Pose2 KeepFreeDirection(const Pose2& predicted, const Pose2& matched, const Eigen::Matrix3d& jtj,
@@ -126,18 +123,6 @@ size_t LocalScanMap::memory_bytes() const {
   return bytes;
 }
 
-Pose2 LocalScanMap::RefineFine(const Points2& points, const Pose2& coarse,
-                               Eigen::Matrix3d* jtj) const {
-  PointToLineOptions fine = refine_;
-  fine.gate_m = options_.fine_distance_m;
-  Eigen::Matrix3d fine_jtj;
-  int used = 0;
-  const Pose2 refined = RefinePointToLine(*target_, points, coarse, fine, &fine_jtj, &used);
-  if (used < kMinFineCorrespondences) return coarse;
-  *jtj = fine_jtj;
-  return refined;
-}
-
 MapMatch LocalScanMap::Match(const ScanFeatures& scan, const Pose2& predicted) const {
   MapMatch m;
   m.world_T_lrf = predicted;
@@ -155,11 +140,10 @@ MapMatch LocalScanMap::Match(const ScanFeatures& scan, const Pose2& predicted) c
   }
   Eigen::Matrix3d jtj;
   int used = 0;
-  Pose2 matched = RefinePointToLine(*target_, scan.points, start, refine_, &jtj, &used);
+  const Pose2 refined = RefinePointToLine(*target_, scan.points, start, refine_, &jtj, &used);
   if (used == 0) return m;
-  if (options_.fine_distance_m > 0.0) matched = RefineFine(scan.points, matched, &jtj);
-  matched =
-      KeepFreeDirection(predicted, matched, jtj, degenerate_ratio_, &m.degenerate, &m.conditioning);
+  const Pose2 matched =
+      KeepFreeDirection(predicted, refined, jtj, degenerate_ratio_, &m.degenerate, &m.conditioning);
   const Pose2 correction = Between(predicted, matched);
   const double limit_m = m.searched ? options_.search_window_m : options_.max_correction_m;
   const double limit_rad = m.searched ? options_.search_window_rad : options_.max_correction_rad;

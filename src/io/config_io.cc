@@ -136,8 +136,7 @@ std::vector<Key> LocalMapKeys(LocalMapOptions* o) {
           Real("max_score_drop", &o->max_score_drop, 0.0, 1.0),
           Real("match_first_score", &o->match_first_score, 0.0, 2.0),
           Real("match_first_min_conditioning", &o->match_first_min_conditioning, 0.0, 1.0),
-          Real("target_cell_m", &o->target_cell_m, 0.0, 1.0),
-          Real("fine_distance_m", &o->fine_distance_m, 0.0, 1.0)};
+          Real("target_cell_m", &o->target_cell_m, 0.0, 1.0)};
 }
 
 std::vector<Key> PoseGraphKeys(PoseGraphOptions* o) {

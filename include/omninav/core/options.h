@@ -244,11 +244,6 @@ struct LocalMapOptions {
   // line in the map, not a band whose nearest points jitter the refinement. Points without a
   // normal stay as they are (0: every key's points as they are).
   double target_cell_m = 0.03;
-  // After the refinement, a second pass from its result with only the nearest points within
-  // this (0: none): the first pass's 0.2 m reach takes other surfaces for the scan's at the
-  // edge of what the keys saw. Off by default: better online, but it moves which loop
-  // closures the pose graph finds (docs/design.md, "The fine pass").
-  double fine_distance_m = 0.0;
 };
 
 // The offline pose graph (egomotion::PoseGraph, egomotion/pose_graph.h).
@@ -356,7 +351,6 @@ struct PointToLineOptions {
   double max_distance_m = 0.2;  // nearest previous point within this, else no correspondence
   int iterations = 15;
   double cauchy_m = 0.05;  // robust weight 1 / (1 + (r / c)^2): clutter and people count less
-  double gate_m = 0.0;     // > 0: only correspondences within this (a fine pass after a coarse)
 };
 
 struct CorrelativeOptions {

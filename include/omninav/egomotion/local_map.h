@@ -60,9 +60,6 @@ class LocalScanMap {
   // Mean likelihood exp(-d^2 / 2 sigma^2) of the points at `world_T_lrf`, d to the nearest
   // map point (0 beyond the refinement's correspondence distance).
   double Score(const Points2& sparse, const Pose2& world_T_lrf) const;
-  // The refinement's second pass from `coarse`, with the nearest points within
-  // LocalMapOptions::fine_distance_m alone (`jtj` then its); `coarse` when too few are.
-  Pose2 RefineFine(const Points2& points, const Pose2& coarse, Eigen::Matrix3d* jtj) const;
   // The likelihood field of the keys' points, for the correlative search (built on demand).
   const LikelihoodGrid& Grid() const;
 
