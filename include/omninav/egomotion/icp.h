@@ -65,7 +65,6 @@ class LineTarget {
   const std::vector<Eigen::Vector2d>& normals() const { return normals_; }
   const std::vector<char>& has_normal() const { return has_normal_; }
   double max_distance_m() const { return max_distance_m_; }
-  bool oriented() const { return oriented_; }
   // The index of the target point nearest to `q` within max_distance_m, or -1; `d2` its
   // squared distance.
   int Nearest(const Eigen::Vector2d& q, double* d2 = nullptr) const;
