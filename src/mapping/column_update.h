@@ -4,28 +4,67 @@
 
 #include <octomap/OcTreeKey.h>
 
+#include <unordered_map>
 #include <vector>
 
 #include "omninav/mapping/grid_index.h"
 
 namespace omninav::mapping {
 
+// One column's share of a frame's change to the tree.
+struct ColumnChange {
+  CellIndex cell;
+  uint64_t hits = 0;    // levels the frame's obstacle points fall in
+  uint64_t misses = 0;  // levels the tree holds that lines of sight pass in front of their
+                        // ranges (a level among the hits is no miss)
+  // The frame's view of the column (Sec. III), where it saw obstacle points (also where
+  // the tree already held the surface and took no hit): the level of their top voxel
+  // (capped at the robot's height; -1: no view), and whether their voxels cross the LRF's
+  // scan plane (one just below and one just above it).
+  int top_level = -1;
+  bool below_plane = false, above_plane = false;
+  bool across_plane() const { return below_plane && above_plane; }
+};
+
 // One stereo frame's change to the OctoMap tree, computed before it is applied (OctoMap's
-// computeUpdate, then the updates): the voxels its obstacle points fall in, and the voxels
-// the tree holds that its lines of sight pass through in front of their ranges. Each key
-// once; a key among the hits is no miss.
+// computeUpdate, then the updates), column by column: a voxel key column is one grid cell,
+// and its levels (ColumnLayout) fit one 64-bit mask.
 struct ColumnUpdate {
-  std::vector<octomap::OcTreeKey> hits;
-  std::vector<octomap::OcTreeKey> misses;
-  // Per column the frame saw obstacle points in (one view of it, Sec. III): the level of
-  // their top voxel (capped at the robot's height), and whether their voxels cross the
-  // LRF's scan plane (one just below and one just above it).
-  struct Column {
-    CellIndex cell;
-    int top_level;
-    bool across_plane;
-  };
-  std::vector<Column> columns;
+  std::vector<ColumnChange> columns;
+  // Hits beyond the column's levels (the voxel across the floor margin or the robot's
+  // height): into the tree, not into any cell's statistics.
+  std::vector<octomap::OcTreeKey> other_hits;
+
+  void Clear() {
+    columns.clear();
+    other_hits.clear();
+    index_.clear();
+    last_ = -1;
+  }
+  // The column of a cell, added on first use.
+  ColumnChange& At(const CellIndex& c) {
+    if (last_ >= 0 && columns[last_].cell == c) return columns[last_];
+    const uint64_t packed =
+        (static_cast<uint64_t>(static_cast<uint32_t>(c.x)) << 32) | static_cast<uint32_t>(c.y);
+    auto [it, inserted] = index_.emplace(packed, static_cast<int>(columns.size()));
+    if (inserted) columns.push_back(ColumnChange{c});
+    last_ = it->second;
+    return columns[last_];
+  }
+  long HitCount() const {
+    long n = static_cast<long>(other_hits.size());
+    for (const ColumnChange& c : columns) n += __builtin_popcountll(c.hits);
+    return n;
+  }
+  long MissCount() const {
+    long n = 0;
+    for (const ColumnChange& c : columns) n += __builtin_popcountll(c.misses & ~c.hits);
+    return n;
+  }
+
+ private:
+  std::unordered_map<uint64_t, int> index_;
+  int last_ = -1;
 };
 
 }  // namespace omninav::mapping

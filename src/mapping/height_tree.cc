@@ -34,6 +34,34 @@ std::unique_ptr<octomap::OcTree> HeightOcTree::ToOcTree() const {
   return tree;
 }
 
+HeightNode* VoxelColumn::Find(octomap::key_type z) {
+  const octomap::OcTreeKey key = Key(z);
+  const int depth = static_cast<int>(tree_->tree_depth);
+  if (block_z_ != (z >> kBlockBits)) {
+    block_z_ = z >> kBlockBits;
+    block_ = tree_->root;
+    for (int bit = depth - 1; block_ != nullptr && bit >= kBlockBits; --bit) {
+      const unsigned int child = octomap::computeChildIdx(key, bit);
+      block_ = tree_->nodeChildExists(block_, child) ? tree_->getNodeChild(block_, child) : nullptr;
+    }
+  }
+  HeightNode* node = block_;
+  for (int bit = kBlockBits - 1; node != nullptr && bit >= 0; --bit) {
+    const unsigned int child = octomap::computeChildIdx(key, bit);
+    node = tree_->nodeChildExists(node, child) ? tree_->getNodeChild(node, child) : nullptr;
+  }
+  return node;
+}
+
+HeightNode* VoxelColumn::Update(octomap::key_type z, bool hit) {
+  if (HeightNode* node = Find(z)) {
+    tree_->updateNodeLogOdds(node, hit ? tree_->getProbHitLog() : tree_->getProbMissLog());
+    return node;
+  }
+  if (block_ == nullptr) block_z_ = -1;  // the block may be new
+  return tree_->updateNode(Key(z), hit, /*lazy_eval=*/true);
+}
+
 void CopySensorModel(const octomap::AbstractOccupancyOcTree& from,
                      octomap::AbstractOccupancyOcTree* to) {
   to->setProbHit(from.getProbHit());

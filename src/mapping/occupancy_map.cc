@@ -58,9 +58,23 @@ void OccupancyMap::Apply(const EventScratch& events, LayerCell MapCell::*layer,
 }
 
 void OccupancyMap::ApplyColumns(const ColumnUpdate& update) {
-  for (const octomap::OcTreeKey& key : update.misses) Track(key, UpdateVoxel(key, false));
-  for (const octomap::OcTreeKey& key : update.hits) Track(key, UpdateVoxel(key, true));
-  for (const ColumnUpdate::Column& c : update.columns) AddView(c.cell, c.top_level, c.across_plane);
+  for (const ColumnChange& c : update.columns) ApplyColumn(c);
+  for (const octomap::OcTreeKey& key : update.other_hits) Track(key, UpdateVoxel(key, true));
+}
+
+void OccupancyMap::ApplyColumn(const ColumnChange& c) {
+  MapCell& mc = grid_.Mutable(c.cell);
+  VoxelColumn column(octree_.get(), static_cast<octomap::key_type>(c.cell.x + kKeyCenter),
+                              static_cast<octomap::key_type>(c.cell.y + kKeyCenter));
+  for (uint64_t levels = c.misses & ~c.hits; levels != 0; levels &= levels - 1) {
+    const int l = __builtin_ctzll(levels);
+    Track(&mc, l, column.Update(layout_->KeyZ(l), false));
+  }
+  for (uint64_t levels = c.hits; levels != 0; levels &= levels - 1) {
+    const int l = __builtin_ctzll(levels);
+    Track(&mc, l, column.Update(layout_->KeyZ(l), true));
+  }
+  if (c.top_level >= 0) AddView(&mc, &column, c.top_level, c.across_plane());
 }
 
 const HeightNode* OccupancyMap::UpdateVoxel(const octomap::OcTreeKey& key, bool hit) {
@@ -82,36 +96,36 @@ void OccupancyMap::SetVoxel(double x, double y, double z, float log_odds) {
 
 void OccupancyMap::Track(const octomap::OcTreeKey& key, const HeightNode* node) {
   const int level = layout_->Level(key[2]);
-  if (level < 0 || node == nullptr) return;
-  MapCell& mc = grid_.Mutable(KeyCell(key));
+  if (level >= 0) Track(&grid_.Mutable(KeyCell(key)), level, node);
+}
+
+void OccupancyMap::Track(MapCell* mc, int level, const HeightNode* node) {
+  if (node == nullptr) return;
   const uint64_t bit = uint64_t{1} << level;
-  mc.column_present |= bit;
-  const bool was = mc.column_held != 0;
+  mc->column_present |= bit;
+  const bool was = mc->column_held != 0;
   const float log_odds = node->getLogOdds();
-  mc.column_occupied = log_odds > 0.0f ? mc.column_occupied | bit : mc.column_occupied & ~bit;
-  mc.column_held = log_odds >= free_below_ ? mc.column_held | bit : mc.column_held & ~bit;
-  if (was != (mc.column_held != 0)) {
-    mc.height.Derive(mc.column_held != 0, layout_->LevelZ(0), layout_->resolution());
+  mc->column_occupied = log_odds > 0.0f ? mc->column_occupied | bit : mc->column_occupied & ~bit;
+  mc->column_held = log_odds >= free_below_ ? mc->column_held | bit : mc->column_held & ~bit;
+  if (was != (mc->column_held != 0)) {
+    mc->height.Derive(mc->column_held != 0, layout_->LevelZ(0), layout_->resolution());
   }
 }
 
-void OccupancyMap::AddView(const CellIndex& cell, int top_level, bool across_plane) {
-  MapCell& mc = grid_.Mutable(cell);
+void OccupancyMap::AddView(MapCell* mc, VoxelColumn* column, int top_level,
+                           bool across_plane) {
   // The view counts at the column's highest voxel at or below its top that the tree holds
   // (occupied or not), else at the lowest above it.
   const uint64_t bit = top_level >= 63 ? ~uint64_t{0} : (uint64_t{2} << top_level) - 1;
-  const uint64_t below = mc.column_present & bit, above = mc.column_present & ~bit;
+  const uint64_t below = mc->column_present & bit, above = mc->column_present & ~bit;
   if (below == 0 && above == 0) return;  // the tree holds none of the column
   const int level = below ? 63 - __builtin_clzll(below) : __builtin_ctzll(above);
-  const octomap::OcTreeKey key(static_cast<octomap::key_type>(cell.x + kKeyCenter),
-                               static_cast<octomap::key_type>(cell.y + kKeyCenter),
-                               layout_->KeyZ(level));
-  HeightNode* node = octree_->search(key);
+  HeightNode* node = column->Find(layout_->KeyZ(level));
   if (node == nullptr || node->views == UINT16_MAX) return;
   ++node->views;
   node->views_across_plane += across_plane;
-  mc.height.Change(+1, level, 1, across_plane);
-  mc.height.Derive(mc.column_held != 0, layout_->LevelZ(0), layout_->resolution());
+  mc->height.Change(+1, level, 1, across_plane);
+  mc->height.Derive(mc->column_held != 0, layout_->LevelZ(0), layout_->resolution());
 }
 
 bool OccupancyMap::FreeOf(const CellIndex& c, const MapCell& mc) const {

@@ -7,7 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <tuple>
 #include <vector>
 
 #include "column_update.h"
@@ -23,6 +23,14 @@ namespace omninav::mapping {
 namespace {
 
 constexpr int kKeyCenter = 32768;  // key k spans [(k - 32768) res, (k - 32767) res)
+
+CellIndex KeyCell(const octomap::OcTreeKey& key) {
+  return {static_cast<int>(key[0]) - kKeyCenter, static_cast<int>(key[1]) - kKeyCenter};
+}
+
+bool KeyLess(const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) {
+  return std::tie(a[0], a[1], a[2]) < std::tie(b[0], b[1], b[2]);
+}
 
 struct RayCell {
   CellIndex cell;
@@ -62,14 +70,9 @@ struct StereoInserter::State {
   std::vector<float> far_m;                 // ... and far end (runs too wide for the tree)
   std::vector<std::vector<int>> by_column;  // obstacle point indices per column
   std::vector<std::vector<Sight>> sights;   // per column
-  octomap::KeySet hit_keys, miss_keys;
-  octomap::KeySet seen_keys;
   std::vector<float> known_near;  // per column: the wide surface last looked up
-  std::vector<uint8_t> known;     // ... and whether the tree holds it  // every obstacle point's
-                                  // voxel, for the frame's heights
+  std::vector<uint8_t> known;     // ... and whether the tree holds it
   ColumnUpdate update;
-  std::unordered_map<uint64_t, size_t> column_index;  // cell -> update.columns
-  std::vector<std::pair<bool, bool>> below_above;
   std::vector<Span> spans;
   std::vector<RayCell> ray_cells;
   std::vector<uint8_t> covered;  // CastColumn: CoverColumn()
@@ -91,7 +94,6 @@ struct StereoInserter::State {
   void SnapRun(int col, size_t first, size_t last);
   void ComputeColumnUpdate(const Pose2& world_T_robot, const OccupancyMap& map);
   void LookThrough(const Pose2& world_T_robot, const OccupancyMap& map);
-  void SummariseColumns(const ColumnLayout& layout);
   bool SurfaceInTree(const Pose2& world_T_robot, int col, double near, double far,
                      const OccupancyMap& map) const;
   void BuildSpans(const Pose2& world_T_robot, const OccupancyMap& map, MapCounters* counters);
@@ -129,8 +131,8 @@ void StereoInserter::Insert(const DisparityImage& image, const Pose2& world_T_ro
   if (s.options.stereo_snap_to_range) s.SnapToRange();
   s.ComputeColumnUpdate(world_T_robot, *map);
   map->ApplyColumns(s.update);
-  counters->obstacle_voxels_inserted += static_cast<long>(s.update.hits.size());
-  counters->voxels_looked_through += static_cast<long>(s.update.misses.size());
+  counters->obstacle_voxels_inserted += s.update.HitCount();
+  counters->voxels_looked_through += s.update.MissCount();
   s.BuildSpans(world_T_robot, *map, counters);
   s.CastColumns(world_T_robot, *map, counters);
   map->ApplyStereo(s.scratch);
@@ -246,14 +248,15 @@ void StereoInserter::State::SnapRun(int col, size_t first, size_t last) {
   }
 }
 
-// The frame's change to the tree: hits at the obstacle points' voxels (deduplicated by key),
-// misses at the tree's voxels the lines of sight pass in front of their ranges.
+// The frame's change to the tree, column by column: hits at the obstacle points' voxels,
+// misses at the tree's voxels the lines of sight pass in front of their ranges, and the
+// frame's view of each column its points fall in.
 void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
                                                 const OccupancyMap& map) {
   const HeightOcTree& tree = map.octree();
+  const ColumnLayout& layout = map.columns();
   stereo::RobotToWorld(points.cloud, world_T_robot, &world_cloud);
-  hit_keys.clear();
-  seen_keys.clear();
+  update.Clear();
   // Whether the tree holds each column's wide surface already, by the surface's near end.
   known_near.assign(sensors.stereo.width, -1.0f);
   known.assign(sensors.stereo.width, 0);
@@ -262,7 +265,13 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
     const pcl::PointXYZ& p = world_cloud[i];
     octomap::OcTreeKey key;
     if (!tree.coordToKeyChecked(p.x, p.y, p.z, key)) continue;
-    seen_keys.insert(key);
+    const int level = layout.LevelFromKey(key[2]);
+    ColumnChange* column = level >= 0 ? &update.At(KeyCell(key)) : nullptr;
+    if (column != nullptr) {
+      column->top_level = std::max(column->top_level, std::min(level, layout.levels() - 1));
+      column->below_plane |= level == layout.below_plane();
+      column->above_plane |= level == layout.above_plane();
+    }
     if (insert[i] == kIfNew) {
       const int col = points.column[i];
       if (near_m[i] != known_near[col]) {
@@ -271,47 +280,16 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
       }
       if (known[col]) continue;
     }
-    hit_keys.insert(key);
-  }
-  miss_keys.clear();
-  LookThrough(world_T_robot, map);
-  update.hits.assign(hit_keys.begin(), hit_keys.end());
-  update.misses.clear();
-  for (const octomap::OcTreeKey& key : miss_keys) {
-    if (!hit_keys.count(key)) update.misses.push_back(key);
-  }
-  SummariseColumns(map.columns());
-}
-
-// The frame's view of each column its obstacle points fall in (also where the tree already
-// held the surface and took no hit): its top voxel's level, and whether its voxels cross
-// the LRF's scan plane (one just below and one just above it).
-void StereoInserter::State::SummariseColumns(const ColumnLayout& layout) {
-  column_index.clear();
-  update.columns.clear();
-  for (const octomap::OcTreeKey& key : seen_keys) {
-    const int level = std::min(layout.LevelFromKey(key[2]), layout.levels() - 1);
-    if (level < 0) continue;  // below the floor margin
-    const CellIndex c{static_cast<int>(key[0]) - kKeyCenter, static_cast<int>(key[1]) - kKeyCenter};
-    const bool below = level == layout.below_plane();
-    const bool above = level == layout.above_plane();
-    const uint64_t packed =
-        (static_cast<uint64_t>(static_cast<uint32_t>(c.x)) << 32) | static_cast<uint32_t>(c.y);
-    auto [it, inserted] = column_index.emplace(packed, update.columns.size());
-    if (inserted) {
-      update.columns.push_back({c, level, false});
-      below_above.push_back({below, above});
-      continue;
+    if (column != nullptr && level < layout.levels()) {
+      column->hits |= uint64_t{1} << level;
+    } else {
+      update.other_hits.push_back(key);
     }
-    ColumnUpdate::Column& col = update.columns[it->second];
-    col.top_level = std::max(col.top_level, level);
-    below_above[it->second].first |= below;
-    below_above[it->second].second |= above;
   }
-  for (size_t i = 0; i < update.columns.size(); ++i) {
-    update.columns[i].across_plane = below_above[i].first && below_above[i].second;
-  }
-  below_above.clear();
+  std::sort(update.other_hits.begin(), update.other_hits.end(), KeyLess);
+  update.other_hits.erase(std::unique(update.other_hits.begin(), update.other_hits.end()),
+                          update.other_hits.end());
+  LookThrough(world_T_robot, map);
 }
 
 // Whether the tree holds an occupied voxel on column col's ray within [near, far].
@@ -371,6 +349,7 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
       const double t0 = std::max(it.t_enter(), 1e-6), t1 = it.t_exit();
       const double inv0 = 1.0 / t0, inv1 = 1.0 / t1;
       auto first = sight.begin();
+      uint64_t misses = 0;
       for (uint64_t levels = present; levels != 0; levels &= levels - 1) {
         const int l = __builtin_ctzll(levels);
         // The slopes whose lines pass the voxel's height band [a, b] (relative to the
@@ -383,12 +362,11 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
                                  [](const Sight& s, float v) { return s.slope < v; });
         for (auto s = first; s != sight.end() && s->slope <= hi; ++s) {
           if (s->reach < t1) continue;
-          miss_keys.insert(octomap::OcTreeKey(
-              static_cast<octomap::key_type>(it.cell().x + kKeyCenter),
-              static_cast<octomap::key_type>(it.cell().y + kKeyCenter), layout.KeyZ(l)));
+          misses |= uint64_t{1} << l;
           break;
         }
       }
+      if (misses != 0) update.At(it.cell()).misses |= misses;
     }
   }
 }

@@ -46,6 +46,31 @@ class HeightOcTree : public octomap::OccupancyOcTreeBase<HeightNode> {
   std::string getTreeType() const override { return "HeightOcTree"; }
   // The occupancy alone, as the OcTree every OctoMap tool reads (pruned).
   std::unique_ptr<octomap::OcTree> ToOcTree() const;
+
+ private:
+  friend class VoxelColumn;
+};
+
+// The voxels of one key column (x, y): one descent from the root to the block of
+// 2^kBlockBits heights that a voxel shares with its column's neighbours, then short ones
+// below it, where search() and updateNode() descend all 16 levels for every voxel. For a
+// tree that is never pruned (OccupancyMap's).
+class VoxelColumn {
+ public:
+  static constexpr int kBlockBits = 5;
+  VoxelColumn(HeightOcTree* tree, octomap::key_type x, octomap::key_type y)
+      : tree_(tree), x_(x), y_(y) {}
+  // The voxel at height key z, nullptr where the tree holds none.
+  HeightNode* Find(octomap::key_type z);
+  // A hit or a miss at it, lazy: updateNode(key, hit, true).
+  HeightNode* Update(octomap::key_type z, bool hit);
+
+ private:
+  octomap::OcTreeKey Key(octomap::key_type z) const { return octomap::OcTreeKey(x_, y_, z); }
+  HeightOcTree* tree_;
+  octomap::key_type x_, y_;
+  int block_z_ = -1;  // z >> kBlockBits of the block below
+  HeightNode* block_ = nullptr;
 };
 
 // Gives `to` the sensor model of `from` (hit, miss, clamping and occupancy thresholds).

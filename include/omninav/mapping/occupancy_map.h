@@ -19,6 +19,8 @@ namespace omninav::mapping {
 class EventScratch;
 class HeightNode;
 class HeightOcTree;
+class VoxelColumn;
+struct ColumnChange;
 struct ColumnUpdate;
 
 // The map of Secs. II and III, passive (Cartographer's ProbabilityGrid to its inserters):
@@ -90,10 +92,13 @@ class OccupancyMap {
   // update: the statistics hold while one voxel of the column is at or above
   // octree_free_below.
   void Track(const octomap::OcTreeKey& key, const HeightNode* node);
+  void Track(MapCell* mc, int level, const HeightNode* node);
   // One voxel's hit or miss (lazy, as OctoMap's updateNode).
   const HeightNode* UpdateVoxel(const octomap::OcTreeKey& key, bool hit);
+  // One column's share of ApplyColumns.
+  void ApplyColumn(const ColumnChange& c);
   // Counts one view of a column in the tree and in the cell's statistics.
-  void AddView(const CellIndex& cell, int top_level, bool across_plane);
+  void AddView(MapCell* mc, VoxelColumn* column, int top_level, bool across_plane);
 
   MappingOptions options_;
   SensorConfig sensors_;
