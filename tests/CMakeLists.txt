@@ -62,6 +62,7 @@ endif()
 
 omninav_add_test(mapping/occupancy_test LIBS omninav::mapping)
 omninav_add_test(mapping/grid_test LIBS omninav::mapping)
+omninav_add_test(mapping/height_tree_test LIBS omninav::mapping)
 omninav_add_test(mapping/map_builder_test LIBS omninav::mapping)
 omninav_add_test(mapping/rules_test LIBS omninav::mapping)
 omninav_add_test(mapping/sensor_health_test LIBS omninav::mapping)

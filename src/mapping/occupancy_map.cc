@@ -65,7 +65,7 @@ void OccupancyMap::ApplyColumns(const ColumnUpdate& update) {
 void OccupancyMap::ApplyColumn(const ColumnChange& c) {
   MapCell& mc = grid_.Mutable(c.cell);
   VoxelColumn column(octree_.get(), static_cast<octomap::key_type>(c.cell.x + kKeyCenter),
-                              static_cast<octomap::key_type>(c.cell.y + kKeyCenter));
+                     static_cast<octomap::key_type>(c.cell.y + kKeyCenter));
   for (uint64_t levels = c.misses & ~c.hits; levels != 0; levels &= levels - 1) {
     const int l = __builtin_ctzll(levels);
     Track(&mc, l, column.Update(layout_->KeyZ(l), false));
@@ -112,8 +112,7 @@ void OccupancyMap::Track(MapCell* mc, int level, const HeightNode* node) {
   }
 }
 
-void OccupancyMap::AddView(MapCell* mc, VoxelColumn* column, int top_level,
-                           bool across_plane) {
+void OccupancyMap::AddView(MapCell* mc, VoxelColumn* column, int top_level, bool across_plane) {
   // The view counts at the column's highest voxel at or below its top that the tree holds
   // (occupied or not), else at the lowest above it.
   const uint64_t bit = top_level >= 63 ? ~uint64_t{0} : (uint64_t{2} << top_level) - 1;

@@ -70,8 +70,8 @@ struct StereoInserter::State {
   std::vector<float> far_m;                 // ... and far end (runs too wide for the tree)
   std::vector<std::vector<int>> by_column;  // obstacle point indices per column
   std::vector<std::vector<Sight>> sights;   // per column
-  std::vector<float> known_near;  // per column: the wide surface last looked up
-  std::vector<uint8_t> known;     // ... and whether the tree holds it
+  std::vector<float> known_near;            // per column: the wide surface last looked up
+  std::vector<uint8_t> known;               // ... and whether the tree holds it
   ColumnUpdate update;
   std::vector<Span> spans;
   std::vector<RayCell> ray_cells;
