@@ -358,8 +358,8 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
         const double a = layout.LevelZ(l) - 0.5 * res - H, b = a + res;
         const float lo = static_cast<float>(std::min(a * inv0, a * inv1));
         const float hi = static_cast<float>(std::max(b * inv0, b * inv1));
-        first = std::lower_bound(first, sight.end(), lo,
-                                 [](const Sight& s, float v) { return s.slope < v; });
+        while (first != sight.end() && first->slope < lo) ++first;
+        if (first == sight.end()) break;  // every line passes below the higher levels
         for (auto s = first; s != sight.end() && s->slope <= hi; ++s) {
           if (s->reach < t1) continue;
           misses |= uint64_t{1} << l;
