@@ -111,14 +111,15 @@ bool CarmenReader::ReadRecordLine() {
   return true;
 }
 
-void CarmenReader::AddScan(double t, std::vector<double> ranges, const Pose2& reference) {
+void CarmenReader::AddScan(double t, std::vector<double> ranges, const Pose2& reference,
+                           const Pose2& written) {
   if (static_cast<int>(ranges.size()) != sensors_.lrf.beams) {
     throw BadRecord{"wrong beam count " + std::to_string(ranges.size()) + ": the first scan had " +
                     std::to_string(sensors_.lrf.beams)};
   }
   const int line = lines_->line_number();
   pending_.push_back({line, TruthRecord{t, reference}});
-  last_scan_reference_ = reference;
+  last_scan_reference_ = written;
   pending_.push_back({line, LaserRecord{t, std::move(ranges)}});
 }
 
@@ -159,8 +160,10 @@ void CarmenReader::ParseLine(const std::string& line) {
     NeedFields(f, n + 9, "FLASER");
     std::vector<double> ranges(n);
     for (size_t i = 0; i < n; ++i) ranges[i] = FieldNumber(f[2 + i], "range", false);
-    const Pose2 reference{FieldNumber(f[2 + n], "x"), FieldNumber(f[3 + n], "y"),
-                          FieldNumber(f[4 + n], "theta")};
+    // The pose fields are the laser's (CARMEN's logger writes the laser's pose, then the
+    // robot's odometry): the robot's is the laser's less the mount.
+    const Pose2 world_T_laser{FieldNumber(f[2 + n], "x"), FieldNumber(f[3 + n], "y"),
+                              FieldNumber(f[4 + n], "theta")};
     const double t = FieldNumber(f[8 + n], "time", false);
     if (!lrf_known_) {
       sensors_.lrf.beams = static_cast<int>(n);
@@ -169,7 +172,8 @@ void CarmenReader::ParseLine(const std::string& line) {
       sensors_.lrf.angle_increment_rad = options_.carmen_angle_increment_rad.value_or(inc);
       lrf_known_ = true;
     }
-    AddScan(t, std::move(ranges), reference);
+    const Mount& m = sensors_.lrf.mount;
+    AddScan(t, std::move(ranges), world_T_laser * Pose2(m.x, m.y, m.yaw).inverse(), world_T_laser);
     return;
   }
   if (type == "ROBOTLASER1") {
@@ -204,7 +208,7 @@ void CarmenReader::ParseLine(const std::string& line) {
       sensors_.lrf.mount.yaw = robot_T_laser.theta;
       lrf_known_ = true;
     }
-    AddScan(t, std::move(ranges), reference);
+    AddScan(t, std::move(ranges), reference, reference);
     return;
   }
   // PARAM-like and other messages (NEFF, SYNC, TRUEPOS, RLASER, ...) are not used.

@@ -49,7 +49,11 @@ TEST(CarmenReaderTest, ReadsScansOdometryAndReferencePoses) {
   while (auto r = reader.Next()) records.push_back(*r);
   ASSERT_EQ(records.size(), 6u);  // ODOM, TRUTH, LASER, ODOM, TRUTH, LASER
   EXPECT_NEAR(std::get<OdomRecord>(records[0]).odom_T_robot.x, 0.1, 1e-12);
-  EXPECT_NEAR(std::get<TruthRecord>(records[1]).world_T_robot.x, 1.0, 1e-12);
+  // FLASER's pose is the laser's (1.0, 0.5, 0.1); the robot's is 0.12 m behind it.
+  const Pose2& reference = std::get<TruthRecord>(records[1]).world_T_robot;
+  EXPECT_NEAR(reference.x, 1.0 - 0.12 * std::cos(0.1), 1e-12);
+  EXPECT_NEAR(reference.y, 0.5 - 0.12 * std::sin(0.1), 1e-12);
+  EXPECT_NEAR(reference.theta, 0.1, 1e-12);
   EXPECT_NEAR(std::get<TruthRecord>(records[1]).time_s, 10.05, 1e-12);
   const auto& scan = std::get<LaserRecord>(records[2]);
   ASSERT_EQ(scan.ranges_m.size(), 180u);

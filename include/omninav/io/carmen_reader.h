@@ -50,7 +50,9 @@ class CarmenReader : public RecordSource {
   // Reads one line into pending_ (0, 1 or 2 records); false at the end of the file.
   bool ReadRecordLine();
   void ParseLine(const std::string& line);
-  void AddScan(double t, std::vector<double> ranges, const Pose2& reference);
+  // A scan, its reference (robot) pose, and the pose as the record wrote it (which a
+  // corrected log's next ODOM record may repeat).
+  void AddScan(double t, std::vector<double> ranges, const Pose2& reference, const Pose2& written);
 
   std::string path_;
   ReadOptions options_;
@@ -62,7 +64,7 @@ class CarmenReader : public RecordSource {
   int timed_line_ = 0;                  // the line whose time was asked last, and its time
   double timed_line_s_ = 0.0;
   bool timed_line_bad_ = false;
-  std::optional<Pose2> last_scan_reference_;  // until the next ODOM record
+  std::optional<Pose2> last_scan_reference_;  // as written, until the next ODOM record
 };
 
 }  // namespace omninav::io
