@@ -80,6 +80,7 @@ PanoramaRenderer::PanoramaRenderer(const RayCaster& caster, const StereoConfig& 
 
 double PanoramaRenderer::Texture(int object, double x, double y, double z) const {
   const bool floor = object < 0;
+  if (floor && !caster_.FloorTextured({x, y})) return 110.0;
   if (!floor && !caster_.world().objects[object].textured) return 128.0;
   const uint64_t salt = 0x5DEECE66Dull * static_cast<uint64_t>(object + 2);
   const double c = options_.texture_cell_m;
@@ -137,7 +138,8 @@ void PanoramaRenderer::RenderTruth(const Pose2& world_T_robot, PanoramaPair* pai
       if (!hit) continue;
       pair->truth_disparity.at<float>(row, col) =
           static_cast<float>(model_.DisparityFromRho(hit->rho_m));
-      pair->kind.at<uint8_t>(row, col) = static_cast<uint8_t>(Kind(*hit));
+      pair->kind.at<uint8_t>(row, col) =
+          static_cast<uint8_t>(Kind(*hit, origin + hit->rho_m * dir));
     }
   }
   // Depth edges: a 4-neighbour sees a surface (or nothing) at least 1 px of disparity off.
@@ -158,8 +160,10 @@ void PanoramaRenderer::RenderTruth(const Pose2& world_T_robot, PanoramaPair* pai
   }
 }
 
-SurfaceKind PanoramaRenderer::Kind(const RayCaster::Hit& hit) const {
-  if (hit.object < 0) return SurfaceKind::kFloor;
+SurfaceKind PanoramaRenderer::Kind(const RayCaster::Hit& hit, const Eigen::Vector2d& p) const {
+  if (hit.object < 0) {
+    return caster_.FloorTextured(p) ? SurfaceKind::kFloor : SurfaceKind::kUntextured;
+  }
   if (!hit.textured) return SurfaceKind::kUntextured;
   return caster_.world().objects[hit.object].repetitive ? SurfaceKind::kRepetitive
                                                         : SurfaceKind::kTextured;

@@ -139,6 +139,13 @@ std::optional<double> RayCaster::CastHorizontal(const Eigen::Vector2d& origin, d
   return hit->rho_m;
 }
 
+bool RayCaster::FloorTextured(const Eigen::Vector2d& p) const {
+  for (const FloorRegion& r : world_.floor) {
+    if (r.Contains(p)) return r.textured;
+  }
+  return true;
+}
+
 double RayCaster::DistanceToSurface(const Eigen::Vector3d& p) const {
   double best = std::fabs(p.z());  // the floor
   for (const WorldObject& o : world_.objects) {

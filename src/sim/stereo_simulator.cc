@@ -34,6 +34,7 @@ StereoRecord StereoSimulator::Frame(double time_s, const Pose2& world_T_robot) {
       }
       const auto hit = caster_.FirstHit(crossings_, z_ref, model_.RowSlope(row), max_rho, true);
       if (!hit || !hit->textured) continue;
+      if (hit->object < 0 && !caster_.FloorTextured(origin + hit->rho_m * dir)) continue;
       if (caster_.Occluded(crossings_, z_up, hit->rho_m, hit->z_m)) continue;
       if (options_.noise && uniform(rng_) < options_.stereo_dropout) continue;
       double d = model_.DisparityFromRho(hit->rho_m);

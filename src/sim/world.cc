@@ -14,6 +14,13 @@ std::vector<Eigen::Vector2d> BoxCorners(const WorldObject& box) {
   return {box.center - hx - hy, box.center + hx - hy, box.center + hx + hy, box.center - hx + hy};
 }
 
+bool FloorRegion::Contains(const Eigen::Vector2d& p) const {
+  const Eigen::Vector2d d = p - center;
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  return std::fabs(c * d.x() + s * d.y()) <= 0.5 * size.x() &&
+         std::fabs(-s * d.x() + c * d.y()) <= 0.5 * size.y();
+}
+
 void World::Bounds(Eigen::Vector2d* min_xy, Eigen::Vector2d* max_xy) const {
   Eigen::Vector2d lo(start.x, start.y);
   Eigen::Vector2d hi = lo;

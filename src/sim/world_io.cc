@@ -63,6 +63,25 @@ WorldObject ReadObject(const YAML::Node& node, const std::string& file, int inde
   return o;
 }
 
+FloorRegion ReadFloorRegion(const YAML::Node& node, const std::string& file, int index) {
+  YamlMap m(node, file, "floor[" + std::to_string(index) + "]");
+  FloorRegion r;
+  r.source_line = m.line();
+  m.Require("center");
+  m.Require("size");
+  r.center = Point(m, "center");
+  std::vector<double> size;
+  m.GetVector("size", 2, &size);
+  r.size = {size[0], size[1]};
+  if (!(r.size.x() > 0.0 && r.size.y() > 0.0)) {
+    m.Fail("size", "a floor region needs a size > 0 on both axes");
+  }
+  m.Get("yaw", &r.yaw_rad);
+  m.Get("textured", &r.textured);
+  m.Finish();
+  return r;
+}
+
 World ReadWorld(const YAML::Node& root, const std::string& file) {
   World w;
   w.file = file;
@@ -73,6 +92,12 @@ World ReadWorld(const YAML::Node& root, const std::string& file) {
   if (!objects.IsSequence()) top.Fail("objects", "expected a list of objects");
   int index = 0;
   for (const auto& node : objects) w.objects.push_back(ReadObject(node, file, index++));
+  if (top.Has("floor")) {
+    YAML::Node floor = top.Raw("floor");
+    if (!floor.IsSequence()) top.Fail("floor", "expected a list of floor regions");
+    index = 0;
+    for (const auto& node : floor) w.floor.push_back(ReadFloorRegion(node, file, index++));
+  }
   {
     YamlMap robot = top.Child("robot");
     std::vector<double> start;

@@ -105,5 +105,44 @@ TEST(StereoImagesTest, ARepetitiveWallsWrongMatchesPutNoObstaclesInFrontOfIt) {
   EXPECT_GT(phantoms[false], 2 * phantoms[true] + 24) << "the scene does not test the filters";
 }
 
+// Plain floor (a `floor:` region, `textured: false`) over the 1.8 m before the low box: the
+// matcher finds nothing on it, so no floor pixel's line of sight comes down in front of the
+// box, and once the box leaves the cameras' view its columns see only the tall wall behind,
+// whose lines pass above the box. The box must stay: 95% of its cells stereo obstacle, at
+// most 2 free (measured 158 and 2). With stereo_free_sight_height_m off, 62 of its 160 cells
+// are freed (with the disparity model instead of the matcher, either that rule or the
+// visibility check alone keeps it).
+TEST(StereoImagesTest, PlainFloorBeforeTheLowBoxDoesNotFreeIt) {
+  TempDir dir;
+  sim::World world = sim::LoadWorld(SourcePath("data/worlds/low_before_tall.yaml"));
+  sim::FloorRegion plain;
+  plain.center = {2.9, 0.0};
+  plain.size = {1.8, 2.0};
+  world.floor.push_back(plain);
+  SimulatorOptions sim;
+  sim.stereo = StereoInput::kImages;
+  sim::SimulateLog(world, SensorConfig{}, sim, dir / "log", false);
+  int obstacle[2], free[2];
+  for (bool rule : {false, true}) {
+    Config config;
+    if (!rule) config.mapping.stereo_free_sight_height_m = 0.0;
+    auto source = io::OpenLog(dir / "log", ReadOptionsFor(config));
+    mapping::MapBuilder map(config.mapping, MappingSensors(source->sensors(), config));
+    mapping::MapLog(*source, &map, mapping::MapLogOptions{});
+    obstacle[rule] = Count(3.8, 4.2, -0.5, 0.5, [&](const mapping::CellIndex& c) {
+      return map.StereoClass(c) == mapping::CellClass::kObstacle;
+    });
+    free[rule] =
+        Count(3.8, 4.2, -0.5, 0.5, [&](const mapping::CellIndex& c) { return map.Free(c); });
+  }
+  std::printf(
+      "low box behind plain floor: %d / 160 stereo obstacle, %d free (without the "
+      "rule: %d, %d)\n",
+      obstacle[true], free[true], obstacle[false], free[false]);
+  EXPECT_GE(obstacle[true], 152);
+  EXPECT_LE(free[true], 2);
+  EXPECT_GT(free[false], 40) << "the scene does not test the rule";
+}
+
 }  // namespace
 }  // namespace omninav::pipeline

@@ -7,6 +7,7 @@
 
 #include "helpers/test_helpers.h"
 #include "omninav/sim/path_follower.h"
+#include "omninav/stereo/omni_stereo_model.h"
 
 namespace omninav::sim {
 namespace {
@@ -147,6 +148,39 @@ TEST(StereoSimulatorTest, TexturelessSurfacesGiveNoDisparity) {
   }
   EXPECT_LE(matched_on_wall, 41 * 36 * 0.01);
   EXPECT_GT(frame.disparity.at(49, 0), 0);  // the textured floor in front still matches
+}
+
+TEST(StereoSimulatorTest, PlainFloorGivesNoDisparity) {
+  World plain_world = WallWorld();
+  FloorRegion plain;  // the floor before the wall, on the side of bearings 0..90 deg
+  plain.center = {1.5, 2.0};
+  plain.size = {3.0, 4.0};
+  plain_world.floor.push_back(plain);
+  const World textured_world = WallWorld();
+  const RayCaster plain_caster(plain_world), textured_caster(textured_world);
+  const StereoRecord with =
+      StereoSimulator(textured_caster, StereoConfig{}, NoNoise(), 5).Frame(0.0, Pose2(0, 0, 0));
+  const StereoRecord without =
+      StereoSimulator(plain_caster, StereoConfig{}, NoNoise(), 5).Frame(0.0, Pose2(0, 0, 0));
+  // Nearer than 2.8 m at bearings 5..40 deg there is only floor (the wall is 3 m ahead).
+  const stereo::OmniStereoModel model(StereoConfig{});
+  const double near = model.DisparityFromRho(2.8) * StereoConfig{}.disparity_scale;
+  int floor_with = 0, floor_without = 0, same = 0, matched = 0;
+  for (int col = 5; col <= 40; ++col) {
+    for (int row = 0; row < 50; ++row) {
+      const uint16_t a = with.disparity.at(row, col), b = without.disparity.at(row, col);
+      floor_with += a > near;
+      floor_without += b > near;
+      matched += b != 0;
+      same += b != 0 && a == b;
+    }
+  }
+  EXPECT_GT(floor_with, 30);
+  EXPECT_EQ(floor_without, 0);
+  EXPECT_GT(matched, 500);
+  EXPECT_EQ(same, matched);  // what still matches (the wall) matches as before
+  // The other side's floor keeps its texture.
+  EXPECT_GT(without.disparity.at(49, 330), 0);
 }
 
 TEST(StereoSimulatorTest, PointsHiddenFromTheUpperViewpointHaveNoMatch) {

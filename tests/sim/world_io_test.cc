@@ -85,5 +85,25 @@ TEST(WorldIoTest, DegenerateObjectsAreRejectedWithTheirLine) {
   }
 }
 
+TEST(WorldIoTest, FloorRegionsAreReadAndABadOneNamedByItsLine) {
+  const World w = ParseWorld(std::string(kExample) +
+                                 "floor:\n"
+                                 "  - {center: [3.0, 0.5], size: [2.0, 1.0], yaw: 0.5}\n",
+                             "lab.yaml");
+  ASSERT_EQ(w.floor.size(), 1u);
+  EXPECT_FALSE(w.floor[0].textured);  // a floor region is plain unless it says otherwise
+  EXPECT_EQ(w.floor[0].source_line, 11);
+  EXPECT_TRUE(w.floor[0].Contains({3.0, 0.5}));
+  EXPECT_TRUE(w.floor[0].Contains({3.0 + 0.9 * std::cos(0.5), 0.5 + 0.9 * std::sin(0.5)}));
+  EXPECT_FALSE(w.floor[0].Contains({3.9, 0.5 - 0.45}));  // inside unrotated, outside rotated
+  try {
+    ParseWorld("objects: []\nfloor:\n  - {center: [0, 0], size: [1.0, -1.0]}\n", "w.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(std::string(e.what()).find("size > 0"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace omninav::sim

@@ -19,7 +19,7 @@ enum class SurfaceKind : uint8_t {
   kNone = 0,    // nothing within the matcher's range
   kTextured,    // an object with a texture
   kRepetitive,  // an object with a repetitive texture (`texture: repetitive`)
-  kUntextured,  // an object of uniform intensity (`textured: false`)
+  kUntextured,  // an object or floor region of uniform intensity (`textured: false`)
   kFloor,
   kEdge,  // a depth edge: a neighbouring pixel sees a surface at least 1 px of disparity off
 };
@@ -30,7 +30,8 @@ const char* SurfaceKindName(SurfaceKind kind);
 // baseline above it), rendered from the world at ImageOptions::scale times the configured
 // resolution. Every surface carries a texture fixed in the world (value noise over its 3D
 // points, two octaves, per object), so that both viewpoints see the same pattern; objects
-// with `textured: false` are uniform; the floor is textured. The cameras differ as real
+// with `textured: false` are uniform; the floor is textured but in `textured: false` floor
+// regions. The cameras differ as real
 // ones do: image noise, a gain difference, vignetting. Beside the images, the truth the
 // matcher is judged by, at the configured (panorama) resolution: each pixel's disparity from
 // the geometry and the kind of surface it sees.
@@ -57,7 +58,7 @@ class PanoramaRenderer {
   double Texture(int object, double x, double y, double z) const;
   void RenderView(const Pose2& world_T_robot, double z_camera, double gain, cv::Mat* image);
   void RenderTruth(const Pose2& world_T_robot, PanoramaPair* pair);
-  SurfaceKind Kind(const RayCaster::Hit& hit) const;
+  SurfaceKind Kind(const RayCaster::Hit& hit, const Eigen::Vector2d& p) const;  // p: its point
 
   const RayCaster& caster_;
   StereoConfig config_;

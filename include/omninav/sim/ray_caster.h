@@ -54,6 +54,9 @@ class RayCaster {
   std::optional<double> CastHorizontal(const Eigen::Vector2d& origin, double bearing_rad,
                                        double z_m, double max_range_m) const;
 
+  // Whether the floor at a point has texture (not in a `textured: false` floor region).
+  bool FloorTextured(const Eigen::Vector2d& p) const;
+
   // Unsigned distance from a point to the nearest surface (objects and floor), in metres.
   double DistanceToSurface(const Eigen::Vector3d& p) const;
 

@@ -33,12 +33,25 @@ struct WorldObject {
   int source_line = 0;  // line of the world file, for messages
 };
 
+// A rectangle of the floor (world YAML `floor:`): `textured: false` (the default) is plain
+// floor, a uniform surface the stereo matcher finds nothing on (a polished or single-colour
+// patch).
+struct FloorRegion {
+  Eigen::Vector2d center{0.0, 0.0};
+  Eigen::Vector2d size{1.0, 1.0};  // along its own x and y, rotated by yaw
+  double yaw_rad = 0.0;
+  bool textured = false;
+  int source_line = 0;
+  bool Contains(const Eigen::Vector2d& p) const;
+};
+
 // A simulated environment (world YAML, docs/formats.md). The floor z = 0 is implicit and
-// textured.
+// textured, but where a floor region says otherwise.
 struct World {
   std::string name;
   std::string file;  // the world file it was read from (empty when built in code), for messages
   std::vector<WorldObject> objects;
+  std::vector<FloorRegion> floor;
   Pose2 start;                          // world_T_robot at t = 0
   std::optional<Eigen::Vector2d> goal;  // for navigation
   std::vector<Eigen::Vector2d> path;    // waypoints followed when recording a log
