@@ -15,6 +15,16 @@ Eigen::Vector2d Point(YamlMap& map, const std::string& key) {
   return {v[0], v[1]};
 }
 
+// A footprint's `size`, required, > 0 along both of its axes.
+Eigen::Vector2d Size(YamlMap& map, const std::string& what) {
+  map.Require("size");
+  const Eigen::Vector2d size = Point(map, "size");
+  if (!(size.x() > 0.0 && size.y() > 0.0)) {
+    map.Fail("size", "a " + what + " needs a size > 0 on both axes");
+  }
+  return size;
+}
+
 WorldObject ReadObject(const YAML::Node& node, const std::string& file, int index) {
   YamlMap m(node, file, "objects[" + std::to_string(index) + "]");
   WorldObject o;
@@ -25,12 +35,7 @@ WorldObject ReadObject(const YAML::Node& node, const std::string& file, int inde
   m.Get("type", &type);
   if (type == "box") {
     o.type = WorldObject::Type::kBox;
-    m.Require("size");
-    std::vector<double> size;
-    m.GetVector("size", 2, &size);
-    o.size = {size[0], size[1]};
-    if (!(o.size.x() > 0.0 && o.size.y() > 0.0))
-      m.Fail("size", "a box needs a size > 0 on both axes");
+    o.size = Size(m, "box");
     m.Get("yaw", &o.yaw_rad);
   } else if (type == "cylinder") {
     o.type = WorldObject::Type::kCylinder;
@@ -68,14 +73,8 @@ FloorRegion ReadFloorRegion(const YAML::Node& node, const std::string& file, int
   FloorRegion r;
   r.source_line = m.line();
   m.Require("center");
-  m.Require("size");
   r.center = Point(m, "center");
-  std::vector<double> size;
-  m.GetVector("size", 2, &size);
-  r.size = {size[0], size[1]};
-  if (!(r.size.x() > 0.0 && r.size.y() > 0.0)) {
-    m.Fail("size", "a floor region needs a size > 0 on both axes");
-  }
+  r.size = Size(m, "floor region");
   m.Get("yaw", &r.yaw_rad);
   m.Get("textured", &r.textured);
   m.Finish();
