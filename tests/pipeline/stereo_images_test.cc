@@ -28,6 +28,32 @@ int Count(double x0, double x1, double y0, double y1,
   return n;
 }
 
+// The cells of low_before_tall's low box (8 x 20) that a log's map, with truth poses, makes
+// stereo obstacle and free: [0] without stereo_free_sight_height_m, [1] with it.
+struct BoxCells {
+  int obstacle[2] = {0, 0}, free[2] = {0, 0};
+  int stereo_frames = 0;
+};
+BoxCells MapLowBox(const std::string& log) {
+  BoxCells cells;
+  for (bool rule : {false, true}) {
+    Config config;
+    if (!rule) config.mapping.stereo_free_sight_height_m = 0.0;
+    auto source = io::OpenLog(log, ReadOptionsFor(config));
+    const SensorConfig sensors = MappingSensors(source->sensors(), config);
+    EXPECT_EQ(sensors.stereo.input, StereoInput::kImages);
+    EXPECT_EQ(sensors.stereo.disparity_sigma_px, config.matcher.disparity_sigma_px);
+    mapping::MapBuilder map(config.mapping, sensors);
+    cells.stereo_frames = mapping::MapLog(*source, &map, mapping::MapLogOptions{}).stereo_frames;
+    cells.obstacle[rule] = Count(3.8, 4.2, -0.5, 0.5, [&](const mapping::CellIndex& c) {
+      return map.StereoClass(c) == mapping::CellClass::kObstacle;
+    });
+    cells.free[rule] =
+        Count(3.8, 4.2, -0.5, 0.5, [&](const mapping::CellIndex& c) { return map.Free(c); });
+  }
+  return cells;
+}
+
 // The low box of low_before_tall (0.4 x 1.0 m, 0.3 m tall) before the tall wall. Near it, the
 // matcher loses it: its bottom rows' matches lie outside the upper camera's view, and the
 // box's slanted top and thin face are ambiguous. The columns then see only the wall behind,
@@ -39,23 +65,10 @@ TEST(StereoImagesTest, TheLowBoxSurvivesTheMatcherLosingItNearby) {
   sim.stereo = StereoInput::kImages;
   sim::SimulateLog(sim::LoadWorld(SourcePath("data/worlds/low_before_tall.yaml")), SensorConfig{},
                    sim, dir / "log", false);
-  int obstacle[2], free[2];
-  for (bool rule : {false, true}) {
-    Config config;
-    if (!rule) config.mapping.stereo_free_sight_height_m = 0.0;
-    auto source = io::OpenLog(dir / "log", ReadOptionsFor(config));
-    const SensorConfig sensors = MappingSensors(source->sensors(), config);
-    EXPECT_EQ(sensors.stereo.input, StereoInput::kImages);
-    EXPECT_EQ(sensors.stereo.disparity_sigma_px, config.matcher.disparity_sigma_px);
-    mapping::MapBuilder map(config.mapping, sensors);
-    const mapping::MapLogResult run = mapping::MapLog(*source, &map, mapping::MapLogOptions{});
-    EXPECT_GT(run.stereo_frames, 100);
-    obstacle[rule] = Count(3.8, 4.2, -0.5, 0.5, [&](const mapping::CellIndex& c) {
-      return map.StereoClass(c) == mapping::CellClass::kObstacle;
-    });
-    free[rule] =
-        Count(3.8, 4.2, -0.5, 0.5, [&](const mapping::CellIndex& c) { return map.Free(c); });
-  }
+  const BoxCells box = MapLowBox(dir / "log");
+  EXPECT_GT(box.stereo_frames, 100);
+  const int* obstacle = box.obstacle;
+  const int* free = box.free;
   // 8 x 20 cells; the two its south edge row's matches miss most often may go.
   EXPECT_GE(obstacle[true], 152) << "at least 95% stereo obstacle";
   EXPECT_LE(free[true], 2);
@@ -122,19 +135,9 @@ TEST(StereoImagesTest, PlainFloorBeforeTheLowBoxDoesNotFreeIt) {
   SimulatorOptions sim;
   sim.stereo = StereoInput::kImages;
   sim::SimulateLog(world, SensorConfig{}, sim, dir / "log", false);
-  int obstacle[2], free[2];
-  for (bool rule : {false, true}) {
-    Config config;
-    if (!rule) config.mapping.stereo_free_sight_height_m = 0.0;
-    auto source = io::OpenLog(dir / "log", ReadOptionsFor(config));
-    mapping::MapBuilder map(config.mapping, MappingSensors(source->sensors(), config));
-    mapping::MapLog(*source, &map, mapping::MapLogOptions{});
-    obstacle[rule] = Count(3.8, 4.2, -0.5, 0.5, [&](const mapping::CellIndex& c) {
-      return map.StereoClass(c) == mapping::CellClass::kObstacle;
-    });
-    free[rule] =
-        Count(3.8, 4.2, -0.5, 0.5, [&](const mapping::CellIndex& c) { return map.Free(c); });
-  }
+  const BoxCells box = MapLowBox(dir / "log");
+  const int* obstacle = box.obstacle;
+  const int* free = box.free;
   std::printf(
       "low box behind plain floor: %d / 160 stereo obstacle, %d free (without the "
       "rule: %d, %d)\n",
