@@ -275,11 +275,15 @@ int RunNavigate(const NavArgs& a) {
   const auto r = omninav::nav::Navigate(world, sensors, o);
   if (view && !a.screenshot.empty()) view->SaveLast(a.screenshot);
   progress.reset();  // ends the progress line
+  char walkers[48] = "";
+  if (!world.walkers.empty()) {
+    std::snprintf(walkers, sizeof(walkers), ", to walkers %.3f m", r.min_walker_clearance_m);
+  }
   std::printf(
-      "%s: %s after %.1f s, path %.2f m, minimum clearance %.3f m, %ld cycles "
+      "%s: %s after %.1f s, path %.2f m, minimum clearance %.3f m%s, %ld cycles "
       "(median %.2f ms)\n",
-      world.name.c_str(), r.outcome.c_str(), r.time_s, r.path_length_m, r.min_clearance_m, r.cycles,
-      omninav::pipeline::MedianCycleMs(r));
+      world.name.c_str(), r.outcome.c_str(), r.time_s, r.path_length_m, r.min_clearance_m, walkers,
+      r.cycles, omninav::pipeline::MedianCycleMs(r));
   if (!a.report.empty()) {
     omninav::io::WriteFileAtomic(a.report,
                                  omninav::pipeline::NavigateReport(world.name, a.seed, o, r));

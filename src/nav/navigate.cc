@@ -71,7 +71,7 @@ NavOptions NavOptionsFrom(const Config& config) {
 NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
                    const NavOptions& options) {
   const SimulatorOptions& so = options.simulator;
-  const sim::RayCaster caster(world);
+  sim::RayCaster caster(world);  // its walkers move with the sensors' times
   sim::LrfSimulator lrf(caster, sensors.lrf, so, options.seed * 4 + 1);
   sim::StereoSimulator stereo(caster, sensors.stereo, so, options.seed * 4 + 2);
   sim::OdometrySimulator odometry(world.start, so, options.seed * 4 + 3);
@@ -107,6 +107,7 @@ NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
     if (sensors.has_stereo &&
         t + 1e-9 >= so.stereo_time_offset_s + next_stereo / so.stereo_rate_hz) {
       ++next_stereo;
+      caster.SetTime(t);
       const StereoRecord frame = stereo.Frame(t, truth);
       result.stereo_ms.push_back(robot.AddStereo(frame, truth));
       stereo_since_cycle += result.stereo_ms.back();
@@ -114,6 +115,7 @@ NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
     }
     if (t + 1e-9 >= so.lrf_time_offset_s + next_lrf / so.lrf_rate_hz) {
       ++next_lrf;
+      caster.SetTime(t);
       const LaserRecord scan = lrf.Scan(t, truth);
       if (writer) writer->Write(scan);
       const CycleResult c = robot.AddScan(scan, truth);
@@ -143,6 +145,15 @@ NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
         options.limits.radius_m;
     result.min_clearance_m = std::min(result.min_clearance_m, clearance_now);
     if (clearance_now <= 0.0) result.outcome = "collision";
+    // Walkers: a collision is the robot's when it drives towards the walker it meets (one
+    // that walks into a robot standing or backing away is not).
+    for (const sim::Walker& w : world.walkers) {
+      const Eigen::Vector2d to = w.At(t) - truth.translation();
+      const double gap = to.norm() - w.radius_m - options.limits.radius_m;
+      result.min_walker_clearance_m = std::min(result.min_walker_clearance_m, gap);
+      const Eigen::Vector2d heading(std::cos(truth.theta), std::sin(truth.theta));
+      if (gap <= 0.0 && cmd.v_mps * heading.dot(to) > 0.0) result.outcome = "collision";
+    }
     if ((truth.translation() - options.goal).norm() <= options.goal_tolerance_m) {
       result.outcome = "reached";
     }

@@ -43,18 +43,22 @@ double MedianCycleMs(const nav::NavResult& result) {
 
 std::string NavigateReport(const std::string& world, uint64_t seed, const nav::NavOptions& options,
                            const nav::NavResult& r) {
-  const nlohmann::json j = {{"world", world},
-                            {"seed", seed},
-                            {"pose_source", NameOf(options.pose)},
-                            {"visibility", NameOf(options.mapping.visibility)},
-                            {"goal", {options.goal.x(), options.goal.y()}},
-                            {"outcome", r.outcome},
-                            {"time_s", r.time_s},
-                            {"path_length_m", r.path_length_m},
-                            {"min_clearance_m", r.min_clearance_m},
-                            {"final_xy", {r.final_xy.x(), r.final_xy.y()}},
-                            {"cycles", r.cycles},
-                            {"cycle_median_ms", MedianCycleMs(r)}};
+  const nlohmann::json j = {
+      {"world", world},
+      {"seed", seed},
+      {"pose_source", NameOf(options.pose)},
+      {"visibility", NameOf(options.mapping.visibility)},
+      {"goal", {options.goal.x(), options.goal.y()}},
+      {"outcome", r.outcome},
+      {"time_s", r.time_s},
+      {"path_length_m", r.path_length_m},
+      {"min_clearance_m", r.min_clearance_m},
+      {"min_walker_clearance_m",  // null: no walkers
+       r.min_walker_clearance_m < 1e8 ? nlohmann::json(r.min_walker_clearance_m)
+                                      : nlohmann::json(nullptr)},
+      {"final_xy", {r.final_xy.x(), r.final_xy.y()}},
+      {"cycles", r.cycles},
+      {"cycle_median_ms", MedianCycleMs(r)}};
   return j.dump(2) + "\n";
 }
 

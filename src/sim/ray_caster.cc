@@ -57,7 +57,24 @@ bool CylinderCrossing(const WorldObject& cyl, const Eigen::Vector2d& origin,
 
 }  // namespace
 
-RayCaster::RayCaster(const World& world) : world_(world) {}
+RayCaster::RayCaster(const World& world) : world_(world), first_walker_(world.objects.size()) {
+  for (const Walker& w : world.walkers) {
+    WorldObject o;
+    o.type = WorldObject::Type::kCylinder;
+    o.radius_m = w.radius_m;
+    o.z_min_m = 0.0;
+    o.z_max_m = w.height_m;
+    o.source_line = w.source_line;
+    world_.objects.push_back(o);
+  }
+  SetTime(0.0);
+}
+
+void RayCaster::SetTime(double t) {
+  for (size_t k = 0; k < world_.walkers.size(); ++k) {
+    world_.objects[first_walker_ + k].center = world_.walkers[k].At(t);
+  }
+}
 
 void RayCaster::ColumnCrossings(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
                                 std::vector<Crossing>* crossings) const {

@@ -100,6 +100,21 @@ void CheckPathMoves(const World& world, const SimulatorOptions& options) {
                                            "; the robot would not move");
 }
 
+// truth/walkers.tsv: each walker's centre from 0 to `duration` every `step` seconds.
+std::string WalkerTrajectories(const World& world, double duration, double step) {
+  std::string out = "# t\twalker\tx\ty (m; world frame; walkers in the world file's order)\n";
+  char line[96];
+  for (long i = 0; i * step <= duration + 1e-9; ++i) {
+    const double t = i * step;
+    for (size_t k = 0; k < world.walkers.size(); ++k) {
+      const Eigen::Vector2d p = world.walkers[k].At(t);
+      std::snprintf(line, sizeof(line), "%.3f\t%zu\t%.4f\t%.4f\n", t, k, p.x(), p.y());
+      out += line;
+    }
+  }
+  return out;
+}
+
 // A stereo frame as images (SimulatorOptions::stereo images): the rendered pair.
 StereoRecord RenderedPair(PanoramaRenderer* renderer, const Pose2& world_T_robot) {
   const PanoramaPair pair = renderer->Render(world_T_robot, /*with_truth=*/false);
@@ -152,7 +167,7 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
   const FaultOptions& faults = options.faults;
   if (faults.any()) writer.Comment(FaultComment(faults));
 
-  const RayCaster caster(world);
+  RayCaster caster(world);  // its walkers move with the sensors' times
   // Independent random streams per sensor, so that changing one sensor's settings does
   // not change another's noise.
   LrfSimulator lrf(caster, sensors.lrf, options, options.seed * 4 + 1);
@@ -209,6 +224,7 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
           ++result.faults.lrf_scans_dropped;
           break;
         }
+        caster.SetTime(t);
         LaserRecord scan = lrf.Scan(t, truth);
         scan.time_s = stamp(t);
         queue.Push(std::move(scan));
@@ -216,6 +232,7 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
         break;
       }
       case Sensor::kStereo: {
+        caster.SetTime(t);
         StereoRecord frame = pairs ? RenderedPair(&renderer, truth) : stereo.Frame(t, truth);
         if (stereo_blackout_left == 0 && faults.stereo_blackout_rate > 0 &&
             uniform(stereo_fault_rng) < faults.stereo_blackout_rate) {
@@ -313,6 +330,10 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
   if (ec) throw IoError(out.path(), "cannot create truth/: " + ec.message());
   io::WriteMapServer((fs::path(out.path()) / "truth" / "occupancy").string(),
                      RenderTruthOccupancy(world, sensors.robot.height_m, 0.05));
+  if (!world.walkers.empty()) {
+    io::WriteFileAtomic((fs::path(out.path()) / "truth" / "walkers.tsv").string(),
+                        WalkerTrajectories(world, t, 1.0 / options.odom_rate_hz));
+  }
   out.Commit();
   return result;
 }

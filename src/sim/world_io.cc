@@ -81,6 +81,56 @@ FloorRegion ReadFloorRegion(const YAML::Node& node, const std::string& file, int
   return r;
 }
 
+// A list of [x, y] points under `key` of `map` (whose name is `where`), at least `min`.
+std::vector<Eigen::Vector2d> Points(YamlMap& map, const std::string& key, const std::string& where,
+                                    const std::string& file, size_t min) {
+  YAML::Node list = map.Raw(key);
+  if (!list.IsSequence() || list.size() < min) {
+    map.Fail(key, min > 0
+                      ? "expected a list of at least " + std::to_string(min) + " [x, y] waypoints"
+                      : std::string("expected a list of [x, y] waypoints"));
+  }
+  std::vector<Eigen::Vector2d> points;
+  int i = 0;
+  for (const auto& p : list) {
+    const std::string name = "'" + where + key + "[" + std::to_string(i++) + "]'";
+    if (!p.IsSequence() || p.size() != 2) {
+      throw InputError(file, p.Mark().line + 1, name + ": expected [x, y]");
+    }
+    try {
+      const double x = p[0].as<double>();
+      const double y = p[1].as<double>();
+      if (!std::isfinite(x) || !std::isfinite(y)) throw YAML::Exception(p.Mark(), "nan");
+      points.emplace_back(x, y);
+    } catch (const YAML::Exception&) {
+      throw InputError(file, p.Mark().line + 1, name + ": expected two numbers");
+    }
+  }
+  return points;
+}
+
+Walker ReadWalker(const YAML::Node& node, const std::string& file, int index) {
+  const std::string name = "walkers[" + std::to_string(index) + "]";
+  YamlMap m(node, file, name);
+  Walker w;
+  w.source_line = m.line();
+  m.Require("path");
+  w.path = Points(m, "path", name + ".", file, 2);
+  m.Get("speed", &w.speed_mps);
+  m.CheckPositive("speed", w.speed_mps);
+  m.Get("pause", &w.pause_s);
+  m.CheckRange("pause", w.pause_s, 0.0, 1e6);
+  m.Get("start", &w.start_s);
+  m.CheckRange("start", w.start_s, 0.0, 1e6);
+  m.Get("loop", &w.loop);
+  m.Get("radius", &w.radius_m);
+  m.CheckPositive("radius", w.radius_m);
+  m.Get("height", &w.height_m);
+  m.CheckPositive("height", w.height_m);
+  m.Finish();
+  return w;
+}
+
 World ReadWorld(const YAML::Node& root, const std::string& file) {
   World w;
   w.file = file;
@@ -97,6 +147,12 @@ World ReadWorld(const YAML::Node& root, const std::string& file) {
     index = 0;
     for (const auto& node : floor) w.floor.push_back(ReadFloorRegion(node, file, index++));
   }
+  if (top.Has("walkers")) {
+    YAML::Node walkers = top.Raw("walkers");
+    if (!walkers.IsSequence()) top.Fail("walkers", "expected a list of walkers");
+    index = 0;
+    for (const auto& node : walkers) w.walkers.push_back(ReadWalker(node, file, index++));
+  }
   {
     YamlMap robot = top.Child("robot");
     std::vector<double> start;
@@ -106,27 +162,7 @@ World ReadWorld(const YAML::Node& root, const std::string& file) {
     bool look_around = false;
     robot.Get("look_around", &look_around);
     w.look_around_rad = look_around ? 2.0 * M_PI : 0.0;
-    YAML::Node path = robot.Raw("path");
-    if (path.IsDefined()) {
-      if (!path.IsSequence()) robot.Fail("path", "expected a list of [x, y] waypoints");
-      int i = 0;
-      for (const auto& p : path) {
-        if (!p.IsSequence() || p.size() != 2) {
-          throw InputError(file, p.Mark().line + 1,
-                           "'robot.path[" + std::to_string(i) + "]': expected [x, y]");
-        }
-        try {
-          const double x = p[0].as<double>();
-          const double y = p[1].as<double>();
-          if (!std::isfinite(x) || !std::isfinite(y)) throw YAML::Exception(p.Mark(), "nan");
-          w.path.emplace_back(x, y);
-        } catch (const YAML::Exception&) {
-          throw InputError(file, p.Mark().line + 1,
-                           "'robot.path[" + std::to_string(i) + "]': expected two numbers");
-        }
-        ++i;
-      }
-    }
+    if (robot.Has("path")) w.path = Points(robot, "path", "robot.", file, 0);
     robot.Finish();
   }
   top.Finish();

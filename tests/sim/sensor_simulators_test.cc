@@ -86,6 +86,24 @@ TEST(LrfSimulatorTest, GlassIsLookedThroughAndADarkSurfaceReturnsAShare) {
   EXPECT_NEAR(returned / double(scans), 0.3, 0.1);
 }
 
+// A walker crossing 2 m ahead: the LRF sees it where it is at each scan's time.
+TEST(LrfSimulatorTest, AWalkerIsSeenWhereItIsAtTheScansTime) {
+  World world;
+  Walker w;
+  w.path = {{2.0, -3.0}, {2.0, 3.0}};
+  w.speed_mps = 1.0;
+  world.walkers.push_back(w);
+  RayCaster caster(world);
+  const LrfConfig lrf;  // 0.2 m ahead of the centre; beam 90 straight ahead
+  LrfSimulator sim(caster, lrf, NoNoise(), 1);
+  caster.SetTime(0.0);  // at (2, -3): not ahead
+  EXPECT_DOUBLE_EQ(sim.Scan(0.0, Pose2()).ranges_m[90], lrf.range_max_m);
+  caster.SetTime(3.0);  // at (2, 0): its near side 2 - 0.25 m ahead of the centre
+  EXPECT_NEAR(sim.Scan(3.0, Pose2()).ranges_m[90], 2.0 - 0.25 - 0.2, 1e-9);
+  caster.SetTime(6.0);  // at the far end (2, 3)
+  EXPECT_DOUBLE_EQ(sim.Scan(6.0, Pose2()).ranges_m[90], lrf.range_max_m);
+}
+
 TEST(StereoSimulatorTest, KnownWallGivesTheExactDisparityWithNoiseOff) {
   const World world = WallWorld();
   const RayCaster caster(world);

@@ -105,5 +105,64 @@ TEST(WorldIoTest, FloorRegionsAreReadAndABadOneNamedByItsLine) {
   }
 }
 
+TEST(WorldIoTest, WalkersAreReadAndABadOneNamedByItsLine) {
+  const World w =
+      ParseWorld(std::string(kExample) +
+                     "walkers:\n"
+                     "  - {path: [[0, 0], [4, 0]], speed: 2.0, pause: 1.0, start: 3.0}\n"
+                     "  - {path: [[0, 0], [2, 0], [2, 2]], loop: true, radius: 0.3}\n",
+                 "lab.yaml");
+  ASSERT_EQ(w.walkers.size(), 2u);
+  EXPECT_EQ(w.walkers[0].source_line, 11);
+  EXPECT_DOUBLE_EQ(w.walkers[0].speed_mps, 2.0);
+  EXPECT_DOUBLE_EQ(w.walkers[1].radius_m, 0.3);
+  EXPECT_DOUBLE_EQ(w.walkers[1].height_m, 1.7);
+  EXPECT_TRUE(w.walkers[1].loop);
+  const struct {
+    const char* walker;
+    const char* message;
+  } cases[] = {
+      {"  - {path: [[0, 0]]}", "at least 2 [x, y] waypoints"},
+      {"  - {path: [[0, 0], [1, 0]], speed: 0}", "must be > 0"},
+      {"  - {path: [[0, 0], [1]]}", "'walkers[0].path[1]': expected [x, y]"},
+      {"  - {speed: 1.0}", "missing key 'walkers[0].path'"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.walker);
+    try {
+      ParseWorld(std::string("objects: []\nwalkers:\n") + c.walker + "\n", "w.yaml");
+      FAIL();
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), 3);
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+  }
+}
+
+// There and back at 2 m/s over 4 m, a second's pause at each end, after standing 3 s.
+TEST(WalkerTest, WalksThereAndBackPausingAtTheEnds) {
+  Walker w;
+  w.path = {{0.0, 0.0}, {4.0, 0.0}};
+  w.speed_mps = 2.0;
+  w.pause_s = 1.0;
+  w.start_s = 3.0;
+  EXPECT_NEAR(w.At(0.0).x(), 0.0, 1e-12);
+  EXPECT_NEAR(w.At(3.0).x(), 0.0, 1e-12);
+  EXPECT_NEAR(w.At(4.0).x(), 2.0, 1e-12);   // walking out
+  EXPECT_NEAR(w.At(5.5).x(), 4.0, 1e-12);   // paused at the far end (5 to 6 s)
+  EXPECT_NEAR(w.At(7.0).x(), 2.0, 1e-12);   // walking back
+  EXPECT_NEAR(w.At(8.5).x(), 0.0, 1e-12);   // paused at the start (8 to 9 s)
+  EXPECT_NEAR(w.At(10.0).x(), 2.0, 1e-12);  // and out again: a 6 s cycle
+  Walker round = w;
+  round.path = {{0.0, 0.0}, {2.0, 0.0}, {2.0, 2.0}};
+  round.loop = true;
+  round.pause_s = 0.0;
+  round.start_s = 0.0;
+  EXPECT_NEAR((round.At(1.5) - Eigen::Vector2d(2.0, 1.0)).norm(), 0.0, 1e-12);
+  const double back = (4.0 + std::sqrt(8.0)) / 2.0;  // the closing leg ends at the start
+  EXPECT_NEAR(round.At(back - 1e-9).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((round.At(back + 0.5) - Eigen::Vector2d(1.0, 0.0)).norm(), 0.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace omninav::sim

@@ -46,7 +46,8 @@ struct NavResult {
   std::string outcome;  // reached, collision, timeout, unreachable
   double time_s = 0.0;
   double path_length_m = 0.0;
-  double min_clearance_m = 1e9;  // footprint to the nearest object below the robot's height
+  double min_clearance_m = 1e9;         // footprint to the nearest object below the robot's height
+  double min_walker_clearance_m = 1e9;  // ... and to the nearest walker
   Eigen::Vector2d final_xy{0.0, 0.0};
   long cycles = 0;
   std::vector<double> cycle_ms;   // LRF map update + ego-motion + planning, per LRF scan

@@ -18,7 +18,11 @@ namespace omninav::sim {
 // slanted lines of sight in that plane (one per image row) are resolved against them.
 class RayCaster {
  public:
+  // The world's objects and its walkers (cylinders, at their places at time 0).
   explicit RayCaster(const World& world);
+
+  // Moves the walkers to where they are at time t.
+  void SetTime(double t);
 
   // Where a horizontal ray crosses one object's footprint: along-ray distances.
   struct Crossing {
@@ -60,10 +64,12 @@ class RayCaster {
   // Unsigned distance from a point to the nearest surface (objects and floor), in metres.
   double DistanceToSurface(const Eigen::Vector3d& p) const;
 
+  // The world, its walkers among the objects (after the world's own, in order).
   const World& world() const { return world_; }
 
  private:
   World world_;
+  size_t first_walker_ = 0;  // world_.objects index of walkers[0]
 };
 
 }  // namespace omninav::sim

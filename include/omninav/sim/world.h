@@ -45,6 +45,23 @@ struct FloorRegion {
   bool Contains(const Eigen::Vector2d& p) const;
 };
 
+// A person walking (world YAML `walkers:`, issue 17): a cylinder that walks its path at a
+// constant speed, there and back again (or round, when `loop`), pausing at each end; it
+// stands at the path's start until `start_s`. Every sensor sees it; the ground-truth map,
+// which is the static world, does not.
+struct Walker {
+  std::vector<Eigen::Vector2d> path;  // at least two waypoints
+  double speed_mps = 1.0;
+  double pause_s = 0.0;
+  double start_s = 0.0;
+  bool loop = false;  // from the last waypoint back to the first, and round again
+  double radius_m = 0.25;
+  double height_m = 1.7;
+  int source_line = 0;
+  // Where its centre is at time t.
+  Eigen::Vector2d At(double t) const;
+};
+
 // A simulated environment (world YAML, docs/formats.md). The floor z = 0 is implicit and
 // textured, but where a floor region says otherwise.
 struct World {
@@ -52,6 +69,7 @@ struct World {
   std::string file;  // the world file it was read from (empty when built in code), for messages
   std::vector<WorldObject> objects;
   std::vector<FloorRegion> floor;
+  std::vector<Walker> walkers;
   Pose2 start;                          // world_T_robot at t = 0
   std::optional<Eigen::Vector2d> goal;  // for navigation
   std::vector<Eigen::Vector2d> path;    // waypoints followed when recording a log
