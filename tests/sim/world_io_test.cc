@@ -53,7 +53,7 @@ TEST(WorldIoTest, EveryBundledWorldLoads) {
     EXPECT_TRUE(w.goal.has_value());
     ++n;
   }
-  EXPECT_EQ(n, 4);
+  EXPECT_EQ(n, 5);
 }
 
 TEST(WorldIoTest, DegenerateObjectsAreRejectedWithTheirLine) {
