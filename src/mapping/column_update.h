@@ -11,6 +11,13 @@
 
 namespace omninav::mapping {
 
+// Key k of an OcTree voxel spans [(k - 32768) res, (k - 32767) res): the same cells as the
+// 2D grid, so a voxel key column is exactly one grid cell.
+constexpr int kKeyCenter = 32768;
+inline CellIndex KeyCell(const octomap::OcTreeKey& key) {
+  return {static_cast<int>(key[0]) - kKeyCenter, static_cast<int>(key[1]) - kKeyCenter};
+}
+
 // One column's share of a frame's change to the tree.
 struct ColumnChange {
   CellIndex cell;

@@ -11,14 +11,6 @@
 #include "ray_casting.h"
 
 namespace omninav::mapping {
-namespace {
-// Key k of an OcTree voxel spans [(k - 32768) res, (k - 32767) res): the same cells as the
-// 2D grid, so a voxel column is exactly one grid cell.
-constexpr int kKeyCenter = 32768;
-CellIndex KeyCell(const octomap::OcTreeKey& key) {
-  return {static_cast<int>(key[0]) - kKeyCenter, static_cast<int>(key[1]) - kKeyCenter};
-}
-}  // namespace
 
 OccupancyMap::OccupancyMap(const MappingOptions& options, const SensorConfig& sensors)
     : options_(options),

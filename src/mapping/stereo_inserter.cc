@@ -22,12 +22,6 @@
 namespace omninav::mapping {
 namespace {
 
-constexpr int kKeyCenter = 32768;  // key k spans [(k - 32768) res, (k - 32767) res)
-
-CellIndex KeyCell(const octomap::OcTreeKey& key) {
-  return {static_cast<int>(key[0]) - kKeyCenter, static_cast<int>(key[1]) - kKeyCenter};
-}
-
 bool KeyLess(const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) {
   return std::tie(a[0], a[1], a[2]) < std::tie(b[0], b[1], b[2]);
 }

@@ -147,11 +147,11 @@ NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
     if (clearance_now <= 0.0) result.outcome = "collision";
     // Walkers: a collision is the robot's when it drives towards the walker it meets (one
     // that walks into a robot standing or backing away is not).
+    const Eigen::Vector2d heading(std::cos(truth.theta), std::sin(truth.theta));
     for (const sim::Walker& w : world.walkers) {
       const Eigen::Vector2d to = w.At(t) - truth.translation();
       const double gap = to.norm() - w.radius_m - options.limits.radius_m;
       result.min_walker_clearance_m = std::min(result.min_walker_clearance_m, gap);
-      const Eigen::Vector2d heading(std::cos(truth.theta), std::sin(truth.theta));
       if (gap <= 0.0 && cmd.v_mps * heading.dot(to) > 0.0) result.outcome = "collision";
     }
     if ((truth.translation() - options.goal).norm() <= options.goal_tolerance_m) {
