@@ -4,7 +4,7 @@
 // object ("off"), and how many of the objects the tree hits at all (a voxel within 10 cm).
 //
 //   build/bench/octree_accuracy [--seeds "1 2 3"] [--config FILE] [WORLD.yaml ...]
-//   (default: every world in data/worlds)
+//   (default: every world in data/worlds; worlds with walkers are skipped)
 
 #include <octomap/OcTree.h>
 
@@ -119,6 +119,12 @@ int main(int argc, char** argv) {
   try {
     for (const std::string& path : worlds) {
       const sim::World world = sim::LoadWorld(path);
+      if (!world.walkers.empty()) {
+        // The tree of a world with people holds where they walked, which no static prism
+        // explains: that is the mover handling's measure (issue 17), not the tree's.
+        std::printf("%-22s skipped: it has walkers\n", world.name.c_str());
+        continue;
+      }
       for (int seed : seeds) {
         SimulatorOptions sim_options;
         sim_options.seed = static_cast<uint64_t>(seed);
