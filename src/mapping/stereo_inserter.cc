@@ -64,6 +64,7 @@ struct StereoInserter::State {
   std::vector<float> far_m;                 // ... and far end (runs too wide for the tree)
   std::vector<std::vector<int>> by_column;  // obstacle point indices per column
   std::vector<std::vector<Sight>> sights;   // per column
+  std::vector<Sight> live;                  // LookThrough: one column's lines reaching on
   std::vector<float> known_near;            // per column: the wide surface last looked up
   std::vector<uint8_t> known;               // ... and whether the tree holds it
   ColumnUpdate update;
@@ -335,14 +336,26 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
               [](const Sight& x, const Sight& y) { return x.slope < y.slope; });
     float far = 0.0f;
     for (const Sight& s : sight) far = std::max(far, s.reach);
+    // The lines still reaching the cell: those that end before it are dropped as the walk
+    // passes their reach (at `next_end`, the nearest reach among the lines kept).
+    float next_end = 0.0f;
+    live.assign(sight.begin(), sight.end());
     const double bearing = Bearing(world_T_robot, col);
     const Eigen::Vector2d dir(std::cos(bearing), std::sin(bearing));
     for (GridRayIterator it(origin, dir, far, res); !it.done(); it.Next()) {
       const uint64_t present = map.cell(it.cell()).column_present;
       if (present == 0) continue;
       const double t0 = std::max(it.t_enter(), 1e-6), t1 = it.t_exit();
+      if (next_end < t1) {
+        live.erase(std::remove_if(live.begin(), live.end(),
+                                  [&](const Sight& s) { return s.reach < t1; }),
+                   live.end());
+        if (live.empty()) break;
+        next_end = far;
+        for (const Sight& s : live) next_end = std::min(next_end, s.reach);
+      }
       const double inv0 = 1.0 / t0, inv1 = 1.0 / t1;
-      auto first = sight.begin();
+      auto first = live.begin();
       uint64_t misses = 0;
       for (uint64_t levels = present; levels != 0; levels &= levels - 1) {
         const int l = __builtin_ctzll(levels);
@@ -352,13 +365,9 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
         const double a = layout.LevelZ(l) - 0.5 * res - H, b = a + res;
         const float lo = static_cast<float>(std::min(a * inv0, a * inv1));
         const float hi = static_cast<float>(std::max(b * inv0, b * inv1));
-        while (first != sight.end() && first->slope < lo) ++first;
-        if (first == sight.end()) break;  // every line passes below the higher levels
-        for (auto s = first; s != sight.end() && s->slope <= hi; ++s) {
-          if (s->reach < t1) continue;
-          misses |= uint64_t{1} << l;
-          break;
-        }
+        while (first != live.end() && first->slope < lo) ++first;
+        if (first == live.end()) break;  // every line passes below the higher levels
+        if (first->slope <= hi) misses |= uint64_t{1} << l;
       }
       if (misses != 0) update.At(it.cell()).misses |= misses;
     }
