@@ -347,9 +347,9 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
       if (present == 0) continue;
       const double t0 = std::max(it.t_enter(), 1e-6), t1 = it.t_exit();
       if (next_end < t1) {
-        live.erase(std::remove_if(live.begin(), live.end(),
-                                  [&](const Sight& s) { return s.reach < t1; }),
-                   live.end());
+        live.erase(
+            std::remove_if(live.begin(), live.end(), [&](const Sight& s) { return s.reach < t1; }),
+            live.end());
         if (live.empty()) break;
         next_end = far;
         for (const Sight& s : live) next_end = std::min(next_end, s.reach);
