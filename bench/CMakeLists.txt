@@ -20,6 +20,7 @@ omninav_add_bench(bench_egomotion LIBS omninav::egomotion omninav::io SOURCE_DIR
 omninav_add_bench(navigate_eval LIBS omninav::nav omninav::io)
 omninav_add_bench(soak LIBS omninav::nav)
 omninav_add_bench(octree_accuracy LIBS omninav::mapping omninav::sim omninav::io SOURCE_DIR)
+omninav_add_bench(walker_trails LIBS omninav::mapping omninav::sim omninav::io SOURCE_DIR)
 omninav_add_bench(stereo_eval LIBS omninav::sim omninav::stereo omninav::io SOURCE_DIR)
 if(OMNINAV_WITH_ROS)
   omninav_add_bench(ros_latency LIBS omninav_rosnode omninav_ros_node omninav::nav omninav::sim

@@ -44,7 +44,7 @@ omninav_add_library(mapping
   SOURCES mapping/occupancy.cc mapping/stereo_columns.cc mapping/occupancy_map.cc
           mapping/column_layout.cc mapping/stereo_inserter.cc mapping/lrf_inserter.cc
           mapping/log_mapper.cc mapping/map_evaluation.cc mapping/map_export.cc
-          mapping/sensor_health.cc mapping/height_tree.cc
+          mapping/sensor_health.cc mapping/height_tree.cc mapping/mover_tracker.cc
   PUBLIC_DEPS omninav::core omninav::io omninav::stereo octomap octomath
   PRIVATE_DEPS pcl_io opencv_core opencv_imgcodecs)
 

@@ -221,6 +221,24 @@ mapping:
   visibility_sigma_factor: 2.0  # the 2.0 of eq. (3)
   visibility_min_heights: 3   # height observations an old obstacle needs to take part in eq. (3)
   visibility_conflict_heights: 7  # ... and to make `ray` clear the whole ray when it fails it
+  movers:                     # moving obstacles seen by the LRF (issue 17, mapping::MoverTracker)
+    enabled: true
+    cluster_gap_m: 0.2        # consecutive returns nearer than this: one cluster
+    max_extent_m: 0.9         # ... no wider than this (a person, not a wall)
+    min_points: 3             # ... of at least this many returns
+    dynamic_share: 0.5        # a new track: this share of its returns in cells the LRF layer holds free
+    person_radius_m: 0.25     # a mover's footprint (its centre: its returns' centroid, 2/pi of this farther on)
+    gate_m: 0.6               # a cluster continues the track predicted this near
+    accel_sigma_mps2: 2.0     # the constant-velocity filter's process noise
+    position_sigma_m: 0.05    # ... and its measurement noise
+    confirm_hits: 3           # a track is a mover after this many detections
+    confirm_move_m: 0.3       # ... and once it has moved this far
+    tentative_s: 2.0          # a track not a mover by then is static: dropped
+    lost_s: 1.0               # a track unseen this long is dropped
+    stationary_mps: 0.1       # a mover slower than this ...
+    stationary_s: 5.0         # ... for this long is static again: dropped
+    mask_margin_m: 0.1        # its returns and stereo points within this of its footprint stay out of the static layers
+    predict_s: 1.5            # the planner keeps clear of where it will be over this long
 simulator:
   noise: true
   stereo: disparity           # stereo records: disparity (the noise model) or images (rendered pairs, matched by build)

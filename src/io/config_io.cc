@@ -9,6 +9,8 @@
 namespace omninav::io {
 namespace {
 
+void ReadMovers(YamlMap map, MoverOptions* o);
+
 void ReadModel(YamlMap map, SensorModelOptions* m) {
   map.Get("p_detect_given_occupied", &m->p_detect_given_occupied);
   map.Get("p_detect_given_free", &m->p_detect_given_free);
@@ -65,6 +67,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("visibility_sigma_factor", &m->visibility_sigma_factor);
   map.Get("visibility_min_heights", &m->visibility_min_heights);
   map.Get("visibility_conflict_heights", &m->visibility_conflict_heights);
+  ReadMovers(map.Child("movers"), &m->movers);
 
   map.CheckRange("prior", m->prior, 0.01, 0.99);
   map.CheckRange("free_threshold", m->free_threshold, 0.0, m->prior);
@@ -191,6 +194,26 @@ std::vector<Key> MatcherKeys(StereoMatcherOptions* o) {
           Real("disparity_sigma_px", &o->disparity_sigma_px, 0.0, 100.0)};
 }
 
+std::vector<Key> MoverKeys(MoverOptions* o) {
+  return {Flag("enabled", &o->enabled),
+          Real("cluster_gap_m", &o->cluster_gap_m, 0.01, 5.0),
+          Real("max_extent_m", &o->max_extent_m, 0.05, 10.0),
+          Integer("min_points", &o->min_points, 1, 1000),
+          Real("dynamic_share", &o->dynamic_share, 0.0, 1.0),
+          Real("person_radius_m", &o->person_radius_m, 0.01, 5.0),
+          Real("gate_m", &o->gate_m, 0.01, 10.0),
+          Real("accel_sigma_mps2", &o->accel_sigma_mps2, 0.01, 100.0),
+          Real("position_sigma_m", &o->position_sigma_m, 0.001, 5.0),
+          Integer("confirm_hits", &o->confirm_hits, 1, 1000),
+          Real("confirm_move_m", &o->confirm_move_m, 0.0, 100.0),
+          Real("tentative_s", &o->tentative_s, 0.01, 1e4),
+          Real("lost_s", &o->lost_s, 0.01, 1e4),
+          Real("stationary_mps", &o->stationary_mps, 0.0, 10.0),
+          Real("stationary_s", &o->stationary_s, 0.01, 1e6),
+          Real("mask_margin_m", &o->mask_margin_m, 0.0, 5.0),
+          Real("predict_s", &o->predict_s, 0.0, 30.0)};
+}
+
 std::vector<Key> RobotKeys(RobotLimits* o) {
   return {Real("radius_m", &o->radius_m, 0.01, 10.0),
           Real("margin_m", &o->margin_m, 0.0, 10.0),
@@ -253,6 +276,8 @@ void WriteKeys(std::ostream& out, const char* indent, const std::vector<Key>& ke
     out << "\n";
   }
 }
+
+void ReadMovers(YamlMap map, MoverOptions* o) { ReadKeys(map, MoverKeys(o)); }
 
 using egomotion::EstimatorOptions;
 using egomotion::Method;
@@ -574,6 +599,9 @@ std::string ConfigToYaml(const Config& c) {
       << "  visibility_sigma_factor: " << m.visibility_sigma_factor << "\n"
       << "  visibility_min_heights: " << m.visibility_min_heights << "\n"
       << "  visibility_conflict_heights: " << m.visibility_conflict_heights << "\n";
+  MoverOptions movers = m.movers;
+  out << "  movers:\n";
+  WriteKeys(out, "    ", MoverKeys(&movers));
   const SimulatorOptions& s = c.simulator;
   out << "simulator:\n"
       << "  noise: " << (s.noise ? "true" : "false") << "\n"

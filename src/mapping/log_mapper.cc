@@ -30,7 +30,7 @@ MapLogResult MapLog(io::RecordSource& source, MapBuilder* builder, const MapLogO
       ++result.lrf_scans;
       result.lrf_ms.push_back(ms_since(t0));
     } else if (const auto* st = std::get_if<StereoRecord>(&r)) {
-      builder->InsertStereo(st->disparity, pose);
+      builder->InsertStereo(st->disparity, pose, st->time_s);
       ++result.stereo_frames;
       result.stereo_ms.push_back(ms_since(t0));
       if (options.on_stereo) options.on_stereo(*st, pose);

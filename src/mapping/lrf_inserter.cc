@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -15,6 +16,7 @@ struct LrfInserter::State {
   int scratch_radius = 0;
 
   void BuildSpans(const LaserRecord& scan);
+  void ClearMovers(const std::vector<uint8_t>& mover_beams);
   void ShortenGrazing(const LaserRecord& scan);
   void Cast(const Pose2& world_T_lrf);
 };
@@ -29,13 +31,15 @@ LrfInserter::LrfInserter(const MappingOptions& options, const SensorConfig& sens
 LrfInserter::~LrfInserter() = default;
 
 void LrfInserter::Insert(const LaserRecord& scan, const Pose2& world_T_robot, OccupancyMap* map,
-                         MapCounters* counters) {
+                         MapCounters* counters, const std::vector<uint8_t>& mover_beams) {
   ++counters->lrf_scans;
   const Pose2 world_T_lrf = world_T_robot * s_->lrf.mount.planar();
   s_->scratch.Reset(WorldToCell(world_T_lrf.translation(), s_->options.grid.resolution_m),
                     s_->scratch_radius);
   s_->BuildSpans(scan);
   s_->ShortenGrazing(scan);
+  s_->ClearMovers(mover_beams);
+  counters->lrf_mover_returns += std::count(mover_beams.begin(), mover_beams.end(), 1);
   s_->Cast(world_T_lrf);
   map->ApplyLrf(s_->scratch);
 }
@@ -92,6 +96,16 @@ void LrfInserter::State::ShortenGrazing(const LaserRecord& scan) {
     }
     if (both) sin_alpha = std::max(best, 1e-3);
     span.free_end = std::max(0.0, span.free_end - res / sin_alpha + res);
+  }
+}
+
+// Issue 17: a beam that hit a tracked mover says the space before it is free (as far as
+// ShortenGrazing left it), and nothing of where it hit.
+void LrfInserter::State::ClearMovers(const std::vector<uint8_t>& mover_beams) {
+  for (size_t i = 0; i < spans.size() && i < mover_beams.size(); ++i) {
+    if (mover_beams[i] == 0 || !spans[i].occupied) continue;
+    spans[i].occupied = false;
+    spans[i].occ_start = spans[i].occ_end = spans[i].free_end;
   }
 }
 

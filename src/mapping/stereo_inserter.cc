@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <tuple>
 #include <vector>
 
@@ -72,6 +73,7 @@ struct StereoInserter::State {
   std::vector<RayCell> ray_cells;
   std::vector<uint8_t> covered;  // CastColumn: CoverColumn()
   std::vector<std::pair<float, float>> lines;
+  std::vector<float> mover_near;  // per column: the nearest mover's near side (DropMovers)
   EventScratch scratch;
   int scratch_radius = 0;
 
@@ -84,11 +86,14 @@ struct StereoInserter::State {
   }
 
   bool Reproject(const DisparityImage& image, MapCounters* counters);
+  void DropMovers(const Pose2& world_T_robot, const std::vector<MoverDisc>& movers,
+                  MapCounters* counters);
   void PickObstaclePoints();
   void SnapToRange();
   void SnapRun(int col, size_t first, size_t last);
   void ComputeColumnUpdate(const Pose2& world_T_robot, const OccupancyMap& map);
   void LookThrough(const Pose2& world_T_robot, const OccupancyMap& map);
+  void ExtractColumns();
   bool SurfaceInTree(const Pose2& world_T_robot, int col, double near, double far,
                      const OccupancyMap& map) const;
   void BuildSpans(const Pose2& world_T_robot, const OccupancyMap& map, MapCounters* counters);
@@ -119,9 +124,13 @@ StereoInserter::StereoInserter(const MappingOptions& options, const SensorConfig
 StereoInserter::~StereoInserter() = default;
 
 void StereoInserter::Insert(const DisparityImage& image, const Pose2& world_T_robot,
-                            OccupancyMap* map, MapCounters* counters) {
+                            OccupancyMap* map, MapCounters* counters,
+                            const std::vector<MoverDisc>& movers) {
   State& s = *s_;
   if (!s.Reproject(image, counters)) return;
+  s.mover_near.assign(s.sensors.stereo.width, std::numeric_limits<float>::infinity());
+  if (!movers.empty()) s.DropMovers(world_T_robot, movers, counters);
+  s.ExtractColumns();
   s.PickObstaclePoints();
   if (s.options.stereo_snap_to_range) s.SnapToRange();
   s.ComputeColumnUpdate(world_T_robot, *map);
@@ -145,8 +154,53 @@ bool StereoInserter::State::Reproject(const DisparityImage& image, MapCounters* 
   }
   ++counters->stereo_frames;
   counters->stereo_points += static_cast<long>(points.cloud.size());
-  ExtractColumns(points, model, column_options, &columns, &kinds);
   return true;
+}
+
+// Issue 17: what a column sees at or beyond the near side of a tracked mover's disc is left
+// out - the mover itself, or what it may hide - so that neither the tree nor the stereo
+// layer holds where people walk, and the column says nothing beyond the mover (mover_near:
+// neither free nor "no measurement" there).
+void StereoInserter::State::DropMovers(const Pose2& world_T_robot,
+                                       const std::vector<MoverDisc>& movers,
+                                       MapCounters* counters) {
+  const Eigen::Vector2d camera(sensors.stereo.mount.x, sensors.stereo.mount.y);
+  std::vector<Eigen::Vector2d> centers;  // relative to the camera, robot frame
+  for (const MoverDisc& d : movers) centers.push_back(world_T_robot.inverse() * d.center - camera);
+  for (int col = 0; col < sensors.stereo.width; ++col) {
+    const double b = model.ColumnBearing(col);
+    const Eigen::Vector2d u(std::cos(b), std::sin(b));
+    for (size_t k = 0; k < movers.size(); ++k) {
+      const double along = centers[k].dot(u);
+      const double off2 = centers[k].squaredNorm() - along * along;
+      const double r2 = movers[k].radius_m * movers[k].radius_m;
+      if (off2 > r2 || along + std::sqrt(r2 - off2) <= 0.0) continue;
+      const float near = static_cast<float>(std::max(0.0, along - std::sqrt(r2 - off2)));
+      mover_near[col] = std::min(mover_near[col], near);
+    }
+  }
+  size_t kept = 0;
+  for (size_t i = 0; i < points.cloud.size(); ++i) {
+    const double rho = std::hypot(points.cloud[i].x - camera.x(), points.cloud[i].y - camera.y());
+    const double far = model.RhoInterval(points.disparity_px[i], options.stereo_range_k).second;
+    if (std::max(far, rho) >= mover_near[points.column[i]]) continue;
+    points.cloud[kept] = points.cloud[i];
+    points.row[kept] = points.row[i];
+    points.column[kept] = points.column[i];
+    points.disparity_px[kept] = points.disparity_px[i];
+    ++kept;
+  }
+  counters->stereo_mover_points += static_cast<long>(points.cloud.size() - kept);
+  points.cloud.points.resize(kept);
+  points.cloud.width = static_cast<uint32_t>(kept);
+  points.cloud.height = 1;
+  points.row.resize(kept);
+  points.column.resize(kept);
+  points.disparity_px.resize(kept);
+}
+
+void StereoInserter::State::ExtractColumns() {
+  mapping::ExtractColumns(points, model, column_options, &columns, &kinds);
 }
 
 // Obstacle points: clearly above the floor, below the robot's height, within range.
@@ -453,7 +507,8 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
     // No range measurement in this direction, or nothing measured beyond the floor evidence
     // (a textureless object, perhaps): the counts grow.
     const double from = span.measured ? span.free_end : 0.0;
-    auto count_reach = [&](const Span&) { return options.no_return_range_m; };
+    const double to = std::min<double>(options.no_return_range_m, mover_near[col]);
+    auto count_reach = [&](const Span&) { return to; };
     ForEachWedgeCell(origin, bearing, wedge, before, Span{}, after, res, count_reach,
                      [&](const CellIndex& c, double t, const Span&) {
                        if (t > from) scratch.Mark(c, kNoMeasurement);

@@ -2,11 +2,29 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "omninav/planning/clearance_map.h"
 
 namespace omninav::nav {
+namespace {
+
+// Sets the grid's cells whose centres lie within radius_m of center.
+void FillDisc(planning::FreeSpaceGrid* grid, const Eigen::Vector2d& center, double radius_m,
+              planning::Space value) {
+  const double res = grid->resolution_m;
+  const int cx = static_cast<int>(std::floor((center.x() - grid->origin.x()) / res));
+  const int cy = static_cast<int>(std::floor((center.y() - grid->origin.y()) / res));
+  const int r = static_cast<int>(radius_m / res) + 1;
+  for (int iy = std::max(0, cy - r); iy <= std::min(grid->height - 1, cy + r); ++iy) {
+    for (int ix = std::max(0, cx - r); ix <= std::min(grid->width - 1, cx + r); ++ix) {
+      if ((grid->Center(ix, iy) - center).norm() <= radius_m) grid->cell(ix, iy) = value;
+    }
+  }
+}
+
+}  // namespace
 
 Navigator::Navigator(const SensorConfig& sensors, const NavigatorOptions& options,
                      const Pose2& world_T_start)
@@ -49,7 +67,7 @@ Pose2 Navigator::Estimate() const {
 double Navigator::AddStereo(const StereoRecord& frame, const std::optional<Pose2>& truth) {
   const auto t0 = std::chrono::steady_clock::now();
   const Pose2 at = options_.pose == NavPose::kTruth && truth ? *truth : Estimate();
-  map_.InsertStereo(frame.disparity, at);
+  map_.InsertStereo(frame.disparity, at, frame.time_s);
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -58,7 +76,7 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
   CycleResult out;
   const bool doubtful = UpdatePose(scan, truth);
   UpdateMap(scan);
-  const planning::ClearanceMap clearance(PlanningWindow());
+  const planning::ClearanceMap clearance(PlanningWindow(scan.time_s));
   std::optional<planning::RouteField> route;
   if (options_.planner.route_field) {
     route.emplace(clearance.map(), options_.goal,
@@ -80,7 +98,11 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
 
 bool Navigator::UpdatePose(const LaserRecord& scan, const std::optional<Pose2>& truth) {
   const std::optional<Pose2> odom_at_scan = OdometryAt(scan.time_s);
-  const auto e = tracker_.AddScan(scan, odom_at_scan);
+  // Ego-motion matches the static world: the returns on the movers tracked so far are left
+  // out, where they are predicted from the pose odometry gives.
+  const Pose2 guess =
+      odom_at_scan ? estimate_ * Between(odom_at_estimate_, *odom_at_scan) : estimate_;
+  const auto e = tracker_.AddScan(map_.movers().WithoutMovers(scan, guess), odom_at_scan);
   switch (options_.pose) {
     case NavPose::kEgomotion:
       estimate_ = tracker_.world_T_robot();
@@ -110,7 +132,7 @@ void Navigator::UpdateMap(const LaserRecord& scan) {
   }
 }
 
-planning::FreeSpaceGrid Navigator::PlanningWindow() const {
+planning::FreeSpaceGrid Navigator::PlanningWindow(double t) const {
   const mapping::CellBox box = map_.Window(estimate_);
   const double res = options_.mapping.grid.resolution_m;
   planning::FreeSpaceGrid grid(box.width(), box.height(), res,
@@ -126,15 +148,12 @@ planning::FreeSpaceGrid Navigator::PlanningWindow() const {
   // The robot stands on its own footprint: free, whatever the map says of it (the sensors do
   // not see under the robot, or right behind it) - else no path could start.
   const double own = options_.limits.radius_m + options_.limits.margin_m + 0.05;
-  const int cx = static_cast<int>((estimate_.x - grid.origin.x()) / res);
-  const int cy = static_cast<int>((estimate_.y - grid.origin.y()) / res);
-  const int r = static_cast<int>(own / res) + 1;
-  for (int iy = std::max(0, cy - r); iy <= std::min(grid.height - 1, cy + r); ++iy) {
-    for (int ix = std::max(0, cx - r); ix <= std::min(grid.width - 1, cx + r); ++ix) {
-      if ((grid.Center(ix, iy) - estimate_.translation()).norm() <= own) {
-        grid.cell(ix, iy) = planning::Space::kFree;
-      }
-    }
+  FillDisc(&grid, estimate_.translation(), own, planning::Space::kFree);
+  // Movers (issue 17): occupied where each is and, for those tracked as moving, where it
+  // will be over the next MoverOptions::predict_s (the static layers do not hold them); one
+  // that reaches into the robot's own footprint keeps it from starting any path.
+  for (const mapping::MoverDisc& d : map_.movers().PredictedFrom(t)) {
+    FillDisc(&grid, d.center, d.radius_m, planning::Space::kOccupied);
   }
   return grid;
 }

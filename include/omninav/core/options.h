@@ -27,6 +27,29 @@ struct SensorModelOptions {
 
 enum class VisibilityMode { kOff, kRay, kCell };
 
+// Moving obstacles seen by the LRF (issue 17, mapping::MoverTracker): a scan's returns in
+// cells the LRF layer already holds free are segmented into person-sized clusters, tracked
+// with a constant-velocity Kalman filter, and kept out of the static layers.
+struct MoverOptions {
+  bool enabled = true;
+  double cluster_gap_m = 0.2;      // consecutive returns nearer than this: one cluster
+  double max_extent_m = 0.9;       // ... no wider than this (a person, not a wall)
+  int min_points = 3;              // ... of at least this many returns
+  double dynamic_share = 0.5;      // a new track: this share of its returns in free cells
+  double person_radius_m = 0.25;   // a mover's footprint; its centre lies behind the returns
+  double gate_m = 0.6;             // a cluster continues the track predicted this near
+  double accel_sigma_mps2 = 2.0;   // the filter's process noise
+  double position_sigma_m = 0.05;  // ... and its measurement noise
+  int confirm_hits = 3;            // a track is a mover after this many detections
+  double confirm_move_m = 0.3;     // ... and once it has moved this far
+  double tentative_s = 2.0;        // a track not a mover by then is static: dropped
+  double lost_s = 1.0;             // a track unseen this long is dropped
+  double stationary_mps = 0.1;     // a mover slower than this ...
+  double stationary_s = 5.0;       // ... for this long is static again: dropped
+  double mask_margin_m = 0.1;      // its returns and stereo points within this of its disc
+  double predict_s = 1.5;          // the planner keeps clear of where it will be so long
+};
+
 struct MappingOptions {
   GridOptions grid;
   double prior = 0.5;               // P(E) before any observation
@@ -80,6 +103,7 @@ struct MappingOptions {
   double visibility_sigma_factor = 2.0;               // the 2.0 of eq. (3)
   int visibility_min_heights = 3;       // height observations an old obstacle needs to count
   int visibility_conflict_heights = 7;  // ... and to make `ray` update the whole ray
+  MoverOptions movers;
 };
 
 // Sensor faults the simulator can inject (all off by default; `omninav simulate --fault NAME`

@@ -1,11 +1,13 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "omninav/core/options.h"
 #include "omninav/core/pose2.h"
 #include "omninav/core/records.h"
 #include "omninav/core/sensor_config.h"
+#include "omninav/mapping/movers.h"
 
 namespace omninav::mapping {
 
@@ -22,6 +24,8 @@ struct MapCounters {
   long stereo_rays_skipped = 0;       // free updates left out by the visibility check (ray)
   long stereo_cells_skipped = 0;      // cells left out by the visibility check (cell, ray)
   long stereo_ranges_from_lrf = 0;    // stereo detections placed at the LRF's range
+  long lrf_mover_returns = 0;         // LRF returns on tracked movers: no obstacle
+  long stereo_mover_points = 0;       // stereo points on tracked movers: left out
 };
 
 // Writes disparity images into an OccupancyMap (Sec. II-B.1 and III): the obstacle points
@@ -34,8 +38,9 @@ class StereoInserter {
   StereoInserter(const StereoInserter&) = delete;
   StereoInserter& operator=(const StereoInserter&) = delete;
 
+  // `movers`: footprints whose points stay out of the map (MoverTracker::DiscsAt).
   void Insert(const DisparityImage& image, const Pose2& world_T_robot, OccupancyMap* map,
-              MapCounters* counters);
+              MapCounters* counters, const std::vector<MoverDisc>& movers = {});
 
  private:
   struct State;
@@ -51,8 +56,10 @@ class LrfInserter {
   LrfInserter(const LrfInserter&) = delete;
   LrfInserter& operator=(const LrfInserter&) = delete;
 
+  // `mover_beams`: per beam, 1 where it hit a mover (MoverTracker::beams): free before the
+  // return, no obstacle at it.
   void Insert(const LaserRecord& scan, const Pose2& world_T_robot, OccupancyMap* map,
-              MapCounters* counters);
+              MapCounters* counters, const std::vector<uint8_t>& mover_beams = {});
 
  private:
   struct State;

@@ -82,9 +82,9 @@ class Navigator {
   bool UpdatePose(const LaserRecord& scan, const std::optional<Pose2>& truth);
   // The scan into the map; in window mode, the map beyond the window forgotten now and then.
   void UpdateMap(const LaserRecord& scan);
-  // The planning window round the estimate, from the fused free-space map, the robot's own
-  // footprint free.
-  planning::FreeSpaceGrid PlanningWindow() const;
+  // The planning window round the estimate at time t, from the fused free-space map and the
+  // movers' footprints, the robot's own footprint free.
+  planning::FreeSpaceGrid PlanningWindow(double t) const;
   // No progress (by the route's length from the robot where there is a route, `lead`, else
   // the straight distance) for look_around_timeout_s: unreachable.
   bool NoProgress(double t, const std::optional<planning::RouteField::Lead>& lead);
