@@ -275,9 +275,11 @@ int RunNavigate(const NavArgs& a) {
   const auto r = omninav::nav::Navigate(world, sensors, o);
   if (view && !a.screenshot.empty()) view->SaveLast(a.screenshot);
   progress.reset();  // ends the progress line
-  char walkers[48] = "";
+  char walkers[128] = "";
   if (!world.walkers.empty()) {
-    std::snprintf(walkers, sizeof(walkers), ", to walkers %.3f m", r.min_walker_clearance_m);
+    std::snprintf(walkers, sizeof(walkers),
+                  ", to walkers %.3f m (%ld movers tracked, %ld cycles slowed)",
+                  r.min_walker_clearance_m, r.movers, r.cycles_slowed_by_mover);
   }
   std::printf(
       "%s: %s after %.1f s, path %.2f m, minimum clearance %.3f m%s, %ld cycles "

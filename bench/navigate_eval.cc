@@ -63,7 +63,9 @@ int main(int argc, char** argv) {
       const sim::World world = sim::LoadWorld(path);
       std::map<std::string, int> outcomes;
       std::vector<double> cycle_ms, stereo_ms, full_ms;
-      double min_clearance = 1e9;
+      double min_clearance = 1e9, min_walker = 1e9;
+      std::vector<double> reached_s;
+      long slowed = 0, cycles = 0;
       for (int seed = first; seed < first + seeds; ++seed) {
         nav::NavOptions o = nav::NavOptionsFrom(config);
         o.goal = goal ? *goal : world.goal.value_or(Eigen::Vector2d(0, 0));
@@ -78,6 +80,10 @@ int main(int argc, char** argv) {
         stereo_ms.insert(stereo_ms.end(), r.stereo_ms.begin(), r.stereo_ms.end());
         full_ms.insert(full_ms.end(), r.full_cycle_ms.begin(), r.full_cycle_ms.end());
         min_clearance = std::min(min_clearance, r.min_clearance_m);
+        min_walker = std::min(min_walker, r.min_walker_clearance_m);
+        if (r.outcome == "reached") reached_s.push_back(r.time_s);
+        slowed += r.cycles_slowed_by_mover;
+        cycles += r.cycles;
         std::printf("%s seed %2d: %-11s %6.1f s %6.2f m, min clearance %.3f m, end (%.2f, %.2f)\n",
                     world.name.c_str(), seed, r.outcome.c_str(), r.time_s, r.path_length_m,
                     r.min_clearance_m, r.final_xy.x(), r.final_xy.y());
@@ -95,6 +101,13 @@ int main(int argc, char** argv) {
           "ms, stereo update %.2f ms, full cycle %.2f ms (p95 %.2f ms)\n",
           min_clearance, med(cycle_ms), med(stereo_ms), med(full_ms),
           full_ms.empty() ? 0.0 : full_ms[full_ms.size() * 95 / 100]);
+      std::sort(reached_s.begin(), reached_s.end());
+      std::printf("   median time of the runs that reached the goal %.1f s", med(reached_s));
+      if (!world.walkers.empty()) {
+        std::printf("; walkers: min clearance %.3f m, cycles slowed by a mover %.1f%%", min_walker,
+                    cycles ? 100.0 * slowed / cycles : 0.0);
+      }
+      std::printf("\n");
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "navigate_eval: %s\n", e.what());

@@ -122,6 +122,7 @@ NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
       cmd = {c.command.v_mps, c.command.omega_radps};
       if (c.unreachable) result.outcome = "unreachable";
       ++result.cycles;
+      result.cycles_slowed_by_mover += c.slowed_by_mover;
       result.cycle_ms.push_back(c.ms);
       result.full_cycle_ms.push_back(c.ms + stereo_since_cycle);
       stereo_since_cycle = 0.0;
@@ -174,6 +175,7 @@ NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
     truth = next;
   }
   result.final_xy = truth.translation();
+  result.movers = robot.map().movers().Summary().movers;
   if (writer) {
     writer->Close();
     staged->Commit();

@@ -89,6 +89,7 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
   const auto lead = field ? field->LeadFrom(estimate_.translation(), need) : std::nullopt;
   out.unreachable = NoProgress(scan.time_s, lead);
   out.command = CommandFor(path, clearance, lead, doubtful, scan.time_s, &out);
+  out.slowed_by_mover = SlowedByMover(scan.time_s, out);
   current_v_ = out.command.v_mps;
   last_scan_s_ = scan.time_s;
   out.world_T_robot = estimate_;
@@ -156,6 +157,15 @@ planning::FreeSpaceGrid Navigator::PlanningWindow(double t) const {
     FillDisc(&grid, d.center, d.radius_m, planning::Space::kOccupied);
   }
   return grid;
+}
+
+bool Navigator::SlowedByMover(double t, const CycleResult& out) const {
+  const double own = options_.limits.radius_m + options_.limits.margin_m + 1.0;
+  if (out.has_path && out.command.v_mps >= 0.9 * options_.limits.max_speed_mps) return false;
+  for (const mapping::MoverDisc& d : map_.movers().PredictedFrom(t)) {
+    if ((d.center - estimate_.translation()).norm() <= own + d.radius_m) return true;
+  }
+  return false;
 }
 
 bool Navigator::NoProgress(double t, const std::optional<planning::RouteField::Lead>& lead) {

@@ -58,6 +58,9 @@ std::string NavigateReport(const std::string& world, uint64_t seed, const nav::N
                                       : nlohmann::json(nullptr)},
       {"final_xy", {r.final_xy.x(), r.final_xy.y()}},
       {"cycles", r.cycles},
+      {"movers", r.movers},
+      {"cycles_slowed_by_mover_share",
+       r.cycles ? static_cast<double>(r.cycles_slowed_by_mover) / r.cycles : 0.0},
       {"cycle_median_ms", MedianCycleMs(r)}};
   return j.dump(2) + "\n";
 }

@@ -61,5 +61,42 @@ TEST(NavigateTest, AGoalInsideAWallIsUnreachable) {
   EXPECT_LT(r.final_xy.x(), 2.0);
 }
 
+// A corridor 2.4 m wide with a door on each side at x = 3.5 (alcoves behind): a person
+// crosses from the south alcove to the north one as the robot comes by, and stays there.
+sim::World CrossingCorridor() {
+  sim::World w;
+  w.name = "crossing";
+  for (double y : {-1.25, 1.25}) {
+    w.objects.push_back(Box(0.9, y, 4.2, 0.1, 0.0, 2.0));  // x -1.2 .. 3.0
+    w.objects.push_back(Box(7.0, y, 6.0, 0.1, 0.0, 2.0));  // x 4.0 .. 10.0
+    const double out = y > 0 ? 1.0 : -1.0;
+    w.objects.push_back(Box(2.95, y + out * 1.0, 0.1, 2.0, 0.0, 2.0));  // the alcove's sides
+    w.objects.push_back(Box(4.05, y + out * 1.0, 0.1, 2.0, 0.0, 2.0));
+    w.objects.push_back(Box(3.5, y + out * 2.05, 1.2, 0.1, 0.0, 2.0));  // and its back
+  }
+  w.objects.push_back(Box(-1.25, 0.0, 0.1, 2.6, 0.0, 2.0));
+  w.objects.push_back(Box(10.05, 0.0, 0.1, 2.6, 0.0, 2.0));
+  sim::Walker walker;
+  walker.path = {{3.5, -2.6}, {3.5, 2.6}};
+  walker.speed_mps = 0.6;
+  walker.pause_s = 1000.0;
+  walker.start_s = 3.0;
+  w.walkers = {walker};
+  w.start = Pose2(0.0, 0.0, 0.0);
+  return w;
+}
+
+TEST(NavigateTest, APersonCrossingInFrontMakesTheRobotWaitThenPass) {
+  const sim::World world = CrossingCorridor();
+  NavOptions o;
+  o.goal = {8.0, 0.0};
+  o.time_limit_s = 90.0;
+  const NavResult r = Navigate(world, SensorConfig{}, o);
+  EXPECT_EQ(r.outcome, "reached");
+  EXPECT_GT(r.min_walker_clearance_m, 0.0);  // never touched the person
+  EXPECT_GE(r.movers, 1);
+  EXPECT_GT(r.cycles_slowed_by_mover, 5);
+}
+
 }  // namespace
 }  // namespace omninav::nav

@@ -43,7 +43,10 @@ struct CycleResult {
   bool unreachable = false;           // no path, or no progress, for look_around_timeout_s
   std::vector<Eigen::Vector2d> path;  // the chosen path's samples (world)
   Pose2 world_T_robot;                // the robot's estimate at the scan
-  double ms = 0.0;                    // ego-motion, LRF map update and planning
+  // A mover's predicted footprint came within a metre of the robot's own (footprint and
+  // margin) and the robot had no path or went below 90% of its top speed.
+  bool slowed_by_mover = false;
+  double ms = 0.0;  // ego-motion, LRF map update and planning
 };
 
 // The robot's side of the loop (Sec. V), the same for the simulator and a real robot: sensor
@@ -85,6 +88,8 @@ class Navigator {
   // The planning window round the estimate at time t, from the fused free-space map and the
   // movers' footprints, the robot's own footprint free.
   planning::FreeSpaceGrid PlanningWindow(double t) const;
+  // CycleResult::slowed_by_mover.
+  bool SlowedByMover(double t, const CycleResult& out) const;
   // No progress (by the route's length from the robot where there is a route, `lead`, else
   // the straight distance) for look_around_timeout_s: unreachable.
   bool NoProgress(double t, const std::optional<planning::RouteField::Lead>& lead);
