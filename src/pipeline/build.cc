@@ -452,6 +452,15 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
                       {"obstacle_voxels_inserted", map.counters().obstacle_voxels_inserted},
                       {"stereo_cells_skipped_by_visibility", map.counters().stereo_cells_skipped},
                       {"map_cells_exported", block.width() * block.height()}};
+  const mapping::MoverSummary movers = map.movers().Summary();
+  report["movers"] = {{"tracks_started", movers.tracks},
+                      {"tracks", movers.movers},
+                      {"longest_m", movers.longest_m},
+                      {"total_length_m", movers.total_m},
+                      {"lrf_returns_left_out", map.counters().lrf_mover_returns},
+                      {"stereo_points_left_out", map.counters().stereo_mover_points}};
+  s.movers = movers.movers;
+  s.mover_longest_m = movers.longest_m;
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
   s.wall_s = wall;
   report["timings"] = {{"stereo_update", Timing(result.stereo_ms)},
@@ -539,6 +548,10 @@ std::string FormatBuildSummary(const BuildSummary& s) {
   if (s.false_free_share) {
     add("false-free / coverage",
         Printf("%.3f%% / %.2f%%", 100.0 * *s.false_free_share, 100.0 * *s.free_coverage));
+  }
+  if (s.movers > 0) {
+    add("movers", Printf("%ld tracked, kept out of the maps (longest track %.1f m)", s.movers,
+                         s.mover_longest_m));
   }
   if (s.graph) {
     const egomotion::PoseGraphSummary& g = *s.graph;

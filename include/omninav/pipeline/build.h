@@ -53,6 +53,8 @@ struct BuildSummary {
   std::optional<double> online_success, online_ate_m;
   std::optional<std::pair<double, double>> online_rpe_1m;
   std::optional<egomotion::PoseGraphSummary> graph;
+  long movers = 0;  // moving obstacles tracked (mapping::MoverTracker), kept out of the maps
+  double mover_longest_m = 0.0;
   std::vector<std::string> clock_notes;   // streams whose stamps were held, repaired or rebuilt
   std::vector<std::string> health_notes;  // sensor faults seen: gaps, blackouts, odometry, jitter
 };
