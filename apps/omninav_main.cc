@@ -236,9 +236,12 @@ int RunLive(const NavArgs& a) {
       },
       ThrowIfStopped);
   if (!a.quiet) {
-    std::fprintf(stderr, "live: %ld cycles, estimate (%.2f, %.2f), %.2f m from the goal%s\n",
+    std::fprintf(stderr,
+                 "live: %ld cycles, estimate (%.2f, %.2f), %.2f m from the goal%s; %ld movers "
+                 "tracked, %ld cycles slowed by one\n",
                  live_run.cycles, live_run.end.x, live_run.end.y, live_run.to_goal_m,
-                 live_run.unreachable ? " (reported unreachable)" : "");
+                 live_run.unreachable ? " (reported unreachable)" : "", live_run.movers,
+                 live_run.cycles_slowed_by_mover);
   }
   return kExitOk;
 }

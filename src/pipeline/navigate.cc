@@ -27,9 +27,11 @@ LiveSummary NavigateLive(io::LiveInput& input, const SensorConfig& sensors,
       emit(scan->time_s, c.command);
       ++s.cycles;
       s.unreachable = s.unreachable || c.unreachable;
+      s.cycles_slowed_by_mover += c.slowed_by_mover;
     }
   }
   s.end = robot.Estimate();
+  s.movers = robot.map().movers().Summary().movers;
   s.to_goal_m = (s.end.translation() - options.goal).norm();
   return s;
 }

@@ -17,6 +17,8 @@ struct LiveSummary {
   bool unreachable = false;  // the navigator said so at least once
   Pose2 end;                 // the robot's last estimate
   double to_goal_m = 0.0;
+  long movers = 0;                  // tracks confirmed as moving (mapping::MoverTracker)
+  long cycles_slowed_by_mover = 0;  // nav::CycleResult::slowed_by_mover
 };
 
 // `omninav navigate --input`: every record of `input` into a Navigator started at `start`,
