@@ -28,6 +28,7 @@
 #include "omninav/mapping/voxels.h"
 #include "omninav/sim/simulate.h"
 #include "omninav/sim/world_io.h"
+#include "world_args.h"
 
 namespace {
 
@@ -91,20 +92,10 @@ Figures Measure(const omninav::sim::World& world, const octomap::OcTree& tree) {
 
 int main(int argc, char** argv) {
   using namespace omninav;
-  std::vector<int> seeds = {1, 2, 3};
-  std::vector<std::string> worlds;
-  Config config;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--config") && i + 1 < argc) {
-      config = io::LoadConfig(argv[++i]);
-    } else if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) {
-      seeds.clear();
-      std::istringstream in(argv[++i]);
-      for (int s; in >> s;) seeds.push_back(s);
-    } else {
-      worlds.push_back(argv[i]);
-    }
-  }
+  bench::WorldArgs args = bench::ParseWorldArgs(argc, argv, {1, 2, 3});
+  const std::vector<int>& seeds = args.seeds;
+  const Config& config = args.config;
+  std::vector<std::string>& worlds = args.worlds;
   if (worlds.empty()) {
     for (const auto& e : fs::directory_iterator(fs::path(OMNINAV_SOURCE_DIR) / "data/worlds")) {
       if (e.path().extension() == ".yaml") worlds.push_back(e.path().string());

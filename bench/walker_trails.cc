@@ -27,6 +27,7 @@
 #include "omninav/mapping/map_evaluation.h"
 #include "omninav/sim/simulate.h"
 #include "omninav/sim/world_io.h"
+#include "world_args.h"
 
 namespace {
 
@@ -135,20 +136,12 @@ class TrailWatch {
 
 int main(int argc, char** argv) {
   using namespace omninav;
-  std::vector<int> seeds = {1, 2, 3, 4, 5};
-  std::string world_path = std::string(OMNINAV_SOURCE_DIR) + "/data/worlds/corridor_walkers.yaml";
-  Config config;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--config") && i + 1 < argc) {
-      config = io::LoadConfig(argv[++i]);
-    } else if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) {
-      seeds.clear();
-      std::istringstream in(argv[++i]);
-      for (int s; in >> s;) seeds.push_back(s);
-    } else {
-      world_path = argv[i];
-    }
-  }
+  const bench::WorldArgs args = bench::ParseWorldArgs(argc, argv, {1, 2, 3, 4, 5});
+  const std::vector<int>& seeds = args.seeds;
+  const Config& config = args.config;
+  const std::string world_path =
+      args.worlds.empty() ? std::string(OMNINAV_SOURCE_DIR) + "/data/worlds/corridor_walkers.yaml"
+                          : args.worlds.front();
   const fs::path work = fs::temp_directory_path() / ("walker_trails." + std::to_string(getpid()));
   fs::create_directories(work);
   std::printf("%-18s %5s %10s %14s %10s %8s %8s %12s %10s\n", "world", "seed", "crossings",

@@ -130,6 +130,7 @@ void StereoInserter::Insert(const DisparityImage& image, const Pose2& world_T_ro
   if (!s.Reproject(image, counters)) return;
   s.mover_near.assign(s.sensors.stereo.width, std::numeric_limits<float>::infinity());
   if (!movers.empty()) s.DropMovers(world_T_robot, movers, counters);
+  if (s.points.cloud.empty()) return;  // a mover before the camera hid everything
   s.ExtractColumns();
   s.PickObstaclePoints();
   if (s.options.stereo_snap_to_range) s.SnapToRange();
