@@ -175,9 +175,10 @@ void StereoInserter::State::DropMovers(const Pose2& world_T_robot,
       const double along = centers[k].dot(u);
       const double off2 = centers[k].squaredNorm() - along * along;
       const double r2 = movers[k].radius_m * movers[k].radius_m;
-      if (off2 > r2 || along + std::sqrt(r2 - off2) <= 0.0) continue;
-      const float near = static_cast<float>(std::max(0.0, along - std::sqrt(r2 - off2)));
-      mover_near[col] = std::min(mover_near[col], near);
+      if (off2 > r2) continue;
+      const double half = std::sqrt(r2 - off2);  // half the chord the ray cuts through it
+      if (along + half <= 0.0) continue;         // behind the camera
+      mover_near[col] = std::min(mover_near[col], static_cast<float>(std::max(0.0, along - half)));
     }
   }
   size_t kept = 0;
