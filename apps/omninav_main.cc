@@ -282,7 +282,7 @@ int RunNavigate(const NavArgs& a) {
   if (!world.walkers.empty()) {
     std::snprintf(walkers, sizeof(walkers),
                   ", to walkers %.3f m (%ld movers tracked, %ld cycles slowed)",
-                  r.min_walker_clearance_m, r.movers, r.cycles_slowed_by_mover);
+                  r.min_walker_clearance_m.value_or(0.0), r.movers, r.cycles_slowed_by_mover);
   }
   std::printf(
       "%s: %s after %.1f s, path %.2f m, minimum clearance %.3f m%s, %ld cycles "

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
         stereo_ms.insert(stereo_ms.end(), r.stereo_ms.begin(), r.stereo_ms.end());
         full_ms.insert(full_ms.end(), r.full_cycle_ms.begin(), r.full_cycle_ms.end());
         min_clearance = std::min(min_clearance, r.min_clearance_m);
-        min_walker = std::min(min_walker, r.min_walker_clearance_m);
+        min_walker = std::min(min_walker, r.min_walker_clearance_m.value_or(1e9));
         if (r.outcome == "reached") reached_s.push_back(r.time_s);
         slowed += r.cycles_slowed_by_mover;
         cycles += r.cycles;

@@ -152,7 +152,7 @@ NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
     for (const sim::Walker& w : world.walkers) {
       const Eigen::Vector2d to = w.At(t) - truth.translation();
       const double gap = to.norm() - w.radius_m - options.limits.radius_m;
-      result.min_walker_clearance_m = std::min(result.min_walker_clearance_m, gap);
+      result.min_walker_clearance_m = std::min(result.min_walker_clearance_m.value_or(gap), gap);
       if (gap <= 0.0 && cmd.v_mps * heading.dot(to) > 0.0) result.outcome = "collision";
     }
     if ((truth.translation() - options.goal).norm() <= options.goal_tolerance_m) {

@@ -56,8 +56,8 @@ std::string NavigateReport(const std::string& world, uint64_t seed, const nav::N
       {"path_length_m", r.path_length_m},
       {"min_clearance_m", r.min_clearance_m},
       {"min_walker_clearance_m",  // null: no walkers
-       r.min_walker_clearance_m < 1e8 ? nlohmann::json(r.min_walker_clearance_m)
-                                      : nlohmann::json(nullptr)},
+       r.min_walker_clearance_m ? nlohmann::json(*r.min_walker_clearance_m)
+                                : nlohmann::json(nullptr)},
       {"final_xy", {r.final_xy.x(), r.final_xy.y()}},
       {"cycles", r.cycles},
       {"movers", r.movers},

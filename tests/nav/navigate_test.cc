@@ -93,7 +93,8 @@ TEST(NavigateTest, APersonCrossingInFrontMakesTheRobotWaitThenPass) {
   o.time_limit_s = 90.0;
   const NavResult r = Navigate(world, SensorConfig{}, o);
   EXPECT_EQ(r.outcome, "reached");
-  EXPECT_GT(r.min_walker_clearance_m, 0.0);  // never touched the person
+  ASSERT_TRUE(r.min_walker_clearance_m.has_value());
+  EXPECT_GT(*r.min_walker_clearance_m, 0.0);  // never touched the person
   EXPECT_GE(r.movers, 1);
   EXPECT_GT(r.cycles_slowed_by_mover, 5);
 }

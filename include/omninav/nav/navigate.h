@@ -46,8 +46,8 @@ struct NavResult {
   std::string outcome;  // reached, collision, timeout, unreachable
   double time_s = 0.0;
   double path_length_m = 0.0;
-  double min_clearance_m = 1e9;         // footprint to the nearest object below the robot's height
-  double min_walker_clearance_m = 1e9;  // ... and to the nearest walker
+  double min_clearance_m = 1e9;  // footprint to the nearest object below the robot's height
+  std::optional<double> min_walker_clearance_m;  // ... and to the nearest walker (none: no walkers)
   Eigen::Vector2d final_xy{0.0, 0.0};
   long cycles = 0;
   long cycles_slowed_by_mover = 0;  // CycleResult::slowed_by_mover
