@@ -25,27 +25,43 @@ void MoverTracker::Update(const LaserRecord& scan, const Pose2& world_T_robot,
   Predict(scan.time_s);
   FindClusters(scan, world_T_robot * lrf_.mount.planar(), map);
   const std::vector<int> track_of = Associate();
+  auto mark = [&](const Cluster& c) {
+    for (int b = c.first; b <= c.last; ++b) beams_[b] = 1;
+  };
   for (size_t c = 0; c < clusters_.size(); ++c) {
-    const Cluster& cluster = clusters_[c];
-    if (track_of[c] >= 0) {
-      Mover& m = tracks_[track_of[c]];
-      Correct(&m, cluster.center, scan.time_s);
-      if (!m.confirmed) continue;
-      for (int b = cluster.first; b <= cluster.last; ++b) beams_[b] = 1;
-    } else if (cluster.dynamic) {
-      Mover m;
-      m.id = next_id_++;
-      m.position = m.born_at = m.seen_at = cluster.center;
-      m.time_s = m.seen_s = m.born_s = scan.time_s;
-      m.covariance = Eigen::Matrix4d::Zero();
-      m.covariance.diagonal() << std::pow(options_.position_sigma_m, 2),
-          std::pow(options_.position_sigma_m, 2), 1.0, 1.0;  // walking pace unknown: 1 m/s
-      m.hits = 1;
-      tracks_.push_back(m);
-      ++retired_.tracks;
+    if (track_of[c] < 0) continue;
+    Mover& m = tracks_[track_of[c]];
+    Correct(&m, clusters_[c].center, scan.time_s);
+    if (m.confirmed) mark(clusters_[c]);
+  }
+  // A dynamic cluster that continues no track starts one - unless it lies beside a mover
+  // just seen: the same person cut in two (legs, an edge in front): the mover's too.
+  for (size_t c = 0; c < clusters_.size(); ++c) {
+    if (track_of[c] >= 0 || !clusters_[c].dynamic) continue;
+    const bool beside = std::any_of(tracks_.begin(), tracks_.end(), [&](const Mover& m) {
+      return m.confirmed && m.seen_s == scan.time_s &&
+             (m.position - clusters_[c].center).norm() <= options_.gate_m;
+    });
+    if (beside) {
+      mark(clusters_[c]);
+    } else {
+      StartTrack(clusters_[c].center, scan.time_s);
     }
   }
   Prune(scan.time_s);
+}
+
+void MoverTracker::StartTrack(const Eigen::Vector2d& at, double t) {
+  Mover m;
+  m.id = next_id_++;
+  m.position = m.born_at = m.seen_at = at;
+  m.time_s = m.seen_s = m.born_s = t;
+  m.covariance = Eigen::Matrix4d::Zero();
+  const double p = options_.position_sigma_m * options_.position_sigma_m;
+  m.covariance.diagonal() << p, p, 1.0, 1.0;  // walking pace unknown: 1 m/s
+  m.hits = 1;
+  tracks_.push_back(m);
+  ++retired_.tracks;
 }
 
 // Clusters of consecutive returns, person-sized, with their centres (the returns' centroid,

@@ -87,9 +87,16 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
                                           options_.limits, options_.planner);
   const double need = options_.limits.radius_m + options_.limits.margin_m;
   const auto lead = field ? field->LeadFrom(estimate_.translation(), need) : std::nullopt;
+  // Waiting for people is no lack of progress: the rule's clocks stand while a mover is near.
+  const bool mover_near = MoverNear(scan.time_s);
+  if (mover_near) {
+    best_since_ = scan.time_s;
+    if (no_path_since_ >= 0.0) no_path_since_ = scan.time_s;
+  }
   out.unreachable = NoProgress(scan.time_s, lead);
   out.command = CommandFor(path, clearance, lead, doubtful, scan.time_s, &out);
-  out.slowed_by_mover = SlowedByMover(scan.time_s, out);
+  out.slowed_by_mover =
+      mover_near && (!out.has_path || out.command.v_mps < 0.9 * options_.limits.max_speed_mps);
   current_v_ = out.command.v_mps;
   last_scan_s_ = scan.time_s;
   out.world_T_robot = estimate_;
@@ -159,9 +166,8 @@ planning::FreeSpaceGrid Navigator::PlanningWindow(double t) const {
   return grid;
 }
 
-bool Navigator::SlowedByMover(double t, const CycleResult& out) const {
+bool Navigator::MoverNear(double t) const {
   const double own = options_.limits.radius_m + options_.limits.margin_m + 1.0;
-  if (out.has_path && out.command.v_mps >= 0.9 * options_.limits.max_speed_mps) return false;
   for (const mapping::MoverDisc& d : map_.movers().PredictedFrom(t)) {
     if ((d.center - estimate_.translation()).norm() <= own + d.radius_m) return true;
   }

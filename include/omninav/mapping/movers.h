@@ -90,6 +90,7 @@ class MoverTracker {
   void Predict(double t);
   std::vector<int> Associate() const;  // per cluster: the track it continues, or -1
   void Correct(Mover* m, const Eigen::Vector2d& z, double t);
+  void StartTrack(const Eigen::Vector2d& at, double t);
   void Prune(double t);
   void Retire(const Mover& m);
 

@@ -88,10 +88,10 @@ class Navigator {
   // The planning window round the estimate at time t, from the fused free-space map and the
   // movers' footprints, the robot's own footprint free.
   planning::FreeSpaceGrid PlanningWindow(double t) const;
-  // CycleResult::slowed_by_mover.
-  bool SlowedByMover(double t, const CycleResult& out) const;
+  // A mover's predicted footprint within a metre of the robot's footprint and margin.
+  bool MoverNear(double t) const;
   // No progress (by the route's length from the robot where there is a route, `lead`, else
-  // the straight distance) for look_around_timeout_s: unreachable.
+  // the straight distance) for look_around_timeout_s, a mover near not counted: unreachable.
   bool NoProgress(double t, const std::optional<planning::RouteField::Lead>& lead);
   // The command along `path`, or turning on the spot (towards where the route leads) without.
   planning::Command CommandFor(const std::optional<planning::PlannedPath>& path,
