@@ -262,6 +262,9 @@ std::vector<MoverDisc> MoverTracker::PredictedFrom(double t) const {
     for (double dt = 0.0; dt <= horizon + 1e-9; dt += kStepS) {
       discs.push_back({m.At(t + dt), options_.person_radius_m});
     }
+    // One the LRF no longer sees (beside the robot, out of its field) may have stopped
+    // where it was last seen.
+    if (m.seen_s < t) discs.push_back({m.seen_at, options_.person_radius_m});
   }
   return discs;
 }

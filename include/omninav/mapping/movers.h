@@ -73,7 +73,8 @@ class MoverTracker {
   // Every mover's footprint (person_radius_m + mask_margin_m) at time t.
   std::vector<MoverDisc> DiscsAt(double t) const;
   // The footprints the planner keeps clear of: each track where it is at time t and, for a
-  // mover, where it will be over the next predict_s (every 0.25 s).
+  // mover, where it will be over the next predict_s (every 0.25 s); one not seen in the last
+  // scan also where it was last seen.
   std::vector<MoverDisc> PredictedFrom(double t) const;
   const std::vector<Mover>& tracks() const { return tracks_; }
   // The tracks so far, the live ones included.
