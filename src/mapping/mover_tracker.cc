@@ -56,7 +56,6 @@ void MoverTracker::StartTrack(const Eigen::Vector2d& at, double t) {
   m.id = next_id_++;
   m.position = m.born_at = m.seen_at = at;
   m.time_s = m.seen_s = m.born_s = t;
-  m.covariance = Eigen::Matrix4d::Zero();
   const double p = options_.position_sigma_m * options_.position_sigma_m;
   m.covariance.diagonal() << p, p, 1.0, 1.0;  // walking pace unknown: 1 m/s
   m.hits = 1;
@@ -237,7 +236,7 @@ LaserRecord MoverTracker::WithoutMovers(const LaserRecord& scan, const Pose2& wo
     const double b = lrf_.BeamBearing(static_cast<int>(i));
     const Eigen::Vector2d p = world_T_lrf * Eigen::Vector2d(r * std::cos(b), r * std::sin(b));
     for (const MoverDisc& d : discs) {
-      if ((p - d.center).norm() <= d.radius_m) {
+      if (d.Contains(p)) {
         out.ranges_m[i] = 0.0;
         break;
       }

@@ -166,19 +166,16 @@ void StereoInserter::State::DropMovers(const Pose2& world_T_robot,
                                        const std::vector<MoverDisc>& movers,
                                        MapCounters* counters) {
   const Eigen::Vector2d camera(sensors.stereo.mount.x, sensors.stereo.mount.y);
-  std::vector<Eigen::Vector2d> centers;  // relative to the camera, robot frame
-  for (const MoverDisc& d : movers) centers.push_back(world_T_robot.inverse() * d.center - camera);
+  std::vector<MoverDisc> local;  // relative to the camera, robot frame
+  for (const MoverDisc& d : movers) {
+    local.push_back({world_T_robot.inverse() * d.center - camera, d.radius_m});
+  }
   for (int col = 0; col < sensors.stereo.width; ++col) {
     const double b = model.ColumnBearing(col);
     const Eigen::Vector2d u(std::cos(b), std::sin(b));
-    for (size_t k = 0; k < movers.size(); ++k) {
-      const double along = centers[k].dot(u);
-      const double off2 = centers[k].squaredNorm() - along * along;
-      const double r2 = movers[k].radius_m * movers[k].radius_m;
-      if (off2 > r2) continue;
-      const double half = std::sqrt(r2 - off2);  // half the chord the ray cuts through it
-      if (along + half <= 0.0) continue;         // behind the camera
-      mover_near[col] = std::min(mover_near[col], static_cast<float>(std::max(0.0, along - half)));
+    for (const MoverDisc& d : local) {
+      const std::optional<double> entry = d.Entry(Eigen::Vector2d::Zero(), u);
+      if (entry) mover_near[col] = std::min(mover_near[col], static_cast<float>(*entry));
     }
   }
   size_t kept = 0;

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -18,9 +21,9 @@ struct Mover {
   int id = 0;
   Eigen::Vector2d position{0.0, 0.0};  // at time_s
   Eigen::Vector2d velocity{0.0, 0.0};
-  Eigen::Matrix4d covariance = Eigen::Matrix4d::Identity();  // of (x, y, vx, vy)
-  double time_s = 0.0;                                       // of the last prediction
-  double seen_s = 0.0;                                       // of the last detection
+  Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();  // of (x, y, vx, vy)
+  double time_s = 0.0;                                   // of the last prediction
+  double seen_s = 0.0;                                   // of the last detection
   double born_s = 0.0;
   double slow_since_s = -1.0;  // slower than MoverOptions::stationary_mps since (-1: not)
   Eigen::Vector2d born_at{0.0, 0.0};
@@ -37,6 +40,22 @@ struct Mover {
 struct MoverDisc {
   Eigen::Vector2d center{0.0, 0.0};
   double radius_m = 0.0;
+
+  bool Contains(const Eigen::Vector2d& p) const {
+    return (p - center).squaredNorm() <= radius_m * radius_m;
+  }
+  // How far along a ray from `origin` in the unit direction `dir` it enters the disc (0 when
+  // the origin lies within it); nullopt when the ray misses it or it lies behind the origin.
+  std::optional<double> Entry(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir) const {
+    const Eigen::Vector2d c = center - origin;
+    const double along = c.dot(dir);
+    const double off2 = c.squaredNorm() - along * along;
+    const double r2 = radius_m * radius_m;
+    if (off2 > r2) return std::nullopt;
+    const double half = std::sqrt(r2 - off2);  // half the chord the ray cuts through it
+    if (along + half <= 0.0) return std::nullopt;
+    return std::max(0.0, along - half);
+  }
 };
 
 // What the tracker did, for reports.
