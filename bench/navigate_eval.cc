@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
       double min_clearance = 1e9, min_walker = 1e9;
       std::vector<double> reached_s;
       long slowed = 0, cycles = 0;
+      double max_sigma = 0.0;
       for (int seed = first; seed < first + seeds; ++seed) {
         nav::NavOptions o = nav::NavOptionsFrom(config);
         o.goal = goal ? *goal : world.goal.value_or(Eigen::Vector2d(0, 0));
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
         if (r.outcome == "reached") reached_s.push_back(r.time_s);
         slowed += r.cycles_slowed_by_mover;
         cycles += r.cycles;
+        max_sigma = std::max(max_sigma, r.max_lateral_sigma_m);
         std::printf("%s seed %2d: %-11s %6.1f s %6.2f m, min clearance %.3f m, end (%.2f, %.2f)\n",
                     world.name.c_str(), seed, r.outcome.c_str(), r.time_s, r.path_length_m,
                     r.min_clearance_m, r.final_xy.x(), r.final_xy.y());
@@ -102,7 +104,10 @@ int main(int argc, char** argv) {
           min_clearance, med(cycle_ms), med(stereo_ms), med(full_ms),
           full_ms.empty() ? 0.0 : full_ms[full_ms.size() * 95 / 100]);
       std::sort(reached_s.begin(), reached_s.end());
-      std::printf("   median time of the runs that reached the goal %.1f s", med(reached_s));
+      std::printf(
+          "   median time of the runs that reached the goal %.1f s; largest lateral pose "
+          "sigma %.1f mm",
+          med(reached_s), 1000.0 * max_sigma);
       if (!world.walkers.empty()) {
         std::printf("; walkers: min clearance %.3f m, cycles slowed by a mover %.1f%%", min_walker,
                     cycles ? 100.0 * slowed / cycles : 0.0);

@@ -149,19 +149,27 @@ planning:                     # Sec. V: the two-arc planner and adaptive speed
     max_speed_mps: 0.6
     max_omega_deg_s: 57.29577951  # 1 rad/s
     max_accel_mps2: 0.5
-    max_decel_mps2: 0.5       # the stopping law v = sqrt(2 a d)
+    max_decel_mps2: 0.5       # the stopping law's braking
     max_curvature_per_m: 2    # 0.5 m turning radius
   planner:
     curvature_samples: 13     # per arc, symmetric, straight included
     sample_step_m: 0.05       # footprint checks along a path
     min_length_m: 0.4         # a shorter path is no plan
-    route_field: false        # true: the distance left is the cheapest known way to the goal (RouteField)
+    route: when_stuck         # the distance left: the cheapest known way to the goal (RouteField):
+                              # off, always, or when_stuck (once no progress for route_after_s)
+    route_after_s: 30         # ... no 0.1 m nearer the goal (or no path) for this long
     unknown_cost: 2           # ... never-observed cells cost this many times their length
+    undecided_cost: 4         # ... observed cells neither free nor an obstacle: this many times
     near_cost: 1              # ... cells at the footprint's edge 1 + this times (1 at clearance_cap_m beyond)
     w_goal: 1                 # cost = w_goal * distance left + w_length * length
     w_length: 0.1             #        - w_clearance * min(clearance, clearance_cap_m)
     w_clearance: 0.5
     clearance_cap_m: 0.5
+  speed:                      # the speed law (design.md): stop before the first cell not free
+    latency_s: 0.1            # ... reacting this late (one LRF period)
+    sigma_k: 2                # ... the footprint grown by this many lateral pose sigmas
+    slow_near_unknown_m: 0.6  # within this of never-observed cells:
+    unknown_factor: 0.5       # ... this times the speed (the map's uncertainty)
   navigation:
     goal_tolerance_m: 0.3
     look_around_timeout_s: 30 # no path or no 0.1 m of progress for this long: unreachable

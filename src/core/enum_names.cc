@@ -20,6 +20,13 @@ const EnumNames<VisibilityMode>& NamesOf() {
 }
 
 template <>
+const EnumNames<RouteUse>& NamesOf() {
+  static const EnumNames<RouteUse> names{
+      {RouteUse::kOff, "off"}, {RouteUse::kAlways, "always"}, {RouteUse::kWhenStuck, "when_stuck"}};
+  return names;
+}
+
+template <>
 const EnumNames<MatcherKind>& NamesOf() {
   static const EnumNames<MatcherKind> names{{MatcherKind::kSgbm, "sgbm"}, {MatcherKind::kBm, "bm"}};
   return names;

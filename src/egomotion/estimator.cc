@@ -139,15 +139,6 @@ std::optional<EgoMotionEstimate> FeatureEstimate(const ScanFeatures& prev, const
   return features;
 }
 
-// The odometry step's covariance over (x, y, theta), growing with the step.
-Eigen::Matrix3d OdometryCovariance(const Pose2& step, const OdometryNoise& n) {
-  const double d = step.translation().norm();
-  const double sxy = n.sigma_xy_min_m + n.sigma_xy_per_m * d;
-  const double sth = n.sigma_theta_min_rad + n.sigma_theta_per_rad * std::fabs(step.theta) +
-                     n.sigma_theta_per_m * d;
-  return Eigen::Vector3d(sxy * sxy, sxy * sxy, sth * sth).asDiagonal();
-}
-
 // A Kalman update of the odometry prediction by the scan estimate (covariance from the
 // point-to-line refinement's J^T J): a direction the scans do not fix keeps odometry's value.
 // std::nullopt when the two disagree beyond `gate_chi2` (the innovation's squared Mahalanobis
@@ -169,6 +160,25 @@ std::optional<Pose2> Fuse(const Pose2& odometry, const Eigen::Matrix3d& odometry
 }
 
 }  // namespace
+
+namespace {
+// Per step: sigma_xy = floor * sigma_xy_min + sigma_xy_per_m * d, and likewise for theta.
+Eigen::Matrix3d StepCovariance(const Pose2& step, const OdometryNoise& n, double floor) {
+  const double d = step.translation().norm();
+  const double sxy = floor * n.sigma_xy_min_m + n.sigma_xy_per_m * d;
+  const double sth = floor * n.sigma_theta_min_rad + n.sigma_theta_per_rad * std::fabs(step.theta) +
+                     n.sigma_theta_per_m * d;
+  return Eigen::Vector3d(sxy * sxy, sxy * sxy, sth * sth).asDiagonal();
+}
+}  // namespace
+
+Eigen::Matrix3d OdometryCovariance(const Pose2& step, const OdometryNoise& n) {
+  return StepCovariance(step, n, 1.0);
+}
+
+Eigen::Matrix3d OdometryDrift(const Pose2& step, const OdometryNoise& n) {
+  return StepCovariance(step, n, 0.0);
+}
 
 bool Disagrees(const EgoMotionEstimate& e, const EstimatorOptions& options) {
   return e.disagreement_m > options.disagreement_m || e.disagreement_rad > options.disagreement_rad;
@@ -277,10 +287,7 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(hessian.topLeftCorner<2, 2>());
     if (es.eigenvalues()(0) < options.degenerate_ratio * es.eigenvalues()(1)) {
       e.degenerate = true;
-      const Eigen::Vector2d v = es.eigenvectors().col(0);
-      Eigen::Matrix3d keep = Eigen::Matrix3d::Identity();
-      keep.topLeftCorner<2, 2>() -= v * v.transpose();
-      information = keep * information * keep;
+      information = WithoutDirection(information, es.eigenvectors().col(0));
       // Along a direction the scans leave free the search's best is the score's noise (a
       // corridor's sampling pattern: tenths of a metre a scan); with the scans alone, the
       // refinement starts from the features' estimate instead, so that what little the
@@ -309,6 +316,8 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
   e.prev_T_cur = result;
   e.score = score;
   e.source = source;
+  // An estimate in doubt says nothing the pose's covariance may count on.
+  if (!Disagrees(e, options)) e.information = information;
   return e;
 }
 

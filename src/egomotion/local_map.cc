@@ -154,6 +154,11 @@ MapMatch LocalScanMap::Match(const ScanFeatures& scan, const Pose2& predicted) c
   if (m.score < m.predicted_score - options_.max_score_drop) return m;
   m.world_T_lrf = matched;
   m.accepted = true;
+  m.hessian = jtj;
+  if (m.degenerate) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(jtj.topLeftCorner<2, 2>());
+    m.hessian = WithoutDirection(jtj, es.eigenvectors().col(0));
+  }
   return m;
 }
 

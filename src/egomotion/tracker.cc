@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/LU>
+
 namespace omninav::egomotion {
 
 EgoMotionTracker::EgoMotionTracker(const LrfConfig& lrf, const EstimatorOptions& options,
@@ -12,6 +14,10 @@ EgoMotionTracker::EgoMotionTracker(const LrfConfig& lrf, const EstimatorOptions&
       world_T_robot_(world_T_robot_start),
       map_(options.local_map, options.correlative, options.point_to_line,
            options.degenerate_ratio) {}
+
+Eigen::Matrix3d EgoMotionTracker::MapInformation(const MapMatch& m) const {
+  return m.hessian / (options_.scan_sigma_m * options_.scan_sigma_m);
+}
 
 std::optional<EgoMotionEstimate> EgoMotionTracker::AddScan(
     const LaserRecord& scan, const std::optional<Pose2>& odom_T_robot) {
@@ -32,13 +38,47 @@ std::optional<EgoMotionEstimate> EgoMotionTracker::AddScan(
       e = EstimateMotion(*prev_, cur, options_, odom_motion);
       world_T_lrf = MatchLocalMap(cur, world_T_lrf_prev, &e);
     }
-    last_motion_ = Between(world_T_lrf_prev, world_T_lrf);
+    const Pose2 motion = Between(world_T_lrf_prev, world_T_lrf);
+    Propagate(world_T_lrf_prev, world_T_lrf, odom_motion.value_or(motion), e ? &*e : nullptr);
+    last_motion_ = motion;
   }
   if (options_.local_map.enabled) map_.Insert(cur, world_T_lrf);
   world_T_robot_ = world_T_lrf * robot_T_lrf_.inverse();
   prev_ = std::move(cur);
   prev_odom_ = odom_T_robot;
   return e;
+}
+
+void EgoMotionTracker::Propagate(const Pose2& world_T_lrf_prev, const Pose2& world_T_lrf,
+                                 const Pose2& motion, const EgoMotionEstimate* e) {
+  // The step's covariance (in the previous LRF frame), narrowed by what the scans say of it:
+  // (I + Q H)^-1 Q, defined for a singular Q (a robot standing) and H.
+  Eigen::Matrix3d step = OdometryDrift(motion, options_.odometry_noise);
+  if (e && !e->information.isZero()) {
+    step = (Eigen::Matrix3d::Identity() + step * e->information).inverse() * step;
+  }
+  Eigen::Matrix3d G = Eigen::Matrix3d::Identity();  // the step into the world frame
+  G.topLeftCorner<2, 2>() = world_T_lrf_prev.rotation();
+  // The new pose's dependence on the old one's heading.
+  Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
+  F(0, 2) = -(world_T_lrf.y - world_T_lrf_prev.y);
+  F(1, 2) = world_T_lrf.x - world_T_lrf_prev.x;
+  covariance_ = F * covariance_ * F.transpose() + G * step * G.transpose();
+  if (e && e->map_matched && !e->map_information.isZero()) {
+    // The Kalman update by the match: (I + P H)^-1 P, defined for a singular H.
+    covariance_ =
+        (Eigen::Matrix3d::Identity() + covariance_ * e->map_information).inverse() * covariance_;
+  }
+  covariance_ = 0.5 * (covariance_ + covariance_.transpose());
+}
+
+Eigen::Matrix3d EgoMotionTracker::covariance() const {
+  // world_T_robot = world_T_lrf * lrf_T_robot: the robot's position moves with the heading.
+  const Pose2 world_T_lrf = world_T_robot_ * robot_T_lrf_;
+  Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
+  F(0, 2) = -(world_T_robot_.y - world_T_lrf.y);
+  F(1, 2) = world_T_robot_.x - world_T_lrf.x;
+  return F * covariance_ * F.transpose();
 }
 
 std::optional<EgoMotionEstimate> EgoMotionTracker::MatchFirst(
@@ -63,6 +103,7 @@ std::optional<EgoMotionEstimate> EgoMotionTracker::MatchFirst(
   e.map_correction_m = correction.translation().norm();
   e.map_correction_rad = std::fabs(correction.theta);
   e.map_score = m.score;
+  e.map_information = MapInformation(m);
   e.score = prev_->grid ? prev_->grid->Score(cur.sparse, e.prev_T_cur) : 0.0;
   return e;
 }
@@ -87,6 +128,7 @@ Pose2 EgoMotionTracker::MatchLocalMap(const ScanFeatures& cur, const Pose2& worl
   est.map_correction_m = correction.translation().norm();
   est.map_correction_rad = std::fabs(correction.theta);
   est.prev_T_cur = Between(world_T_lrf_prev, m.world_T_lrf);
+  est.map_information = MapInformation(m);
   est.source += m.searched ? " + local map (searched)" : " + local map";
   return m.world_T_lrf;
 }

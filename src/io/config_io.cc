@@ -1,6 +1,7 @@
 #include "omninav/io/config_io.h"
 
 #include <cmath>
+#include <functional>
 #include <sstream>
 #include <vector>
 
@@ -228,13 +229,20 @@ std::vector<Key> PlannerKeys(PlannerOptions* o) {
   return {Integer("curvature_samples", &o->curvature_samples, 1, 1001),
           Real("sample_step_m", &o->sample_step_m, 0.005, 1.0),
           Real("min_length_m", &o->min_length_m, 0.0, 100.0),
-          Flag("route_field", &o->route_field),
+          Real("route_after_s", &o->route_after_s, 0.0, 1e6),
           Real("unknown_cost", &o->unknown_cost, 1.0, 1e3),
+          Real("undecided_cost", &o->undecided_cost, 1.0, 1e3),
           Real("near_cost", &o->near_cost, 0.0, 1e3),
           Real("w_goal", &o->w_goal, 0.0, 1e6),
           Real("w_length", &o->w_length, 0.0, 1e6),
           Real("w_clearance", &o->w_clearance, 0.0, 1e6),
           Real("clearance_cap_m", &o->clearance_cap_m, 0.0, 100.0)};
+}
+
+std::vector<Key> SpeedKeys(SpeedOptions* o) {
+  return {Real("latency_s", &o->latency_s, 0.0, 10.0), Real("sigma_k", &o->sigma_k, 0.0, 10.0),
+          Real("slow_near_unknown_m", &o->slow_near_unknown_m, 0.0, 100.0),
+          Real("unknown_factor", &o->unknown_factor, 0.0, 1.0)};
 }
 
 std::vector<Key> NavigationKeys(NavigationOptions* o) {
@@ -245,8 +253,11 @@ std::vector<Key> NavigationKeys(NavigationOptions* o) {
           Real("forget_every_m", &o->forget_every_m, 0.01, 1e6)};
 }
 
-void ReadKeys(YamlMap map, const std::vector<Key>& keys) {
+// `also` reads the section's other keys (an enum) before the unknown ones are refused.
+void ReadKeys(YamlMap map, const std::vector<Key>& keys,
+              const std::function<void(YamlMap*)>& also = nullptr) {
   constexpr double kDeg = M_PI / 180.0;
+  if (also) also(&map);
   for (const Key& k : keys) {
     if (k.flag) {
       map.Get(k.name, k.flag);
@@ -386,7 +397,9 @@ void WriteEgomotion(std::ostream& out, EgomotionOptions e) {
 
 void ReadPlanning(YamlMap map, PlanningOptions* p) {
   ReadKeys(map.Child("robot"), RobotKeys(&p->robot));
-  ReadKeys(map.Child("planner"), PlannerKeys(&p->planner));
+  ReadKeys(map.Child("planner"), PlannerKeys(&p->planner),
+           [&](YamlMap* m) { m->GetEnum("route", &p->planner.route); });
+  ReadKeys(map.Child("speed"), SpeedKeys(&p->speed));
   ReadKeys(map.Child("navigation"), NavigationKeys(&p->navigation));
   map.Finish();
 }
@@ -552,8 +565,10 @@ std::string ConfigToYaml(const Config& c) {
   PlanningOptions p = c.planning;
   out << "planning:\n  robot:\n";
   WriteKeys(out, "    ", RobotKeys(&p.robot));
-  out << "  planner:\n";
+  out << "  planner:\n    route: " << NameOf(p.planner.route) << "\n";
   WriteKeys(out, "    ", PlannerKeys(&p.planner));
+  out << "  speed:\n";
+  WriteKeys(out, "    ", SpeedKeys(&p.speed));
   out << "  navigation:\n";
   WriteKeys(out, "    ", NavigationKeys(&p.navigation));
   const MappingOptions& m = c.mapping;

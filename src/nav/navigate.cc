@@ -64,6 +64,7 @@ NavOptions NavOptionsFrom(const Config& config) {
   o.egomotion.odometry = egomotion::ResolveOdometry(o.egomotion.odometry, /*on_robot=*/true);
   o.limits = config.planning.robot;
   o.planner = config.planning.planner;
+  o.speed = config.planning.speed;
   static_cast<NavigationOptions&>(o) = config.planning.navigation;
   return o;
 }
@@ -123,6 +124,7 @@ NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
       if (c.unreachable) result.outcome = "unreachable";
       ++result.cycles;
       result.cycles_slowed_by_mover += c.slowed_by_mover;
+      result.max_lateral_sigma_m = std::max(result.max_lateral_sigma_m, c.spread.lateral_sigma_m);
       result.cycle_ms.push_back(c.ms);
       result.full_cycle_ms.push_back(c.ms + stereo_since_cycle);
       stereo_since_cycle = 0.0;

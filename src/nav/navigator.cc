@@ -74,27 +74,30 @@ double Navigator::AddStereo(const StereoRecord& frame, const std::optional<Pose2
 CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose2>& truth) {
   const auto t0 = std::chrono::steady_clock::now();
   CycleResult out;
-  const bool doubtful = UpdatePose(scan, truth);
+  UpdatePose(scan, truth);
   UpdateMap(scan);
-  const planning::ClearanceMap clearance(PlanningWindow(scan.time_s));
+  const std::vector<mapping::MoverDisc> movers = map_.movers().PredictedFrom(scan.time_s);
+  const planning::ClearanceMap clearance(PlanningWindow(movers));
   std::optional<planning::RouteField> route;
-  if (options_.planner.route_field) {
+  if (Routing(scan.time_s)) {
     route.emplace(clearance.map(), options_.goal,
                   planning::RouteCostsOf(options_.limits, options_.planner));
   }
   const planning::RouteField* field = route && route->reaches() ? &*route : nullptr;
-  const auto path = planning::PlanTwoArcs(clearance, field, estimate_, options_.goal,
-                                          options_.limits, options_.planner);
+  out.spread = Spread();
+  const auto path =
+      planning::PlanTwoArcs(clearance, field, estimate_, options_.goal, options_.limits,
+                            options_.planner, out.spread, options_.speed.sigma_k);
   const double need = options_.limits.radius_m + options_.limits.margin_m;
   const auto lead = field ? field->LeadFrom(estimate_.translation(), need) : std::nullopt;
   // Waiting for people is no lack of progress: the rule's clocks stand while a mover is near.
-  const bool mover_near = MoverNear(scan.time_s);
+  const bool mover_near = MoverNear(movers);
   if (mover_near) {
     best_since_ = scan.time_s;
     if (no_path_since_ >= 0.0) no_path_since_ = scan.time_s;
   }
   out.unreachable = NoProgress(scan.time_s, lead);
-  out.command = CommandFor(path, clearance, lead, doubtful, scan.time_s, &out);
+  out.command = CommandFor(path, clearance, lead, scan.time_s, &out);
   out.slowed_by_mover =
       mover_near && (!out.has_path || out.command.v_mps < 0.9 * options_.limits.max_speed_mps);
   current_v_ = out.command.v_mps;
@@ -104,13 +107,13 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
   return out;
 }
 
-bool Navigator::UpdatePose(const LaserRecord& scan, const std::optional<Pose2>& truth) {
+void Navigator::UpdatePose(const LaserRecord& scan, const std::optional<Pose2>& truth) {
   const std::optional<Pose2> odom_at_scan = OdometryAt(scan.time_s);
   // Ego-motion matches the static world: the returns on the movers tracked so far are left
   // out, where they are predicted from the pose odometry gives.
   const Pose2 guess =
       odom_at_scan ? estimate_ * Between(odom_at_estimate_, *odom_at_scan) : estimate_;
-  const auto e = tracker_.AddScan(map_.movers().WithoutMovers(scan, guess), odom_at_scan);
+  tracker_.AddScan(map_.movers().WithoutMovers(scan, guess), odom_at_scan);
   switch (options_.pose) {
     case NavPose::kEgomotion:
       estimate_ = tracker_.world_T_robot();
@@ -126,8 +129,19 @@ bool Navigator::UpdatePose(const LaserRecord& scan, const std::optional<Pose2>& 
       break;
   }
   if (odom_at_scan) odom_at_estimate_ = *odom_at_scan;
-  return options_.pose == NavPose::kEgomotion && e &&
-         (e->degenerate || egomotion::Disagrees(*e, options_.egomotion));
+}
+
+planning::PoseSpread Navigator::Spread() const {
+  planning::PoseSpread spread;
+  if (options_.pose != NavPose::kEgomotion) return spread;  // odometry and truth: taken as exact
+  const Eigen::Matrix3d P = tracker_.covariance();
+  const Eigen::Vector2d along(std::cos(estimate_.theta), std::sin(estimate_.theta));
+  const Eigen::Vector2d across(-along.y(), along.x());
+  const Eigen::Matrix2d Pxy = P.topLeftCorner<2, 2>();
+  spread.lateral_sigma_m = std::sqrt(std::max(0.0, across.dot(Pxy * across)));
+  spread.along_sigma_m = std::sqrt(std::max(0.0, along.dot(Pxy * along)));
+  spread.heading_sigma_rad = std::sqrt(std::max(0.0, P(2, 2)));
+  return spread;
 }
 
 void Navigator::UpdateMap(const LaserRecord& scan) {
@@ -140,7 +154,15 @@ void Navigator::UpdateMap(const LaserRecord& scan) {
   }
 }
 
-planning::FreeSpaceGrid Navigator::PlanningWindow(double t) const {
+planning::Space Navigator::SpaceOf(const mapping::CellIndex& c) const {
+  if (map_.Free(c)) return planning::Space::kFree;
+  const bool obstacle = map_.LrfClass(c) == mapping::CellClass::kObstacle ||
+                        map_.StereoClass(c) == mapping::CellClass::kObstacle;
+  return obstacle ? planning::Space::kOccupied : planning::Space::kUndecided;
+}
+
+planning::FreeSpaceGrid Navigator::PlanningWindow(
+    const std::vector<mapping::MoverDisc>& movers) const {
   const mapping::CellBox box = map_.Window(estimate_);
   const double res = options_.mapping.grid.resolution_m;
   planning::FreeSpaceGrid grid(box.width(), box.height(), res,
@@ -150,7 +172,7 @@ planning::FreeSpaceGrid Navigator::PlanningWindow(double t) const {
     for (int ix = 0; ix < box.width(); ++ix) {
       const mapping::CellIndex c{box.min.x + ix, box.min.y + iy};
       if (!map_.Observed(c)) continue;
-      grid.cell(ix, iy) = map_.Free(c) ? planning::Space::kFree : planning::Space::kOccupied;
+      grid.cell(ix, iy) = SpaceOf(c);
     }
   }
   // The robot stands on its own footprint: free, whatever the map says of it (the sensors do
@@ -160,24 +182,49 @@ planning::FreeSpaceGrid Navigator::PlanningWindow(double t) const {
   // Movers (issue 17): occupied where each is and, for those tracked as moving, where it
   // will be over the next MoverOptions::predict_s (the static layers do not hold them); one
   // that reaches into the robot's own footprint keeps it from starting any path.
-  for (const mapping::MoverDisc& d : map_.movers().PredictedFrom(t)) {
+  for (const mapping::MoverDisc& d : movers) {
     FillDisc(&grid, d.center, d.radius_m, planning::Space::kOccupied);
   }
   return grid;
 }
 
-bool Navigator::MoverNear(double t) const {
+bool Navigator::MoverNear(const std::vector<mapping::MoverDisc>& movers) const {
   const double own = options_.limits.radius_m + options_.limits.margin_m + 1.0;
-  for (const mapping::MoverDisc& d : map_.movers().PredictedFrom(t)) {
+  for (const mapping::MoverDisc& d : movers) {
     if ((d.center - estimate_.translation()).norm() <= own + d.radius_m) return true;
   }
   return false;
 }
 
+bool Navigator::Routing(double t) {
+  switch (options_.planner.route) {
+    case RouteUse::kOff:
+      return false;
+    case RouteUse::kAlways:
+      return true;
+    case RouteUse::kWhenStuck:
+      break;
+  }
+  if (routing_) return true;
+  const double stuck_for = std::max(best_since_ < 0.0 ? 0.0 : t - best_since_,
+                                    no_path_since_ < 0.0 ? 0.0 : t - no_path_since_);
+  if (stuck_for <= options_.planner.route_after_s) return false;
+  // From now on (until the next goal) the route leads; progress is measured afresh.
+  routing_ = true;
+  best_to_goal_ = best_straight_ = 1e300;
+  best_since_ = -1.0;
+  no_path_since_ = -1.0;
+  return true;
+}
+
 bool Navigator::NoProgress(double t, const std::optional<planning::RouteField::Lead>& lead) {
-  const double to_goal = lead ? lead->cost_m : (estimate_.translation() - options_.goal).norm();
-  if (best_since_ < 0 || to_goal < best_to_goal_ - 0.1) {
-    best_to_goal_ = to_goal;
+  // With a route, getting 0.1 m nearer by either measure is progress: the route's cost from
+  // a place rises as the map shows its unknown cells to be walls.
+  const double straight = (estimate_.translation() - options_.goal).norm();
+  const double to_goal = lead ? lead->cost_m : straight;
+  if (best_since_ < 0 || to_goal < best_to_goal_ - 0.1 || straight < best_straight_ - 0.1) {
+    best_to_goal_ = std::min(best_to_goal_, to_goal);
+    best_straight_ = std::min(best_straight_, straight);
     best_since_ = t;
   }
   return t - best_since_ > options_.look_around_timeout_s;
@@ -186,7 +233,7 @@ bool Navigator::NoProgress(double t, const std::optional<planning::RouteField::L
 planning::Command Navigator::CommandFor(const std::optional<planning::PlannedPath>& path,
                                         const planning::ClearanceMap& clearance,
                                         const std::optional<planning::RouteField::Lead>& lead,
-                                        bool doubtful, double t, CycleResult* out) {
+                                        double t, CycleResult* out) {
   if (!path) {
     // No admissible path: stop and look around, turning towards where the route leads when
     // the look-around starts away from where the last one did (else to the same side as that
@@ -206,23 +253,25 @@ planning::Command Navigator::CommandFor(const std::optional<planning::PlannedPat
   }
   no_path_since_ = -1.0;
   planning::SpeedInputs in;
-  in.free_distance_m = planning::FreeDistance(clearance, *path, options_.limits);
+  in.spread = out->spread;
+  in.free_distance_m =
+      planning::FreeDistance(clearance, *path, options_.limits, in.spread, options_.speed.sigma_k);
   in.curvature_per_m = path->first.curvature_per_m;
   in.current_speed_mps = current_v_;
   for (const Pose2& p : path->samples) {
     in.unknown_distance_m = std::min(in.unknown_distance_m, clearance.ToUnknown(p.translation()));
     out->path.push_back(p.translation());
   }
-  in.egomotion_doubtful = doubtful;
   // The time since the last command (the first has none: no acceleration yet).
   in.dt_s = last_scan_s_ < 0.0 ? 0.0 : std::clamp(t - last_scan_s_, 0.0, 1.0);
   out->has_path = true;
-  return planning::SpeedCommand(in, options_.limits);
+  return planning::SpeedCommand(in, options_.limits, options_.speed);
 }
 
 void Navigator::SetGoal(const Eigen::Vector2d& goal) {
   options_.goal = goal;
-  best_to_goal_ = 1e300;
+  routing_ = false;
+  best_to_goal_ = best_straight_ = 1e300;
   best_since_ = -1.0;
   no_path_since_ = -1.0;
 }

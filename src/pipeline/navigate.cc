@@ -63,6 +63,7 @@ std::string NavigateReport(const std::string& world, uint64_t seed, const nav::N
       {"movers", r.movers},
       {"cycles_slowed_by_mover_share",
        r.cycles ? static_cast<double>(r.cycles_slowed_by_mover) / r.cycles : 0.0},
+      {"max_lateral_sigma_m", r.max_lateral_sigma_m},
       {"cycle_median_ms", MedianCycleMs(r)}};
   return j.dump(2) + "\n";
 }

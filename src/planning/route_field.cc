@@ -32,8 +32,10 @@ std::vector<float> StepFactors(const FreeSpaceGrid& g, const RouteCosts& costs) 
     if (beyond < 0.0) continue;
     const double near =
         costs.near_band_m > 0.0 ? std::max(0.0, 1.0 - beyond / costs.near_band_m) : 0.0;
-    factor[i] = static_cast<float>((g.cells[i] == Space::kUnknown ? costs.unknown_cost : 1.0) *
-                                   (1.0 + costs.near_cost * near));
+    const double kind = g.cells[i] == Space::kUnknown     ? costs.unknown_cost
+                        : g.cells[i] == Space::kUndecided ? costs.undecided_cost
+                                                          : 1.0;
+    factor[i] = static_cast<float>(kind * (1.0 + costs.near_cost * near));
   }
   return factor;
 }

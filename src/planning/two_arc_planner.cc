@@ -20,9 +20,13 @@ constexpr double kNoRoutePenalty = 1e6;  // metres: after every arc with a route
 
 }  // namespace
 
+double FootprintAt(const RobotLimits& robot, const PoseSpread& spread, double sigma_k, double s_m) {
+  return robot.radius_m + std::max(robot.margin_m, sigma_k * spread.LateralAt(s_m));
+}
+
 RouteCosts RouteCostsOf(const RobotLimits& robot, const PlannerOptions& options) {
-  return {robot.radius_m + robot.margin_m, options.unknown_cost, options.near_cost,
-          options.clearance_cap_m};
+  return {robot.radius_m + robot.margin_m, options.unknown_cost, options.undecided_cost,
+          options.near_cost, options.clearance_cap_m};
 }
 
 std::vector<Pose2> SampleArcs(const Pose2& start, const Arc& first, const Arc& second,
@@ -52,7 +56,8 @@ Eigen::Vector2d Subgoal(const ClearanceMap& map, const Pose2& world_T_robot,
 
 std::optional<PlannedPath> PlanTwoArcs(const ClearanceMap& map, const RouteField* route,
                                        const Pose2& world_T_robot, const Eigen::Vector2d& goal,
-                                       const RobotLimits& robot, const PlannerOptions& options) {
+                                       const RobotLimits& robot, const PlannerOptions& options,
+                                       const PoseSpread& spread, double sigma_k) {
   const double need = robot.radius_m + robot.margin_m;
   const Eigen::Vector2d subgoal = Subgoal(map, world_T_robot, goal, need);
   std::vector<double> curvatures;
@@ -87,10 +92,10 @@ std::optional<PlannedPath> PlanTwoArcs(const ClearanceMap& map, const RouteField
           const std::vector<Pose2> samples = SampleArcs(world_T_robot, a, b, options.sample_step_m);
           double clearance = 1e9;
           bool admissible = true;
-          for (const Pose2& p : samples) {
-            const double c = map.Clearance(p.translation());
+          for (size_t i = 0; i < samples.size(); ++i) {
+            const double c = map.Clearance(samples[i].translation());
             clearance = std::min(clearance, c);
-            if (c < need) {
+            if (c < FootprintAt(robot, spread, sigma_k, i * options.sample_step_m)) {
               admissible = false;
               break;
             }
@@ -111,12 +116,15 @@ std::optional<PlannedPath> PlanTwoArcs(const ClearanceMap& map, const RouteField
 }
 
 double FreeDistance(const ClearanceMap& map, const PlannedPath& path, const RobotLimits& robot,
-                    double max_m, double step_m) {
-  const double need = robot.radius_m + robot.margin_m;
+                    const PoseSpread& spread, double sigma_k, double max_m, double step_m) {
+  const auto blocked = [&](const Pose2& p, double s) {
+    return map.Clearance(p.translation()) < FootprintAt(robot, spread, sigma_k, s);
+  };
   double s = 0.0;
   for (size_t i = 1; i < path.samples.size(); ++i) {
-    if (map.Clearance(path.samples[i].translation()) < need) return s;
-    s += (path.samples[i].translation() - path.samples[i - 1].translation()).norm();
+    const double step = (path.samples[i].translation() - path.samples[i - 1].translation()).norm();
+    if (blocked(path.samples[i], s + step)) return s;
+    s += step;
     if (s >= max_m) return max_m;
   }
   const double k =
@@ -124,18 +132,19 @@ double FreeDistance(const ClearanceMap& map, const PlannedPath& path, const Robo
   Pose2 p = path.samples.back();
   while (s < max_m) {
     p = Advance(p, k, step_m);
-    if (map.Clearance(p.translation()) < need) break;
+    if (blocked(p, s + step_m)) break;
     s += step_m;
   }
   return std::min(s, max_m);
 }
 
 Command SpeedCommand(const SpeedInputs& in, const RobotLimits& robot, const SpeedOptions& options) {
-  double v = std::min(robot.max_speed_mps,
-                      std::sqrt(2.0 * robot.max_decel_mps2 * std::max(0.0, in.free_distance_m)));
-  if (in.unknown_distance_m < options.slow_near_unknown_m) v *= 0.5;
-  if (in.egomotion_doubtful) v *= options.doubtful_factor;
-  // Acceleration and deceleration limits over the next step.
+  // v L + v^2 / (2 a) = d  =>  v = a (sqrt(L^2 + 2 d / a) - L).
+  const double a = robot.max_decel_mps2;
+  const double L = options.latency_s;
+  const double d = std::max(0.0, in.free_distance_m - options.sigma_k * in.spread.along_sigma_m);
+  double v = std::min(robot.max_speed_mps, a * (std::sqrt(L * L + 2.0 * d / a) - L));
+  if (in.unknown_distance_m < options.slow_near_unknown_m) v *= options.unknown_factor;
   v = std::min(v, in.current_speed_mps + robot.max_accel_mps2 * in.dt_s);
   // Braking harder than the limit would be needed only if the law above was violated before;
   // stopping within the free distance takes precedence.

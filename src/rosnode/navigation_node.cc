@@ -1,5 +1,6 @@
 // omninav_node (rosnode/nodes.h): the Navigator of `omninav navigate` over ROS topics.
 
+#include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -24,6 +25,7 @@
 #include "bag_messages.h"
 #include "node_setup.h"
 #include "omninav/mapping/height_tree.h"
+#include "omninav/mapping/movers.h"
 #include "omninav/nav/navigate.h"
 #include "omninav/nav/navigator.h"
 #include "omninav/rosnode/nodes.h"
@@ -99,6 +101,7 @@ class NavigationNode {
     pose_pub_ = nh_.advertise<nav_msgs::Odometry>("omninav/odometry", 5);
     tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>(ros_.tf_topic, 10);
     status_pub_ = nh_.advertise<std_msgs::String>("omninav/status", 1, /*latch=*/true);
+    movers_pub_ = nh_.advertise<geometry_msgs::PoseArray>("omninav/movers", 5);
     dropped_pub_ = nh_.advertise<std_msgs::UInt32>("omninav/stereo_dropped", 1, true);
     map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("omninav/map", 1, true);
     stereo_map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("omninav/map_stereo", 1, true);
@@ -179,6 +182,7 @@ class NavigationNode {
     last_scan_wall_ = ros::WallTime::now();
     const nav::CycleResult c = navigator_->AddScan(scan);
     PublishPose(c.world_T_robot, msg->header.stamp);
+    PublishMovers(scan.time_s, msg->header.stamp);
     if (!goal_) return;
     if ((c.world_T_robot.translation() - *goal_).norm() <= goal_tolerance_m_) {
       return Finish(Status::kReached);
@@ -243,6 +247,20 @@ class NavigationNode {
     m.data = StatusName(s);
     status_pub_.publish(m);
   }
+  // The movers tracked at the scan (mapping::MoverTracker, confirmed ones): each at its
+  // position, facing the way it walks.
+  void PublishMovers(double t, const ros::Time& stamp) {
+    geometry_msgs::PoseArray a;
+    a.header.frame_id = ros_.map_frame;
+    a.header.stamp = stamp;
+    for (const mapping::Mover& m : navigator_->map().movers().tracks()) {
+      if (!m.confirmed) continue;
+      const Eigen::Vector2d p = m.At(t);
+      a.poses.push_back(
+          io::EncodePose(Pose2(p.x(), p.y(), std::atan2(m.velocity.y(), m.velocity.x()))));
+    }
+    movers_pub_.publish(a);
+  }
   void PublishDropped() {
     published_dropped_ = dropped_;
     std_msgs::UInt32 m;
@@ -284,7 +302,7 @@ class NavigationNode {
   std::unique_ptr<nav::Navigator> navigator_;
   double goal_tolerance_m_ = 0.3;
   ros::Subscriber scan_sub_, stereo_sub_, odom_sub_, goal_sub_;
-  ros::Publisher cmd_pub_, path_pub_, pose_pub_, tf_pub_, status_pub_, dropped_pub_;
+  ros::Publisher cmd_pub_, path_pub_, pose_pub_, tf_pub_, status_pub_, dropped_pub_, movers_pub_;
   ros::Publisher map_pub_, stereo_map_pub_, lrf_map_pub_, cloud_pub_;
   ros::WallTimer watchdog_, maps_;
   std::optional<Eigen::Vector2d> goal_;

@@ -75,6 +75,7 @@ class SimNode {
         ++next_odom;
         PublishOdometry(stamp);
       }
+      caster_.SetTime(t);  // the walkers move with the sensors' time
       if (sensors_.has_stereo &&
           t + 1e-9 >= so_.stereo_time_offset_s + next_stereo / so_.stereo_rate_hz) {
         ++next_stereo;

@@ -61,6 +61,36 @@ TEST(NavigateTest, AGoalInsideAWallIsUnreachable) {
   EXPECT_LT(r.final_xy.x(), 2.0);
 }
 
+// A cul-de-sac open towards the robot, the goal behind its end wall (issue 17): the straight
+// distance leads the robot in, to stand before the end wall; RouteUse::kWhenStuck hands it to
+// the route field once it has made no progress for route_after_s, and the route leads it out
+// and round.
+TEST(NavigateTest, StuckInACulDeSacTheRobotFollowsTheRouteOut) {
+  sim::World world;
+  world.name = "cul-de-sac";
+  // The cul-de-sac (inside x -0.6 .. 2.0, y -1.2 .. 1.2), the robot in it facing its end, in
+  // a room 9 m x 7 m.
+  world.objects = {Box(2.05, 0.0, 0.1, 2.5, 0.0, 2.0),   Box(0.75, 1.25, 2.7, 0.1, 0.0, 2.0),
+                   Box(0.75, -1.25, 2.7, 0.1, 0.0, 2.0), Box(1.0, 3.5, 9.0, 0.1, 0.0, 2.0),
+                   Box(1.0, -3.5, 9.0, 0.1, 0.0, 2.0),   Box(-3.5, 0.0, 0.1, 7.0, 0.0, 2.0),
+                   Box(5.5, 0.0, 0.1, 7.0, 0.0, 2.0)};
+  world.start = Pose2(1.0, 0.0, 0.0);
+  NavOptions o;
+  o.goal = {3.5, 0.0};
+  o.time_limit_s = 120.0;
+  o.planner.route = RouteUse::kOff;
+  const NavResult straight = Navigate(world, SensorConfig{}, o);
+  EXPECT_NE(straight.outcome, "reached");
+  EXPECT_LT(straight.final_xy.x(), 2.0);   // still in the cul-de-sac
+  o.planner.route = RouteUse::kWhenStuck;  // the default
+  const NavResult routed = Navigate(world, SensorConfig{}, o);
+  EXPECT_EQ(routed.outcome, "reached");
+  EXPECT_GT(routed.min_clearance_m, 0.0);
+  std::printf("straight: %s at (%.2f, %.2f); routed when stuck: %s after %.1f s\n",
+              straight.outcome.c_str(), straight.final_xy.x(), straight.final_xy.y(),
+              routed.outcome.c_str(), routed.time_s);
+}
+
 // A corridor 2.4 m wide with a door on each side at x = 3.5 (alcoves behind): a person
 // crosses from the south alcove to the north one as the robot comes by, and stays there.
 sim::World CrossingCorridor() {
@@ -97,6 +127,8 @@ TEST(NavigateTest, APersonCrossingInFrontMakesTheRobotWaitThenPass) {
   EXPECT_GT(*r.min_walker_clearance_m, 0.0);  // never touched the person
   EXPECT_GE(r.movers, 1);
   EXPECT_GT(r.cycles_slowed_by_mover, 5);
+  std::printf("reached after %.1f s, %ld cycles slowed by a mover, walker clearance %.2f m\n",
+              r.time_s, r.cycles_slowed_by_mover, *r.min_walker_clearance_m);
 }
 
 }  // namespace

@@ -136,11 +136,11 @@ TEST(PlannerTest, TheRouteFieldLeadsRoundACulDeSac) {
 }
 
 // The route's length: round a wall (its end widened by the footprint), and through
-// never-observed cells at their stated cost.
+// never-observed and undecided cells at their stated costs.
 TEST(RouteFieldTest, LengthsRoundAWallAndThroughUnknownCells) {
   FreeSpaceGrid m = OpenMap();
   Wall(&m, 1.0, -5.0, 1.05, 1.0);  // a wall from the map's edge to y = 1
-  const RouteField field(m, {2.0, 0.0}, {0.4, 2.0, 0.0, 0.5});  // no cost near obstacles
+  const RouteField field(m, {2.0, 0.0}, {0.4, 2.0, 4.0, 0.0, 0.5});  // no cost near obstacles
   // Round the wall's end at (1.025, 1.0 + 0.4): at least 2 x sqrt(1.025^2 + 1.4^2) = 3.47 m,
   // the 8-connected steps at most 8% longer, and the way bends round the footprint's circle.
   EXPECT_GT(field.Cost({0.0, 0.0}), 3.47 - 0.05);
@@ -153,34 +153,82 @@ TEST(RouteFieldTest, LengthsRoundAWallAndThroughUnknownCells) {
   EXPECT_NEAR(lead->cost_m, field.Cost({0.0, 0.0}), 0.1);
 
   const FreeSpaceGrid unknown(200, 200, 0.05, {-5.0, -5.0}, Space::kUnknown);
-  const RouteField through(unknown, {2.0, 0.0}, {0.4, 2.0, 0.0, 0.5});
+  const RouteField through(unknown, {2.0, 0.0}, {0.4, 2.0, 4.0, 0.0, 0.5});
   EXPECT_NEAR(through.Cost({-2.0, 0.0}), 2.0 * 4.0, 0.1);
   EXPECT_NEAR(through.Cost({2.0, 3.0}), 2.0 * 3.0, 0.1);
+  // Observed but undecided cells are passable too, dearer than never-observed ones; an obstacle's
+  // are not.
+  const FreeSpaceGrid undecided(200, 200, 0.05, {-5.0, -5.0}, Space::kUndecided);
+  const RouteField seen(undecided, {2.0, 0.0}, {0.4, 2.0, 4.0, 0.0, 0.5});
+  EXPECT_NEAR(seen.Cost({-2.0, 0.0}), 4.0 * 4.0, 0.2);
+  const FreeSpaceGrid occupied(200, 200, 0.05, {-5.0, -5.0}, Space::kOccupied);
+  const RouteField blocked(occupied, {2.0, 0.0}, {0.4, 2.0, 4.0, 0.0, 0.5});
+  EXPECT_FALSE(std::isfinite(blocked.Cost({-2.0, 0.0})));
 }
 
 TEST(SpeedTest, TheStoppingLawAndTheLimits) {
   const RobotLimits robot;  // 0.6 m/s, a_dec 0.5 m/s^2, a 0.5 m/s^2, 1 rad/s
+  SpeedOptions instant;
+  instant.latency_s = 0.0;
   SpeedInputs in;
   in.current_speed_mps = 0.6;
   in.free_distance_m = 0.16;  // v^2 <= 2 * 0.5 * 0.16: 0.4 m/s
-  EXPECT_NEAR(SpeedCommand(in, robot).v_mps, 0.4, 1e-9);
+  EXPECT_NEAR(SpeedCommand(in, robot, instant).v_mps, 0.4, 1e-9);
   in.free_distance_m = 5.0;
-  EXPECT_NEAR(SpeedCommand(in, robot).v_mps, 0.6, 1e-9);  // the speed limit
+  EXPECT_NEAR(SpeedCommand(in, robot, instant).v_mps, 0.6, 1e-9);  // the speed limit
   in.current_speed_mps = 0.0;
-  EXPECT_NEAR(SpeedCommand(in, robot).v_mps, 0.05, 1e-9);  // 0.5 m/s^2 over 0.1 s
+  EXPECT_NEAR(SpeedCommand(in, robot, instant).v_mps, 0.05, 1e-9);  // 0.5 m/s^2 over 0.1 s
   in.current_speed_mps = 0.6;
   in.unknown_distance_m = 0.3;
-  EXPECT_NEAR(SpeedCommand(in, robot).v_mps, 0.3, 1e-9);  // near undecided cells
+  EXPECT_NEAR(SpeedCommand(in, robot, instant).v_mps, 0.3, 1e-9);  // near undecided cells
   in.unknown_distance_m = 1e9;
-  in.egomotion_doubtful = true;
-  EXPECT_NEAR(SpeedCommand(in, robot).v_mps, 0.3, 1e-9);
-  in.egomotion_doubtful = false;
   in.curvature_per_m = 2.0;  // 0.6 m/s would turn at 1.2 rad/s: both scaled to 1 rad/s
-  const Command c = SpeedCommand(in, robot);
+  const Command c = SpeedCommand(in, robot, instant);
   EXPECT_NEAR(c.omega_radps, 1.0, 1e-9);
   EXPECT_NEAR(c.v_mps, 0.5, 1e-9);
   in.free_distance_m = 0.0;
-  EXPECT_EQ(SpeedCommand(in, robot).v_mps, 0.0);
+  EXPECT_EQ(SpeedCommand(in, robot, instant).v_mps, 0.0);
+}
+
+// The law of [12]: the robot, reacting a cycle late, stops within the free distance; the pose's
+// along-track sigma shortens it, and its lateral sigma grows the footprint checked along the
+// path, so that a gap the footprint barely passes is approached slowly.
+TEST(SpeedTest, LatencyAndThePosesSpreadSlowTheRobot) {
+  const RobotLimits robot;
+  SpeedOptions law;  // latency 0.1 s, 2 sigma
+  SpeedInputs in;
+  in.current_speed_mps = 0.6;
+  in.free_distance_m = 0.16;  // v 0.1 + v^2 / 1 = 0.16: v = 0.5 (sqrt(0.01 + 0.64) - 0.1)
+  const double reacting = 0.5 * (std::sqrt(0.01 + 0.64) - 0.1);
+  EXPECT_NEAR(SpeedCommand(in, robot, law).v_mps, reacting, 1e-9);
+  in.free_distance_m = 0.26;
+  in.spread.along_sigma_m = 0.05;  // 0.26 - 2 x 0.05 = 0.16 left
+  EXPECT_NEAR(SpeedCommand(in, robot, law).v_mps, reacting, 1e-9);
+
+  // A straight path through a 0.92 m gap 1 m ahead, which the footprint (radius and margin,
+  // 0.8 m) passes with a few cm to spare on each side: with an exact pose, or one whose
+  // 2 sigma the margin (0.1 m) covers, it is free to its end; with a lateral sigma of 8 cm
+  // (2 sigma: 16 cm, 6 cm beyond the margin) the grown footprint meets the walls at the gap.
+  FreeSpaceGrid m = OpenMap();
+  Wall(&m, 1.0, 0.46, 1.5, 5.0);
+  Wall(&m, 1.0, -5.0, 1.5, -0.46);
+  const ClearanceMap c(m);
+  PlannedPath straight;
+  straight.first = Arc{0.0, 1.8};
+  straight.samples = SampleArcs(Pose2(), straight.first, Arc{}, 0.05);
+  EXPECT_GE(FreeDistance(c, straight, robot, PoseSpread{}, law.sigma_k), 1.79);
+  PoseSpread covered;
+  covered.lateral_sigma_m = 0.05;
+  EXPECT_GE(FreeDistance(c, straight, robot, covered, law.sigma_k), 1.79);
+  PoseSpread unsure;
+  unsure.lateral_sigma_m = 0.08;
+  const double d = FreeDistance(c, straight, robot, unsure, law.sigma_k);
+  EXPECT_LT(d, 1.0);
+  EXPECT_GT(d, 0.6);
+  // A heading sigma alone grows the footprint with the distance ahead.
+  PoseSpread turned;
+  turned.heading_sigma_rad = 0.08;  // 8 cm across at 1 m
+  EXPECT_LT(FreeDistance(c, straight, robot, turned, law.sigma_k), 1.0);
 }
 
 }  // namespace

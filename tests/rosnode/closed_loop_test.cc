@@ -2,6 +2,7 @@
 // binary, omninav_sim_node (the time source, /clock) and omninav_node as processes, goals
 // and observations through topics; outcomes judged on the simulator's truth.
 
+#include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
@@ -17,6 +18,7 @@
 #include <tf2_msgs/TFMessage.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -274,8 +276,50 @@ TEST(ClosedLoopTest, TheRobotPassesTheLowBoxWithoutTouchingIt) {
   ExpectReaches("low_before_tall", Eigen::Vector2d(4.6, 1.5));
 }
 
-// Scans stop: the node's watchdog zeroes the twist within 0.6 s of the last scan and says why; stale stereo
-// frames flooding in are dropped and counted, and the node keeps pace with the scans.
+// Issue 17: the node tracks the people walking the corridor and publishes them
+// (omninav/movers, map frame), each on a walker's path (the map frame is the world's here: the
+// robot starts at the origin).
+TEST(ClosedLoopTest, TheNodePublishesThePeopleItTracks) {
+  const omninav::sim::World w =
+      omninav::sim::LoadWorld(SourcePath("data/worlds/corridor_walkers.yaml"));
+  ASSERT_EQ(w.start.translation().norm(), 0.0);
+  std::mutex mu;
+  std::vector<Eigen::Vector2d> seen;
+  ClosedLoop loop("corridor_walkers");
+  ros::Subscriber movers = loop.nh().subscribe<geometry_msgs::PoseArray>(
+      "omninav/movers", 10, [&](const geometry_msgs::PoseArray::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mu);
+        for (const auto& p : m->poses) seen.emplace_back(p.position.x, p.position.y);
+      });
+  ASSERT_TRUE(loop.Go(w.goal->x(), w.goal->y())) << "status " << loop.status();
+  const auto count = [&] {
+    std::lock_guard<std::mutex> lock(mu);
+    return seen.size();
+  };
+  EXPECT_TRUE(ClosedLoop::WaitFor([&] { return count() >= 10; }, 60.0))
+      << count() << " mover poses; status " << loop.status();
+  movers.shutdown();
+  // Each within a metre of some walker's path.
+  const auto to_path = [&](const Eigen::Vector2d& p) {
+    double best = 1e9;
+    for (const auto& walker : w.walkers) {
+      for (size_t i = 1; i < walker.path.size(); ++i) {
+        const Eigen::Vector2d a = walker.path[i - 1], d = walker.path[i] - a;
+        const double u = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+        best = std::min(best, (a + u * d - p).norm());
+      }
+    }
+    return best;
+  };
+  double worst = 0.0;
+  for (const Eigen::Vector2d& p : seen) worst = std::max(worst, to_path(p));
+  EXPECT_LT(worst, 1.0);
+  std::printf("%zu mover poses published, at most %.2f m off a walker's path\n", seen.size(),
+              worst);
+}
+
+// Scans stop: the node's watchdog zeroes the twist within 0.6 s of the last scan and says why;
+// stale stereo frames flooding in are dropped and counted, and the node keeps pace with the scans.
 TEST(ClosedLoopTest, StaleSensorsStopTheRobotAndStaleFramesAreDropped) {
   ClosedLoop loop("lab");
   ASSERT_TRUE(loop.Go(17.5, 0.0)) << "status " << loop.status();
@@ -313,9 +357,10 @@ TEST(ClosedLoopTest, StaleSensorsStopTheRobotAndStaleFramesAreDropped) {
   ASSERT_GT(cmds.size(), before + 1);
   const double last_scan_answered = cmds[cmds.size() - 2].wall_s;
   const double stopped_after = cmds.back().wall_s - last_scan_answered;
-  std::printf("scans paused: zero twist %.3f s after the last scan's command; %u stale frames "
-              "dropped\n",
-              stopped_after, loop.dropped());
+  std::printf(
+      "scans paused: zero twist %.3f s after the last scan's command; %u stale frames "
+      "dropped\n",
+      stopped_after, loop.dropped());
   EXPECT_GE(stopped_after, 0.4);  // not before the timeout, less the scan's processing
   EXPECT_LE(stopped_after, 0.6);
   loop.PauseScans(false);
@@ -352,12 +397,11 @@ TEST(ClosedLoopTest, RvizShowsTheMapsThePathAndTheRobotUnderXvfb) {
   ASSERT_TRUE(loop.Go(17.5, 0.0)) << "status " << loop.status();
   TempDir dir;
   constexpr int kShots = 5;
-  const std::string cmd =
-      "xvfb-run -a -s '-screen 0 1280x900x24' sh -c 'rviz -d " +
-      SourcePath("launch/omninav.rviz") + " >" + (dir / "rviz.log") +
-      " 2>&1 & pid=$!; sleep 8; for i in $(seq " + std::to_string(kShots) +
-      "); do sleep 4; import -window root " + (dir / "rviz_$i.png") +
-      "; done; kill $pid; wait $pid' >/dev/null 2>&1";
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x900x24' sh -c 'rviz -d " +
+                          SourcePath("launch/omninav.rviz") + " >" + (dir / "rviz.log") +
+                          " 2>&1 & pid=$!; sleep 8; for i in $(seq " + std::to_string(kShots) +
+                          "); do sleep 4; import -window root " + (dir / "rviz_$i.png") +
+                          "; done; kill $pid; wait $pid' >/dev/null 2>&1";
   ASSERT_NE(std::system(cmd.c_str()), -1);
   bool any_image = false, shown = false;
   for (int i = 1; i <= kShots && !shown; ++i) {

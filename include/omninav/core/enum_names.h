@@ -43,7 +43,7 @@ class EnumNames {
   std::vector<std::pair<E, const char*>> names_;
 };
 
-// Defined for PoseSource, VisibilityMode, MatcherKind, egomotion::Method,
+// Defined for PoseSource, VisibilityMode, RouteUse, MatcherKind, egomotion::Method,
 // egomotion::OdometryUse and StereoInput.
 template <typename E>
 const EnumNames<E>& NamesOf();

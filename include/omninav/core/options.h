@@ -464,6 +464,10 @@ struct RobotLimits {
   double max_curvature_per_m = 2.0;  // 0.5 m turning radius
 };
 
+// When the planner's distance left is the route field's (planning::RouteField) rather than the
+// straight one: never, always, or once the robot has made no progress for route_after_s.
+enum class RouteUse { kOff, kAlways, kWhenStuck };
+
 // Sec. V and its reference [12]: candidate paths of up to two circular arcs from the robot's
 // pose, curvature and length of each sampled within the limits.
 struct PlannerOptions {
@@ -476,16 +480,33 @@ struct PlannerOptions {
   //        - w_clearance * min(clearance beyond the footprint, clearance_cap_m)
   // The distance left is the route field's (planning::RouteField: the cheapest known way round
   // obstacles, never-observed cells at unknown_cost times their length, cells at the
-  // footprint's edge at 1 + near_cost times, falling to 1 at clearance_cap_m beyond), or with
-  // route_field false (the default: see design.md) the straight distance to the goal (or its
-  // direction at the map's edge).
-  bool route_field = false;
+  // footprint's edge at 1 + near_cost times, falling to 1 at clearance_cap_m beyond) when
+  // `route` says so (see design.md), else the straight distance to the goal (or its direction
+  // at the map's edge).
+  RouteUse route = RouteUse::kWhenStuck;
+  // kWhenStuck: no 0.1 m of progress (or no path) for this long - where, by default, the
+  // straight distance would give up (NavigationOptions::look_around_timeout_s).
+  double route_after_s = 30.0;
   double unknown_cost = 2.0;
+  double undecided_cost = 4.0;  // observed cells neither free nor an obstacle (Space::kUndecided)
   double near_cost = 1.0;
   double w_goal = 1.0;
   double w_length = 0.1;
   double w_clearance = 0.5;
   double clearance_cap_m = 0.5;
+};
+
+// The speed law (planning::SpeedCommand; after the paper's reference [12], "adaptive robot
+// speed control by considering map and localization uncertainty"): the largest speed at which
+// the robot, reacting latency_s late and braking at max_decel_mps2, stops before the first
+// point of its path where the footprint, grown by sigma_k times the pose's lateral standard
+// deviation there, meets a cell that is not free; times unknown_factor within
+// slow_near_unknown_m of never-observed cells (the map's uncertainty).
+struct SpeedOptions {
+  double latency_s = 0.1;  // from a scan to its command acting: one LRF period
+  double sigma_k = 2.0;
+  double slow_near_unknown_m = 0.6;
+  double unknown_factor = 0.5;
 };
 
 // How the navigation loop gives up, and window mode (nav::NavigatorOptions).
@@ -504,6 +525,7 @@ struct NavigationOptions {
 struct PlanningOptions {
   RobotLimits robot;
   PlannerOptions planner;
+  SpeedOptions speed;
   NavigationOptions navigation;
 };
 

@@ -39,6 +39,13 @@ struct EgoMotionEstimate {
   double map_correction_m = 0.0;
   double map_correction_rad = 0.0;
   double map_score = 0.0;  // mean likelihood against the local map of the final pose
+  // The local map's information over the final pose (x, y, theta of world_T_lrf) when it
+  // matched: MapMatch::hessian over scan_sigma_m^2.
+  Eigen::Matrix3d map_information = Eigen::Matrix3d::Zero();
+  // The scans' information over the scan-to-scan motion (x, y, theta of prev_T_cur): the
+  // point-to-line refinement's J^T J over scan_sigma_m^2, a direction they do not fix left
+  // out; zero when nothing was refined or the estimate is in doubt (Disagrees).
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
 };
 
 // One scan's points and features, computed once per scan; `grid` is its likelihood field
@@ -58,6 +65,13 @@ ScanFeatures ComputeFeatures(const LaserRecord& scan, const LrfConfig& lrf,
 
 // Whether the features' estimate and PCL ICP's disagreed beyond options.disagreement_m or
 // options.disagreement_rad (EgoMotionEstimate::disagreement_m, disagreement_rad).
+// The covariance over (x, y, theta) of an odometry step, growing with the step from the
+// noise's per-step floors (what fusion and its gate assume of one reading).
+Eigen::Matrix3d OdometryCovariance(const Pose2& step, const OdometryNoise& noise);
+// The same without the floors: how a pose's uncertainty grows with the motion (none while the
+// robot stands).
+Eigen::Matrix3d OdometryDrift(const Pose2& step, const OdometryNoise& noise);
+
 bool Disagrees(const EgoMotionEstimate& e, const EstimatorOptions& options);
 
 // What OdometryUse::kAuto means where the estimator runs: fuse on a robot (navigate, the ROS

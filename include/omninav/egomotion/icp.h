@@ -96,4 +96,13 @@ Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& st
                         const PointToLineOptions& options = {}, Eigen::Matrix3d* hessian = nullptr,
                         int* used = nullptr);
 
+// `information` over (x, y, theta) with the translation direction `v` (unit) taken out: what a
+// degenerate refinement does not fix says nothing.
+inline Eigen::Matrix3d WithoutDirection(const Eigen::Matrix3d& information,
+                                        const Eigen::Vector2d& v) {
+  Eigen::Matrix3d keep = Eigen::Matrix3d::Identity();
+  keep.topLeftCorner<2, 2>() -= v * v.transpose();
+  return keep * information * keep;
+}
+
 }  // namespace omninav::egomotion

@@ -30,6 +30,10 @@ struct MapMatch {
   double conditioning = 0.0;     // smaller / larger eigenvalue of the refinement's J^T J (xy)
   double predicted_score = 0.0;  // mean likelihood against the map, of the prediction
   double score = 0.0;            // ... and of the matched pose
+  // The refinement's J^T J over (x, y, theta) of world_T_lrf when accepted, the direction a
+  // degenerate match leaves free taken out (zero otherwise); over the range noise's variance
+  // it is the match's information.
+  Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
 };
 
 class LocalScanMap {

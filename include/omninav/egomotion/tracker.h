@@ -2,6 +2,8 @@
 
 #include <optional>
 
+#include <Eigen/Core>
+
 #include "omninav/core/pose2.h"
 #include "omninav/core/records.h"
 #include "omninav/core/sensor_config.h"
@@ -28,6 +30,12 @@ class EgoMotionTracker {
                                            const std::optional<Pose2>& odom_T_robot = {});
 
   const Pose2& world_T_robot() const { return world_T_robot_; }
+  // The covariance over (x, y, theta) of world_T_robot() relative to the local map, in the
+  // world frame: each step adds its own (odometry's, or a motion of that size without
+  // odometry, narrowed by the scans' information), each accepted local-map match narrows it
+  // by the map's (a Kalman update). Bounded while the robot stays in a known area; it grows
+  // where the scans leave a direction free (along a corridor). Zero at the start.
+  Eigen::Matrix3d covariance() const;
   long scans() const { return scans_; }
   const LocalScanMap& local_map() const { return map_; }
   // The last scan's points and features (computed once, for the pose graph too).
@@ -43,6 +51,11 @@ class EgoMotionTracker {
   Pose2 MatchLocalMap(const ScanFeatures& cur, const Pose2& world_T_lrf_prev,
                       std::optional<EgoMotionEstimate>* e);
 
+  Eigen::Matrix3d MapInformation(const MapMatch& m) const;
+  // The covariance from the previous LRF pose to the new one, by `e` (or by nothing).
+  void Propagate(const Pose2& world_T_lrf_prev, const Pose2& world_T_lrf, const Pose2& motion,
+                 const EgoMotionEstimate* e);
+
   LrfConfig lrf_;
   EstimatorOptions options_;
   Pose2 robot_T_lrf_;
@@ -51,6 +64,7 @@ class EgoMotionTracker {
   LocalScanMap map_;
   std::optional<Pose2> prev_odom_;
   Pose2 last_motion_;  // the LRF's last motion, the constant-velocity prediction
+  Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Zero();  // of world_T_lrf (covariance())
   long scans_ = 0;
 };
 

@@ -50,10 +50,11 @@ struct NavResult {
   std::optional<double> min_walker_clearance_m;  // ... and to the nearest walker (none: no walkers)
   Eigen::Vector2d final_xy{0.0, 0.0};
   long cycles = 0;
-  long cycles_slowed_by_mover = 0;  // CycleResult::slowed_by_mover
-  long movers = 0;                  // tracks confirmed as moving (mapping::MoverTracker)
-  std::vector<double> cycle_ms;     // LRF map update + ego-motion + planning, per LRF scan
-  std::vector<double> stereo_ms;    // stereo map update, per frame
+  long cycles_slowed_by_mover = 0;   // CycleResult::slowed_by_mover
+  long movers = 0;                   // tracks confirmed as moving (mapping::MoverTracker)
+  double max_lateral_sigma_m = 0.0;  // the largest lateral pose sigma the speed law allowed for
+  std::vector<double> cycle_ms;      // LRF map update + ego-motion + planning, per LRF scan
+  std::vector<double> stereo_ms;     // stereo map update, per frame
   // One full cycle: an LRF cycle plus the stereo updates since the previous one (at equal
   // rates, one frame): what the loop must keep below the sensors' period.
   std::vector<double> full_cycle_ms;

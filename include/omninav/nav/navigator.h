@@ -26,6 +26,7 @@ struct NavigatorOptions : NavigationOptions {
   MappingOptions mapping;
   planning::RobotLimits limits;
   planning::PlannerOptions planner;
+  SpeedOptions speed;
   // A robot has its odometry: ego-motion fuses it (and takes it along a corridor's
   // unobservable direction) unless told otherwise.
   egomotion::EstimatorOptions egomotion = [] {
@@ -46,7 +47,8 @@ struct CycleResult {
   // A mover's predicted footprint came within a metre of the robot's own (footprint and
   // margin) and the robot had no path or went below 90% of its top speed.
   bool slowed_by_mover = false;
-  double ms = 0.0;  // ego-motion, LRF map update and planning
+  planning::PoseSpread spread;  // the pose's uncertainty the speed law allowed for
+  double ms = 0.0;              // ego-motion, LRF map update and planning
 };
 
 // The robot's side of the loop (Sec. V), the same for the simulator and a real robot: sensor
@@ -81,23 +83,32 @@ class Navigator {
   // last one at its velocity (a scan arrives before the ODOM record after it).
   std::optional<Pose2> OdometryAt(double time_s) const;
   // The steps of a scan's cycle (AddScan), in order.
-  // The pose at the scan from the configured source; true when ego-motion is in doubt.
-  bool UpdatePose(const LaserRecord& scan, const std::optional<Pose2>& truth);
+  // The pose at the scan from the configured source.
+  void UpdatePose(const LaserRecord& scan, const std::optional<Pose2>& truth);
+  // The pose's uncertainty across and along the heading (ego-motion's covariance; none for
+  // odometry and truth poses), for the speed law.
+  planning::PoseSpread Spread() const;
   // The scan into the map; in window mode, the map beyond the window forgotten now and then.
   void UpdateMap(const LaserRecord& scan);
-  // The planning window round the estimate at time t, from the fused free-space map and the
-  // movers' footprints, the robot's own footprint free.
-  planning::FreeSpaceGrid PlanningWindow(double t) const;
+  // What the planner makes of an observed cell of the map.
+  planning::Space SpaceOf(const mapping::CellIndex& c) const;
+  // The planning window round the estimate, from the fused free-space map and the movers'
+  // predicted footprints (MoverTracker::PredictedFrom), the robot's own footprint free.
+  planning::FreeSpaceGrid PlanningWindow(const std::vector<mapping::MoverDisc>& movers) const;
   // A mover's predicted footprint within a metre of the robot's footprint and margin.
-  bool MoverNear(double t) const;
+  bool MoverNear(const std::vector<mapping::MoverDisc>& movers) const;
+  // Whether this cycle plans with the route field (PlannerOptions::route); with kWhenStuck it
+  // takes over, for the rest of the goal, once the robot has made no progress or had no path
+  // for route_after_s.
+  bool Routing(double t);
   // No progress (by the route's length from the robot where there is a route, `lead`, else
   // the straight distance) for look_around_timeout_s, a mover near not counted: unreachable.
   bool NoProgress(double t, const std::optional<planning::RouteField::Lead>& lead);
   // The command along `path`, or turning on the spot (towards where the route leads) without.
   planning::Command CommandFor(const std::optional<planning::PlannedPath>& path,
                                const planning::ClearanceMap& clearance,
-                               const std::optional<planning::RouteField::Lead>& lead, bool doubtful,
-                               double t, CycleResult* out);
+                               const std::optional<planning::RouteField::Lead>& lead, double t,
+                               CycleResult* out);
 
   std::optional<Pose2> first_odom_, odom_;
   std::optional<OdomRecord> odom_last_, odom_before_;
@@ -108,7 +119,8 @@ class Navigator {
   double no_path_since_ = -1.0;
   bool look_around_left_ = true;                   // the side the current look-around turns to
   std::optional<Eigen::Vector2d> look_around_at_;  // where that side was chosen
-  double best_to_goal_ = 1e300, best_since_ = -1.0;
+  double best_to_goal_ = 1e300, best_straight_ = 1e300, best_since_ = -1.0;
+  bool routing_ = false;  // RouteUse::kWhenStuck: the route field has taken over
 };
 
 }  // namespace omninav::nav

@@ -7,8 +7,11 @@
 
 namespace omninav::planning {
 
-// What the planner knows of a cell: never observed, free, or not free.
-enum class Space : uint8_t { kUnknown, kFree, kOccupied };
+// What the planner knows of a cell: never observed, free, an obstacle of either sensor, or
+// observed and undecided (neither free nor an obstacle: a region only the stereo has seen for
+// fewer frames than its observation threshold). The arcs need free cells; the route field
+// prices the last two apart.
+enum class Space : uint8_t { kUnknown, kFree, kOccupied, kUndecided };
 
 // The free-space window the planner works on (the navigator fills it from the map): cells
 // row-major from the bottom row, the lower-left corner of cell (0, 0) at `origin`.

@@ -18,6 +18,7 @@ namespace omninav::planning {
 struct RouteCosts {
   double need_m = 0.4;
   double unknown_cost = 2.0;
+  double undecided_cost = 4.0;
   double near_cost = 1.0;
   double near_band_m = 0.5;
 };
