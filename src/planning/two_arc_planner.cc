@@ -81,6 +81,17 @@ std::optional<PlannedPath> PlanTwoArcs(const ClearanceMap& map, const RouteField
     const double known = route->Cost(end);
     return std::isfinite(known) ? known : kNoRoutePenalty + straight;
   };
+  // The footprint per sample index, once per call (the samples of every candidate lie
+  // i * sample_step_m along it).
+  const auto longest_of = [](const std::vector<double>& v) {
+    return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+  };
+  const double longest = longest_of(first_lengths) + longest_of(options.second_lengths);
+  std::vector<double> footprint(static_cast<size_t>(std::ceil(longest / options.sample_step_m)) +
+                                3);
+  for (size_t i = 0; i < footprint.size(); ++i) {
+    footprint[i] = FootprintAt(robot, spread, sigma_k, i * options.sample_step_m);
+  }
   std::optional<PlannedPath> best;
   for (double k1 : curvatures) {
     for (double l1 : first_lengths) {
@@ -95,7 +106,7 @@ std::optional<PlannedPath> PlanTwoArcs(const ClearanceMap& map, const RouteField
           for (size_t i = 0; i < samples.size(); ++i) {
             const double c = map.Clearance(samples[i].translation());
             clearance = std::min(clearance, c);
-            if (c < FootprintAt(robot, spread, sigma_k, i * options.sample_step_m)) {
+            if (c < footprint[i]) {
               admissible = false;
               break;
             }
