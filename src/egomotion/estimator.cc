@@ -159,9 +159,6 @@ std::optional<Pose2> Fuse(const Pose2& odometry, const Eigen::Matrix3d& odometry
                NormalizeAngle(odometry.theta + delta(2)));
 }
 
-}  // namespace
-
-namespace {
 // Per step: sigma_xy = floor * sigma_xy_min + sigma_xy_per_m * d, and likewise for theta.
 Eigen::Matrix3d StepCovariance(const Pose2& step, const OdometryNoise& n, double floor) {
   const double d = step.translation().norm();
@@ -170,6 +167,22 @@ Eigen::Matrix3d StepCovariance(const Pose2& step, const OdometryNoise& n, double
                      n.sigma_theta_per_m * d;
   return Eigen::Vector3d(sxy * sxy, sxy * sxy, sth * sth).asDiagonal();
 }
+
+// The scans' information over (x, y, theta), from the refinement's J^T J (`used` points); a
+// translation direction they barely fix (a corridor) is degenerate, and its information -
+// noise on nearly parallel normals - is dropped, so that a fusion takes odometry's value
+// there.
+Eigen::Matrix3d ScanInformation(const Eigen::Matrix3d& hessian, int used,
+                                const EstimatorOptions& options, bool* degenerate) {
+  *degenerate = false;
+  if (used <= 0) return Eigen::Matrix3d::Zero();
+  const Eigen::Matrix3d information = hessian / (options.scan_sigma_m * options.scan_sigma_m);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(hessian.topLeftCorner<2, 2>());
+  if (es.eigenvalues()(0) >= options.degenerate_ratio * es.eigenvalues()(1)) return information;
+  *degenerate = true;
+  return WithoutDirection(information, es.eigenvectors().col(0));
+}
+
 }  // namespace
 
 Eigen::Matrix3d OdometryCovariance(const Pose2& step, const OdometryNoise& n) {
@@ -278,27 +291,19 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
       source += " (features disagreed)";
     }
   }
-  // The scans' information over (x, y, theta), from the refinement; a translation direction
-  // they barely fix (a corridor) is degenerate, and its information - noise on nearly
-  // parallel normals - is dropped, so that a fusion takes odometry's value there.
-  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
-  if (used > 0) {
-    information = hessian / (options.scan_sigma_m * options.scan_sigma_m);
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(hessian.topLeftCorner<2, 2>());
-    if (es.eigenvalues()(0) < options.degenerate_ratio * es.eigenvalues()(1)) {
-      e.degenerate = true;
-      information = WithoutDirection(information, es.eigenvectors().col(0));
-      // Along a direction the scans leave free the search's best is the score's noise (a
-      // corridor's sampling pattern: tenths of a metre a scan); with the scans alone, the
-      // refinement starts from the features' estimate instead, so that what little the
-      // scans say there (an end wall far down the corridor) decides.
-      if (searched && features && !odometry && options.degenerate_search_from_features) {
-        result = RefinePointToLine(*prev.target, cur.points, features->prev_T_cur,
-                                   options.point_to_line, &hessian, &used);
-        score = Score(prev, cur, result);
-        source = "refined from " + features->source + " (the search was degenerate)";
-      }
-    }
+  bool degenerate = false;
+  Eigen::Matrix3d information = ScanInformation(hessian, used, options, &degenerate);
+  e.degenerate = e.degenerate || degenerate;
+  // Along a direction the scans leave free the search's best is the score's noise (a
+  // corridor's sampling pattern: tenths of a metre a scan); with the scans alone, the
+  // refinement starts from the features' estimate instead, so that what little the scans say
+  // there (an end wall far down the corridor) decides, and its information is the one kept.
+  if (degenerate && searched && features && !odometry && options.degenerate_search_from_features) {
+    result = RefinePointToLine(*prev.target, cur.points, features->prev_T_cur,
+                               options.point_to_line, &hessian, &used);
+    score = Score(prev, cur, result);
+    source = "refined from " + features->source + " (the search was degenerate)";
+    information = ScanInformation(hessian, used, options, &degenerate);
   }
   if (odometry && used > 0) {
     const auto fused = Fuse(*odometry, OdometryCovariance(*odometry, options.odometry_noise),

@@ -51,10 +51,12 @@ std::optional<EgoMotionEstimate> EgoMotionTracker::AddScan(
 
 void EgoMotionTracker::Propagate(const Pose2& world_T_lrf_prev, const Pose2& world_T_lrf,
                                  const Pose2& motion, const EgoMotionEstimate* e) {
-  // The step's covariance (in the previous LRF frame), narrowed by what the scans say of it:
-  // (I + Q H)^-1 Q, defined for a singular Q (a robot standing) and H.
+  // The step's covariance (in the previous LRF frame). The scan is counted once: by the
+  // local map's match when it matched (below), else by the scan-to-scan refinement, which
+  // narrows the step: (I + Q H)^-1 Q, defined for a singular Q (a robot standing) and H.
+  const bool map_update = e && e->map_matched && !e->map_information.isZero();
   Eigen::Matrix3d step = OdometryDrift(motion, options_.odometry_noise);
-  if (e && !e->information.isZero()) {
+  if (!map_update && e && !e->information.isZero()) {
     step = (Eigen::Matrix3d::Identity() + step * e->information).inverse() * step;
   }
   Eigen::Matrix3d G = Eigen::Matrix3d::Identity();  // the step into the world frame
@@ -64,7 +66,7 @@ void EgoMotionTracker::Propagate(const Pose2& world_T_lrf_prev, const Pose2& wor
   F(0, 2) = -(world_T_lrf.y - world_T_lrf_prev.y);
   F(1, 2) = world_T_lrf.x - world_T_lrf_prev.x;
   covariance_ = F * covariance_ * F.transpose() + G * step * G.transpose();
-  if (e && e->map_matched && !e->map_information.isZero()) {
+  if (map_update) {
     // The Kalman update by the match: (I + P H)^-1 P, defined for a singular H.
     covariance_ =
         (Eigen::Matrix3d::Identity() + covariance_ * e->map_information).inverse() * covariance_;

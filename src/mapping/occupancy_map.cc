@@ -119,8 +119,9 @@ void OccupancyMap::AddView(MapCell* mc, VoxelColumn* column, int top_level, bool
   mc->height.Derive(mc->column_held != 0, layout_->LevelZ(0), layout_->resolution());
 }
 
-bool OccupancyMap::FreeOf(const CellIndex& c, const MapCell& mc) const {
-  CellClass stereo = stereo_bayes_.Classify(mc.stereo);
+OccupancyMap::Classes OccupancyMap::Classify(const CellIndex& c) const {
+  const MapCell& mc = grid_.Get(c);
+  const CellClass stereo = stereo_bayes_.Classify(mc.stereo);
   const CellClass lrf = lrf_bayes_.Classify(mc.lrf);
   // Beyond the paper (option fusion_height_check): where the LRF sees free space, a stereo
   // obstacle with material across the LRF's scan plane in most of the stereo's views of the
@@ -128,12 +129,11 @@ bool OccupancyMap::FreeOf(const CellIndex& c, const MapCell& mc) const {
   // seats above thin legs, and low boxes, which the LRF cannot see, are not affected. Blur lies
   // near the surface it blurs, which the LRF sees: a stereo obstacle far from every LRF
   // obstacle is one the LRF cannot see (glass) and stays.
-  if (options_.fusion_height_check && stereo == CellClass::kObstacle && lrf == CellClass::kFree &&
-      2 * mc.height.at_plane_n > mc.height.n && mc.height.at_plane_n >= options_.fusion_min_views &&
-      LrfObstacleNear(c)) {
-    stereo = CellClass::kUndecidedWithObservation;
-  }
-  return FusedFree(stereo, lrf, sensors_.has_stereo);
+  const bool blur = options_.fusion_height_check && stereo == CellClass::kObstacle &&
+                    lrf == CellClass::kFree && 2 * mc.height.at_plane_n > mc.height.n &&
+                    mc.height.at_plane_n >= options_.fusion_min_views && LrfObstacleNear(c);
+  const CellClass fused_stereo = blur ? CellClass::kUndecidedWithObservation : stereo;
+  return {stereo, lrf, FusedFree(fused_stereo, lrf, sensors_.has_stereo)};
 }
 
 CellClass OccupancyMap::StereoClass(const CellIndex& c) const {
@@ -149,7 +149,7 @@ double OccupancyMap::LrfProbability(const CellIndex& c) const {
   return lrf_bayes_.Probability(grid_.Get(c).lrf);
 }
 
-bool OccupancyMap::Free(const CellIndex& c) const { return FreeOf(c, grid_.Get(c)); }
+bool OccupancyMap::Free(const CellIndex& c) const { return Classify(c).free; }
 
 bool OccupancyMap::LrfObstacleNear(const CellIndex& c) const {
   if (options_.fusion_surface_radius_m <= 0.0) return true;

@@ -155,9 +155,10 @@ void Navigator::UpdateMap(const LaserRecord& scan) {
 }
 
 planning::Space Navigator::SpaceOf(const mapping::CellIndex& c) const {
-  if (map_.Free(c)) return planning::Space::kFree;
-  const bool obstacle = map_.LrfClass(c) == mapping::CellClass::kObstacle ||
-                        map_.StereoClass(c) == mapping::CellClass::kObstacle;
+  const mapping::OccupancyMap::Classes k = map_.Classify(c);
+  if (k.free) return planning::Space::kFree;
+  const bool obstacle =
+      k.lrf == mapping::CellClass::kObstacle || k.stereo == mapping::CellClass::kObstacle;
   return obstacle ? planning::Space::kOccupied : planning::Space::kUndecided;
 }
 

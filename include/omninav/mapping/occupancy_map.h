@@ -42,6 +42,14 @@ class OccupancyMap {
   double LrfProbability(const CellIndex& c) const;
   // The fused free-space map (Sec. II-B.2).
   bool Free(const CellIndex& c) const;
+  // Both layers' classes of a cell and the fused verdict, classified once (for a reader
+  // that needs more than Free(), as the planner's window).
+  struct Classes {
+    CellClass stereo;  // as the layer says, before fusion_height_check
+    CellClass lrf;
+    bool free;
+  };
+  Classes Classify(const CellIndex& c) const;
   // Whether either layer has seen the cell (an O or not-O event; directions without a
   // measurement only count, and do not make a cell known).
   bool Observed(const CellIndex& c) const;
@@ -85,7 +93,6 @@ class OccupancyMap {
 
  private:
   void Apply(const EventScratch& events, LayerCell MapCell::*layer, const BayesUpdater& bayes);
-  bool FreeOf(const CellIndex& c, const MapCell& cell) const;
   // Whether the LRF layer has an obstacle within fusion_surface_radius_m of c.
   bool LrfObstacleNear(const CellIndex& c) const;
   // Keeps the cell's column masks and height statistics true to the tree after a voxel's
