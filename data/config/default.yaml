@@ -174,6 +174,8 @@ planning:                     # Sec. V: the two-arc planner and adaptive speed
     goal_tolerance_m: 0.3
     look_around_timeout_s: 30 # no path or no 0.1 m of progress for this long: unreachable
     look_around_rate_deg_s: 28.64788976  # 0.5 rad/s: turning on the spot without a path
+    map_progress_radius_m: 1  # ... but the free cells within this of the goal growing
+    map_progress_m2: 0.05     #     by this beyond their most so far is progress too
     keep_cells: 400           # window mode (--window): the map kept round the robot
     forget_every_m: 2         # ... trimmed after this much travel
 mapping:

@@ -78,6 +78,7 @@ CycleResult Navigator::AddScan(const LaserRecord& scan, const std::optional<Pose
   UpdateMap(scan);
   const std::vector<mapping::MoverDisc> movers = map_.movers().PredictedFrom(scan.time_s);
   const planning::ClearanceMap clearance(PlanningWindow(movers));
+  MapProgress(scan.time_s, clearance.map());
   std::optional<planning::RouteField> route;
   if (Routing(scan.time_s)) {
     route.emplace(clearance.map(), options_.goal,
@@ -228,7 +229,27 @@ bool Navigator::NoProgress(double t, const std::optional<planning::RouteField::L
     best_straight_ = std::min(best_straight_, straight);
     best_since_ = t;
   }
-  return t - best_since_ > options_.look_around_timeout_s;
+  return t - best_since_ > options_.look_around_timeout_s && MapStalled(t);
+}
+
+void Navigator::MapProgress(double t, const planning::FreeSpaceGrid& window) {
+  const double r = options_.map_progress_radius_m, res = window.resolution_m;
+  const Eigen::Vector2d& goal = options_.goal;
+  const int x0 = static_cast<int>(std::floor((goal.x() - r - window.origin.x()) / res));
+  const int y0 = static_cast<int>(std::floor((goal.y() - r - window.origin.y()) / res));
+  const int n = static_cast<int>(std::ceil(2.0 * r / res)) + 1;
+  int free = 0;
+  for (int iy = std::max(0, y0); iy < std::min(window.height, y0 + n); ++iy) {
+    for (int ix = std::max(0, x0); ix < std::min(window.width, x0 + n); ++ix) {
+      free += window.cell(ix, iy) == planning::Space::kFree &&
+              (window.Center(ix, iy) - goal).norm() <= r;
+    }
+  }
+  const double area = free * res * res;
+  if (area >= most_free_near_goal_m2_ + options_.map_progress_m2) {
+    most_free_near_goal_m2_ = area;
+    map_since_ = t;
+  }
 }
 
 planning::Command Navigator::CommandFor(const std::optional<planning::PlannedPath>& path,
@@ -249,7 +270,9 @@ planning::Command Navigator::CommandFor(const std::optional<planning::PlannedPat
         look_around_at_ = estimate_.translation();
       }
     }
-    if (t - no_path_since_ > options_.look_around_timeout_s) out->unreachable = true;
+    if (t - no_path_since_ > options_.look_around_timeout_s && MapStalled(t)) {
+      out->unreachable = true;
+    }
     return {0.0, (look_around_left_ ? 1.0 : -1.0) * options_.look_around_rate_radps};
   }
   no_path_since_ = -1.0;
@@ -275,6 +298,8 @@ void Navigator::SetGoal(const Eigen::Vector2d& goal) {
   best_to_goal_ = best_straight_ = 1e300;
   best_since_ = -1.0;
   no_path_since_ = -1.0;
+  most_free_near_goal_m2_ = 0.0;
+  map_since_ = -1e300;
 }
 
 }  // namespace omninav::nav

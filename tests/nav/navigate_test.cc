@@ -61,6 +61,28 @@ TEST(NavigateTest, AGoalInsideAWallIsUnreachable) {
   EXPECT_LT(r.final_xy.x(), 2.0);
 }
 
+// The goal behind the low box of low_before_tall, the paper's visibility rule (`ray`): the
+// gap between box and wall is painted by the box's wide stereo intervals seen from afar, and
+// it opens only as later views from elsewhere clear them. The robot, circling near it,
+// makes no progress for a while; the map near the goal does, and that is progress too
+// (NavigationOptions::map_progress_m2). Seed 19 is one whose map opens the gap only after
+// the robot's 30 s without progress.
+TEST(NavigateTest, WhileTheMapOpensTheWayToTheGoalTheRobotKeepsTrying) {
+  const sim::World world = sim::LoadWorld(SourcePath("data/worlds/low_before_tall.yaml"));
+  std::string outcome[2];
+  for (const bool map_progress : {true, false}) {
+    NavOptions o;
+    o.goal = {4.9, 0.0};
+    o.seed = o.simulator.seed = 19;
+    o.mapping.visibility = VisibilityMode::kRay;
+    if (!map_progress) o.map_progress_m2 = 1e6;  // the map never counts
+    o.time_limit_s = 120.0;
+    outcome[map_progress] = Navigate(world, SensorConfig{}, o).outcome;
+  }
+  EXPECT_EQ(outcome[true], "reached");
+  EXPECT_EQ(outcome[false], "unreachable");
+}
+
 // A cul-de-sac open towards the robot, the goal behind its end wall (issue 17): the straight
 // distance leads the robot in, to stand before the end wall; RouteUse::kWhenStuck hands it to
 // the route field once it has made no progress for route_after_s, and the route leads it out

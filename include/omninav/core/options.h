@@ -516,6 +516,11 @@ struct NavigationOptions {
   // goal, for this long: unreachable.
   double look_around_timeout_s = 30.0;
   double look_around_rate_radps = 0.5;
+  // ... unless the map is still opening the way: the free cells within map_progress_radius_m
+  // of the goal grew by map_progress_m2 beyond their most so far in that time (views from
+  // elsewhere clearing stereo-only evidence the robot cannot check from close by).
+  double map_progress_radius_m = 1.0;
+  double map_progress_m2 = 0.05;
   // Window mode, for long runs: the map beyond keep_cells x keep_cells round the robot is
   // freed whenever the robot has moved forget_every_m since the last time (memory stays flat).
   int keep_cells = 400;  // twice the planning window

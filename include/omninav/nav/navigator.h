@@ -104,6 +104,11 @@ class Navigator {
   // No progress (by the route's length from the robot where there is a route, `lead`, else
   // the straight distance) for look_around_timeout_s, a mover near not counted: unreachable.
   bool NoProgress(double t, const std::optional<planning::RouteField::Lead>& lead);
+  // The map's progress towards the goal (NavigationOptions::map_progress_radius_m): the
+  // clock of NoProgress and of the look-around's timeout stands while the free area near
+  // the goal reaches new highs.
+  void MapProgress(double t, const planning::FreeSpaceGrid& window);
+  bool MapStalled(double t) const { return t - map_since_ > options_.look_around_timeout_s; }
   // The command along `path`, or turning on the spot (towards where the route leads) without.
   planning::Command CommandFor(const std::optional<planning::PlannedPath>& path,
                                const planning::ClearanceMap& clearance,
@@ -120,6 +125,7 @@ class Navigator {
   bool look_around_left_ = true;                   // the side the current look-around turns to
   std::optional<Eigen::Vector2d> look_around_at_;  // where that side was chosen
   double best_to_goal_ = 1e300, best_straight_ = 1e300, best_since_ = -1.0;
+  double most_free_near_goal_m2_ = 0.0, map_since_ = -1e300;
   bool routing_ = false;  // RouteUse::kWhenStuck: the route field has taken over
 };
 
