@@ -41,11 +41,13 @@ int main(int argc, char** argv) {
   int rounds = 3;
   bool baseline = true;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--no-baseline")) baseline = false;  // for profiling ours alone
-  }
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--frames")) frames = std::stoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--rounds")) rounds = std::stoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--no-baseline")) {
+      baseline = false;  // for profiling ours alone
+    } else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) {
+      frames = std::stoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) {
+      rounds = std::stoi(argv[++i]);
+    }
   }
   using namespace omninav;
   const sim::World world =

@@ -94,12 +94,19 @@ endif()
 if(OMNINAV_WITH_ROS)
   # The closed loop over a real roscore (started by the test on a free port): one process
   # owns it, so the binary is one ctest test, run alone (it paces the simulation to the
-  # wall clock).
+  # wall clock, or to half of it under the sanitizers).
   add_executable(closed_loop_test rosnode/closed_loop_test.cc)
   target_link_libraries(closed_loop_test PRIVATE omninav_test_helpers omninav_rosnode omninav_ros_node
     omninav::sim opencv_core opencv_imgcodecs GTest::gtest)
+  # The simulation runs at half the wall clock's pace under the sanitizers (see the test).
+  if(OMNINAV_SANITIZE)
+    set(omninav_sim_rate 0.5)
+  else()
+    set(omninav_sim_rate 1.0)
+  endif()
   target_compile_definitions(closed_loop_test PRIVATE
-    OMNINAV_NODE="$<TARGET_FILE:omninav_node>" OMNINAV_SIM_NODE="$<TARGET_FILE:omninav_sim_node>")
+    OMNINAV_NODE="$<TARGET_FILE:omninav_node>" OMNINAV_SIM_NODE="$<TARGET_FILE:omninav_sim_node>"
+    OMNINAV_SIM_RATE=${omninav_sim_rate})
   omninav_set_warnings(closed_loop_test)
   add_dependencies(closed_loop_test omninav_node omninav_sim_node)
   add_test(NAME ClosedLoopTest COMMAND closed_loop_test)

@@ -249,8 +249,8 @@ std::vector<Key> NavigationKeys(NavigationOptions* o) {
   return {Real("goal_tolerance_m", &o->goal_tolerance_m, 0.01, 100.0),
           Real("look_around_timeout_s", &o->look_around_timeout_s, 0.1, 1e6),
           Degrees("look_around_rate_deg_s", &o->look_around_rate_radps, 0.1, 3600.0),
-          Real("map_progress_radius_m", &o->map_progress_radius_m, 0.0, 100.0),
-          Real("map_progress_m2", &o->map_progress_m2, 0.0, 1e6),
+          Real("map_progress_radius_m", &o->map_progress_radius_m, 0.05, 100.0),
+          Real("map_progress_m2", &o->map_progress_m2, 1e-3, 1e6),
           Integer("keep_cells", &o->keep_cells, 10, 100000),
           Real("forget_every_m", &o->forget_every_m, 0.01, 1e6)};
 }

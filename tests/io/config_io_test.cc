@@ -84,6 +84,9 @@ TEST(ConfigIoTest, WrongTypeAndRangeAreErrorsWithTheValue) {
   }
   EXPECT_THROW(ParseConfig("mapping:\n  visibility: sometimes\n", "c.yaml"), InputError);
   EXPECT_THROW(ParseConfig("mapping: [1, 2\n", "d.yaml"), InputError);  // YAML syntax
+  // No growth of the free area near the goal would make every cycle progress: never unreachable.
+  EXPECT_THROW(ParseConfig("planning:\n  navigation:\n    map_progress_m2: 0\n", "e.yaml"),
+               InputError);
 }
 
 TEST(ConfigIoTest, WrittenConfigReadsBackEqual) {

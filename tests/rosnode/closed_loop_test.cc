@@ -40,6 +40,15 @@ using omninav::testing::SourcePath;
 using omninav::testing::TempDir;
 using Child = omninav::rosnode::ChildProcess;
 
+// Simulated seconds per wall second (omninav_sim_node's ~rate). Under the sanitizers every
+// process here is 2-4x slower, the simulator's sensors included: at the wall clock's pace the
+// node falls behind its sensors (CI: the lab run's estimate lagged the truth by up to 0.4 m,
+// the robot touched a wall and gave up). At half pace it keeps up as the Release build does.
+// Waits for something simulated (a goal reached) are in simulated seconds, divided by the
+// rate; the watchdog's are in wall time, as the node's are.
+constexpr double kSimRate = OMNINAV_SIM_RATE;
+double SimSeconds(double s) { return s / kSimRate; }
+
 // roscore for the whole binary, on a free port, with its logs in a temporary directory.
 class RosCore : public ::testing::Environment {
  public:
@@ -74,7 +83,7 @@ class ClosedLoop {
     const std::string suffix = std::to_string(n_);
     sim_ = std::make_unique<Child>(std::vector<std::string>{
         OMNINAV_SIM_NODE, "_world:=" + SourcePath("data/worlds/" + world + ".yaml"),
-        "__name:=sim" + suffix});
+        "_rate:=" + std::to_string(kSimRate), "__name:=sim" + suffix});
     node_ =
         std::make_unique<Child>(std::vector<std::string>{OMNINAV_NODE, "__name:=omninav" + suffix});
     status_sub_ = nh_.subscribe<std_msgs::String>("omninav/status", 10,
@@ -252,7 +261,8 @@ void ExpectReaches(const std::string& world, std::optional<Eigen::Vector2d> goal
   ClosedLoop loop(world);
   ASSERT_TRUE(loop.Go(in_map.x(), in_map.y())) << "status " << loop.status();
   ASSERT_TRUE(ClosedLoop::WaitFor(
-      [&] { return loop.status() == "reached" || loop.status() == "unreachable"; }, 180.0))
+      [&] { return loop.status() == "reached" || loop.status() == "unreachable"; },
+      SimSeconds(180.0)))
       << "status " << loop.status();
   EXPECT_EQ(loop.status(), "reached")
       << "the run (estimate in the map frame):\n"
@@ -296,7 +306,7 @@ TEST(ClosedLoopTest, TheNodePublishesThePeopleItTracks) {
     std::lock_guard<std::mutex> lock(mu);
     return seen.size();
   };
-  EXPECT_TRUE(ClosedLoop::WaitFor([&] { return count() >= 10; }, 60.0))
+  EXPECT_TRUE(ClosedLoop::WaitFor([&] { return count() >= 10; }, SimSeconds(60.0)))
       << count() << " mover poses; status " << loop.status();
   movers.shutdown();
   // Each within a metre of some walker's path.
