@@ -13,6 +13,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -282,17 +283,8 @@ json GraphReport(const egomotion::PoseGraphSummary& g) {
           {"optimise_ms", g.optimise_ms}};
 }
 
-}  // namespace
-
-BuildSummary BuildMaps(const std::string& log, const std::string& out,
-                       const BuildOptions& options) {
-  const auto wall0 = Clock::now();
-  Config config;
-  if (!options.config_path.empty()) config = io::LoadConfig(options.config_path);
-  if (options.visibility) config.mapping.visibility = *options.visibility;
-
-  io::ReadOptions read = ReadOptionsFor(config, options.skip_bad, options.sensors_path);
-  // A first pass without images: the time span for the progress, and what the log holds.
+// The log's contents (a pass without images), checked for what the pose source needs.
+io::LogSummary InspectLog(const std::string& log, io::ReadOptions read, mapping::PoseSource pose) {
   read.load_images = false;
   io::LogSummary contents;
   {
@@ -302,25 +294,24 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   if (StreamCount(contents, "LASER") == 0) {
     throw InputError(log, "has no LASER records: the LRF is needed (ego-motion, LRF layer)");
   }
-  const bool has_truth = contents.has_truth;
-  if (options.pose == mapping::PoseSource::kTruth && !has_truth) {
+  if (pose == mapping::PoseSource::kTruth && !contents.has_truth) {
     throw InputError(log, "has no TRUTH records (or corrected poses) for --pose truth");
   }
-  if (options.pose == mapping::PoseSource::kOdometry && StreamCount(contents, "ODOM") == 0) {
+  if (pose == mapping::PoseSource::kOdometry && StreamCount(contents, "ODOM") == 0) {
     throw InputError(log, "has no ODOM records for --pose odometry");
   }
+  return contents;
+}
 
-  const bool estimated =
-      options.pose == mapping::PoseSource::kEgomotion || options.pose == mapping::PoseSource::kSlam;
-  egomotion::LogTrackResult track;
-  if (estimated) track = TrackPoses(log, read, options, config.egomotion);
+bool Estimated(mapping::PoseSource pose) {
+  return pose == mapping::PoseSource::kEgomotion || pose == mapping::PoseSource::kSlam;
+}
 
-  io::StagedDirectory dir(out, options.force);
-  const fs::path d(dir.path());
-  read.load_images = true;
-  auto source = io::OpenLog(log, read);
-  mapping::MapBuilder map(config.mapping, MappingSensors(source->sensors(), config));
-
+// The progress callback of the mapping pass: the share of the log's time span between --from
+// and --to that is mapped, about twice a second.
+std::function<void(double)> ProgressReporter(const io::LogSummary& contents,
+                                             const BuildOptions& options, Clock::time_point wall0,
+                                             long* frames) {
   double t_first = 1e300, t_last = -1e300;
   for (const auto& s : contents.streams) {
     if (s.count == 0) continue;
@@ -330,200 +321,284 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   t_first = std::max(t_first, options.from_s);
   t_last = std::min(t_last, options.to_s);
   const double span = std::max(1e-9, t_last - t_first);
-  long frames = 0;
-  auto last_report = Clock::now();
-  mapping::MapLogOptions run;
-  run.pose_source = options.pose;
-  if (estimated) {
-    run.poses = options.pose == mapping::PoseSource::kSlam ? &track.optimised : &track.online;
-  }
-  run.from_s = options.from_s;
-  run.to_s = options.to_s;
-  run.stop = options.stop;
-  std::string frames_tsv =
-      "# file time_s x_m y_m theta_rad (the robot pose the frame was mapped at)\n";
-  long cloud_index = 0;
-  if (options.save_clouds) {
-    fs::create_directories(d / "clouds");
-    run.on_stereo = [&](const StereoRecord& st, const Pose2& pose) {
-      char name[32], row[160];
-      std::snprintf(name, sizeof(name), "%06ld.pcd", cloud_index++);
-      mapping::WriteFrameCloud(source->sensors(), st.disparity, pose,
-                               (d / "clouds" / name).string());
-      std::snprintf(row, sizeof(row), "%s %.6f %.6f %.6f %.6f\n", name, st.time_s, pose.x, pose.y,
-                    pose.theta);
-      frames_tsv += row;
-    };
-  }
-  run.progress = [&](double t) {
-    ++frames;
+  return [=, &options, last_report = Clock::now()](double t) mutable {
+    ++*frames;
     if (!options.progress) return;
     const auto now = Clock::now();
     if (now - last_report < std::chrono::milliseconds(500)) return;
     last_report = now;
     BuildProgress p;
     p.fraction = std::clamp((t - t_first) / span, 0.0, 1.0);
-    p.frames = frames;
+    p.frames = *frames;
     const double elapsed = std::chrono::duration<double>(now - wall0).count();
-    p.frames_per_s = elapsed > 0 ? frames / elapsed : 0.0;
+    p.frames_per_s = elapsed > 0 ? *frames / elapsed : 0.0;
     p.eta_s = p.fraction > 0 ? elapsed * (1.0 - p.fraction) / p.fraction : 0.0;
     options.progress(p);
   };
-  const mapping::MapLogResult result = mapping::MapLog(*source, &map, run);
+}
+
+// --save-clouds: each stereo frame's cloud under d/clouds/, and a row of frames.tsv.
+std::function<void(const StereoRecord&, const Pose2&)> CloudWriter(const SensorConfig& sensors,
+                                                                   const fs::path& d,
+                                                                   std::string* frames_tsv) {
+  fs::create_directories(d / "clouds");
+  *frames_tsv = "# file time_s x_m y_m theta_rad (the robot pose the frame was mapped at)\n";
+  return [&sensors, d, frames_tsv, index = 0L](const StereoRecord& st, const Pose2& pose) mutable {
+    char name[32], row[160];
+    std::snprintf(name, sizeof(name), "%06ld.pcd", index++);
+    mapping::WriteFrameCloud(sensors, st.disparity, pose, (d / "clouds" / name).string());
+    std::snprintf(row, sizeof(row), "%s %.6f %.6f %.6f %.6f\n", name, st.time_s, pose.x, pose.y,
+                  pose.theta);
+    *frames_tsv += row;
+  };
+}
+
+// The mapping pass: every record into the map at the pose source's poses.
+mapping::MapLogResult MapRecords(const std::string& log, io::RecordSource& source,
+                                 const egomotion::LogTrackResult& track,
+                                 const io::LogSummary& contents, const BuildOptions& options,
+                                 Clock::time_point wall0, const fs::path& d,
+                                 mapping::MapBuilder* map, std::string* frames_tsv) {
+  long frames = 0;
+  mapping::MapLogOptions run;
+  run.pose_source = options.pose;
+  if (Estimated(options.pose)) {
+    run.poses = options.pose == mapping::PoseSource::kSlam ? &track.optimised : &track.online;
+  }
+  run.from_s = options.from_s;
+  run.to_s = options.to_s;
+  run.stop = options.stop;
+  if (options.save_clouds) run.on_stereo = CloudWriter(source.sensors(), d, frames_tsv);
+  run.progress = ProgressReporter(contents, options, wall0, &frames);
+  mapping::MapLogResult result = mapping::MapLog(source, map, run);
   if (result.lrf_scans == 0 && result.stereo_frames == 0) {
     if (result.stopped) throw Interrupted();  // stopped before anything was mapped: no output
     throw InputError(log, "nothing to map between --from and --to (or no poses for it)");
   }
-  map.Finish();
+  map->Finish();
+  return result;
+}
 
-  // Maps.
-  const Trajectory& poses = result.poses;
+// The maps and the panel, over the whole map or the final window; the block exported.
+mapping::CellBox WriteMaps(const mapping::MapBuilder& map, const Trajectory& poses, bool window,
+                           const fs::path& d) {
   const Pose2 final_pose = poses.empty() ? Pose2() : poses.poses().back().pose;
-  const mapping::CellBox block =
-      options.window ? map.Window(final_pose) : mapping::ExportBounds(map);
+  const mapping::CellBox block = window ? map.Window(final_pose) : mapping::ExportBounds(map);
   mapping::WriteLayers(map, block, d.string());
   mapping::WriteOctree(map, (d / "map.bt").string());
   mapping::WriteObstacleCloud(map, (d / "obstacles.pcd").string());
   viz::WritePanel((d / "panel.png").string(), map, block, final_pose, &poses);
+  return block;
+}
 
-  // Trajectories.
+// The trajectories (TUM) and their figure: odometry moved to the map poses' start, the
+// online estimate beside the optimised one for slam, the reference.
+void WriteTrajectories(const mapping::MapLogResult& result, const egomotion::LogTrackResult& track,
+                       mapping::PoseSource pose, const fs::path& d) {
+  const Trajectory& poses = result.poses;
   io::WriteTum((d / "trajectory.tum").string(), poses);
   io::WriteTum((d / "odometry.tum").string(), result.odometry);
   if (!result.truth.empty()) io::WriteTum((d / "reference.tum").string(), result.truth);
   const Pose2 start = poses.empty() ? Pose2() : poses.poses().front().pose;
   const Trajectory odometry_plot = Aligned(result.odometry, start);
   std::vector<viz::Estimate> estimates;
-  if (options.pose == mapping::PoseSource::kSlam) {
+  if (pose == mapping::PoseSource::kSlam) {
     estimates.push_back({&track.online, "online ego-motion (before the pose graph)"});
   }
-  estimates.push_back({&poses, std::string("map poses (") + NameOf(options.pose) + ")"});
+  estimates.push_back({&poses, std::string("map poses (") + NameOf(pose) + ")"});
   viz::WriteTrajectoryFigure((d / "trajectory.png").string(), result.truth, "truth / reference",
                              odometry_plot, estimates);
+}
 
-  BuildSummary s;
-  s.out_dir = out;
-  s.partial = result.stopped;
-  s.lrf_only = !map.stereo_present();
-  s.lrf_scans = result.lrf_scans;
-  s.stereo_frames = result.stereo_frames;
-  s.skipped_records = source->skipped_count();
-  s.log_duration_s =
-      poses.empty() ? 0.0 : poses.poses().back().time_s - poses.poses().front().time_s;
+json InputsReport(const std::string& log, const io::RecordSource& source,
+                  const BuildOptions& options) {
+  return {{"log", log},
+          {"format", source.format()},
+          {"config_file", options.config_path},
+          {"pose_source", NameOf(options.pose)},
+          {"from_s", options.from_s > -1e299 ? json(options.from_s) : json()},
+          {"to_s", options.to_s < 1e299 ? json(options.to_s) : json()},
+          {"window", options.window},
+          {"save_clouds", options.save_clouds},
+          {"skip_bad", options.skip_bad}};
+}
 
-  // Per observation: its map update, plus ego-motion for the scans.
+json CountsReport(const mapping::MapLogResult& result, const mapping::MapBuilder& map,
+                  const io::RecordSource& source, const mapping::CellBox& block) {
+  json skipped = json::array();
+  for (const auto& r : source.skipped())
+    skipped.push_back({{"line", r.line}, {"reason", r.reason}});
+  return {{"lrf_scans", result.lrf_scans},
+          {"stereo_frames", result.stereo_frames},
+          {"stereo_frames_blank", map.counters().stereo_frames_blank},
+          {"without_pose", result.without_pose},
+          {"skipped_records", source.skipped_count()},
+          {"skipped_examples", skipped},
+          {"obstacle_voxels_inserted", map.counters().obstacle_voxels_inserted},
+          {"stereo_cells_skipped_by_visibility", map.counters().stereo_cells_skipped},
+          {"map_cells_exported", block.width() * block.height()}};
+}
+
+json MoversReport(const mapping::MapBuilder& map, BuildSummary* s) {
+  const mapping::MoverSummary movers = map.movers().Summary();
+  s->movers = movers.movers;
+  s->mover_longest_m = movers.longest_m;
+  return {{"tracks_started", movers.tracks},
+          {"tracks", movers.movers},
+          {"longest_m", movers.longest_m},
+          {"total_length_m", movers.total_m},
+          {"lrf_returns_left_out", map.counters().lrf_mover_returns},
+          {"stereo_points_left_out", map.counters().stereo_mover_points}};
+}
+
+// Per observation: its map update, plus ego-motion for the scans.
+std::vector<double> ObservationMs(const mapping::MapLogResult& result,
+                                  const egomotion::LogTrackResult& track) {
   std::vector<double> frame_ms = result.stereo_ms;
   for (size_t i = 0; i < result.lrf_ms.size(); ++i) {
     frame_ms.push_back(result.lrf_ms[i] + (i < track.ms.size() ? track.ms[i] : 0.0));
   }
-  s.median_frame_ms = Percentile(frame_ms, 0.5);
-  s.p95_frame_ms = Percentile(frame_ms, 0.95);
+  return frame_ms;
+}
+
+// Against truth (or a Carmen log's corrected poses): the pose source's errors, scan to scan
+// (success = within 10 cm and 2 degrees), accumulated, ATE and RPE; for slam also the
+// online trajectory's, beside them.
+void ReportPoseErrors(const mapping::MapLogResult& result, const egomotion::LogTrackResult& track,
+                      mapping::PoseSource pose, const LrfConfig& lrf, BuildSummary* s,
+                      json* report) {
+  const Trajectory& poses = result.poses;
+  if (result.truth.empty() || pose == mapping::PoseSource::kTruth || poses.size() <= 1) return;
+  const PoseFigures f = EvaluatePoses(poses, result.truth);
+  if (f.pairs > 0) s->egomotion_success = static_cast<double>(f.success) / f.pairs;
+  s->end_error_m = f.end_error_m;
+  s->travelled_m = f.travelled_m;
+  if (f.ate) s->ate_m = f.ate->rmse_m;
+  if (f.rpe_1m) s->rpe_1m = {f.rpe_1m->mean_translation_m, f.rpe_1m->mean_rotation_rad};
+  (*report)["pose_errors"] = f.ToJson();
+  if (const auto a = AlignmentAgainst(track, poses, result.truth, lrf)) {
+    s->alignment = a;
+    (*report)["pose_errors"]["scan_alignment"] = {
+        {"pairs", a->pairs},
+        {"median_residual_estimate_m", a->median_estimate_m},
+        {"median_residual_reference_m", a->median_reference_m},
+        {"misses", a->misses},
+        {"misses_estimate_aligns_tighter", a->misses_estimate_tighter}};
+  }
+  if (pose != mapping::PoseSource::kSlam) return;
+  const PoseFigures online = EvaluatePoses(track.online, result.truth);
+  (*report)["pose_errors_online"] = online.ToJson();
+  if (online.ate) s->online_ate_m = online.ate->rmse_m;
+  if (online.rpe_1m) {
+    s->online_rpe_1m = {online.rpe_1m->mean_translation_m, online.rpe_1m->mean_rotation_rad};
+  }
+  if (online.pairs > 0) s->online_success = static_cast<double>(online.success) / online.pairs;
+}
+
+// Map accuracy against the simulator's truth map, when the log has one (a log v1's
+// truth/, or the truth/ beside a bag).
+void ReportMapAccuracy(const std::string& log, const mapping::MapBuilder& map,
+                       const mapping::MapLogResult& result, BuildSummary* s, json* report) {
+  const fs::path truth_map = (io::IsBagPath(log) ? fs::path(log).parent_path() : fs::path(log)) /
+                             "truth" / "occupancy.yaml";
+  if (!(fs::is_directory(log) || io::IsBagPath(log)) || !fs::exists(truth_map) ||
+      result.truth.empty()) {
+    return;
+  }
+  const io::GrayMap truth = io::ReadMapServer(truth_map.string());
+  const mapping::MapAccuracy acc = mapping::EvaluateMap(map, truth, result.truth);
+  s->false_free_share = acc.false_free_share();
+  s->free_coverage = acc.free_coverage();
+  (*report)["map_accuracy"] = {{"truth_occupied_observed", acc.truth_occupied_observed},
+                               {"false_free", acc.false_free},
+                               {"false_free_share", acc.false_free_share()},
+                               {"truth_free_near_path", acc.truth_free_near_path},
+                               {"free_near_path", acc.free_near_path},
+                               {"free_coverage", acc.free_coverage()}};
+}
+
+// report.json and the summary of a finished mapping pass.
+json Report(const std::string& log, const Config& config, const BuildOptions& options,
+            const io::RecordSource& source, const mapping::MapBuilder& map,
+            const mapping::MapLogResult& result, const egomotion::LogTrackResult& track,
+            const mapping::CellBox& block, Clock::time_point wall0, BuildSummary* s) {
+  const Trajectory& poses = result.poses;
+  s->partial = result.stopped;
+  s->lrf_only = !map.stereo_present();
+  s->lrf_scans = result.lrf_scans;
+  s->stereo_frames = result.stereo_frames;
+  s->skipped_records = source.skipped_count();
+  s->log_duration_s =
+      poses.empty() ? 0.0 : poses.poses().back().time_s - poses.poses().front().time_s;
+  const std::vector<double> frame_ms = ObservationMs(result, track);
+  s->median_frame_ms = Percentile(frame_ms, 0.5);
+  s->p95_frame_ms = Percentile(frame_ms, 0.95);
 
   json report;
   report["omninav"] = "0.1.0";
-  report["partial"] = s.partial;
-  report["inputs"] = {{"log", log},
-                      {"format", source->format()},
-                      {"config_file", options.config_path},
-                      {"pose_source", NameOf(options.pose)},
-                      {"from_s", options.from_s > -1e299 ? json(options.from_s) : json()},
-                      {"to_s", options.to_s < 1e299 ? json(options.to_s) : json()},
-                      {"window", options.window},
-                      {"save_clouds", options.save_clouds},
-                      {"skip_bad", options.skip_bad}};
+  report["partial"] = s->partial;
+  report["inputs"] = InputsReport(log, source, options);
   report["config_effective_yaml"] = io::ConfigToYaml(config);
-  report["sensors_yaml"] = io::SensorConfigToYaml(source->sensors());
-  report["lrf_only"] = s.lrf_only;
-  if (s.lrf_only) {
+  report["sensors_yaml"] = io::SensorConfigToYaml(source.sensors());
+  report["lrf_only"] = s->lrf_only;
+  if (s->lrf_only) {
     report["notes"] = json::array(
         {"no stereo in this log: the stereo layer and heights are absent, the free-space map "
          "is the LRF layer's"});
   }
-  json skipped = json::array();
-  for (const auto& r : source->skipped())
-    skipped.push_back({{"line", r.line}, {"reason", r.reason}});
-  report["sensor_health"] = SensorHealth(result, map, options.pose, &s.health_notes);
-  report["clock"] = ClockReport(source->clocks(), &s.clock_notes);
-  report["counts"] = {{"lrf_scans", result.lrf_scans},
-                      {"stereo_frames", result.stereo_frames},
-                      {"stereo_frames_blank", map.counters().stereo_frames_blank},
-                      {"without_pose", result.without_pose},
-                      {"skipped_records", source->skipped_count()},
-                      {"skipped_examples", skipped},
-                      {"obstacle_voxels_inserted", map.counters().obstacle_voxels_inserted},
-                      {"stereo_cells_skipped_by_visibility", map.counters().stereo_cells_skipped},
-                      {"map_cells_exported", block.width() * block.height()}};
-  const mapping::MoverSummary movers = map.movers().Summary();
-  report["movers"] = {{"tracks_started", movers.tracks},
-                      {"tracks", movers.movers},
-                      {"longest_m", movers.longest_m},
-                      {"total_length_m", movers.total_m},
-                      {"lrf_returns_left_out", map.counters().lrf_mover_returns},
-                      {"stereo_points_left_out", map.counters().stereo_mover_points}};
-  s.movers = movers.movers;
-  s.mover_longest_m = movers.longest_m;
-  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
-  s.wall_s = wall;
-  report["timings"] = {{"stereo_update", Timing(result.stereo_ms)},
-                       {"lrf_update", Timing(result.lrf_ms)},
-                       {"egomotion", Timing(track.ms)},
-                       {"per_observation", Timing(frame_ms)},
-                       {"wall_s", wall},
-                       {"log_duration_s", s.log_duration_s},
-                       {"faster_than_real_time", wall > 0 ? s.log_duration_s / wall : 0.0}};
-  if (estimated) report["egomotion"] = TrackReport(track);
+  report["sensor_health"] = SensorHealth(result, map, options.pose, &s->health_notes);
+  report["clock"] = ClockReport(source.clocks(), &s->clock_notes);
+  report["counts"] = CountsReport(result, map, source, block);
+  report["movers"] = MoversReport(map, s);
+  s->wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+  report["timings"] = {
+      {"stereo_update", Timing(result.stereo_ms)},
+      {"lrf_update", Timing(result.lrf_ms)},
+      {"egomotion", Timing(track.ms)},
+      {"per_observation", Timing(frame_ms)},
+      {"wall_s", s->wall_s},
+      {"log_duration_s", s->log_duration_s},
+      {"faster_than_real_time", s->wall_s > 0 ? s->log_duration_s / s->wall_s : 0.0}};
+  if (Estimated(options.pose)) report["egomotion"] = TrackReport(track);
   if (options.pose == mapping::PoseSource::kSlam) {
     report["pose_graph"] = GraphReport(track.graph);
-    s.graph = track.graph;
+    s->graph = track.graph;
   }
-  // Against truth (or a Carmen log's corrected poses): the pose source's errors, scan to scan
-  // (success = within 10 cm and 2 degrees), accumulated, ATE and RPE; for slam also the
-  // online trajectory's, beside them.
-  if (!result.truth.empty() && options.pose != mapping::PoseSource::kTruth && poses.size() > 1) {
-    const PoseFigures f = EvaluatePoses(poses, result.truth);
-    if (f.pairs > 0) s.egomotion_success = static_cast<double>(f.success) / f.pairs;
-    s.end_error_m = f.end_error_m;
-    s.travelled_m = f.travelled_m;
-    if (f.ate) s.ate_m = f.ate->rmse_m;
-    if (f.rpe_1m) s.rpe_1m = {f.rpe_1m->mean_translation_m, f.rpe_1m->mean_rotation_rad};
-    report["pose_errors"] = f.ToJson();
-    if (const auto a = AlignmentAgainst(track, poses, result.truth, source->sensors().lrf)) {
-      s.alignment = a;
-      report["pose_errors"]["scan_alignment"] = {
-          {"pairs", a->pairs},
-          {"median_residual_estimate_m", a->median_estimate_m},
-          {"median_residual_reference_m", a->median_reference_m},
-          {"misses", a->misses},
-          {"misses_estimate_aligns_tighter", a->misses_estimate_tighter}};
-    }
-    if (options.pose == mapping::PoseSource::kSlam) {
-      const PoseFigures online = EvaluatePoses(track.online, result.truth);
-      report["pose_errors_online"] = online.ToJson();
-      if (online.ate) s.online_ate_m = online.ate->rmse_m;
-      if (online.rpe_1m) {
-        s.online_rpe_1m = {online.rpe_1m->mean_translation_m, online.rpe_1m->mean_rotation_rad};
-      }
-      if (online.pairs > 0) {
-        s.online_success = static_cast<double>(online.success) / online.pairs;
-      }
-    }
-  }
-  // Map accuracy against the simulator's truth map, when the log has one (a log v1's
-  // truth/, or the truth/ beside a bag).
-  const fs::path truth_map = (io::IsBagPath(log) ? fs::path(log).parent_path() : fs::path(log)) /
-                             "truth" / "occupancy.yaml";
-  if ((fs::is_directory(log) || io::IsBagPath(log)) && fs::exists(truth_map) &&
-      !result.truth.empty()) {
-    const io::GrayMap truth = io::ReadMapServer(truth_map.string());
-    const mapping::MapAccuracy acc = mapping::EvaluateMap(map, truth, result.truth);
-    s.false_free_share = acc.false_free_share();
-    s.free_coverage = acc.free_coverage();
-    report["map_accuracy"] = {{"truth_occupied_observed", acc.truth_occupied_observed},
-                              {"false_free", acc.false_free},
-                              {"false_free_share", acc.false_free_share()},
-                              {"truth_free_near_path", acc.truth_free_near_path},
-                              {"free_near_path", acc.free_near_path},
-                              {"free_coverage", acc.free_coverage()}};
-  }
+  ReportPoseErrors(result, track, options.pose, source.sensors().lrf, s, &report);
+  ReportMapAccuracy(log, map, result, s, &report);
+  return report;
+}
+
+}  // namespace
+
+// A first pass without images (what the log holds; the poses for egomotion and slam), then
+// the mapping pass into a staged directory, the exports and the report; the directory
+// appears only when all of it is written.
+BuildSummary BuildMaps(const std::string& log, const std::string& out,
+                       const BuildOptions& options) {
+  const auto wall0 = Clock::now();
+  Config config;
+  if (!options.config_path.empty()) config = io::LoadConfig(options.config_path);
+  if (options.visibility) config.mapping.visibility = *options.visibility;
+  io::ReadOptions read = ReadOptionsFor(config, options.skip_bad, options.sensors_path);
+  const io::LogSummary contents = InspectLog(log, read, options.pose);
+  egomotion::LogTrackResult track;
+  if (Estimated(options.pose)) track = TrackPoses(log, read, options, config.egomotion);
+
+  io::StagedDirectory dir(out, options.force);
+  const fs::path d(dir.path());
+  read.load_images = true;
+  auto source = io::OpenLog(log, read);
+  mapping::MapBuilder map(config.mapping, MappingSensors(source->sensors(), config));
+  std::string frames_tsv;
+  const mapping::MapLogResult result =
+      MapRecords(log, *source, track, contents, options, wall0, d, &map, &frames_tsv);
+  const mapping::CellBox block = WriteMaps(map, result.poses, options.window, d);
+  WriteTrajectories(result, track, options.pose, d);
+
+  BuildSummary s;
+  s.out_dir = out;
+  const json report = Report(log, config, options, *source, map, result, track, block, wall0, &s);
   if (options.save_clouds) io::WriteFileAtomic((d / "clouds" / "frames.tsv").string(), frames_tsv);
   io::WriteFileAtomic((d / "report.json").string(), report.dump(2) + "\n");
   dir.Commit();
