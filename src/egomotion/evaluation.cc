@@ -35,178 +35,247 @@ struct Associated {
   }
 };
 
+// Whether each baseline got a pair within WithinSuccess of the reference (empty: not run, or
+// no reference).
+struct BaselineChecks {
+  std::optional<bool> icp_identity_ok, icp_odometry_ok, odometry_ok;
+};
+
+// A pair's motion against the reference's (NAN where there is none), and the score the
+// reference motion gets where the estimate missed.
+struct PairError {
+  Pose2 reference_motion;
+  double m = NAN, deg = NAN, reference_score = NAN;
+};
+
+constexpr const char* kPairsHeader =
+    "t_prev,t,dx,dy,dtheta,ref_dx,ref_dy,ref_dtheta,err_m,err_deg,source,point_inliers,"
+    "line_pairs,degenerate,odometry_filled,disagreement_m,disagreement_deg,score,"
+    "reference_score,ms,icp_identity_ok,icp_odometry_ok,odometry_ok\n";
+
+// One pass over a log: each scan pair's estimate against the reference beside the
+// baselines', accumulated into the trajectories, a row of pairs.csv per pair.
+class LogEvaluation {
+ public:
+  LogEvaluation(const LrfConfig& lrf, const EstimatorOptions& options, bool baselines,
+                EvaluationTrajectories* trajectories)
+      : lrf_(lrf),
+        robot_T_lrf_(lrf.mount.planar()),
+        options_(options),
+        trajectories_(trajectories) {
+    s_.baselines = baselines;
+    csv_ << kPairsHeader;
+  }
+
+  void Truth(const TruthRecord& t) {
+    reference_ = t.world_T_robot;
+    ref_tum_.Add(t.time_s, t.world_T_robot);
+  }
+  void Odometry(const OdomRecord& o) {
+    odom_tum_.Add(o.time_s, o.odom_T_robot);
+    odom_ = o.odom_T_robot;
+  }
+  void Scan(const LaserRecord& scan) {
+    ScanFeatures cur = ComputeFeatures(scan, lrf_, options_);
+    if (!prev_) Start(scan.time_s);
+    if (trajectories_) {
+      if (reference_) trajectories_->reference.Add(scan.time_s, *reference_);
+      if (odom_ && odom_start_) {
+        trajectories_->odometry.Add(scan.time_s, plot_start_ * Between(*odom_start_, *odom_));
+      }
+    }
+    if (prev_) Pair(cur, scan.time_s);
+    prev_ = std::move(cur);
+    prev_t_ = scan.time_s;
+    prev_reference_ = reference_;
+    prev_odom_ = odom_;
+  }
+  EvaluationSummary Finish(const std::string& out_dir);
+
+ private:
+  // The first scan: the estimates start at its reference pose (or the origin).
+  void Start(double t) {
+    estimate_ = reference_.value_or(Pose2());
+    plot_start_ = estimate_;
+    icp_estimate_ = estimate_;
+    est_tum_.Add(t, estimate_);
+    odom_start_ = odom_;
+    AddAtScan();
+  }
+  void Pair(const ScanFeatures& cur, double t);
+  BaselineChecks RunBaselines(const ScanFeatures& cur, const std::optional<Pose2>& odom_motion,
+                              bool have_reference, const Pose2& ref_lrf);
+  PairError CompareWithReference(const ScanFeatures& cur, const std::optional<EgoMotionEstimate>& e,
+                                 const Pose2& robot_motion);
+  void AddAtScan() {
+    if (!reference_) return;
+    est_at_scans_.Add(estimate_, *reference_);
+    if (s_.baselines) icp_at_scans_.Add(icp_estimate_, *reference_);
+    if (odom_) odom_at_scans_.Add(*odom_, *reference_);
+  }
+  void WriteRow(double t, const Pose2& robot_motion, const PairError& err,
+                const std::optional<EgoMotionEstimate>& e, double elapsed_ms,
+                const BaselineChecks& checks);
+  Pose2 ToRobot(const Pose2& lrf_motion) const {
+    return robot_T_lrf_ * lrf_motion * robot_T_lrf_.inverse();
+  }
+  Pose2 ToLrf(const Pose2& robot_motion) const {
+    return robot_T_lrf_.inverse() * robot_motion * robot_T_lrf_;
+  }
+
+  const LrfConfig lrf_;
+  const Pose2 robot_T_lrf_;
+  const EstimatorOptions& options_;
+  EvaluationTrajectories* trajectories_;
+  EvaluationSummary s_;
+  std::ostringstream csv_;
+  Trajectory est_tum_, odom_tum_, ref_tum_;  // written in the TUM format at the end
+  std::optional<ScanFeatures> prev_;
+  double prev_t_ = 0.0;
+  std::optional<Pose2> reference_, prev_reference_;
+  std::optional<Pose2> odom_, prev_odom_;  // the latest odometry pose at each scan
+  std::optional<Pose2> odom_start_;        // odometry at the first scan, for the plot
+  Pose2 plot_start_;
+  Pose2 estimate_;      // accumulated, starting at the first reference pose (or the origin)
+  Pose2 icp_estimate_;  // PCL ICP from odometry, accumulated the same way
+  Associated est_at_scans_, icp_at_scans_, odom_at_scans_;
+  std::vector<double> terr_, rerr_, ms_;
+};
+
+void LogEvaluation::Pair(const ScanFeatures& cur, double t) {
+  ++s_.pairs;
+  std::optional<Pose2> odom_motion;
+  if (odom_ && prev_odom_) odom_motion = ToLrf(Between(*prev_odom_, *odom_));
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto e = EstimateMotion(*prev_, cur, options_, odom_motion);
+  const double elapsed =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ms_.push_back(elapsed);
+  const Pose2 robot_motion = ToRobot(e ? e->prev_T_cur : Pose2());
+  estimate_ = estimate_ * robot_motion;
+  est_tum_.Add(t, estimate_);
+  if (trajectories_) trajectories_->estimate.Add(t, estimate_);
+  // The baselines, on the same pair, in the LRF frame.
+  const bool have_reference = reference_ && prev_reference_;
+  const Pose2 ref_lrf = have_reference ? ToLrf(Between(*prev_reference_, *reference_)) : Pose2();
+  BaselineChecks checks;
+  if (s_.baselines) checks = RunBaselines(cur, odom_motion, have_reference, ref_lrf);
+  if (have_reference && odom_motion) {
+    checks.odometry_ok = WithinSuccess(Between(ref_lrf, *odom_motion));
+  }
+  s_.icp_identity_success += checks.icp_identity_ok.value_or(false);
+  s_.icp_odometry_success += checks.icp_odometry_ok.value_or(false);
+  s_.odometry_success += checks.odometry_ok.value_or(false);
+  s_.with_odometry += have_reference && odom_motion;
+  const PairError err = CompareWithReference(cur, e, robot_motion);
+  AddAtScan();
+  if (e && e->degenerate) ++s_.degenerate;
+  if (e && e->odometry_rejected) ++s_.odometry_rejected;
+  if (e && Disagrees(*e, options_)) ++s_.disagreements;
+  WriteRow(t, robot_motion, err, e, elapsed, checks);
+}
+
+// PCL ICP from identity and from odometry: every pair, for the accumulated trajectory (from
+// identity without odometry); the success flags where there is a reference.
+BaselineChecks LogEvaluation::RunBaselines(const ScanFeatures& cur,
+                                           const std::optional<Pose2>& odom_motion,
+                                           bool have_reference, const Pose2& ref_lrf) {
+  BaselineChecks checks;
+  IcpOptions o{0.5, 50, 1e-8};
+  std::optional<Pose2> from_identity, from_odometry;
+  if (have_reference || !odom_motion) {
+    from_identity = IcpAlign(prev_->points, cur.points, Pose2(), o).prev_T_cur;
+  }
+  if (odom_motion) {
+    o.max_correspondence_m = 0.2;
+    from_odometry = IcpAlign(prev_->points, cur.points, *odom_motion, o).prev_T_cur;
+  }
+  if (have_reference) {
+    checks.icp_identity_ok = WithinSuccess(Between(ref_lrf, *from_identity));
+    if (from_odometry) checks.icp_odometry_ok = WithinSuccess(Between(ref_lrf, *from_odometry));
+  }
+  const Pose2 icp_lrf = from_odometry ? *from_odometry : *from_identity;
+  icp_estimate_ = icp_estimate_ * ToRobot(icp_lrf);
+  return checks;
+}
+
+PairError LogEvaluation::CompareWithReference(const ScanFeatures& cur,
+                                              const std::optional<EgoMotionEstimate>& e,
+                                              const Pose2& robot_motion) {
+  PairError err;
+  if (!reference_ || !prev_reference_) return err;
+  err.reference_motion = Between(*prev_reference_, *reference_);
+  const Pose2 off = Between(err.reference_motion, robot_motion);
+  err.m = off.translation().norm();
+  err.deg = std::fabs(off.theta) * 180.0 / M_PI;
+  ++s_.with_reference;
+  const bool ok = WithinSuccess(off);
+  s_.success += ok;
+  if (!ok && e && prev_->grid) {
+    err.reference_score = prev_->grid->Score(cur.sparse, ToLrf(err.reference_motion));
+    s_.misses_reference_aligns_better += err.reference_score > e->score;
+  }
+  terr_.push_back(err.m);
+  rerr_.push_back(err.deg * M_PI / 180.0);
+  s_.travelled_m += err.reference_motion.translation().norm();
+  return err;
+}
+
+void LogEvaluation::WriteRow(double t, const Pose2& robot_motion, const PairError& err,
+                             const std::optional<EgoMotionEstimate>& e, double elapsed_ms,
+                             const BaselineChecks& checks) {
+  auto flag = [](const std::optional<bool>& b) { return b ? (*b ? "1" : "0") : ""; };
+  const Pose2& ref = err.reference_motion;
+  char row[768];
+  std::snprintf(
+      row, sizeof(row),
+      "%.6f,%.6f,%.5f,%.5f,%.6f,%.5f,%.5f,%.6f,%.5f,%.4f,%s,%d,%d,%d,%d,%.4f,%.3f,%.4f,%.4f,"
+      "%.3f,%s,%s,%s\n",
+      prev_t_, t, robot_motion.x, robot_motion.y, robot_motion.theta, ref.x, ref.y, ref.theta,
+      err.m, err.deg, e ? e->source.c_str() : "none", e ? e->point_inliers : 0,
+      e ? e->line_pairs : 0, e && e->degenerate ? 1 : 0, e && e->odometry_filled ? 1 : 0,
+      e ? e->disagreement_m : 0.0, e ? e->disagreement_rad * 180.0 / M_PI : 0.0, e ? e->score : 0.0,
+      err.reference_score, elapsed_ms, flag(checks.icp_identity_ok), flag(checks.icp_odometry_ok),
+      flag(checks.odometry_ok));
+  csv_ << row;
+}
+
+EvaluationSummary LogEvaluation::Finish(const std::string& out_dir) {
+  if (reference_) s_.final_error_m = (estimate_.translation() - reference_->translation()).norm();
+  s_.median_translation_error_m = Percentile(terr_, 0.5);
+  s_.median_rotation_error_rad = Percentile(rerr_, 0.5);
+  s_.median_ms = Percentile(ms_, 0.5);
+  s_.p95_ms = Percentile(ms_, 0.95);
+  s_.estimate_figures = est_at_scans_.Figures();
+  s_.icp_odometry_figures = icp_at_scans_.Figures();
+  s_.odometry_figures = odom_at_scans_.Figures();
+  const fs::path dir(out_dir);
+  io::WriteFileAtomic((dir / "pairs.csv").string(), csv_.str());
+  io::WriteTum((dir / "trajectory.tum").string(), est_tum_);
+  io::WriteTum((dir / "odometry.tum").string(), odom_tum_);
+  if (!ref_tum_.empty()) io::WriteTum((dir / "reference.tum").string(), ref_tum_);
+  io::WriteFileAtomic((dir / "summary.txt").string(), FormatSummary(s_));
+  return s_;
+}
+
 }  // namespace
 
 EvaluationSummary EvaluateLog(io::RecordSource& source, const EstimatorOptions& options,
                               const std::string& out_dir,
                               const std::function<void(double)>& progress, bool baselines,
                               EvaluationTrajectories* trajectories) {
-  auto within = [](const Pose2& truth, const Pose2& estimate) {
-    return WithinSuccess(Between(truth, estimate));
-  };
-  std::optional<Pose2> odom_start;  // odometry at the first scan, for the plot
-  Pose2 plot_start;
-  const LrfConfig lrf = source.sensors().lrf;
-  const Pose2 robot_T_lrf = lrf.mount.planar();
-  EvaluationSummary s;
-  s.baselines = baselines;
-  std::ostringstream csv;
-  Trajectory est_tum, odom_tum, ref_tum;  // written in the TUM format at the end
-  csv << "t_prev,t,dx,dy,dtheta,ref_dx,ref_dy,ref_dtheta,err_m,err_deg,source,point_inliers,"
-         "line_pairs,degenerate,odometry_filled,disagreement_m,disagreement_deg,score,"
-         "reference_score,ms,"
-         "icp_identity_ok,icp_odometry_ok,odometry_ok\n";
-  std::optional<ScanFeatures> prev;
-  double prev_t = 0.0;
-  std::optional<Pose2> reference, prev_reference;
-  std::optional<Pose2> odom, prev_odom;  // the latest odometry pose at each scan
-  Pose2 estimate;      // accumulated, starting at the first reference pose (or the origin)
-  Pose2 icp_estimate;  // PCL ICP from odometry, accumulated the same way
-  Associated est_at_scans, icp_at_scans, odom_at_scans;
-  bool started = false;
-  std::vector<double> terr, rerr, ms;
+  LogEvaluation evaluation(source.sensors().lrf, options, baselines, trajectories);
   while (auto r = source.Next()) {
     if (const auto* t = std::get_if<TruthRecord>(&*r)) {
-      reference = t->world_T_robot;
-      ref_tum.Add(t->time_s, t->world_T_robot);
-      continue;
+      evaluation.Truth(*t);
+    } else if (const auto* o = std::get_if<OdomRecord>(&*r)) {
+      evaluation.Odometry(*o);
+    } else if (const auto* scan = std::get_if<LaserRecord>(&*r)) {
+      if (progress) progress(scan->time_s);
+      evaluation.Scan(*scan);
     }
-    if (const auto* o = std::get_if<OdomRecord>(&*r)) {
-      odom_tum.Add(o->time_s, o->odom_T_robot);
-      odom = o->odom_T_robot;
-      continue;
-    }
-    const auto* scan = std::get_if<LaserRecord>(&*r);
-    if (scan == nullptr) continue;
-    if (progress) progress(scan->time_s);
-    ScanFeatures cur = ComputeFeatures(*scan, lrf, options);
-    if (!started) {
-      estimate = reference.value_or(Pose2());
-      plot_start = estimate;
-      icp_estimate = estimate;
-      started = true;
-      est_tum.Add(scan->time_s, estimate);
-      odom_start = odom;
-      if (reference) {
-        est_at_scans.Add(estimate, *reference);
-        if (baselines) icp_at_scans.Add(icp_estimate, *reference);
-        if (odom) odom_at_scans.Add(*odom, *reference);
-      }
-    }
-    if (trajectories) {
-      if (reference) trajectories->reference.Add(scan->time_s, *reference);
-      if (odom && odom_start) {
-        trajectories->odometry.Add(scan->time_s, plot_start * Between(*odom_start, *odom));
-      }
-    }
-    if (prev) {
-      ++s.pairs;
-      const auto t0 = std::chrono::steady_clock::now();
-      std::optional<Pose2> odom_motion;
-      if (odom && prev_odom) {
-        odom_motion = robot_T_lrf.inverse() * Between(*prev_odom, *odom) * robot_T_lrf;
-      }
-      const auto e = EstimateMotion(*prev, cur, options, odom_motion);
-      const double elapsed =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      ms.push_back(elapsed);
-      // The robot's motion from the LRF's.
-      const Pose2 lrf_motion = e ? e->prev_T_cur : Pose2();
-      const Pose2 robot_motion = robot_T_lrf * lrf_motion * robot_T_lrf.inverse();
-      estimate = estimate * robot_motion;
-      est_tum.Add(scan->time_s, estimate);
-      if (trajectories) trajectories->estimate.Add(scan->time_s, estimate);
-      // The baselines, on the same pair, in the LRF frame.
-      std::optional<bool> icp_identity_ok, icp_odometry_ok, odometry_ok;
-      const bool have_reference = reference && prev_reference;
-      const Pose2 ref_lrf = have_reference ? robot_T_lrf.inverse() *
-                                                 Between(*prev_reference, *reference) * robot_T_lrf
-                                           : Pose2();
-      if (baselines) {
-        // Every pair, for the accumulated trajectory; the success flags where there is a
-        // reference. Without odometry the trajectory takes the motion from identity.
-        IcpOptions o{0.5, 50, 1e-8};
-        std::optional<Pose2> from_identity, from_odometry;
-        if (have_reference || !odom_motion) {
-          from_identity = IcpAlign(prev->points, cur.points, Pose2(), o).prev_T_cur;
-        }
-        if (odom_motion) {
-          o.max_correspondence_m = 0.2;
-          from_odometry = IcpAlign(prev->points, cur.points, *odom_motion, o).prev_T_cur;
-        }
-        if (have_reference) {
-          icp_identity_ok = within(ref_lrf, *from_identity);
-          if (from_odometry) icp_odometry_ok = within(ref_lrf, *from_odometry);
-        }
-        const Pose2 icp_lrf = from_odometry ? *from_odometry : *from_identity;
-        icp_estimate = icp_estimate * (robot_T_lrf * icp_lrf * robot_T_lrf.inverse());
-      }
-      if (have_reference && odom_motion) odometry_ok = within(ref_lrf, *odom_motion);
-      s.icp_identity_success += icp_identity_ok.value_or(false);
-      s.icp_odometry_success += icp_odometry_ok.value_or(false);
-      s.odometry_success += odometry_ok.value_or(false);
-      s.with_odometry += have_reference && odom_motion;
-      char row[768];
-      Pose2 ref_motion;
-      double err_m = NAN, err_deg = NAN, ref_score = NAN;
-      if (reference && prev_reference) {
-        ref_motion = Between(*prev_reference, *reference);
-        const Pose2 err = Between(ref_motion, robot_motion);
-        err_m = err.translation().norm();
-        err_deg = std::fabs(err.theta) * 180.0 / M_PI;
-        ++s.with_reference;
-        const bool ok = WithinSuccess(err);
-        s.success += ok;
-        if (!ok && e && prev->grid) {
-          const Pose2 ref_lrf = robot_T_lrf.inverse() * ref_motion * robot_T_lrf;
-          ref_score = prev->grid->Score(cur.sparse, ref_lrf);
-          s.misses_reference_aligns_better += ref_score > e->score;
-        }
-        terr.push_back(err_m);
-        rerr.push_back(err_deg * M_PI / 180.0);
-        s.travelled_m += ref_motion.translation().norm();
-      }
-      if (reference) {
-        est_at_scans.Add(estimate, *reference);
-        if (baselines) icp_at_scans.Add(icp_estimate, *reference);
-        if (odom) odom_at_scans.Add(*odom, *reference);
-      }
-      if (e && e->degenerate) ++s.degenerate;
-      if (e && e->odometry_rejected) ++s.odometry_rejected;
-      if (e && Disagrees(*e, options)) ++s.disagreements;
-      auto flag = [](const std::optional<bool>& b) { return b ? (*b ? "1" : "0") : ""; };
-      std::snprintf(
-          row, sizeof(row),
-          "%.6f,%.6f,%.5f,%.5f,%.6f,%.5f,%.5f,%.6f,%.5f,%.4f,%s,%d,%d,%d,%d,%.4f,%.3f,%.4f,%.4f,"
-          "%.3f,%s,%s,%s\n",
-          prev_t, scan->time_s, robot_motion.x, robot_motion.y, robot_motion.theta, ref_motion.x,
-          ref_motion.y, ref_motion.theta, err_m, err_deg, e ? e->source.c_str() : "none",
-          e ? e->point_inliers : 0, e ? e->line_pairs : 0, e && e->degenerate ? 1 : 0,
-          e && e->odometry_filled ? 1 : 0, e ? e->disagreement_m : 0.0,
-          e ? e->disagreement_rad * 180.0 / M_PI : 0.0, e ? e->score : 0.0, ref_score, elapsed,
-          flag(icp_identity_ok), flag(icp_odometry_ok), flag(odometry_ok));
-      csv << row;
-    }
-    prev = std::move(cur);
-    prev_t = scan->time_s;
-    prev_reference = reference;
-    prev_odom = odom;
   }
-  if (reference) s.final_error_m = (estimate.translation() - reference->translation()).norm();
-  s.median_translation_error_m = Percentile(terr, 0.5);
-  s.median_rotation_error_rad = Percentile(rerr, 0.5);
-  s.median_ms = Percentile(ms, 0.5);
-  s.p95_ms = Percentile(ms, 0.95);
-  s.estimate_figures = est_at_scans.Figures();
-  s.icp_odometry_figures = icp_at_scans.Figures();
-  s.odometry_figures = odom_at_scans.Figures();
-  const fs::path dir(out_dir);
-  io::WriteFileAtomic((dir / "pairs.csv").string(), csv.str());
-  io::WriteTum((dir / "trajectory.tum").string(), est_tum);
-  io::WriteTum((dir / "odometry.tum").string(), odom_tum);
-  if (!ref_tum.empty()) io::WriteTum((dir / "reference.tum").string(), ref_tum);
-  io::WriteFileAtomic((dir / "summary.txt").string(), FormatSummary(s));
-  return s;
+  return evaluation.Finish(out_dir);
 }
 
 namespace {
