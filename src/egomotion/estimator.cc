@@ -183,6 +183,163 @@ Eigen::Matrix3d ScanInformation(const Eigen::Matrix3d& hessian, int used,
   return WithoutDirection(information, es.eigenvectors().col(0));
 }
 
+// An estimate on its way through the hybrid's stages: the motion, its score, how it was
+// found, and the refinement's J^T J over the points it used (none: 0).
+struct Candidate {
+  Pose2 pose;
+  double score = 0.0;
+  std::string source;
+  Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
+  int used = 0;
+};
+
+// The features' estimate, or odometry where they found none.
+std::optional<EgoMotionEstimate> FeaturesOrOdometry(const ScanFeatures& prev,
+                                                    const ScanFeatures& cur,
+                                                    std::optional<EgoMotionEstimate> features,
+                                                    const std::optional<Pose2>& odometry) {
+  if (features || !odometry) return features;
+  EgoMotionEstimate e;
+  e.prev_T_cur = *odometry;
+  e.source = "odometry";
+  e.odometry_filled = true;
+  e.score = Score(prev, cur, e.prev_T_cur);
+  return e;
+}
+
+EgoMotionEstimate IcpAlone(const ScanFeatures& prev, const ScanFeatures& cur, const Pose2& centre,
+                           const EstimatorOptions& options) {
+  EgoMotionEstimate e;
+  e.prev_T_cur = IcpAlign(prev.points, cur.points, centre, options.icp_alone).prev_T_cur;
+  e.source = "icp";
+  e.score = Score(prev, cur, e.prev_T_cur);
+  return e;
+}
+
+// The hybrid's start: the features' alignment, unless the correlative search finds anything
+// better within the window (round odometry when fused, else round no motion).
+Candidate SearchStart(const ScanFeatures& prev, const ScanFeatures& cur,
+                      const std::optional<EgoMotionEstimate>& features,
+                      const std::optional<Pose2>& odometry, const EstimatorOptions& options,
+                      bool* searched, long* nodes) {
+  const Pose2 centre = odometry.value_or(Pose2());
+  Candidate start;
+  start.pose = features ? features->prev_T_cur : centre;
+  start.source = features ? features->source : "no features";
+  start.score = features ? features->score : Score(prev, cur, centre);
+  *searched = false;
+  if (!prev.grid || !options.correlative_search || start.score >= options.search_skip_score) {
+    return start;
+  }
+  const double window_m = odometry ? options.odometry_window_m : options.correlative.window_m;
+  const double window_rad = odometry ? options.odometry_window_rad : options.correlative.window_rad;
+  if (const auto search =
+          CorrelativeMatch(*prev.grid, cur.sparse, centre, start.score, window_m, window_rad)) {
+    start.pose = search->prev_T_cur;
+    start.score = Score(prev, cur, start.pose);
+    start.source = "correlative";
+    *searched = true;
+    *nodes = search->nodes;
+  }
+  return start;
+}
+
+// From the start: the ICP cross-check on the current scan's thinned points (it starts near
+// the answer), then the point-to-line refinement on them all (point-to-point ICP
+// over-rotates on sampled walls).
+Candidate Refine(const ScanFeatures& prev, const ScanFeatures& cur, const Candidate& start,
+                 const EstimatorOptions& options) {
+  const IcpResult icp = IcpAlign(prev.points, cur.sparse, start.pose, options.icp);
+  Candidate r;
+  r.pose = RefinePointToLine(*prev.target, cur.points, icp.prev_T_cur, options.point_to_line,
+                             &r.hessian, &r.used);
+  r.score = Score(prev, cur, r.pose);
+  r.source = "icp from " + start.source;
+  if (r.score >= start.score - 0.05) return r;
+  // ICP slid off what the search found (the lattice's score is within a cell of the truth's,
+  // so only a clear drop counts): refine the start itself, or keep it.
+  Candidate again;
+  again.pose = RefinePointToLine(*prev.target, cur.points, start.pose, options.point_to_line,
+                                 &again.hessian, &again.used);
+  again.score = Score(prev, cur, again.pose);
+  again.source = start.source + " (icp slid off)";
+  if (again.score >= start.score - 0.05) return again;
+  Candidate kept = start;
+  kept.hessian.setZero();
+  kept.used = 0;
+  return kept;
+}
+
+// The features against the refined estimate: where they disagree, the better-scoring one.
+void CrossCheck(const EgoMotionEstimate& features, const EstimatorOptions& options,
+                EgoMotionEstimate* e, Candidate* c) {
+  const Pose2 d = Between(features.prev_T_cur, c->pose);
+  e->disagreement_m = d.translation().norm();
+  e->disagreement_rad = std::fabs(d.theta);
+  if (!Disagrees(*e, options)) return;
+  if (features.score > c->score) {
+    c->pose = features.prev_T_cur;
+    c->score = features.score;
+    c->source = features.source + " (icp disagreed)";
+    c->hessian.setZero();
+    c->used = 0;
+  } else {
+    c->source += " (features disagreed)";
+  }
+}
+
+// Odometry fused with the scans' estimate by their information, unless the gate rejects it.
+void FuseOdometry(const ScanFeatures& prev, const ScanFeatures& cur, const Pose2& odometry,
+                  const Eigen::Matrix3d& information, const EstimatorOptions& options,
+                  EgoMotionEstimate* e, Candidate* c) {
+  const auto fused = Fuse(odometry, OdometryCovariance(odometry, options.odometry_noise), c->pose,
+                          information, options.odometry_gate_chi2);
+  if (!fused) {
+    e->odometry_rejected = true;
+    c->source += " (odometry rejected)";
+    return;
+  }
+  c->pose = *fused;
+  c->source += " + odometry";
+  e->odometry_filled = e->degenerate;
+  c->score = Score(prev, cur, c->pose);
+}
+
+// The hybrid: the start (features or search), refined, cross-checked with the features,
+// its information, and odometry fused.
+EgoMotionEstimate HybridEstimate(const ScanFeatures& prev, const ScanFeatures& cur,
+                                 const std::optional<EgoMotionEstimate>& features,
+                                 const std::optional<Pose2>& odometry,
+                                 const EstimatorOptions& options) {
+  EgoMotionEstimate e = features.value_or(EgoMotionEstimate{});
+  bool searched = false;  // the search overruled the features
+  const Candidate start =
+      SearchStart(prev, cur, features, odometry, options, &searched, &e.search_nodes);
+  Candidate c = Refine(prev, cur, start, options);
+  if (features) CrossCheck(*features, options, &e, &c);
+  bool degenerate = false;
+  Eigen::Matrix3d information = ScanInformation(c.hessian, c.used, options, &degenerate);
+  e.degenerate = e.degenerate || degenerate;
+  // Along a direction the scans leave free the search's best is the score's noise (a
+  // corridor's sampling pattern: tenths of a metre a scan); with the scans alone, the
+  // refinement starts from the features' estimate instead, so that what little the scans say
+  // there (an end wall far down the corridor) decides, and its information is the one kept.
+  if (degenerate && searched && features && !odometry && options.degenerate_search_from_features) {
+    c.pose = RefinePointToLine(*prev.target, cur.points, features->prev_T_cur,
+                               options.point_to_line, &c.hessian, &c.used);
+    c.score = Score(prev, cur, c.pose);
+    c.source = "refined from " + features->source + " (the search was degenerate)";
+    information = ScanInformation(c.hessian, c.used, options, &degenerate);
+  }
+  if (odometry && c.used > 0) FuseOdometry(prev, cur, *odometry, information, options, &e, &c);
+  e.prev_T_cur = c.pose;
+  e.score = c.score;
+  e.source = c.source;
+  // An estimate in doubt says nothing the pose's covariance may count on.
+  if (!Disagrees(e, options)) e.information = information;
+  return e;
+}
+
 }  // namespace
 
 Eigen::Matrix3d OdometryCovariance(const Pose2& step, const OdometryNoise& n) {
@@ -202,128 +359,16 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
                                                 const std::optional<Pose2>& odometry_in) {
   const std::optional<Pose2> odometry =
       options.odometry == OdometryUse::kFuse ? odometry_in : std::nullopt;
-  std::optional<EgoMotionEstimate> features;
-  if (options.method != Method::kIcp) features = FeatureEstimate(prev, cur, options, odometry);
-  if (options.method == Method::kFeatures) {
-    if (!features && odometry) {
-      EgoMotionEstimate e;
-      e.prev_T_cur = *odometry;
-      e.source = "odometry";
-      e.odometry_filled = true;
-      e.score = Score(prev, cur, e.prev_T_cur);
-      return e;
-    }
-    return features;
+  switch (options.method) {
+    case Method::kFeatures:
+      return FeaturesOrOdometry(prev, cur, FeatureEstimate(prev, cur, options, odometry), odometry);
+    case Method::kIcp:
+      return IcpAlone(prev, cur, odometry.value_or(Pose2()), options);
+    case Method::kHybrid:
+      break;
   }
-  const Pose2 centre = odometry.value_or(Pose2());
-  if (options.method == Method::kIcp) {
-    const IcpResult icp = IcpAlign(prev.points, cur.points, centre, options.icp_alone);
-    EgoMotionEstimate e;
-    e.prev_T_cur = icp.prev_T_cur;
-    e.source = "icp";
-    e.score = Score(prev, cur, e.prev_T_cur);
-    return e;
-  }
-  // Hybrid. The correlative search looks for anything better than the features' alignment
-  // within the window (round odometry when fused, else round no motion).
-  EgoMotionEstimate e = features.value_or(EgoMotionEstimate{});
-  Pose2 start = features ? features->prev_T_cur : centre;
-  std::string stage = features ? features->source : "no features";
-  double start_score = features ? features->score : Score(prev, cur, centre);
-  bool searched = false;  // the search overruled the features
-  if (prev.grid && options.correlative_search && start_score < options.search_skip_score) {
-    const double window_m = odometry ? options.odometry_window_m : options.correlative.window_m;
-    const double window_rad =
-        odometry ? options.odometry_window_rad : options.correlative.window_rad;
-    if (const auto search =
-            CorrelativeMatch(*prev.grid, cur.sparse, centre, start_score, window_m, window_rad)) {
-      start = search->prev_T_cur;
-      start_score = Score(prev, cur, start);
-      stage = "correlative";
-      searched = true;
-      e.search_nodes = search->nodes;
-    }
-  }
-  // The cross-check runs on the current scan's thinned points: it starts near the answer, and
-  // the point-to-line refinement after it uses them all.
-  const IcpResult icp = IcpAlign(prev.points, cur.sparse, start, options.icp);
-  Eigen::Matrix3d hessian;
-  int used = 0;
-  // Point-to-point ICP over-rotates on sampled walls: the final refinement is point-to-line.
-  Pose2 result = RefinePointToLine(*prev.target, cur.points, icp.prev_T_cur, options.point_to_line,
-                                   &hessian, &used);
-  double score = Score(prev, cur, result);
-  std::string source = "icp from " + stage;
-  if (score < start_score - 0.05) {
-    // ICP slid off what the search found (the lattice's score is within a cell of the truth's,
-    // so only a clear drop counts): refine the start itself, or keep it.
-    Eigen::Matrix3d h2;
-    int used2 = 0;
-    const Pose2 refined =
-        RefinePointToLine(*prev.target, cur.points, start, options.point_to_line, &h2, &used2);
-    const double refined_score = Score(prev, cur, refined);
-    if (refined_score >= start_score - 0.05) {
-      result = refined;
-      score = refined_score;
-      source = stage + " (icp slid off)";
-      hessian = h2;
-      used = used2;
-    } else {
-      result = start;
-      score = start_score;
-      source = stage;
-      hessian.setZero();
-      used = 0;
-    }
-  }
-  if (features) {
-    const Pose2 d = Between(features->prev_T_cur, result);
-    e.disagreement_m = d.translation().norm();
-    e.disagreement_rad = std::fabs(d.theta);
-    const bool disagree = Disagrees(e, options);
-    if (disagree && features->score > score) {
-      result = features->prev_T_cur;
-      score = features->score;
-      source = features->source + " (icp disagreed)";
-      hessian.setZero();
-      used = 0;
-    } else if (disagree) {
-      source += " (features disagreed)";
-    }
-  }
-  bool degenerate = false;
-  Eigen::Matrix3d information = ScanInformation(hessian, used, options, &degenerate);
-  e.degenerate = e.degenerate || degenerate;
-  // Along a direction the scans leave free the search's best is the score's noise (a
-  // corridor's sampling pattern: tenths of a metre a scan); with the scans alone, the
-  // refinement starts from the features' estimate instead, so that what little the scans say
-  // there (an end wall far down the corridor) decides, and its information is the one kept.
-  if (degenerate && searched && features && !odometry && options.degenerate_search_from_features) {
-    result = RefinePointToLine(*prev.target, cur.points, features->prev_T_cur,
-                               options.point_to_line, &hessian, &used);
-    score = Score(prev, cur, result);
-    source = "refined from " + features->source + " (the search was degenerate)";
-    information = ScanInformation(hessian, used, options, &degenerate);
-  }
-  if (odometry && used > 0) {
-    const auto fused = Fuse(*odometry, OdometryCovariance(*odometry, options.odometry_noise),
-                            result, information, options.odometry_gate_chi2);
-    if (fused) {
-      result = *fused;
-      source += " + odometry";
-      e.odometry_filled = e.degenerate;
-      score = Score(prev, cur, result);
-    } else {
-      e.odometry_rejected = true;
-      source += " (odometry rejected)";
-    }
-  }
-  e.prev_T_cur = result;
-  e.score = score;
-  e.source = source;
-  // An estimate in doubt says nothing the pose's covariance may count on.
-  if (!Disagrees(e, options)) e.information = information;
-  return e;
+  return HybridEstimate(prev, cur, FeatureEstimate(prev, cur, options, odometry), odometry,
+                        options);
 }
 
 }  // namespace omninav::egomotion
