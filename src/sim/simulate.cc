@@ -129,6 +129,219 @@ StereoRecord RenderedPair(PanoramaRenderer* renderer, const Pose2& world_T_robot
   return r;
 }
 
+// One simulated run: the robot follows the world's path (after its look-around) while each
+// sensor emits at its own rate, with the configured faults, into a log in stamp order.
+class LogSimulation {
+ public:
+  LogSimulation(const World& world, const SensorConfig& sensors, const SimulatorOptions& options,
+                io::LogWriter* writer)
+      : world_(world),
+        options_(options),
+        faults_(options.faults),
+        pairs_(sensors.has_stereo && options.stereo == StereoInput::kImages),
+        caster_(world),  // its walkers move with the sensors' times
+        // Independent random streams per sensor, so that changing one sensor's settings does
+        // not change another's noise.
+        lrf_(caster_, sensors.lrf, options, options.seed * 4 + 1),
+        stereo_(caster_, sensors.stereo, options, options.seed * 4 + 2),
+        renderer_(caster_, sensors.stereo, options.images, options.seed * 4 + 2),
+        odometry_(world.start, options, options.seed * 4 + 3),
+        follower_(world.start.translation(), world.path, options),
+        // Each fault draws from its own stream: switching one on leaves the sensors' noise and
+        // the other faults as they were.
+        lrf_fault_rng_(FaultStream(options.seed, 1)),
+        stereo_fault_rng_(FaultStream(options.seed, 2)),
+        stamp_rng_(FaultStream(options.seed, 3)),
+        // Jitter is clipped to 3 sigma and to under half a period, so that a sensor's own
+        // records never swap places.
+        jitter_limit_(std::min({3.0 * faults_.timestamp_jitter_s, 0.45 / options.lrf_rate_hz,
+                                0.45 / options.stereo_rate_hz})),
+        queue_(writer, jitter_limit_) {
+    clocks_ = {{Sensor::kOdom, options.odom_rate_hz, 0.0},
+               {Sensor::kLaser, options.lrf_rate_hz, options.lrf_time_offset_s}};
+    if (sensors.has_stereo) {
+      clocks_.push_back({Sensor::kStereo, options.stereo_rate_hz, options.stereo_time_offset_s});
+    }
+  }
+
+  // Drives to the path's end; the records are all written when it returns.
+  SimulationResult Run(const std::function<void(double)>& progress) {
+    Pose2 truth = world_.start;
+    Pose2 odom = odometry_.odom_T_robot();
+    EmitUntil(0.0, 0.0, truth, truth, odom, odom, true);
+    double t = 0.0, next_progress = 0.0;
+    for (long step = 0;; ++step) {
+      const std::optional<Twist> cmd = NextCommand(truth);
+      if (!cmd) break;
+      const double t_next = (step + 1) * options_.step_s;
+      if (t_next > options_.max_duration_s) {
+        throw InputError(WorldSource(world_), "the robot did not finish its path within " +
+                                                  std::to_string(options_.max_duration_s) + " s");
+      }
+      const Pose2 truth_next = IntegrateUnicycle(truth, *cmd, options_.step_s);
+      const Pose2 odom_next = StepOdometry(t, truth, truth_next);
+      result_.path_length_m += (truth_next.translation() - truth.translation()).norm();
+      EmitUntil(t, t_next, truth, truth_next, odom, odom_next, false);
+      truth = truth_next;
+      odom = odom_next;
+      t = t_next;
+      if (progress && t >= next_progress) {
+        progress(t);
+        next_progress = t + 1.0;
+      }
+    }
+    result_.duration_s = t;
+    result_.odometry_error_m = (odom.translation() - truth.translation()).norm();
+    result_.odometry_heading_error_rad = std::fabs(NormalizeAngle(odom.theta - truth.theta));
+    result_.stereo_match_share = pixels_ > 0 ? static_cast<double>(matched_) / pixels_ : 0.0;
+    queue_.ReleaseAll();
+    return result_;
+  }
+
+ private:
+  static std::mt19937_64 FaultStream(uint64_t seed, uint64_t k) {
+    std::seed_seq seq{seed, uint64_t{0xfa017}, k};
+    return std::mt19937_64(seq);
+  }
+
+  // A look-around first (robot.look_around): one full turn on the spot, so that the
+  // forward-looking LRF has seen all round the start before the robot drives off; then the
+  // path (none at its end).
+  std::optional<Twist> NextCommand(const Pose2& truth) {
+    if (turned_ >= world_.look_around_rad) return follower_.Command(truth, options_.step_s);
+    const double omega = options_.max_turn_rate_rps;
+    turned_ += omega * options_.step_s;
+    return Twist{0.0, omega};
+  }
+
+  // The wheels' odometry over one step, a stuck wheel's while the fault lasts.
+  Pose2 StepOdometry(double t, const Pose2& truth, const Pose2& truth_next) {
+    const bool stuck = faults_.stuck_wheel_duration_s > 0 && t >= faults_.stuck_wheel_start_s &&
+                       t < faults_.stuck_wheel_start_s + faults_.stuck_wheel_duration_s;
+    odometry_.Step(truth, truth_next, stuck ? faults_.wheel_track_m : 0.0);
+    result_.faults.stuck_wheel_s += stuck ? options_.step_s : 0.0;
+    return odometry_.odom_T_robot();
+  }
+
+  // Events due in (t0, t1] ([t0, t1] with inclusive_start), in time order (ties: odometry,
+  // laser, stereo), at the poses interpolated to their times.
+  void EmitUntil(double t0, double t1, const Pose2& truth0, const Pose2& truth1, const Pose2& odom0,
+                 const Pose2& odom1, bool inclusive_start) {
+    while (true) {
+      Clock* due = nullptr;
+      for (Clock& c : clocks_) {
+        const double te = c.NextTime();
+        const bool in = (inclusive_start ? te >= t0 - 1e-9 : te > t0 + 1e-9) && te <= t1 + 1e-9;
+        if (in && (due == nullptr || te < due->NextTime() - 1e-12)) due = &c;
+      }
+      if (due == nullptr) return;
+      const double te = due->NextTime();
+      const double alpha = t1 > t0 ? std::clamp((te - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
+      Emit(due->sensor, te, Interpolate(truth0, truth1, alpha), Interpolate(odom0, odom1, alpha));
+      ++due->next;
+    }
+  }
+
+  void Emit(Sensor sensor, double t, const Pose2& truth, const Pose2& odom) {
+    switch (sensor) {
+      case Sensor::kOdom:
+        queue_.Push(OdomRecord{t, odom});
+        queue_.Push(TruthRecord{t, truth});
+        ++result_.odom_records;
+        ++result_.truth_records;
+        break;
+      case Sensor::kLaser:
+        EmitScan(t, truth);
+        break;
+      case Sensor::kStereo:
+        EmitStereo(t, truth);
+        break;
+    }
+    queue_.Release(t);
+  }
+
+  void EmitScan(double t, const Pose2& truth) {
+    if (lrf_outage_left_ == 0 && faults_.lrf_outage_rate > 0 &&
+        uniform_(lrf_fault_rng_) < faults_.lrf_outage_rate) {
+      lrf_outage_left_ = faults_.lrf_outage_scans;
+    }
+    if (lrf_outage_left_ > 0) {
+      --lrf_outage_left_;
+      ++result_.faults.lrf_scans_dropped;
+      return;
+    }
+    caster_.SetTime(t);
+    LaserRecord scan = lrf_.Scan(t, truth);
+    scan.time_s = Stamp(t);
+    queue_.Push(std::move(scan));
+    ++result_.laser_records;
+  }
+
+  void EmitStereo(double t, const Pose2& truth) {
+    caster_.SetTime(t);
+    StereoRecord frame = pairs_ ? RenderedPair(&renderer_, truth) : stereo_.Frame(t, truth);
+    if (stereo_blackout_left_ == 0 && faults_.stereo_blackout_rate > 0 &&
+        uniform_(stereo_fault_rng_) < faults_.stereo_blackout_rate) {
+      stereo_blackout_left_ = faults_.stereo_blackout_frames;
+    }
+    if (stereo_blackout_left_ > 0) {  // a dark frame: no match anywhere
+      --stereo_blackout_left_;
+      std::fill(frame.disparity.data.begin(), frame.disparity.data.end(), uint16_t{0});
+      std::fill(frame.lower.data.begin(), frame.lower.data.end(), uint8_t{0});
+      std::fill(frame.upper.data.begin(), frame.upper.data.end(), uint8_t{0});
+      ++result_.faults.stereo_frames_blacked_out;
+    }
+    for (uint16_t v : frame.disparity.data) matched_ += v != 0;
+    pixels_ += static_cast<long>(frame.disparity.data.size());
+    frame.time_s = Stamp(t);
+    queue_.Push(std::move(frame));
+    ++result_.stereo_records;
+  }
+
+  // A record's time stamp: the moment it was taken, with the jitter fault.
+  double Stamp(double t) {
+    if (faults_.timestamp_jitter_s <= 0) return t;
+    const double e =
+        std::clamp(faults_.timestamp_jitter_s * gauss_(stamp_rng_), -jitter_limit_, jitter_limit_);
+    return std::max(0.0, t + e);
+  }
+
+  const World& world_;
+  const SimulatorOptions& options_;
+  const FaultOptions& faults_;
+  const bool pairs_;
+  RayCaster caster_;
+  LrfSimulator lrf_;
+  StereoSimulator stereo_;
+  PanoramaRenderer renderer_;
+  OdometrySimulator odometry_;
+  PathFollower follower_;
+  std::mt19937_64 lrf_fault_rng_, stereo_fault_rng_, stamp_rng_;
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+  std::normal_distribution<double> gauss_{0.0, 1.0};
+  const double jitter_limit_;
+  StampOrderedQueue queue_;
+  std::vector<Clock> clocks_;
+  SimulationResult result_;
+  int lrf_outage_left_ = 0, stereo_blackout_left_ = 0;
+  long matched_ = 0, pixels_ = 0;
+  double turned_ = 0.0;
+};
+
+// truth/: the occupancy the robot could hit, and the walkers' trajectories over the run.
+void WriteTruth(const World& world, const SensorConfig& sensors, const SimulatorOptions& options,
+                double duration_s, const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directory(dir / "truth", ec);
+  if (ec) throw IoError(dir.string(), "cannot create truth/: " + ec.message());
+  io::WriteMapServer((dir / "truth" / "occupancy").string(),
+                     RenderTruthOccupancy(world, sensors.robot.height_m, 0.05));
+  if (!world.walkers.empty()) {
+    io::WriteFileAtomic((dir / "truth" / "walkers.tsv").string(),
+                        WalkerTrajectories(world, duration_s, 1.0 / options.odom_rate_hz));
+  }
+}
+
 }  // namespace
 
 bool ApplyFaultPreset(const std::string& name, FaultOptions* faults) {
@@ -158,182 +371,17 @@ SimulationResult SimulateLog(const World& world, const SensorConfig& sensors,
   }
   CheckPathMoves(world, options);
   io::StagedDirectory out(out_dir, overwrite);
-  const bool pairs = sensors.has_stereo && options.stereo == StereoInput::kImages;
   SensorConfig written = sensors;
   if (sensors.has_stereo) written.stereo.input = options.stereo;
   io::LogWriter writer(out.path(), written);
   writer.Comment("simulated from world '" + world.name + "', seed " + std::to_string(options.seed) +
                  (options.noise ? "" : ", noise off"));
-  const FaultOptions& faults = options.faults;
-  if (faults.any()) writer.Comment(FaultComment(faults));
-
-  RayCaster caster(world);  // its walkers move with the sensors' times
-  // Independent random streams per sensor, so that changing one sensor's settings does
-  // not change another's noise.
-  LrfSimulator lrf(caster, sensors.lrf, options, options.seed * 4 + 1);
-  StereoSimulator stereo(caster, sensors.stereo, options, options.seed * 4 + 2);
-  PanoramaRenderer renderer(caster, sensors.stereo, options.images, options.seed * 4 + 2);
-  OdometrySimulator odometry(world.start, options, options.seed * 4 + 3);
-  PathFollower follower(world.start.translation(), world.path, options);
-  // Each fault draws from its own stream: switching one on leaves the sensors' noise and the
-  // other faults as they were.
-  auto stream = [&](uint64_t k) {
-    std::seed_seq seq{options.seed, uint64_t{0xfa017}, k};
-    return std::mt19937_64(seq);
-  };
-  std::mt19937_64 lrf_fault_rng = stream(1), stereo_fault_rng = stream(2), stamp_rng = stream(3);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  int lrf_outage_left = 0, stereo_blackout_left = 0;
-  // Jitter is clipped to 3 sigma and to under half a period, so that a sensor's own records
-  // never swap places.
-  const double jitter_limit = std::min(
-      {3.0 * faults.timestamp_jitter_s, 0.45 / options.lrf_rate_hz, 0.45 / options.stereo_rate_hz});
-  auto stamp = [&](double t) {
-    if (faults.timestamp_jitter_s <= 0) return t;
-    const double e =
-        std::clamp(faults.timestamp_jitter_s * gauss(stamp_rng), -jitter_limit, jitter_limit);
-    return std::max(0.0, t + e);
-  };
-  StampOrderedQueue queue(&writer, jitter_limit);
-
-  std::vector<Clock> clocks = {{Sensor::kOdom, options.odom_rate_hz, 0.0},
-                               {Sensor::kLaser, options.lrf_rate_hz, options.lrf_time_offset_s}};
-  if (sensors.has_stereo) {
-    clocks.push_back({Sensor::kStereo, options.stereo_rate_hz, options.stereo_time_offset_s});
-  }
-
-  SimulationResult result;
-  long matched = 0;
-  long pixels = 0;
-  auto emit = [&](Sensor sensor, double t, const Pose2& truth, const Pose2& odom) {
-    switch (sensor) {
-      case Sensor::kOdom:
-        queue.Push(OdomRecord{t, odom});
-        queue.Push(TruthRecord{t, truth});
-        ++result.odom_records;
-        ++result.truth_records;
-        break;
-      case Sensor::kLaser: {
-        if (lrf_outage_left == 0 && faults.lrf_outage_rate > 0 &&
-            uniform(lrf_fault_rng) < faults.lrf_outage_rate) {
-          lrf_outage_left = faults.lrf_outage_scans;
-        }
-        if (lrf_outage_left > 0) {
-          --lrf_outage_left;
-          ++result.faults.lrf_scans_dropped;
-          break;
-        }
-        caster.SetTime(t);
-        LaserRecord scan = lrf.Scan(t, truth);
-        scan.time_s = stamp(t);
-        queue.Push(std::move(scan));
-        ++result.laser_records;
-        break;
-      }
-      case Sensor::kStereo: {
-        caster.SetTime(t);
-        StereoRecord frame = pairs ? RenderedPair(&renderer, truth) : stereo.Frame(t, truth);
-        if (stereo_blackout_left == 0 && faults.stereo_blackout_rate > 0 &&
-            uniform(stereo_fault_rng) < faults.stereo_blackout_rate) {
-          stereo_blackout_left = faults.stereo_blackout_frames;
-        }
-        if (stereo_blackout_left > 0) {  // a dark frame: no match anywhere
-          --stereo_blackout_left;
-          std::fill(frame.disparity.data.begin(), frame.disparity.data.end(), uint16_t{0});
-          std::fill(frame.lower.data.begin(), frame.lower.data.end(), uint8_t{0});
-          std::fill(frame.upper.data.begin(), frame.upper.data.end(), uint8_t{0});
-          ++result.faults.stereo_frames_blacked_out;
-        }
-        for (uint16_t v : frame.disparity.data) matched += v != 0;
-        pixels += static_cast<long>(frame.disparity.data.size());
-        frame.time_s = stamp(t);
-        queue.Push(std::move(frame));
-        ++result.stereo_records;
-        break;
-      }
-    }
-    queue.Release(t);
-  };
-
-  // Events due in (t0, t1], in time order (ties: odometry, laser, stereo).
-  auto emit_until = [&](double t0, double t1, const Pose2& truth0, const Pose2& truth1,
-                        const Pose2& odom0, const Pose2& odom1, bool inclusive_start) {
-    while (true) {
-      Clock* due = nullptr;
-      for (Clock& c : clocks) {
-        const double te = c.NextTime();
-        const bool in = (inclusive_start ? te >= t0 - 1e-9 : te > t0 + 1e-9) && te <= t1 + 1e-9;
-        if (in && (due == nullptr || te < due->NextTime() - 1e-12)) due = &c;
-      }
-      if (due == nullptr) return;
-      const double te = due->NextTime();
-      const double alpha = t1 > t0 ? std::clamp((te - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
-      emit(due->sensor, te, Interpolate(truth0, truth1, alpha), Interpolate(odom0, odom1, alpha));
-      ++due->next;
-    }
-  };
-
-  Pose2 truth = world.start;
-  Pose2 odom = odometry.odom_T_robot();
-  emit_until(0.0, 0.0, truth, truth, odom, odom, true);
-  double t = 0.0;
-  long step = 0;
-  double next_progress = 0.0;
-  double turned = 0.0;
-  while (true) {
-    // A look-around first (robot.look_around): one full turn on the spot, so that the
-    // forward-looking LRF has seen all round the start before the robot drives off.
-    std::optional<Twist> cmd;
-    if (turned < world.look_around_rad) {
-      const double omega = options.max_turn_rate_rps;
-      cmd = Twist{0.0, omega};
-      turned += omega * options.step_s;
-    } else {
-      cmd = follower.Command(truth, options.step_s);
-    }
-    if (!cmd) break;
-    const double t_next = (step + 1) * options.step_s;
-    if (t_next > options.max_duration_s) {
-      throw InputError(WorldSource(world), "the robot did not finish its path within " +
-                                               std::to_string(options.max_duration_s) + " s");
-    }
-    const Pose2 truth_next = IntegrateUnicycle(truth, *cmd, options.step_s);
-    const bool stuck = faults.stuck_wheel_duration_s > 0 && t >= faults.stuck_wheel_start_s &&
-                       t < faults.stuck_wheel_start_s + faults.stuck_wheel_duration_s;
-    odometry.Step(truth, truth_next, stuck ? faults.wheel_track_m : 0.0);
-    result.faults.stuck_wheel_s += stuck ? options.step_s : 0.0;
-    const Pose2 odom_next = odometry.odom_T_robot();
-    result.path_length_m += (truth_next.translation() - truth.translation()).norm();
-    emit_until(t, t_next, truth, truth_next, odom, odom_next, false);
-    truth = truth_next;
-    odom = odom_next;
-    t = t_next;
-    ++step;
-    if (progress && t >= next_progress) {
-      progress(t);
-      next_progress = t + 1.0;
-    }
-  }
-  result.duration_s = t;
-  result.odometry_error_m = (odom.translation() - truth.translation()).norm();
-  result.odometry_heading_error_rad = std::fabs(NormalizeAngle(odom.theta - truth.theta));
-  result.stereo_match_share = pixels > 0 ? static_cast<double>(matched) / pixels : 0.0;
-  queue.ReleaseAll();
+  if (options.faults.any()) writer.Comment(FaultComment(options.faults));
+  const SimulationResult result = LogSimulation(world, sensors, options, &writer).Run(progress);
   writer.Close();
-
-  if (!world_text.empty()) {
-    io::WriteFileAtomic((fs::path(out.path()) / "world.yaml").string(), world_text);
-  }
-  std::error_code ec;
-  fs::create_directory(fs::path(out.path()) / "truth", ec);
-  if (ec) throw IoError(out.path(), "cannot create truth/: " + ec.message());
-  io::WriteMapServer((fs::path(out.path()) / "truth" / "occupancy").string(),
-                     RenderTruthOccupancy(world, sensors.robot.height_m, 0.05));
-  if (!world.walkers.empty()) {
-    io::WriteFileAtomic((fs::path(out.path()) / "truth" / "walkers.tsv").string(),
-                        WalkerTrajectories(world, t, 1.0 / options.odom_rate_hz));
-  }
+  const fs::path dir(out.path());
+  if (!world_text.empty()) io::WriteFileAtomic((dir / "world.yaml").string(), world_text);
+  WriteTruth(world, sensors, options, result.duration_s, dir);
   out.Commit();
   return result;
 }
