@@ -287,13 +287,13 @@ int RunNavigate(const NavArgs& a) {
   std::printf(
       "%s: %s after %.1f s, path %.2f m, minimum clearance %.3f m%s, %ld cycles "
       "(median %.2f ms)\n",
-      world.name.c_str(), r.outcome.c_str(), r.time_s, r.path_length_m, r.min_clearance_m, walkers,
-      r.cycles, omninav::pipeline::MedianCycleMs(r));
+      world.name.c_str(), omninav::NameOf(r.outcome), r.time_s, r.path_length_m, r.min_clearance_m,
+      walkers, r.cycles, omninav::pipeline::MedianCycleMs(r));
   if (!a.report.empty()) {
     omninav::io::WriteFileAtomic(a.report,
                                  omninav::pipeline::NavigateReport(world.name, a.seed, o, r));
   }
-  return r.outcome == "reached" ? kExitOk : 3;
+  return r.outcome == omninav::nav::NavOutcome::kReached ? kExitOk : 3;
 }
 
 // An option naming one value of an enum by its names (core/enum_names.h), all of them or

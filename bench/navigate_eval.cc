@@ -76,18 +76,18 @@ int main(int argc, char** argv) {
         o.pose = pose;
         if (odom) o.egomotion.odometry = *odom;
         const nav::NavResult r = nav::Navigate(world, SensorConfig{}, o);
-        ++outcomes[r.outcome];
+        ++outcomes[omninav::NameOf(r.outcome)];
         cycle_ms.insert(cycle_ms.end(), r.cycle_ms.begin(), r.cycle_ms.end());
         stereo_ms.insert(stereo_ms.end(), r.stereo_ms.begin(), r.stereo_ms.end());
         full_ms.insert(full_ms.end(), r.full_cycle_ms.begin(), r.full_cycle_ms.end());
         min_clearance = std::min(min_clearance, r.min_clearance_m);
         min_walker = std::min(min_walker, r.min_walker_clearance_m.value_or(1e9));
-        if (r.outcome == "reached") reached_s.push_back(r.time_s);
+        if (r.outcome == omninav::nav::NavOutcome::kReached) reached_s.push_back(r.time_s);
         slowed += r.cycles_slowed_by_mover;
         cycles += r.cycles;
         max_sigma = std::max(max_sigma, r.max_lateral_sigma_m);
         std::printf("%s seed %2d: %-11s %6.1f s %6.2f m, min clearance %.3f m, end (%.2f, %.2f)\n",
-                    world.name.c_str(), seed, r.outcome.c_str(), r.time_s, r.path_length_m,
+                    world.name.c_str(), seed, omninav::NameOf(r.outcome), r.time_s, r.path_length_m,
                     r.min_clearance_m, r.final_xy.x(), r.final_xy.y());
         std::fflush(stdout);
       }

@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
   };
   const nav::NavResult r = nav::Navigate(world, SensorConfig{}, o);
   std::printf("outcome %s after %.0f s, %.1f m driven, %ld cycles, %zu stereo frames\n",
-              r.outcome.c_str(), r.time_s, r.path_length_m, r.cycles, r.stereo_ms.size());
+              omninav::NameOf(r.outcome), r.time_s, r.path_length_m, r.cycles, r.stereo_ms.size());
   std::printf("full cycle median %.2f ms, p95 %.2f ms, max %.2f ms\n",
               Percentile(r.full_cycle_ms, 0.5), Percentile(r.full_cycle_ms, 0.95),
               r.full_cycle_ms.empty()

@@ -111,7 +111,7 @@ class SimulatedLoop {
   void Cycle(const LaserRecord& scan, double t) {
     const CycleResult c = robot_.AddScan(scan, truth_);
     cmd_ = {c.command.v_mps, c.command.omega_radps};
-    if (c.unreachable) result_.outcome = "unreachable";
+    if (c.unreachable) result_.outcome = NavOutcome::kUnreachable;
     ++result_.cycles;
     result_.cycles_slowed_by_mover += c.slowed_by_mover;
     result_.max_lateral_sigma_m = std::max(result_.max_lateral_sigma_m, c.spread.lateral_sigma_m);
@@ -139,7 +139,7 @@ class SimulatedLoop {
         DistanceToObstacles(world_, truth_.translation(), sensors_.robot.height_m) -
         options_.limits.radius_m;
     result_.min_clearance_m = std::min(result_.min_clearance_m, clearance_now);
-    if (clearance_now <= 0.0) result_.outcome = "collision";
+    if (clearance_now <= 0.0) result_.outcome = NavOutcome::kCollision;
     // Walkers: a collision is the robot's when it drives towards the walker it meets (one
     // that walks into a robot standing or backing away is not).
     const Eigen::Vector2d heading(std::cos(truth_.theta), std::sin(truth_.theta));
@@ -147,13 +147,16 @@ class SimulatedLoop {
       const Eigen::Vector2d to = w.At(t) - truth_.translation();
       const double gap = to.norm() - w.radius_m - options_.limits.radius_m;
       result_.min_walker_clearance_m = std::min(result_.min_walker_clearance_m.value_or(gap), gap);
-      if (gap <= 0.0 && cmd_.v_mps * heading.dot(to) > 0.0) result_.outcome = "collision";
+      if (gap <= 0.0 && cmd_.v_mps * heading.dot(to) > 0.0)
+        result_.outcome = NavOutcome::kCollision;
     }
     if ((truth_.translation() - options_.goal).norm() <= options_.goal_tolerance_m) {
-      result_.outcome = "reached";
+      result_.outcome = NavOutcome::kReached;
     }
-    if (result_.outcome.empty() && t >= options_.time_limit_s) result_.outcome = "timeout";
-    if (result_.outcome.empty()) return false;
+    if (result_.outcome == NavOutcome::kNone && t >= options_.time_limit_s) {
+      result_.outcome = NavOutcome::kTimeout;
+    };
+    if (result_.outcome == NavOutcome::kNone) return false;
     result_.time_s = t;
     return true;
   }
@@ -225,3 +228,16 @@ NavResult Navigate(const sim::World& world, const SensorConfig& sensors,
 }
 
 }  // namespace omninav::nav
+
+namespace omninav {
+template <>
+const EnumNames<nav::NavOutcome>& NamesOf() {
+  using nav::NavOutcome;
+  static const EnumNames<NavOutcome> names{{NavOutcome::kNone, "none"},
+                                           {NavOutcome::kReached, "reached"},
+                                           {NavOutcome::kCollision, "collision"},
+                                           {NavOutcome::kTimeout, "timeout"},
+                                           {NavOutcome::kUnreachable, "unreachable"}};
+  return names;
+}
+}  // namespace omninav

@@ -51,7 +51,7 @@ std::string NavigateReport(const std::string& world, uint64_t seed, const nav::N
       {"pose_source", NameOf(options.pose)},
       {"visibility", NameOf(options.mapping.visibility)},
       {"goal", {options.goal.x(), options.goal.y()}},
-      {"outcome", r.outcome},
+      {"outcome", NameOf(r.outcome)},
       {"time_s", r.time_s},
       {"path_length_m", r.path_length_m},
       {"min_clearance_m", r.min_clearance_m},

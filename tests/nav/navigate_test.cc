@@ -7,6 +7,10 @@
 #include "omninav/sim/world_io.h"
 
 namespace omninav::nav {
+
+// For gtest's messages: the outcome's name.
+void PrintTo(NavOutcome outcome, std::ostream* os) { *os << NameOf(outcome); }
+
 namespace {
 
 using omninav::testing::Box;
@@ -34,7 +38,7 @@ TEST(NavigateTest, LowBeforeTallReachesTheGoalWithoutTouchingTheLowBox) {
   TempDir dir;
   o.record_dir = dir / "run";
   const NavResult r = Navigate(world, SensorConfig{}, o);
-  EXPECT_EQ(r.outcome, "reached");
+  EXPECT_EQ(r.outcome, NavOutcome::kReached);
   EXPECT_LE((r.final_xy - o.goal).norm(), 0.3);
   EXPECT_GT(r.min_clearance_m, 0.0);
   EXPECT_GT(r.path_length_m, (o.goal - world.start.translation()).norm() - 0.3);
@@ -56,7 +60,7 @@ TEST(NavigateTest, AGoalInsideAWallIsUnreachable) {
   o.look_around_timeout_s = 8.0;
   o.time_limit_s = 60.0;
   const NavResult r = Navigate(world, SensorConfig{}, o);
-  EXPECT_EQ(r.outcome, "unreachable");
+  EXPECT_EQ(r.outcome, NavOutcome::kUnreachable);
   EXPECT_GT(r.min_clearance_m, 0.0);
   EXPECT_LT(r.final_xy.x(), 2.0);
 }
@@ -69,7 +73,7 @@ TEST(NavigateTest, AGoalInsideAWallIsUnreachable) {
 // the robot's 30 s without progress.
 TEST(NavigateTest, WhileTheMapOpensTheWayToTheGoalTheRobotKeepsTrying) {
   const sim::World world = sim::LoadWorld(SourcePath("data/worlds/low_before_tall.yaml"));
-  std::string outcome[2];
+  NavOutcome outcome[2];
   for (const bool map_progress : {true, false}) {
     NavOptions o;
     o.goal = {4.9, 0.0};
@@ -79,8 +83,8 @@ TEST(NavigateTest, WhileTheMapOpensTheWayToTheGoalTheRobotKeepsTrying) {
     o.time_limit_s = 120.0;
     outcome[map_progress] = Navigate(world, SensorConfig{}, o).outcome;
   }
-  EXPECT_EQ(outcome[true], "reached");
-  EXPECT_EQ(outcome[false], "unreachable");
+  EXPECT_EQ(outcome[true], NavOutcome::kReached);
+  EXPECT_EQ(outcome[false], NavOutcome::kUnreachable);
 }
 
 // A cul-de-sac open towards the robot, the goal behind its end wall (issue 17): the straight
@@ -102,15 +106,15 @@ TEST(NavigateTest, StuckInACulDeSacTheRobotFollowsTheRouteOut) {
   o.time_limit_s = 120.0;
   o.planner.route = RouteUse::kOff;
   const NavResult straight = Navigate(world, SensorConfig{}, o);
-  EXPECT_NE(straight.outcome, "reached");
+  EXPECT_NE(straight.outcome, NavOutcome::kReached);
   EXPECT_LT(straight.final_xy.x(), 2.0);   // still in the cul-de-sac
   o.planner.route = RouteUse::kWhenStuck;  // the default
   const NavResult routed = Navigate(world, SensorConfig{}, o);
-  EXPECT_EQ(routed.outcome, "reached");
+  EXPECT_EQ(routed.outcome, NavOutcome::kReached);
   EXPECT_GT(routed.min_clearance_m, 0.0);
   std::printf("straight: %s at (%.2f, %.2f); routed when stuck: %s after %.1f s\n",
-              straight.outcome.c_str(), straight.final_xy.x(), straight.final_xy.y(),
-              routed.outcome.c_str(), routed.time_s);
+              omninav::NameOf(straight.outcome), straight.final_xy.x(), straight.final_xy.y(),
+              omninav::NameOf(routed.outcome), routed.time_s);
 }
 
 // A corridor 2.4 m wide with a door on each side at x = 3.5 (alcoves behind): a person
@@ -144,7 +148,7 @@ TEST(NavigateTest, APersonCrossingInFrontMakesTheRobotWaitThenPass) {
   o.goal = {8.0, 0.0};
   o.time_limit_s = 90.0;
   const NavResult r = Navigate(world, SensorConfig{}, o);
-  EXPECT_EQ(r.outcome, "reached");
+  EXPECT_EQ(r.outcome, NavOutcome::kReached);
   ASSERT_TRUE(r.min_walker_clearance_m.has_value());
   EXPECT_GT(*r.min_walker_clearance_m, 0.0);  // never touched the person
   EXPECT_GE(r.movers, 1);

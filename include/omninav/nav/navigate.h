@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "omninav/core/enum_names.h"
 #include "omninav/core/options.h"
 #include "omninav/core/sensor_config.h"
 #include "omninav/mapping/map_builder.h"
@@ -42,8 +43,11 @@ struct NavOptions : NavigatorOptions {
 // and simulator sections); the rest keep their defaults.
 NavOptions NavOptionsFrom(const Config& config);
 
+// How a run ended (none: still running).
+enum class NavOutcome { kNone, kReached, kCollision, kTimeout, kUnreachable };
+
 struct NavResult {
-  std::string outcome;  // reached, collision, timeout, unreachable
+  NavOutcome outcome = NavOutcome::kNone;
   double time_s = 0.0;
   double path_length_m = 0.0;
   double min_clearance_m = 1e9;  // footprint to the nearest object below the robot's height
@@ -71,3 +75,9 @@ double DistanceToObstacles(const sim::World& world, const Eigen::Vector2d& xy,
 NavResult Navigate(const sim::World& world, const SensorConfig& sensors, const NavOptions& options);
 
 }  // namespace omninav::nav
+
+namespace omninav {
+// reached, collision, timeout, unreachable (the report's and the summary's words).
+template <>
+const EnumNames<nav::NavOutcome>& NamesOf();
+}  // namespace omninav
