@@ -38,7 +38,7 @@ namespace fs = std::filesystem;
 using omninav::sim::SurfaceKind;
 
 struct KindFigures {
-  long pixels = 0, valid = 0, off = 0;
+  long pixels = 0, valid = 0, off = 0, far = 0;  // far: more than 1 px too small (too far)
   std::vector<float> errors;
   void Add(double truth, double measured) {
     ++pixels;
@@ -46,6 +46,7 @@ struct KindFigures {
     ++valid;
     const double e = std::fabs(measured - truth);
     off += e > 1.0;
+    far += measured < truth - 1.0;
     errors.push_back(static_cast<float>(e));
   }
   double Median() {
@@ -76,10 +77,11 @@ struct Figures {
 
 void Print(const char* what, Figures& f) {
   for (auto& [kind, k] : f.kinds) {
-    std::printf("  %-12s %-10s %8ld px  valid %5.1f%%  >1 px %5.1f%%  median %.3f px\n", what,
-                omninav::sim::SurfaceKindName(kind), k.pixels,
-                k.pixels ? 100.0 * k.valid / k.pixels : 0.0,
-                k.valid ? 100.0 * k.off / k.valid : 0.0, k.Median());
+    std::printf(
+        "  %-12s %-10s %8ld px  valid %5.1f%%  >1 px %5.1f%% (too far %5.1f%%)  median %.3f px\n",
+        what, omninav::sim::SurfaceKindName(kind), k.pixels,
+        k.pixels ? 100.0 * k.valid / k.pixels : 0.0, k.valid ? 100.0 * k.off / k.valid : 0.0,
+        k.valid ? 100.0 * k.far / k.valid : 0.0, k.Median());
   }
   std::printf("  %-12s %-10s %8ld px  with a disparity %.2f%%\n", what, "no surface", f.empty,
               f.empty ? 100.0 * f.spurious / f.empty : 0.0);

@@ -52,6 +52,8 @@ const char* SurfaceKindName(SurfaceKind kind) {
       return "floor";
     case SurfaceKind::kEdge:
       return "edges";
+    case SurfaceKind::kTop:
+      return "tops";
   }
   return "?";
 }
@@ -165,6 +167,7 @@ SurfaceKind PanoramaRenderer::Kind(const RayCaster::Hit& hit, const Eigen::Vecto
     return caster_.FloorTextured(p) ? SurfaceKind::kFloor : SurfaceKind::kUntextured;
   }
   if (!hit.textured) return SurfaceKind::kUntextured;
+  if (hit.z_m >= caster_.world().objects[hit.object].z_max_m - 1e-6) return SurfaceKind::kTop;
   return caster_.world().objects[hit.object].repetitive ? SurfaceKind::kRepetitive
                                                         : SurfaceKind::kTextured;
 }

@@ -117,6 +117,33 @@ TEST(PanoramaMatcherTest, ARepetitiveWallInvitesWrongMatches) {
   EXPECT_LT(f.valid, plain.valid);  // the checks refuse part of them
 }
 
+// The truth's surface kinds tell a table top seen from above from its front face and from
+// walls, so that the matcher can be judged where it fails (stereo_eval's "tops").
+TEST(PanoramaMatcherTest, ATableTopSeenFromAboveIsATop) {
+  sim::World world;
+  sim::WorldObject top;
+  top.center = {2.0, 0.0};
+  top.size = {1.0, 1.2};
+  top.z_min_m = 0.68;
+  top.z_max_m = 0.72;
+  world.objects.push_back(top);
+  const sim::RayCaster caster(world);
+  const StereoConfig config;
+  ASSERT_GT(config.mount.z, top.z_max_m);
+  sim::PanoramaRenderer renderer(caster, config, ImageOptions{}, 1);
+  const sim::PanoramaPair pair = renderer.Render(Pose2());
+  long tops = 0;
+  for (int r = 0; r < config.height; ++r) {
+    const auto kind = static_cast<SurfaceKind>(pair.kind.at<uint8_t>(r, 0));  // straight ahead
+    if (kind == SurfaceKind::kTop) {
+      ++tops;
+      // Its range lies on the top, beyond the near edge (x = 1.5).
+      EXPECT_GT(config.focal_px * config.baseline_m / pair.truth_disparity.at<float>(r, 0), 1.5);
+    }
+  }
+  EXPECT_GE(tops, 2);  // the top spans a few rows from the robot's 2 m
+}
+
 TEST(PanoramaMatcherTest, APairOfDifferentSizesIsRefused) {
   const cv::Mat a(100, 720, CV_8UC1, cv::Scalar(100)), b(100, 700, CV_8UC1, cv::Scalar(100));
   EXPECT_THROW(MatchImagePair(a, b, 2.0, 80.0, StereoMatcherOptions{}), InputError);

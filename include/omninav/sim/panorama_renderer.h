@@ -22,6 +22,7 @@ enum class SurfaceKind : uint8_t {
   kUntextured,  // an object or floor region of uniform intensity (`textured: false`)
   kFloor,
   kEdge,  // a depth edge: a neighbouring pixel sees a surface at least 1 px of disparity off
+  kTop,   // the horizontal top of an object seen from above (a table top, a seat)
 };
 const char* SurfaceKindName(SurfaceKind kind);
 
