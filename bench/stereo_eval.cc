@@ -143,10 +143,8 @@ int main(int argc, char** argv) {
         if (!pose) continue;
         const omninav::sim::PanoramaPair pair = renderer.Render(*pose);
         const auto t0 = std::chrono::steady_clock::now();
-        const cv::Mat d = omninav::stereo::MatchImagePair(
-            pair.lower, pair.upper, fine.min_disparity_px, fine.max_disparity_px, config.matcher);
-        const omninav::DisparityImage panorama =
-            omninav::stereo::ToPanorama(d, sensors.stereo, images.scale, config.matcher);
+        const omninav::DisparityImage panorama = omninav::stereo::MatchScaledPair(
+            pair.lower, pair.upper, sensors.stereo, images.scale, config.matcher);
         ms.push_back(
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count());

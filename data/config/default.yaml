@@ -298,3 +298,13 @@ stereo_matcher:               # image pair -> disparities (stereo::MatchPanorama
   min_valid_share: 0.5        # of a panorama pixel's block, for it to get a disparity
   min_texture: 5              # grey levels of standard deviation over the block a match needs (above the noise)
   disparity_sigma_px: 0.25    # stated 1-sigma error (panorama px) the mapper takes for image-pair logs
+  plane_sweep: true           # beyond SGBM: horizontal planes swept for tops seen from above (table tops,
+                              # seats), taken where unambiguous and nearer than SGBM's match
+  sweep_min_height_m: 0.2     # the planes' heights, from ...
+  sweep_max_height_m: 0.9     # ... to (and below the lower camera)
+  sweep_step_m: 0.025         # ... in steps of
+  sweep_separation_m: 0.075   # the best plane must beat every plane this far from it, and the floor,
+  sweep_margin: 0.15          # ... by this much NCC
+  sweep_min_ncc: 0.7          # and reach this NCC
+  sweep_window_rows: 3        # the NCC window (rows x columns of the images)
+  sweep_window_cols: 5

@@ -192,7 +192,16 @@ std::vector<Key> MatcherKeys(StereoMatcherOptions* o) {
           Integer("disp12_max_diff", &o->disp12_max_diff, -1, 1000),
           Real("min_valid_share", &o->min_valid_share, 0.0, 1.0),
           Real("min_texture", &o->min_texture, 0.0, 255.0),
-          Real("disparity_sigma_px", &o->disparity_sigma_px, 0.0, 100.0)};
+          Real("disparity_sigma_px", &o->disparity_sigma_px, 0.0, 100.0),
+          Flag("plane_sweep", &o->plane_sweep),
+          Real("sweep_min_height_m", &o->sweep_min_height_m, 0.0, 10.0),
+          Real("sweep_max_height_m", &o->sweep_max_height_m, 0.0, 10.0),
+          Real("sweep_step_m", &o->sweep_step_m, 0.001, 1.0),
+          Real("sweep_separation_m", &o->sweep_separation_m, 0.001, 10.0),
+          Integer("sweep_window_rows", &o->sweep_window_rows, 1, 31),
+          Integer("sweep_window_cols", &o->sweep_window_cols, 1, 31),
+          Real("sweep_min_ncc", &o->sweep_min_ncc, -1.0, 1.0),
+          Real("sweep_margin", &o->sweep_margin, 0.0, 2.0)};
 }
 
 std::vector<Key> MoverKeys(MoverOptions* o) {

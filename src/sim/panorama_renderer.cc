@@ -149,6 +149,7 @@ void PanoramaRenderer::RenderTruth(const Pose2& world_T_robot, PanoramaPair* pai
   for (int row = 0; row < config_.height; ++row) {
     for (int col = 0; col < config_.width; ++col) {
       if (d.at<float>(row, col) <= 0.0f) continue;
+      if (pair->kind.at<uint8_t>(row, col) == static_cast<uint8_t>(SurfaceKind::kTop)) continue;
       const int neighbours[4][2] = {{row - 1, col}, {row + 1, col}, {row, col - 1}, {row, col + 1}};
       for (const auto& n : neighbours) {
         const int r = n[0], k = (n[1] + config_.width) % config_.width;

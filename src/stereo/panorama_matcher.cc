@@ -4,6 +4,7 @@
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <vector>
 
 #include "omninav/core/errors.h"
@@ -67,6 +68,187 @@ void DropUnmatchableRows(const StereoConfig& config, int scale, cv::Mat* dispari
   }
 }
 
+cv::Mat Blur(const cv::Mat& image, const cv::Size& window) {
+  cv::Mat out;
+  cv::blur(image, out, window, cv::Point(-1, -1), cv::BORDER_REFLECT);
+  return out;
+}
+
+// The sweep's geometry: the images' rows from `first` on (below the horizon, less the
+// window's half), the lower viewpoint's height H and the baseline B. Lower row r meets the
+// plane z = h where the upper camera sees it d = B (r - v0) / (H - h) rows lower.
+struct SweepGeometry {
+  double v0, H, B;
+  int first;
+  double Disparity(int r, double h) const { return B * (r - v0) / (H - h); }
+};
+
+// The upper image warped onto the lower one's rows [first, end) for the plane z = h;
+// valid[i]: row first + i has its match within the upper image.
+cv::Mat WarpForPlane(const cv::Mat& upper, const SweepGeometry& g, double h,
+                     std::vector<uint8_t>* valid) {
+  const int rows = upper.rows - g.first;
+  cv::Mat warped(rows, upper.cols, CV_32FC1, cv::Scalar(0.0f));
+  valid->assign(rows, 0);
+  for (int i = 0; i < rows; ++i) {
+    const int r = g.first + i;
+    if (r <= g.v0) continue;
+    const double y = r + g.Disparity(r, h);
+    const int y0 = static_cast<int>(std::floor(y));
+    if (y0 + 1 >= upper.rows) continue;
+    const float a = static_cast<float>(y - y0);
+    const float* p = upper.ptr<float>(y0);
+    const float* q = upper.ptr<float>(y0 + 1);
+    float* w = warped.ptr<float>(i);
+    for (int c = 0; c < upper.cols; ++c) w[c] = p[c] + a * (q[c] - p[c]);
+    (*valid)[i] = 1;
+  }
+  return warped;
+}
+
+// The lower image's side of the NCC, computed once.
+struct LowerWindow {
+  cv::Mat image, mean, var;
+};
+
+// NCC of the lower image against a warped upper one over the window, per pixel; -1 where
+// a row of the window has no match.
+cv::Mat Ncc(const LowerWindow& lower, const cv::Mat& warped, const std::vector<uint8_t>& valid,
+            const cv::Size& window) {
+  const cv::Mat mean = Blur(warped, window);
+  const cv::Mat var = Blur(warped.mul(warped), window) - mean.mul(mean);
+  const cv::Mat cov = Blur(lower.image.mul(warped), window) - lower.mean.mul(mean);
+  cv::Mat denominator;
+  cv::sqrt(cv::max(lower.var.mul(var), 1e-6), denominator);
+  cv::Mat ncc = cov / denominator;
+  const int half = window.height / 2;
+  for (int r = 0; r < ncc.rows; ++r) {
+    bool ok = true;
+    for (int k = std::max(0, r - half); k <= std::min(ncc.rows - 1, r + half); ++k) ok &= valid[k];
+    if (!ok) ncc.row(r).setTo(-1.0f);
+  }
+  return ncc;
+}
+
+// The best plane of one pixel, or none: unambiguous (beats every plane `separation` or more
+// steps away, and the floor, by the margin) and good enough; its height refined between
+// its neighbours.
+struct Plane {
+  double h;
+  float ncc;
+};
+std::optional<Plane> BestPlane(const std::vector<const float*>& ncc, float floor_ncc, int c,
+                               const std::vector<double>& heights, int separation,
+                               const StereoMatcherOptions& o) {
+  const int n = static_cast<int>(heights.size());
+  int best = 0;
+  for (int k = 1; k < n; ++k) {
+    if (ncc[k][c] > ncc[best][c]) best = k;
+  }
+  const float b = ncc[best][c];
+  if (b < o.sweep_min_ncc) return std::nullopt;
+  float rival = floor_ncc;
+  for (int k = 0; k < n; ++k) {
+    if (std::abs(k - best) >= separation) rival = std::max(rival, ncc[k][c]);
+  }
+  if (b - rival < o.sweep_margin) return std::nullopt;
+  double h = heights[best];
+  if (best > 0 && best + 1 < n) {
+    const double lo = ncc[best - 1][c], hi = ncc[best + 1][c];
+    const double curvature = lo - 2.0 * b + hi;
+    if (curvature < 0.0) h += 0.5 * (lo - hi) / curvature * o.sweep_step_m;
+  }
+  return Plane{h, b};
+}
+
+// NCC over the window around lower-image pixel (r, c) (band row i) for one disparity d
+// (constant over the window, as the block matcher takes it); -1 where it leaves the images.
+float DisparityNcc(const LowerWindow& lower, int i, const cv::Mat& upper, int r, int c, float d,
+                   const cv::Size& window) {
+  const int hr = window.height / 2, hc = window.width / 2;
+  const int y0 = static_cast<int>(std::floor(r + d));
+  const float a = r + d - y0;
+  if (i - hr < 0 || i + hr >= lower.image.rows || y0 - hr < 0 || y0 + hr + 1 >= upper.rows ||
+      c - hc < 0 || c + hc >= upper.cols) {
+    return -1.0f;
+  }
+  double sl = 0, su = 0, sll = 0, suu = 0, slu = 0;
+  for (int dr = -hr; dr <= hr; ++dr) {
+    const float* l = lower.image.ptr<float>(i + dr);
+    const float* p = upper.ptr<float>(y0 + dr);
+    const float* q = upper.ptr<float>(y0 + dr + 1);
+    for (int dc = -hc; dc <= hc; ++dc) {
+      const double x = l[c + dc], y = p[c + dc] + a * (q[c + dc] - p[c + dc]);
+      sl += x;
+      su += y;
+      sll += x * x;
+      suu += y * y;
+      slu += x * y;
+    }
+  }
+  const double n = window.area();
+  const double var = (sll - sl * sl / n) * (suu - su * su / n);
+  return var > 1e-6 ? static_cast<float>((slu - sl * su / n) / std::sqrt(var)) : -1.0f;
+}
+
+// Beyond SGBM (StereoMatcherOptions::plane_sweep): the horizontal plane that explains each
+// pixel best, taken where it is unambiguous and nearer than the matcher's answer.
+void SweepHorizontalPlanes(const cv::Mat& lower8, const cv::Mat& upper8, const StereoConfig& config,
+                           int scale, const StereoMatcherOptions& o, cv::Mat* disparity) {
+  const cv::Size window(o.sweep_window_cols, o.sweep_window_rows);
+  SweepGeometry g{(config.v0_px + 0.5) * scale - 0.5, config.mount.z, config.baseline_m, 0};
+  g.first = std::max(0, static_cast<int>(std::floor(g.v0)) + 1 - window.height / 2);
+  std::vector<double> heights;
+  for (double h = o.sweep_min_height_m; h <= o.sweep_max_height_m + 1e-9 && h < g.H - 0.05;
+       h += o.sweep_step_m) {
+    heights.push_back(h);
+  }
+  if (heights.empty() || g.first >= lower8.rows) return;
+  cv::Mat upper;
+  upper8.convertTo(upper, CV_32F);
+  LowerWindow lower;
+  lower8.rowRange(g.first, lower8.rows).convertTo(lower.image, CV_32F);
+  lower.mean = Blur(lower.image, window);
+  lower.var = Blur(lower.image.mul(lower.image), window) - lower.mean.mul(lower.mean);
+  std::vector<uint8_t> valid;
+  const cv::Mat floor_ncc = Ncc(lower, WarpForPlane(upper, g, 0.0, &valid), valid, window);
+  std::vector<cv::Mat> ncc;
+  for (double h : heights)
+    ncc.push_back(Ncc(lower, WarpForPlane(upper, g, h, &valid), valid, window));
+  const int separation =
+      std::max(1, static_cast<int>(std::lround(o.sweep_separation_m / o.sweep_step_m)));
+  const float min_var = static_cast<float>(o.min_texture * o.min_texture);
+  const float min_d = static_cast<float>(config.min_disparity_px * scale);
+  const float max_d = static_cast<float>(config.max_disparity_px * scale);
+  std::vector<const float*> rows(heights.size());
+  for (int i = 0; i < lower.image.rows; ++i) {
+    const int r = g.first + i;
+    if (r <= g.v0) continue;
+    for (size_t k = 0; k < heights.size(); ++k) rows[k] = ncc[k].ptr<float>(i);
+    const float* floor_row = floor_ncc.ptr<float>(i);
+    const float* var_row = lower.var.ptr<float>(i);
+    float* out = disparity->ptr<float>(r);
+    for (int c = 0; c < lower.image.cols; ++c) {
+      if (var_row[c] < min_var) continue;
+      const std::optional<Plane> plane = BestPlane(rows, floor_row[c], c, heights, separation, o);
+      if (!plane) continue;
+      const float d = static_cast<float>(g.Disparity(r, plane->h));
+      if (d > config.max_disparity_px * scale) continue;
+      if (out[c] > 0.0f && out[c] >= d - scale) continue;  // the matcher's is as near
+      // The plane must explain the pixel better, by the margin, than any constant disparity
+      // a pixel or more from its own (the matcher's among them): a repetitive texture's
+      // shifted copies, or the wall the matcher saw, do as well and stand.
+      float rival = -1.0f;
+      for (float e = min_d; e <= max_d && rival <= plane->ncc - o.sweep_margin; e += 1.0f) {
+        if (std::fabs(e - d) >= 1.0f)
+          rival = std::max(rival, DisparityNcc(lower, i, upper, r, c, e, window));
+      }
+      if (rival > plane->ncc - o.sweep_margin) continue;
+      out[c] = d;
+    }
+  }
+}
+
 }  // namespace
 
 cv::Mat MatchImagePair(const cv::Mat& lower, const cv::Mat& upper, double min_disparity_px,
@@ -119,6 +301,16 @@ DisparityImage ToPanorama(const cv::Mat& disparity, const StereoConfig& config, 
   return out;
 }
 
+DisparityImage MatchScaledPair(const cv::Mat& lower, const cv::Mat& upper,
+                               const StereoConfig& config, int scale,
+                               const StereoMatcherOptions& options) {
+  cv::Mat disparity = MatchImagePair(lower, upper, config.min_disparity_px * scale,
+                                     config.max_disparity_px * scale, options);
+  if (options.plane_sweep) SweepHorizontalPlanes(lower, upper, config, scale, options, &disparity);
+  DropUnmatchableRows(config, scale, &disparity);
+  return ToPanorama(disparity, config, scale, options);
+}
+
 DisparityImage MatchPair(const GrayImage& lower, const GrayImage& upper, const StereoConfig& config,
                          const StereoMatcherOptions& options) {
   const int scale = config.width > 0 ? lower.width / config.width : 0;
@@ -129,10 +321,7 @@ DisparityImage MatchPair(const GrayImage& lower, const GrayImage& upper, const S
   auto mat = [](const GrayImage& g) {
     return cv::Mat(g.height, g.width, CV_8UC1, const_cast<uint8_t*>(g.data.data()));
   };
-  cv::Mat disparity = MatchImagePair(mat(lower), mat(upper), config.min_disparity_px * scale,
-                                     config.max_disparity_px * scale, options);
-  DropUnmatchableRows(config, scale, &disparity);
-  return ToPanorama(disparity, config, scale, options);
+  return MatchScaledPair(mat(lower), mat(upper), config, scale, options);
 }
 
 }  // namespace omninav::stereo

@@ -117,15 +117,21 @@ TEST(PanoramaMatcherTest, ARepetitiveWallInvitesWrongMatches) {
   EXPECT_LT(f.valid, plain.valid);  // the checks refuse part of them
 }
 
+// A table top 1 m deep, 4 cm thick at 0.72 m, its near edge at x = near_x, this wide.
+sim::WorldObject TableTop(double near_x, double width_m) {
+  sim::WorldObject top;
+  top.center = {near_x + 0.5, 0.0};
+  top.size = {1.0, width_m};
+  top.z_min_m = 0.68;
+  top.z_max_m = 0.72;
+  return top;
+}
+
 // The truth's surface kinds tell a table top seen from above from its front face and from
 // walls, so that the matcher can be judged where it fails (stereo_eval's "tops").
 TEST(PanoramaMatcherTest, ATableTopSeenFromAboveIsATop) {
   sim::World world;
-  sim::WorldObject top;
-  top.center = {2.0, 0.0};
-  top.size = {1.0, 1.2};
-  top.z_min_m = 0.68;
-  top.z_max_m = 0.72;
+  const sim::WorldObject top = TableTop(1.5, 1.2);
   world.objects.push_back(top);
   const sim::RayCaster caster(world);
   const StereoConfig config;
@@ -142,6 +148,42 @@ TEST(PanoramaMatcherTest, ATableTopSeenFromAboveIsATop) {
     }
   }
   EXPECT_GE(tops, 2);  // the top spans a few rows from the robot's 2 m
+}
+
+// A table top 2-3 m ahead seen from the cameras above it, a textured wall behind: its
+// disparity changes about a pixel per row, which SGBM's blocks take for the wall's; the
+// sweep of horizontal planes finds it. Share of the top's pixels matched within 1 px.
+double TopMatchedShare(bool sweep) {
+  sim::World world = Wall(true, false);
+  world.objects[0].center = {4.05, 0.0};
+  world.objects.push_back(TableTop(2.0, 3.0));
+  const sim::RayCaster caster(world);
+  const StereoConfig config;
+  const ImageOptions images;
+  sim::PanoramaRenderer renderer(caster, config, images, 1);
+  const sim::PanoramaPair pair = renderer.Render(Pose2());
+  StereoMatcherOptions matcher;
+  matcher.plane_sweep = sweep;
+  const DisparityImage d = MatchScaledPair(pair.lower, pair.upper, config, images.scale, matcher);
+  long tops = 0, right = 0;
+  for (int r = 0; r < config.height; ++r) {
+    for (int c = 0; c < config.width; ++c) {
+      if (static_cast<SurfaceKind>(pair.kind.at<uint8_t>(r, c)) != SurfaceKind::kTop) continue;
+      ++tops;
+      right += d.at(r, c) > 0 && std::fabs(d.at(r, c) / config.disparity_scale -
+                                           pair.truth_disparity.at<float>(r, c)) <= 1.0;
+    }
+  }
+  EXPECT_GT(tops, 50);
+  return tops > 0 ? static_cast<double>(right) / tops : 0.0;
+}
+
+TEST(PanoramaMatcherTest, ThePlaneSweepFindsATableTopTheBlockMatcherMisses) {
+  const double with = TopMatchedShare(true), without = TopMatchedShare(false);
+  std::printf("table top matched within 1 px: %.1f%% with the plane sweep, %.1f%% without\n",
+              100.0 * with, 100.0 * without);
+  EXPECT_GT(with, 0.5);
+  EXPECT_GT(with, without + 0.2);
 }
 
 TEST(PanoramaMatcherTest, APairOfDifferentSizesIsRefused) {

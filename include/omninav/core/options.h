@@ -189,6 +189,23 @@ struct StereoMatcherOptions {
   // image pairs in place of sensors.yaml's disparity_sigma. 0.25: 1.48 times the largest
   // median error on textured surfaces bench/stereo_eval measured (0.16 px, office_loop).
   double disparity_sigma_px = 0.25;
+  // Beyond SGBM: a sweep of horizontal planes (Gallup et al.'s plane sweep along the floor's
+  // normal) for the surfaces a vertical pair sees slanted - table tops and seats from above,
+  // whose disparity changes about a pixel per row, where a block matcher takes the
+  // background's. Per plane the upper image is warped onto the lower one and compared by NCC
+  // over a window; a pixel takes the plane's disparity where the best plane's NCC is at least
+  // sweep_min_ncc and beats every plane sweep_separation_m or more away (and the floor) by
+  // sweep_margin, and only where it puts the pixel nearer than the matcher did (or the
+  // matcher found nothing): a wrong plane can hide nothing.
+  bool plane_sweep = true;
+  double sweep_min_height_m = 0.2;
+  double sweep_max_height_m = 0.9;
+  double sweep_step_m = 0.025;
+  double sweep_separation_m = 0.075;
+  int sweep_window_rows = 3;
+  int sweep_window_cols = 5;
+  double sweep_min_ncc = 0.7;
+  double sweep_margin = 0.15;
 };
 
 // How the log readers treat time stamps (docs/formats.md "Clocks"). The record order in the

@@ -27,9 +27,16 @@ cv::Mat MatchImagePair(const cv::Mat& lower, const cv::Mat& upper, double min_di
 DisparityImage ToPanorama(const cv::Mat& disparity, const StereoConfig& config, int scale,
                           const StereoMatcherOptions& options);
 
+// The images of a pair (`scale` times the panorama of `config`) to the panorama:
+// MatchImagePair over the scaled search range, the plane sweep when on, the rows out of the
+// upper view dropped, then ToPanorama.
+DisparityImage MatchScaledPair(const cv::Mat& lower, const cv::Mat& upper,
+                               const StereoConfig& config, int scale,
+                               const StereoMatcherOptions& options);
+
 // A log's STEREO_PAIR images (lower = the reference viewpoint; both `scale` times the
 // panorama of `config` in each direction, the reader has checked) matched and taken to the
-// panorama: MatchImagePair over the scaled search range, then ToPanorama.
+// panorama (MatchScaledPair).
 DisparityImage MatchPair(const GrayImage& lower, const GrayImage& upper, const StereoConfig& config,
                          const StereoMatcherOptions& options);
 
