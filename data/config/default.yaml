@@ -302,8 +302,8 @@ stereo_matcher:               # image pair -> disparities (stereo::MatchPanorama
                               # seats), taken where unambiguous and nearer than SGBM's match
   sweep_min_height_m: 0.2     # the planes' heights, from ...
   sweep_max_height_m: 0.9     # ... to (and below the lower camera)
-  sweep_step_m: 0.025         # ... in steps of
-  sweep_separation_m: 0.075   # the best plane must beat every plane this far from it, and the floor,
+  sweep_step_m: 0.04          # ... in steps of
+  sweep_separation_m: 0.08    # the best plane must beat every plane this far from it, and the floor,
   sweep_margin: 0.15          # ... by this much NCC
   sweep_min_ncc: 0.7          # and reach this NCC
   sweep_window_rows: 3        # the NCC window (rows x columns of the images)

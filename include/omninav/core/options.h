@@ -200,8 +200,8 @@ struct StereoMatcherOptions {
   bool plane_sweep = true;
   double sweep_min_height_m = 0.2;
   double sweep_max_height_m = 0.9;
-  double sweep_step_m = 0.025;
-  double sweep_separation_m = 0.075;
+  double sweep_step_m = 0.04;
+  double sweep_separation_m = 0.08;
   int sweep_window_rows = 3;
   int sweep_window_cols = 5;
   double sweep_min_ncc = 0.7;
