@@ -194,9 +194,11 @@ struct StereoMatcherOptions {
   // whose disparity changes about a pixel per row, where a block matcher takes the
   // background's. Per plane the upper image is warped onto the lower one and compared by NCC
   // over a window; a pixel takes the plane's disparity where the best plane's NCC is at least
-  // sweep_min_ncc and beats every plane sweep_separation_m or more away (and the floor) by
-  // sweep_margin, and only where it puts the pixel nearer than the matcher did (or the
-  // matcher found nothing): a wrong plane can hide nothing.
+  // sweep_min_ncc and beats by sweep_margin every plane sweep_separation_m or more away, the
+  // floor, and every constant disparity a pixel or more from its own (the block matcher's
+  // hypothesis: a repetitive texture's shifted copies do as well), and only where it puts the
+  // pixel nearer than the matcher did (or the matcher found nothing): a wrong plane can hide
+  // nothing.
   bool plane_sweep = true;
   double sweep_min_height_m = 0.2;
   double sweep_max_height_m = 0.9;
