@@ -191,59 +191,87 @@ float DisparityNcc(const LowerWindow& lower, int i, const cv::Mat& upper, int r,
   return var > 1e-6 ? static_cast<float>((slu - sl * su / n) / std::sqrt(var)) : -1.0f;
 }
 
+// Whether the plane (disparity d, its NCC) explains lower pixel (r, c) better, by the
+// margin, than every constant disparity a pixel or more from its own (the block matcher's
+// hypotheses, its own answer among them): a repetitive texture's shifted copies, or the wall
+// the matcher saw, do as well and stand.
+bool PlaneBeatsConstantDisparities(const LowerWindow& lower, int i, const cv::Mat& upper, int r,
+                                   int c, float d, float ncc, float min_d, float max_d,
+                                   const cv::Size& window, float margin) {
+  float rival = -1.0f;
+  for (float e = min_d; e <= max_d && rival <= ncc - margin; e += 1.0f) {
+    if (std::fabs(e - d) >= 1.0f)
+      rival = std::max(rival, DisparityNcc(lower, i, upper, r, c, e, window));
+  }
+  return rival <= ncc - margin;
+}
+
+// The sweep's NCC volume: the lower image's rows from the horizon on (its window's side
+// computed once), the upper image, and per plane (and the floor, z = 0) the NCC per pixel.
+struct PlaneVolume {
+  SweepGeometry g;
+  cv::Size window;
+  std::vector<double> heights;
+  LowerWindow lower;
+  cv::Mat upper;
+  cv::Mat floor_ncc;
+  std::vector<cv::Mat> ncc;
+};
+
+bool SweepVolume(const cv::Mat& lower8, const cv::Mat& upper8, const StereoConfig& config,
+                 int scale, const StereoMatcherOptions& o, PlaneVolume* v) {
+  v->window = cv::Size(o.sweep_window_cols, o.sweep_window_rows);
+  SweepGeometry& g = v->g;
+  g = {(config.v0_px + 0.5) * scale - 0.5, config.mount.z, config.baseline_m, 0};
+  g.first = std::max(0, static_cast<int>(std::floor(g.v0)) + 1 - v->window.height / 2);
+  for (double h = o.sweep_min_height_m; h <= o.sweep_max_height_m + 1e-9 && h < g.H - 0.05;
+       h += o.sweep_step_m) {
+    v->heights.push_back(h);
+  }
+  if (v->heights.empty() || g.first >= lower8.rows) return false;
+  upper8.convertTo(v->upper, CV_32F);
+  LowerWindow& lower = v->lower;
+  lower8.rowRange(g.first, lower8.rows).convertTo(lower.image, CV_32F);
+  lower.mean = Blur(lower.image, v->window);
+  lower.var = Blur(lower.image.mul(lower.image), v->window) - lower.mean.mul(lower.mean);
+  std::vector<uint8_t> valid;
+  v->floor_ncc = Ncc(lower, WarpForPlane(v->upper, g, 0.0, &valid), valid, v->window);
+  for (double h : v->heights) {
+    v->ncc.push_back(Ncc(lower, WarpForPlane(v->upper, g, h, &valid), valid, v->window));
+  }
+  return true;
+}
+
 // Beyond SGBM (StereoMatcherOptions::plane_sweep): the horizontal plane that explains each
 // pixel best, taken where it is unambiguous and nearer than the matcher's answer.
 void SweepHorizontalPlanes(const cv::Mat& lower8, const cv::Mat& upper8, const StereoConfig& config,
                            int scale, const StereoMatcherOptions& o, cv::Mat* disparity) {
-  const cv::Size window(o.sweep_window_cols, o.sweep_window_rows);
-  SweepGeometry g{(config.v0_px + 0.5) * scale - 0.5, config.mount.z, config.baseline_m, 0};
-  g.first = std::max(0, static_cast<int>(std::floor(g.v0)) + 1 - window.height / 2);
-  std::vector<double> heights;
-  for (double h = o.sweep_min_height_m; h <= o.sweep_max_height_m + 1e-9 && h < g.H - 0.05;
-       h += o.sweep_step_m) {
-    heights.push_back(h);
-  }
-  if (heights.empty() || g.first >= lower8.rows) return;
-  cv::Mat upper;
-  upper8.convertTo(upper, CV_32F);
-  LowerWindow lower;
-  lower8.rowRange(g.first, lower8.rows).convertTo(lower.image, CV_32F);
-  lower.mean = Blur(lower.image, window);
-  lower.var = Blur(lower.image.mul(lower.image), window) - lower.mean.mul(lower.mean);
-  std::vector<uint8_t> valid;
-  const cv::Mat floor_ncc = Ncc(lower, WarpForPlane(upper, g, 0.0, &valid), valid, window);
-  std::vector<cv::Mat> ncc;
-  for (double h : heights)
-    ncc.push_back(Ncc(lower, WarpForPlane(upper, g, h, &valid), valid, window));
+  PlaneVolume v;
+  if (!SweepVolume(lower8, upper8, config, scale, o, &v)) return;
   const int separation =
       std::max(1, static_cast<int>(std::lround(o.sweep_separation_m / o.sweep_step_m)));
   const float min_var = static_cast<float>(o.min_texture * o.min_texture);
   const float min_d = static_cast<float>(config.min_disparity_px * scale);
   const float max_d = static_cast<float>(config.max_disparity_px * scale);
-  std::vector<const float*> rows(heights.size());
-  for (int i = 0; i < lower.image.rows; ++i) {
-    const int r = g.first + i;
-    if (r <= g.v0) continue;
-    for (size_t k = 0; k < heights.size(); ++k) rows[k] = ncc[k].ptr<float>(i);
-    const float* floor_row = floor_ncc.ptr<float>(i);
-    const float* var_row = lower.var.ptr<float>(i);
+  std::vector<const float*> rows(v.heights.size());
+  for (int i = 0; i < v.lower.image.rows; ++i) {
+    const int r = v.g.first + i;
+    if (r <= v.g.v0) continue;
+    for (size_t k = 0; k < v.heights.size(); ++k) rows[k] = v.ncc[k].ptr<float>(i);
+    const float* floor_row = v.floor_ncc.ptr<float>(i);
+    const float* var_row = v.lower.var.ptr<float>(i);
     float* out = disparity->ptr<float>(r);
-    for (int c = 0; c < lower.image.cols; ++c) {
+    for (int c = 0; c < v.lower.image.cols; ++c) {
       if (var_row[c] < min_var) continue;
-      const std::optional<Plane> plane = BestPlane(rows, floor_row[c], c, heights, separation, o);
+      const std::optional<Plane> plane = BestPlane(rows, floor_row[c], c, v.heights, separation, o);
       if (!plane) continue;
-      const float d = static_cast<float>(g.Disparity(r, plane->h));
-      if (d > config.max_disparity_px * scale) continue;
+      const float d = static_cast<float>(v.g.Disparity(r, plane->h));
+      if (d > max_d) continue;
       if (out[c] > 0.0f && out[c] >= d - scale) continue;  // the matcher's is as near
-      // The plane must explain the pixel better, by the margin, than any constant disparity
-      // a pixel or more from its own (the matcher's among them): a repetitive texture's
-      // shifted copies, or the wall the matcher saw, do as well and stand.
-      float rival = -1.0f;
-      for (float e = min_d; e <= max_d && rival <= plane->ncc - o.sweep_margin; e += 1.0f) {
-        if (std::fabs(e - d) >= 1.0f)
-          rival = std::max(rival, DisparityNcc(lower, i, upper, r, c, e, window));
+      if (!PlaneBeatsConstantDisparities(v.lower, i, v.upper, r, c, d, plane->ncc, min_d, max_d,
+                                         v.window, static_cast<float>(o.sweep_margin))) {
+        continue;
       }
-      if (rival > plane->ncc - o.sweep_margin) continue;
       out[c] = d;
     }
   }
