@@ -209,8 +209,10 @@ mapping:
   stereo_snap_to_range: true  # beyond the paper: a column's surface pixels go into OctoMap at its R
   stereo_free_sight_height_m: 0.15  # beyond the paper: a column shows a cell free only where its lines
                               # of sight pass every height there from this one up to the robot's
-  stereo_free_sight_gap_rows: 8  # ... with no gap of more rows between them (a line clears only the
-                              # heights it passes; 0 m = off, the paper's free space up to R)
+  stereo_free_sight_gap_rows: 2.5  # ... neighbouring lines no more rows apart (a line clears only the
+                              # heights it passes; 0 m = off, the paper's free space up to R): 2.5
+                              # bridges one missing row, not two (a thin top seen edge-on); a cell
+                              # left uncovered is not counted as observed either
   fusion_height_check: false  # beyond the paper (off): LRF free beats a stereo obstacle whose heights span its plane
   fusion_min_views: 3         # ... in at least this many of the stereo's views of the cell
   fusion_surface_radius_m: 0.3  # ... and within this of an LRF obstacle: the blur of a surface the LRF
@@ -288,6 +290,7 @@ simulator:
     noise_sigma: 2            # image noise, grey levels
     upper_gain: 1.06          # the upper camera's gain against the lower one's
     vignetting: 0.15          # intensity lost at the top and bottom rows
+    samples: 2                # rays per pixel side, averaged: a pixel integrates over its footprint
 stereo_matcher:               # image pair -> disparities (stereo::MatchPanoramas), image pixels
   kind: sgbm                  # OpenCV StereoSGBM (or bm: StereoBM), along the vertical epipolar lines
   block_size: 5               # odd
@@ -308,3 +311,7 @@ stereo_matcher:               # image pair -> disparities (stereo::MatchPanorama
   sweep_min_ncc: 0.7          # and reach this NCC
   sweep_window_rows: 3        # the NCC window (rows x columns of the images)
   sweep_window_cols: 5
+  sweep_min_match_ncc: 0.5    # the sweep checks SGBM's answers: dropped where their own window's NCC is
+                              # below this (SGBM's smoothness filling a patch it cannot match; -1 = off)
+  sweep_veto_margin: 0.0      # ... or where a plane a pixel or more nearer explains the pixel within this
+  sweep_veto_min_ncc: 0.5     # ... NCC of the answer's and reaches this NCC (-1 margin = off)

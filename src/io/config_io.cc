@@ -181,7 +181,8 @@ std::vector<Key> ImageKeys(ImageOptions* o) {
           Real("texture_contrast", &o->texture_contrast, 0.0, 1.0),
           Real("noise_sigma", &o->noise_sigma, 0.0, 100.0),
           Real("upper_gain", &o->upper_gain, 0.1, 10.0),
-          Real("vignetting", &o->vignetting, 0.0, 1.0)};
+          Real("vignetting", &o->vignetting, 0.0, 1.0),
+          Integer("samples", &o->samples, 1, 8)};
 }
 
 std::vector<Key> MatcherKeys(StereoMatcherOptions* o) {
@@ -201,7 +202,10 @@ std::vector<Key> MatcherKeys(StereoMatcherOptions* o) {
           Integer("sweep_window_rows", &o->sweep_window_rows, 1, 31),
           Integer("sweep_window_cols", &o->sweep_window_cols, 1, 31),
           Real("sweep_min_ncc", &o->sweep_min_ncc, -1.0, 1.0),
-          Real("sweep_margin", &o->sweep_margin, 0.0, 2.0)};
+          Real("sweep_margin", &o->sweep_margin, 0.0, 2.0),
+          Real("sweep_min_match_ncc", &o->sweep_min_match_ncc, -1.0, 1.0),
+          Real("sweep_veto_margin", &o->sweep_veto_margin, -1.0, 2.0),
+          Real("sweep_veto_min_ncc", &o->sweep_veto_min_ncc, -1.0, 1.0)};
 }
 
 std::vector<Key> MoverKeys(MoverOptions* o) {

@@ -105,17 +105,31 @@ void PanoramaRenderer::RenderView(const Pose2& world_T_robot, double z_camera, d
   const double max_rho = fine_.RhoFromDisparity(fine.min_disparity_px) * 1.5;
   std::normal_distribution<double> noise(0.0, options_.noise_sigma);
   const double c = std::cos(world_T_robot.theta), s = std::sin(world_T_robot.theta);
+  const int n = std::max(1, options_.samples);
+  std::vector<double> sum(fine.height);
   for (int col = 0; col < fine.width; ++col) {
-    const Eigen::Vector2d dir(c * fine_.ColumnCos(col) - s * fine_.ColumnSin(col),
-                              s * fine_.ColumnCos(col) + c * fine_.ColumnSin(col));
-    caster_.ColumnCrossings(origin, dir, &crossings_);
-    for (int row = 0; row < fine.height; ++row) {
-      const auto hit = caster_.FirstHit(crossings_, z_camera, fine_.RowSlope(row), max_rho, true);
-      double value = 90.0;  // beyond the range: a distant, featureless background
-      if (hit) {
-        const Eigen::Vector2d p = origin + hit->rho_m * dir;
-        value = Texture(hit->object, p.x(), p.y(), hit->z_m);
+    std::fill(sum.begin(), sum.end(), 0.0);
+    for (int j = 0; j < n; ++j) {
+      const double a = fine_.ColumnBearing(col) + 2.0 * M_PI * ((j + 0.5) / n - 0.5) / fine.width;
+      const double ca = n == 1 ? fine_.ColumnCos(col) : std::cos(a);
+      const double sa = n == 1 ? fine_.ColumnSin(col) : std::sin(a);
+      const Eigen::Vector2d dir(c * ca - s * sa, s * ca + c * sa);
+      caster_.ColumnCrossings(origin, dir, &crossings_);
+      for (int row = 0; row < fine.height; ++row) {
+        for (int i = 0; i < n; ++i) {
+          const double slope = (fine.v0_px - (row + (i + 0.5) / n - 0.5)) / fine.focal_px;
+          const auto hit = caster_.FirstHit(crossings_, z_camera, slope, max_rho, true);
+          double v = 90.0;  // beyond the range: a distant, featureless background
+          if (hit) {
+            const Eigen::Vector2d p = origin + hit->rho_m * dir;
+            v = Texture(hit->object, p.x(), p.y(), hit->z_m);
+          }
+          sum[row] += v;
+        }
       }
+    }
+    for (int row = 0; row < fine.height; ++row) {
+      double value = sum[row] / (n * n);
       const double edge = 2.0 * row / (fine.height - 1) - 1.0;  // -1 top .. 1 bottom
       value *= gain * (1.0 - options_.vignetting * edge * edge);
       value += noise(rng_);

@@ -242,8 +242,25 @@ bool SweepVolume(const cv::Mat& lower8, const cv::Mat& upper8, const StereoConfi
   return true;
 }
 
+// Whether the matcher's answer d at lower pixel (r, c) (band row i) stands against the sweep
+// (StereoMatcherOptions::sweep_min_match_ncc, sweep_veto_margin): its own window agrees
+// with the upper image, and no plane that puts the pixel a pixel or more nearer explains it
+// about as well.
+bool MatcherAnswerStands(const PlaneVolume& v, const std::vector<const float*>& ncc, int i, int r,
+                         int c, float d, int scale, const StereoMatcherOptions& o) {
+  const float own = DisparityNcc(v.lower, i, v.upper, r, c, d, v.window);
+  if (own < o.sweep_min_match_ncc) return false;
+  if (o.sweep_veto_margin < 0.0) return true;
+  float nearer = -1.0f;
+  for (size_t k = 0; k < v.heights.size(); ++k) {
+    if (v.g.Disparity(r, v.heights[k]) >= d + scale) nearer = std::max(nearer, ncc[k][c]);
+  }
+  return nearer < o.sweep_veto_min_ncc || nearer < own - o.sweep_veto_margin;
+}
+
 // Beyond SGBM (StereoMatcherOptions::plane_sweep): the horizontal plane that explains each
-// pixel best, taken where it is unambiguous and nearer than the matcher's answer.
+// pixel best, taken where it is unambiguous and nearer than the matcher's answer; the
+// matcher's answers the sweep contradicts are dropped.
 void SweepHorizontalPlanes(const cv::Mat& lower8, const cv::Mat& upper8, const StereoConfig& config,
                            int scale, const StereoMatcherOptions& o, cv::Mat* disparity) {
   PlaneVolume v;
@@ -263,6 +280,7 @@ void SweepHorizontalPlanes(const cv::Mat& lower8, const cv::Mat& upper8, const S
     float* out = disparity->ptr<float>(r);
     for (int c = 0; c < v.lower.image.cols; ++c) {
       if (var_row[c] < min_var) continue;
+      if (out[c] > 0.0f && !MatcherAnswerStands(v, rows, i, r, c, out[c], scale, o)) out[c] = 0.0f;
       const std::optional<Plane> plane = BestPlane(rows, floor_row[c], c, v.heights, separation, o);
       if (!plane) continue;
       const float d = static_cast<float>(v.g.Disparity(r, plane->h));

@@ -147,5 +147,46 @@ TEST(StereoImagesTest, PlainFloorBeforeTheLowBoxDoesNotFreeIt) {
   EXPECT_GT(free[false], 40) << "the scene does not test the rule";
 }
 
+// The cells of [x0, x1] x [y0, y1] that a log's fused map, with truth poses and `config`,
+// shows free.
+int FreeCells(const std::string& log, const Config& config, double x0, double x1, double y0,
+              double y1) {
+  auto source = io::OpenLog(log, ReadOptionsFor(config));
+  mapping::MapBuilder map(config.mapping, MappingSensors(source->sensors(), config));
+  mapping::MapLog(*source, &map, mapping::MapLogOptions{});
+  return Count(x0, x1, y0, y1, [&](const mapping::CellIndex& c) { return map.Free(c); });
+}
+
+// A table (top 1.2 x 0.8 m, 0.68-0.72 m, on four thin legs) 1.4 m beside the path, a textured
+// wall 0.8 m behind it. From the path the cameras see the top at a grazing angle, in two to
+// five rows that SGBM cannot match and fills with the wall's disparity; the LRF sees only
+// the legs. Those lines of sight would show the table free. With the sweep's checks of the
+// matcher's answers few of its 384 cells are free; without them most are. (The columns' gap
+// rule, which these lines would also defeat, has its own test:
+// StereoWallTest.OneMissingRowIsBridgedTwoAreNot.)
+TEST(StereoImagesTest, ATableTopSeenEdgeOnIsNotFreed) {
+  TempDir dir;
+  sim::World world;
+  world.objects = {omninav::testing::Box(3.0, 3.05, 8.0, 0.1, 0.0, 2.5),
+                   omninav::testing::Box(3.0, 1.8, 1.2, 0.8, 0.68, 0.72)};
+  for (double x : {2.43, 3.57}) {
+    for (double y : {1.43, 2.17}) world.objects.push_back(omninav::testing::Box(x, y, 0.04, 0.04, 0.0, 0.68));
+  }
+  world.path = {{6.0, 0.0}};
+  SimulatorOptions sim;
+  sim.stereo = StereoInput::kImages;
+  sim::SimulateLog(world, SensorConfig{}, sim, dir / "log", false);
+  const Config defaults;
+  Config unchecked;
+  unchecked.matcher.sweep_min_match_ncc = -1.0;
+  unchecked.matcher.sweep_veto_margin = -1.0;
+  auto table = [&](const Config& c) { return FreeCells(dir / "log", c, 2.4, 3.6, 1.4, 2.2); };
+  const int free = table(defaults), free_unchecked = table(unchecked);
+  std::printf("table top: %d of 384 cells free (the matcher's answers unchecked: %d)\n", free,
+              free_unchecked);
+  EXPECT_LE(free, 8);
+  EXPECT_GT(free_unchecked, 100) << "the scene does not test the checks";
+}
+
 }  // namespace
 }  // namespace omninav::pipeline

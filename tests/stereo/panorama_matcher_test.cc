@@ -152,8 +152,12 @@ TEST(PanoramaMatcherTest, ATableTopSeenFromAboveIsATop) {
 
 // A table top 2-3 m ahead seen from the cameras above it, a textured wall behind: its
 // disparity changes about a pixel per row, which SGBM's blocks take for the wall's; the
-// sweep of horizontal planes finds it. Share of the top's pixels matched within 1 px.
-double TopMatchedShare(bool sweep) {
+// sweep of horizontal planes finds it. The top's pixels, those matched within 1 px, and
+// those matched more than 1 px too far (free space claimed through the top).
+struct TopFigures {
+  long tops = 0, right = 0, too_far = 0;
+};
+TopFigures MatchTop(const StereoMatcherOptions& matcher) {
   sim::World world = Wall(true, false);
   world.objects[0].center = {4.05, 0.0};
   world.objects.push_back(TableTop(2.0, 3.0));
@@ -162,28 +166,51 @@ double TopMatchedShare(bool sweep) {
   const ImageOptions images;
   sim::PanoramaRenderer renderer(caster, config, images, 1);
   const sim::PanoramaPair pair = renderer.Render(Pose2());
-  StereoMatcherOptions matcher;
-  matcher.plane_sweep = sweep;
   const DisparityImage d = MatchScaledPair(pair.lower, pair.upper, config, images.scale, matcher);
-  long tops = 0, right = 0;
+  TopFigures f;
   for (int r = 0; r < config.height; ++r) {
     for (int c = 0; c < config.width; ++c) {
       if (static_cast<SurfaceKind>(pair.kind.at<uint8_t>(r, c)) != SurfaceKind::kTop) continue;
-      ++tops;
-      right += d.at(r, c) > 0 && std::fabs(d.at(r, c) / config.disparity_scale -
-                                           pair.truth_disparity.at<float>(r, c)) <= 1.0;
+      ++f.tops;
+      if (d.at(r, c) == 0) continue;
+      const double error = d.at(r, c) / config.disparity_scale - pair.truth_disparity.at<float>(r, c);
+      f.right += std::fabs(error) <= 1.0;
+      f.too_far += error < -1.0;
     }
   }
-  EXPECT_GT(tops, 50);
-  return tops > 0 ? static_cast<double>(right) / tops : 0.0;
+  EXPECT_GT(f.tops, 50);
+  return f;
 }
 
 TEST(PanoramaMatcherTest, ThePlaneSweepFindsATableTopTheBlockMatcherMisses) {
-  const double with = TopMatchedShare(true), without = TopMatchedShare(false);
+  StereoMatcherOptions matcher;
+  const TopFigures with = MatchTop(matcher);
+  matcher.plane_sweep = false;
+  const TopFigures without = MatchTop(matcher);
+  const double share = static_cast<double>(with.right) / with.tops;
+  const double alone = static_cast<double>(without.right) / without.tops;
   std::printf("table top matched within 1 px: %.1f%% with the plane sweep, %.1f%% without\n",
-              100.0 * with, 100.0 * without);
-  EXPECT_GT(with, 0.5);
-  EXPECT_GT(with, without + 0.2);
+              100.0 * share, 100.0 * alone);
+  // Rendered with a ray per pixel the sweep found 65.6%: averaged over the pixel's area the
+  // top is blurred over two or three times as much of it in the lower view as in the upper
+  // one, which a row shift does not undo (28.2%; SGBM alone 0.6%).
+  EXPECT_GT(share, 0.2);
+  EXPECT_GT(share, alone + 0.2);
+}
+
+// Where SGBM cannot match the top it fills it with the wall's disparity behind: lines of
+// sight that would show the table free. The sweep's checks drop those answers (their own
+// window disagrees with the upper image, or a nearer plane explains them as well).
+TEST(PanoramaMatcherTest, TheSweepDropsTheMatchersAnswersThroughATableTop) {
+  StereoMatcherOptions matcher;
+  const TopFigures checked = MatchTop(matcher);
+  matcher.sweep_min_match_ncc = -1.0;
+  matcher.sweep_veto_margin = -1.0;
+  const TopFigures unchecked = MatchTop(matcher);
+  std::printf("table top pixels matched > 1 px too far: %ld of %ld checked, %ld unchecked\n",
+              checked.too_far, checked.tops, unchecked.too_far);
+  EXPECT_LT(checked.too_far, 0.5 * unchecked.too_far);
+  EXPECT_GT(checked.right, 0.8 * unchecked.right);  // the top's own matches stay
 }
 
 TEST(PanoramaMatcherTest, APairOfDifferentSizesIsRefused) {

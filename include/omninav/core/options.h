@@ -71,10 +71,11 @@ struct MappingOptions {
   bool lrf_resolves_stereo_range = true;  // stereo O at the LRF's obstacle in its interval
   bool stereo_snap_to_range = true;       // a column's surface pixels go into OctoMap at R
   // A stereo column shows a cell free only where its lines of sight pass through every height
-  // there from this one up to the robot's, with no gap of more than this many rows between
-  // them (0 m: off, the paper's free space up to R).
+  // there from this one up to the robot's, neighbouring lines no more than this many rows
+  // apart (2.5: one row missing is bridged, two are not; 0 m: off, the paper's free space up
+  // to R). A cell it leaves uncovered is not counted as observed either.
   double stereo_free_sight_height_m = 0.15;
-  double stereo_free_sight_gap_rows = 8.0;
+  double stereo_free_sight_gap_rows = 2.5;
   bool fusion_height_check = false;      // LRF free beats a stereo obstacle spanning its plane
   int fusion_min_views = 3;              // ... in at least this many views
   double fusion_surface_radius_m = 0.3;  // ... and within this of an LRF obstacle (0 = anywhere)
@@ -136,6 +137,10 @@ struct ImageOptions {
   double noise_sigma = 2.0;        // image noise, grey levels (of 255)
   double upper_gain = 1.06;        // the upper camera's gain against the lower's
   double vignetting = 0.15;        // intensity lost at the top and bottom rows
+  // Rays per pixel side: a pixel is the mean of samples^2 rays over its area, as a camera's
+  // pixel integrates the light over its footprint (single rays alias on surfaces seen at a
+  // grazing angle, a table top or the far floor, into a pattern the two views do not share).
+  int samples = 2;
 };
 
 struct SimulatorOptions {
@@ -208,6 +213,16 @@ struct StereoMatcherOptions {
   int sweep_window_cols = 5;
   double sweep_min_ncc = 0.7;
   double sweep_margin = 0.15;
+  // The sweep also checks the matcher's answers below the horizon. One stands only where its
+  // own window agrees with the upper image (NCC over the sweep's window at least
+  // sweep_min_match_ncc: SGBM's smoothness fills a patch it cannot match - a table top seen
+  // at a grazing angle - with the disparity around it), and where no plane that puts the
+  // pixel a pixel or more nearer explains it about as well (NCC at least sweep_veto_min_ncc
+  // and within sweep_veto_margin of the answer's): a far answer a nearer surface explains as
+  // well is no evidence that the space before it is free. -1: the check is off.
+  double sweep_min_match_ncc = 0.5;
+  double sweep_veto_margin = 0.0;
+  double sweep_veto_min_ncc = 0.5;
 };
 
 // How the log readers treat time stamps (docs/formats.md "Clocks"). The record order in the
