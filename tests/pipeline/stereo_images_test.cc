@@ -170,7 +170,8 @@ TEST(StereoImagesTest, ATableTopSeenEdgeOnIsNotFreed) {
   world.objects = {omninav::testing::Box(3.0, 3.05, 8.0, 0.1, 0.0, 2.5),
                    omninav::testing::Box(3.0, 1.8, 1.2, 0.8, 0.68, 0.72)};
   for (double x : {2.43, 3.57}) {
-    for (double y : {1.43, 2.17}) world.objects.push_back(omninav::testing::Box(x, y, 0.04, 0.04, 0.0, 0.68));
+    for (double y : {1.43, 2.17})
+      world.objects.push_back(omninav::testing::Box(x, y, 0.04, 0.04, 0.0, 0.68));
   }
   world.path = {{6.0, 0.0}};
   SimulatorOptions sim;

@@ -173,7 +173,8 @@ TopFigures MatchTop(const StereoMatcherOptions& matcher) {
       if (static_cast<SurfaceKind>(pair.kind.at<uint8_t>(r, c)) != SurfaceKind::kTop) continue;
       ++f.tops;
       if (d.at(r, c) == 0) continue;
-      const double error = d.at(r, c) / config.disparity_scale - pair.truth_disparity.at<float>(r, c);
+      const double error =
+          d.at(r, c) / config.disparity_scale - pair.truth_disparity.at<float>(r, c);
       f.right += std::fabs(error) <= 1.0;
       f.too_far += error < -1.0;
     }
