@@ -64,9 +64,10 @@ int main(int argc, char** argv) {
                 "rays kept");
     for (auto mode : {omninav::VisibilityMode::kOff, omninav::VisibilityMode::kRay,
                       omninav::VisibilityMode::kCell}) {
-      omninav::MappingOptions options = config.mapping;
-      options.visibility = mode;
       auto source = omninav::io::OpenLog(log, omninav::pipeline::ReadOptionsFor(config));
+      omninav::MappingOptions options =
+          omninav::pipeline::MappingOptionsFor(source->sensors(), config);
+      options.visibility = mode;
       omninav::mapping::MapBuilder map(
           options, omninav::pipeline::MappingSensors(source->sensors(), config));
       omninav::mapping::MapLogOptions run;

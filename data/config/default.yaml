@@ -209,10 +209,11 @@ mapping:
   stereo_snap_to_range: true  # beyond the paper: a column's surface pixels go into OctoMap at its R
   stereo_free_sight_height_m: 0.15  # beyond the paper: a column shows a cell free only where its lines
                               # of sight pass every height there from this one up to the robot's
-  stereo_free_sight_gap_rows: 2.5  # ... neighbouring lines no more rows apart (a line clears only the
-                              # heights it passes; 0 m = off, the paper's free space up to R): 2.5
-                              # bridges one missing row, not two (a thin top seen edge-on); a cell
-                              # left uncovered is not counted as observed either
+  stereo_free_sight_gap_rows: 8  # ... neighbouring lines no more rows apart (a line clears only the
+                              # heights it passes; 0 m = off, the paper's free space up to R). Image-pair
+                              # logs take stereo_matcher.free_sight_gap_rows instead
+  stereo_count_uncovered: true  # a cell the columns leave uncovered counts as observed (the fusion then
+                              # takes the LRF's word); image-pair logs: stereo_matcher.count_uncovered
   fusion_height_check: false  # beyond the paper (off): LRF free beats a stereo obstacle whose heights span its plane
   fusion_min_views: 3         # ... in at least this many of the stereo's views of the cell
   fusion_surface_radius_m: 0.3  # ... and within this of an LRF obstacle: the blur of a surface the LRF
@@ -315,3 +316,8 @@ stereo_matcher:               # image pair -> disparities (stereo::MatchPanorama
                               # below this (SGBM's smoothness filling a patch it cannot match; -1 = off)
   sweep_veto_margin: 0.0      # ... or where a plane a pixel or more nearer explains the pixel within this
   sweep_veto_min_ncc: 0.5     # ... NCC of the answer's and reaches this NCC (-1 margin = off)
+  free_sight_gap_rows: 2.5    # mapping.stereo_free_sight_gap_rows for image-pair logs: SGBM fills what it
+                              # cannot match, so its missing rows may be a thin top seen edge-on; 2.5
+                              # bridges one missing row, not two
+  count_uncovered: false      # mapping.stereo_count_uncovered for image-pair logs: what the matcher lost
+                              # is not left to the LRF's word (a table top: the LRF sees its legs)

@@ -52,6 +52,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("fusion_height_check", &m->fusion_height_check);
   map.Get("stereo_free_sight_height_m", &m->stereo_free_sight_height_m);
   map.Get("stereo_free_sight_gap_rows", &m->stereo_free_sight_gap_rows);
+  map.Get("stereo_count_uncovered", &m->stereo_count_uncovered);
   map.Get("fusion_min_views", &m->fusion_min_views);
   map.Get("fusion_surface_radius_m", &m->fusion_surface_radius_m);
   map.Get("octree_prob_hit", &m->octree_prob_hit);
@@ -205,7 +206,9 @@ std::vector<Key> MatcherKeys(StereoMatcherOptions* o) {
           Real("sweep_margin", &o->sweep_margin, 0.0, 2.0),
           Real("sweep_min_match_ncc", &o->sweep_min_match_ncc, -1.0, 1.0),
           Real("sweep_veto_margin", &o->sweep_veto_margin, -1.0, 2.0),
-          Real("sweep_veto_min_ncc", &o->sweep_veto_min_ncc, -1.0, 1.0)};
+          Real("sweep_veto_min_ncc", &o->sweep_veto_min_ncc, -1.0, 1.0),
+          Real("free_sight_gap_rows", &o->free_sight_gap_rows, 0.5, 1000.0),
+          Flag("count_uncovered", &o->count_uncovered)};
 }
 
 std::vector<Key> MoverKeys(MoverOptions* o) {
@@ -614,6 +617,7 @@ std::string ConfigToYaml(const Config& c) {
       << "  fusion_surface_radius_m: " << m.fusion_surface_radius_m << "\n"
       << "  stereo_free_sight_height_m: " << m.stereo_free_sight_height_m << "\n"
       << "  stereo_free_sight_gap_rows: " << m.stereo_free_sight_gap_rows << "\n"
+      << "  stereo_count_uncovered: " << (m.stereo_count_uncovered ? "true" : "false") << "\n"
       << "  octree_prob_hit: " << m.octree_prob_hit << "\n"
       << "  octree_prob_miss: " << m.octree_prob_miss << "\n"
       << "  octree_clamp_min: " << m.octree_clamp_min << "\n"

@@ -543,10 +543,11 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
       }
       const size_t k = static_cast<size_t>(rc.t / res);
       if (options.stereo_free_sight_height_m > 0.0 && (k >= covered.size() || !covered[k])) {
-        // Not every height seen: neither shown free nor counted as observed, so that the
-        // paper's "undecided with observation", which takes the LRF's word, does not free
-        // what the unseen heights may hold (a table top the matcher lost: the LRF sees its
-        // legs only).
+        // Not every height seen: not shown free, and counted as observed only if the
+        // options say so (stereo_count_uncovered): counted, the paper's "undecided with
+        // observation" takes the LRF's word for what the unseen heights may hold (a table
+        // top the matcher lost: the LRF sees its legs only).
+        if (options.stereo_count_uncovered) scratch.Mark(rc.cell, kNoMeasurement);
         continue;
       }
       scratch.Mark(rc.cell, kFreeEvent);
@@ -560,7 +561,7 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
 // heights it passes. A column shows a cell free only where its lines of sight, at the cell's
 // distance, pass through every height from that one up to the robot's, neighbouring lines
 // no more than stereo_free_sight_gap_rows rows apart (2.5: a row missing is bridged, two
-// are not): below the lowest line, or in a gap, an obstacle may be unseen - a low box the
+// are not; 8: up to seven): below the lowest line, or in a gap, an obstacle may be unseen - a low box the
 // camera looks over once it is near, a table top it did not match, a plain cabinet. A line
 // is clear up to the near end of its range interval (a floor pixel's up to where its row
 // meets the floor), and up to the column's free end if its point is beyond it. covered[k]:

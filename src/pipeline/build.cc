@@ -589,7 +589,8 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   const fs::path d(dir.path());
   read.load_images = true;
   auto source = io::OpenLog(log, read);
-  mapping::MapBuilder map(config.mapping, MappingSensors(source->sensors(), config));
+  mapping::MapBuilder map(MappingOptionsFor(source->sensors(), config),
+                          MappingSensors(source->sensors(), config));
   std::string frames_tsv;
   const mapping::MapLogResult result =
       MapRecords(log, *source, track, contents, options, wall0, d, &map, &frames_tsv);

@@ -27,4 +27,13 @@ SensorConfig MappingSensors(const SensorConfig& log_sensors, const Config& confi
   return sensors;
 }
 
+MappingOptions MappingOptionsFor(const SensorConfig& log_sensors, const Config& config) {
+  MappingOptions options = config.mapping;
+  if (log_sensors.has_stereo && log_sensors.stereo.input == StereoInput::kImages) {
+    options.stereo_free_sight_gap_rows = config.matcher.free_sight_gap_rows;
+    options.stereo_count_uncovered = config.matcher.count_uncovered;
+  }
+  return options;
+}
+
 }  // namespace omninav::pipeline

@@ -97,16 +97,21 @@ TEST_F(StereoWallTest, FreeBeforeTheIntervalOccupiedInIt) {
 
 // Beyond the paper (stereo_free_sight_height_m 0.15, the default): the lowest row looks down
 // 22 degrees, so from 1 m up no line of sight passes 0.15 m or lower nearer than 2.08 m. A
-// cell there is neither shown free nor counted as observed (the fusion's "undecided with
-// observation" would take the LRF's word for it); one at 2.875 m, where the floor and the
-// wall's foot are seen, is free.
+// cell there is counted but not shown free (not even counted with stereo_count_uncovered
+// off, as image-pair logs have it); one at 2.875 m, where the floor and the wall's foot are
+// seen, is free.
 TEST_F(StereoWallTest, ALineOfSightShowsFreeOnlyTheHeightsItPasses) {
   MapBuilder map(MappingOptions{}, sensors_);
   map.InsertStereo(Frame().disparity, Pose2(0.0, 0.0, 0.0));
+  MappingOptions uncounted;
+  uncounted.stereo_count_uncovered = false;
+  MapBuilder map_uncounted(uncounted, sensors_);
+  map_uncounted.InsertStereo(Frame().disparity, Pose2(0.0, 0.0, 0.0));
   for (double x : {1.5, 2.0}) {
     const CellIndex c = WorldToCell({x, 0.01}, 0.05);
     EXPECT_NEAR(map.StereoProbability(c), 0.5, 1e-6) << x;
-    EXPECT_EQ(map.cell(c).stereo.count, 0) << x;
+    EXPECT_EQ(map.cell(c).stereo.count, 1) << x;
+    EXPECT_EQ(map_uncounted.cell(c).stereo.count, 0) << x;
   }
   for (double x : {2.175, 2.875}) {
     EXPECT_NEAR(map.StereoProbability(WorldToCell({x, 0.01}, 0.05)), 0.3, 1e-6) << x;
@@ -114,17 +119,20 @@ TEST_F(StereoWallTest, ALineOfSightShowsFreeOnlyTheHeightsItPasses) {
   EXPECT_NEAR(map.StereoProbability(WorldToCell({2.975, 0.01}, 0.05)), 0.7, 1e-6);
 }
 
-// Beyond the paper (stereo_free_sight_gap_rows 2.5): one row missing between the lines of
-// sight at a cell is bridged (a pixel the matcher lost), two are not (a thin table top seen
-// edge-on from afar: the rows the matcher could not match may be all there is of it).
+// Beyond the paper (stereo_free_sight_gap_rows 2.5, what image-pair logs take from
+// stereo_matcher.free_sight_gap_rows): one row missing between the lines of sight at a cell
+// is bridged (a pixel the matcher lost), two are not (a thin table top seen edge-on from afar:
+// the rows the matcher could not match may be all there is of it).
 TEST_F(StereoWallTest, OneMissingRowIsBridgedTwoAreNot) {
   const CellIndex cell = WorldToCell({2.875, 0.01}, 0.05);
+  MappingOptions options;
+  options.stereo_free_sight_gap_rows = 2.5;
   for (int missing : {1, 2}) {
     StereoRecord frame = Frame();
     for (int r = 27; r < 27 + missing; ++r) {
       for (int c = 0; c < frame.disparity.width; ++c) frame.disparity.at(r, c) = 0;
     }
-    MapBuilder map(MappingOptions{}, sensors_);
+    MapBuilder map(options, sensors_);
     map.InsertStereo(frame.disparity, Pose2(0.0, 0.0, 0.0));
     EXPECT_NEAR(map.StereoProbability(cell), missing == 1 ? 0.3 : 0.5, 1e-6) << missing;
   }

@@ -43,7 +43,7 @@ BoxCells MapLowBox(const std::string& log) {
     const SensorConfig sensors = MappingSensors(source->sensors(), config);
     EXPECT_EQ(sensors.stereo.input, StereoInput::kImages);
     EXPECT_EQ(sensors.stereo.disparity_sigma_px, config.matcher.disparity_sigma_px);
-    mapping::MapBuilder map(config.mapping, sensors);
+    mapping::MapBuilder map(MappingOptionsFor(source->sensors(), config), sensors);
     cells.stereo_frames = mapping::MapLog(*source, &map, mapping::MapLogOptions{}).stereo_frames;
     cells.obstacle[rule] = Count(3.8, 4.2, -0.5, 0.5, [&](const mapping::CellIndex& c) {
       return map.StereoClass(c) == mapping::CellClass::kObstacle;
@@ -101,7 +101,8 @@ TEST(StereoImagesTest, ARepetitiveWallsWrongMatchesPutNoObstaclesInFrontOfIt) {
       config.matcher.speckle_window = 0;
     }
     auto source = io::OpenLog(dir / "log", ReadOptionsFor(config));
-    mapping::MapBuilder map(config.mapping, MappingSensors(source->sensors(), config));
+    mapping::MapBuilder map(MappingOptionsFor(source->sensors(), config),
+                          MappingSensors(source->sensors(), config));
     const mapping::MapLogResult run = mapping::MapLog(*source, &map, mapping::MapLogOptions{});
     EXPECT_GT(run.stereo_frames, 50);
     auto obstacle = [&](const mapping::CellIndex& c) {
@@ -152,7 +153,8 @@ TEST(StereoImagesTest, PlainFloorBeforeTheLowBoxDoesNotFreeIt) {
 int FreeCells(const std::string& log, const Config& config, double x0, double x1, double y0,
               double y1) {
   auto source = io::OpenLog(log, ReadOptionsFor(config));
-  mapping::MapBuilder map(config.mapping, MappingSensors(source->sensors(), config));
+  mapping::MapBuilder map(MappingOptionsFor(source->sensors(), config),
+                          MappingSensors(source->sensors(), config));
   mapping::MapLog(*source, &map, mapping::MapLogOptions{});
   return Count(x0, x1, y0, y1, [&](const mapping::CellIndex& c) { return map.Free(c); });
 }

@@ -72,10 +72,14 @@ struct MappingOptions {
   bool stereo_snap_to_range = true;       // a column's surface pixels go into OctoMap at R
   // A stereo column shows a cell free only where its lines of sight pass through every height
   // there from this one up to the robot's, neighbouring lines no more than this many rows
-  // apart (2.5: one row missing is bridged, two are not; 0 m: off, the paper's free space up
-  // to R). A cell it leaves uncovered is not counted as observed either.
+  // apart (0 m: off, the paper's free space up to R). 8 for disparity logs, whose source leaves holes where it
+  // cannot match; image-pair logs take StereoMatcherOptions::free_sight_gap_rows.
   double stereo_free_sight_height_m = 0.15;
-  double stereo_free_sight_gap_rows = 2.5;
+  double stereo_free_sight_gap_rows = 8.0;
+  // Whether a cell a column leaves uncovered counts as observed (the paper's "undecided with
+  // observation", which takes the LRF's word): yes for a source that leaves holes where it
+  // cannot match; image-pair logs take StereoMatcherOptions::count_uncovered (no).
+  bool stereo_count_uncovered = true;
   bool fusion_height_check = false;      // LRF free beats a stereo obstacle spanning its plane
   int fusion_min_views = 3;              // ... in at least this many views
   double fusion_surface_radius_m = 0.3;  // ... and within this of an LRF obstacle (0 = anywhere)
@@ -223,6 +227,16 @@ struct StereoMatcherOptions {
   double sweep_min_match_ncc = 0.5;
   double sweep_veto_margin = 0.0;
   double sweep_veto_min_ncc = 0.5;
+  // What the mapper takes for an image-pair log in place of mapping.stereo_free_sight_gap_rows:
+  // SGBM fills a patch it cannot match with the disparity around it, so the rows it leaves
+  // out may be all there is of a thin surface seen edge-on (a table top from afar). 2.5: one
+  // row missing is bridged, two are not (lines are whole rows apart: at 2 the test would be
+  // decided by rounding).
+  double free_sight_gap_rows = 2.5;
+  // ... and in place of mapping.stereo_count_uncovered: a cell the columns leave uncovered is
+  // not counted as observed, or the fusion would take the LRF's word for what the matcher
+  // lost (a table top: the LRF sees its legs only).
+  bool count_uncovered = false;
 };
 
 // How the log readers treat time stamps (docs/formats.md "Clocks"). The record order in the
