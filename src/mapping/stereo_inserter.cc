@@ -561,8 +561,8 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
 // heights it passes. A column shows a cell free only where its lines of sight, at the cell's
 // distance, pass through every height from that one up to the robot's, neighbouring lines
 // no more than stereo_free_sight_gap_rows rows apart (2.5: a row missing is bridged, two
-// are not; 8: up to seven): below the lowest line, or in a gap, an obstacle may be unseen - a low box the
-// camera looks over once it is near, a table top it did not match, a plain cabinet. A line
+// are not; 8: up to seven): below the lowest line, or in a gap, an obstacle may be unseen - a low
+// box the camera looks over once it is near, a table top it did not match, a plain cabinet. A line
 // is clear up to the near end of its range interval (a floor pixel's up to where its row
 // meets the floor), and up to the column's free end if its point is beyond it. covered[k]:
 // the cells at distance [k res, (k + 1) res).

@@ -72,8 +72,8 @@ struct MappingOptions {
   bool stereo_snap_to_range = true;       // a column's surface pixels go into OctoMap at R
   // A stereo column shows a cell free only where its lines of sight pass through every height
   // there from this one up to the robot's, neighbouring lines no more than this many rows
-  // apart (0 m: off, the paper's free space up to R). 8 for disparity logs, whose source leaves holes where it
-  // cannot match; image-pair logs take StereoMatcherOptions::free_sight_gap_rows.
+  // apart (0 m: off, the paper's free space up to R). 8 for disparity logs, whose source leaves
+  // holes where it cannot match; image-pair logs take StereoMatcherOptions::free_sight_gap_rows.
   double stereo_free_sight_height_m = 0.15;
   double stereo_free_sight_gap_rows = 8.0;
   // Whether a cell a column leaves uncovered counts as observed (the paper's "undecided with
