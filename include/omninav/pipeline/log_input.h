@@ -19,9 +19,9 @@ SensorConfig MappingSensors(const SensorConfig& log_sensors, const Config& confi
 
 // The mapping options for a log: `mapping`, but for a log of image pairs the columns' gap
 // allowance and whether uncovered cells count as observed are the configured matcher's
-// (StereoMatcherOptions::free_sight_gap_rows, count_uncovered): a
-// matcher that fills what it cannot match with what is around it leaves no hole where a
-// thin surface hides, so a gap in its output may be all there is of one.
+// (StereoMatcherOptions::free_sight_gap_rows, count_uncovered): a matcher that fills what it
+// cannot match with what is around it leaves no hole where a thin surface hides, so a gap in
+// its output may be all there is of one.
 MappingOptions MappingOptionsFor(const SensorConfig& log_sensors, const Config& config);
 
 }  // namespace omninav::pipeline
