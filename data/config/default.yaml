@@ -212,8 +212,9 @@ mapping:
   stereo_free_sight_gap_rows: 8  # ... neighbouring lines no more rows apart (a line clears only the
                               # heights it passes; 0 m = off, the paper's free space up to R). Image-pair
                               # logs take stereo_matcher.free_sight_gap_rows instead
-  stereo_count_uncovered: true  # a cell the columns leave uncovered counts as observed (the fusion then
-                              # takes the LRF's word); image-pair logs: stereo_matcher.count_uncovered
+  stereo_count_uncovered: true  # a cell the columns leave uncovered, or one in a direction without a
+                              # measurement, counts as observed (the fusion then takes the LRF's
+                              # word); image-pair logs: stereo_matcher.count_uncovered
   fusion_height_check: false  # beyond the paper (off): LRF free beats a stereo obstacle whose heights span its plane
   fusion_min_views: 3         # ... in at least this many of the stereo's views of the cell
   fusion_surface_radius_m: 0.3  # ... and within this of an LRF obstacle: the blur of a surface the LRF
@@ -316,8 +317,9 @@ stereo_matcher:               # image pair -> disparities (stereo::MatchPanorama
                               # below this (SGBM's smoothness filling a patch it cannot match; -1 = off)
   sweep_veto_margin: 0.0      # ... or where a plane a pixel or more nearer explains the pixel within this
   sweep_veto_min_ncc: 0.5     # ... NCC of the answer's and reaches this NCC (-1 margin = off)
-  free_sight_gap_rows: 2.5    # mapping.stereo_free_sight_gap_rows for image-pair logs: SGBM fills what it
-                              # cannot match, so its missing rows may be a thin top seen edge-on; 2.5
-                              # bridges one missing row, not two
+  free_sight_gap_rows: 1.5    # mapping.stereo_free_sight_gap_rows for image-pair logs: SGBM fills what it
+                              # cannot match, so its missing rows may be a thin top seen edge-on; 1.5
+                              # bridges no missing row
   count_uncovered: false      # mapping.stereo_count_uncovered for image-pair logs: what the matcher lost
-                              # is not left to the LRF's word (a table top: the LRF sees its legs)
+                              # (uncovered cells, directions without a measurement) is not left to the
+                              # LRF's word (a table top: the LRF sees its legs)

@@ -502,9 +502,13 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
   const Span& span = spans[col];
   const Span& before = spans[(col + width - 1) % width];
   const Span& after = spans[(col + 1) % width];
-  if (!span.measured || !columns[col].has_obstacle) {
-    // No range measurement in this direction, or nothing measured beyond the floor evidence
-    // (a textureless object, perhaps): the counts grow.
+  // Nothing measured beyond the floor evidence (a textureless object, perhaps), or no range
+  // measurement at all in this direction: the counts grow - the latter only if the options
+  // say so (stereo_count_uncovered; off, a column the matcher matched nothing of is a
+  // failure in that direction, as a blank frame is one everywhere: a table top seen
+  // edge-on before a plain wall, which the LRF's word would free).
+  const bool counts = span.measured ? !columns[col].has_obstacle : options.stereo_count_uncovered;
+  if (counts) {
     const double from = span.measured ? span.free_end : 0.0;
     const double to = std::min<double>(options.no_return_range_m, mover_near[col]);
     auto count_reach = [&](const Span&) { return to; };
@@ -512,8 +516,8 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
                      [&](const CellIndex& c, double t, const Span&) {
                        if (t > from) scratch.Mark(c, kNoMeasurement);
                      });
-    if (!span.measured) return;
   }
+  if (!span.measured) return;
   // Beyond the paper (option stereo_interval_ref_m): a detection spread over a wide interval
   // says less about each of its cells.
   int occupied_level = BayesUpdater::kLevels;

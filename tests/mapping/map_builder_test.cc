@@ -119,22 +119,48 @@ TEST_F(StereoWallTest, ALineOfSightShowsFreeOnlyTheHeightsItPasses) {
   EXPECT_NEAR(map.StereoProbability(WorldToCell({2.975, 0.01}, 0.05)), 0.7, 1e-6);
 }
 
-// Beyond the paper (stereo_free_sight_gap_rows 2.5, what image-pair logs take from
-// stereo_matcher.free_sight_gap_rows): one row missing between the lines of sight at a cell
-// is bridged (a pixel the matcher lost), two are not (a thin table top seen edge-on from afar:
-// the rows the matcher could not match may be all there is of it).
-TEST_F(StereoWallTest, OneMissingRowIsBridgedTwoAreNot) {
+// Beyond the paper (stereo_free_sight_gap_rows): at 2.5 one row missing between the lines
+// of sight at a cell is bridged (a pixel the matcher lost), two are not; at 1.5, what
+// image-pair logs take from stereo_matcher.free_sight_gap_rows, none is (a thin table top
+// seen edge-on from afar: the rows the matcher could not match may be all there is of it).
+TEST_F(StereoWallTest, MissingRowsAreBridgedUpToTheGapAllowance) {
   const CellIndex cell = WorldToCell({2.875, 0.01}, 0.05);
-  MappingOptions options;
-  options.stereo_free_sight_gap_rows = 2.5;
-  for (int missing : {1, 2}) {
-    StereoRecord frame = Frame();
-    for (int r = 27; r < 27 + missing; ++r) {
-      for (int c = 0; c < frame.disparity.width; ++c) frame.disparity.at(r, c) = 0;
+  for (double gap : {2.5, 1.5}) {
+    MappingOptions options;
+    options.stereo_free_sight_gap_rows = gap;
+    for (int missing : {0, 1, 2}) {
+      StereoRecord frame = Frame();
+      for (int r = 27; r < 27 + missing; ++r) {
+        for (int c = 0; c < frame.disparity.width; ++c) frame.disparity.at(r, c) = 0;
+      }
+      MapBuilder map(options, sensors_);
+      map.InsertStereo(frame.disparity, Pose2(0.0, 0.0, 0.0));
+      const bool bridged = missing + 1 <= gap;
+      EXPECT_NEAR(map.StereoProbability(cell), bridged ? 0.3 : 0.5, 1e-6) << gap << " " << missing;
     }
+  }
+}
+
+// A column the matcher matched nothing of counts its wedge as observed without a
+// measurement only with stereo_count_uncovered (the disparity logs' default); image-pair logs
+// have it off: such a column is a failure in that direction (a thin top before a plain wall),
+// and counted, the fusion would take the LRF's word for it.
+TEST_F(StereoWallTest, AColumnWithNoMatchCountsOnlyWithCountUncovered) {
+  StereoRecord frame = Frame();
+  for (int c = -10; c <= 10; ++c) {
+    const int col = (c + frame.disparity.width) % frame.disparity.width;
+    for (int r = 0; r < frame.disparity.height; ++r) frame.disparity.at(r, col) = 0;
+  }
+  for (bool counted : {true, false}) {
+    MappingOptions options;
+    options.stereo_count_uncovered = counted;
     MapBuilder map(options, sensors_);
     map.InsertStereo(frame.disparity, Pose2(0.0, 0.0, 0.0));
-    EXPECT_NEAR(map.StereoProbability(cell), missing == 1 ? 0.3 : 0.5, 1e-6) << missing;
+    for (double x : {1.5, 2.875}) {
+      const CellIndex c = WorldToCell({x, 0.01}, 0.05);
+      EXPECT_NEAR(map.StereoProbability(c), 0.5, 1e-6) << counted << " " << x;
+      EXPECT_EQ(map.cell(c).stereo.count, counted ? 1 : 0) << counted << " " << x;
+    }
   }
 }
 

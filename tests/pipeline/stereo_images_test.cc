@@ -165,7 +165,7 @@ int FreeCells(const std::string& log, const Config& config, double x0, double x1
 // the legs. Those lines of sight would show the table free. With the sweep's checks of the
 // matcher's answers few of its 384 cells are free; without them most are. (The columns' gap
 // rule, which these lines would also defeat, has its own test:
-// StereoWallTest.OneMissingRowIsBridgedTwoAreNot.)
+// StereoWallTest.MissingRowsAreBridgedUpToTheGapAllowance.)
 TEST(StereoImagesTest, ATableTopSeenEdgeOnIsNotFreed) {
   TempDir dir;
   sim::World world;

@@ -76,9 +76,10 @@ struct MappingOptions {
   // holes where it cannot match; image-pair logs take StereoMatcherOptions::free_sight_gap_rows.
   double stereo_free_sight_height_m = 0.15;
   double stereo_free_sight_gap_rows = 8.0;
-  // Whether a cell a column leaves uncovered counts as observed (the paper's "undecided with
-  // observation", which takes the LRF's word): yes for a source that leaves holes where it
-  // cannot match; image-pair logs take StereoMatcherOptions::count_uncovered (no).
+  // Whether a cell a column leaves uncovered, or one in a direction without a measurement,
+  // counts as observed (the paper's "undecided with observation", which takes the LRF's
+  // word): yes for a source that leaves holes where it cannot match; image-pair logs take
+  // StereoMatcherOptions::count_uncovered (no).
   bool stereo_count_uncovered = true;
   bool fusion_height_check = false;      // LRF free beats a stereo obstacle spanning its plane
   int fusion_min_views = 3;              // ... in at least this many views
@@ -229,13 +230,13 @@ struct StereoMatcherOptions {
   double sweep_veto_min_ncc = 0.5;
   // What the mapper takes for an image-pair log in place of mapping.stereo_free_sight_gap_rows:
   // SGBM fills a patch it cannot match with the disparity around it, so the rows it leaves
-  // out may be all there is of a thin surface seen edge-on (a table top from afar). 2.5: one
-  // row missing is bridged, two are not (lines are whole rows apart: at 2 the test would be
-  // decided by rounding).
-  double free_sight_gap_rows = 2.5;
-  // ... and in place of mapping.stereo_count_uncovered: a cell the columns leave uncovered is
-  // not counted as observed, or the fusion would take the LRF's word for what the matcher
-  // lost (a table top: the LRF sees its legs only).
+  // out may be all there is of a thin surface seen edge-on (a table top from afar), and the
+  // rows beside a hole take the background's disparity. 1.5: no missing row is bridged (lines
+  // are whole rows apart: at 1 or 2 the test would be decided by rounding).
+  double free_sight_gap_rows = 1.5;
+  // ... and in place of mapping.stereo_count_uncovered: neither a cell the columns leave
+  // uncovered nor a direction without a measurement counts as observed, or the fusion would
+  // take the LRF's word for what the matcher lost (a table top: the LRF sees its legs only).
   bool count_uncovered = false;
 };
 
