@@ -2,7 +2,8 @@
 # the CLI is their user.
 add_library(omninav_pipeline STATIC ${PROJECT_SOURCE_DIR}/src/pipeline/build.cc
   ${PROJECT_SOURCE_DIR}/src/pipeline/navigate.cc ${PROJECT_SOURCE_DIR}/src/pipeline/log_input.cc
-  ${PROJECT_SOURCE_DIR}/src/pipeline/egomotion.cc ${PROJECT_SOURCE_DIR}/src/pipeline/simulate.cc)
+  ${PROJECT_SOURCE_DIR}/src/pipeline/egomotion.cc ${PROJECT_SOURCE_DIR}/src/pipeline/simulate.cc
+  ${PROJECT_SOURCE_DIR}/src/pipeline/object_accuracy.cc)
 add_library(omninav::pipeline ALIAS omninav_pipeline)
 target_include_directories(omninav_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(omninav_pipeline PUBLIC omninav::mapping omninav::egomotion omninav::io

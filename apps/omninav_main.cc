@@ -328,9 +328,10 @@ CLI::Option* AddEnum(CLI::App* app, const std::string& flag, std::optional<E>* v
       ->transform(Choices<E>(std::move(only)));
 }
 
-// --odom: none or fuse, over the configuration's egomotion.odometry.
+// --odom: none, fuse or fill, over the configuration's egomotion.odometry.
 const std::vector<omninav::egomotion::OdometryUse> kOdometryChoices{
-    omninav::egomotion::OdometryUse::kNone, omninav::egomotion::OdometryUse::kFuse};
+    omninav::egomotion::OdometryUse::kNone, omninav::egomotion::OdometryUse::kFuse,
+    omninav::egomotion::OdometryUse::kFill};
 
 // --pose and --visibility, as `build` and `navigate` share them; `build` also has slam (its
 // default: the online ego-motion optimised over a pose graph with loop closures).
@@ -412,8 +413,8 @@ int main(int argc, char** argv) {
   AddEnum(ego, "--method", &ego_options.method,
           "features, icp or hybrid (default: the configuration's egomotion.method)");
   AddEnum(ego, "--odom", &ego_options.odometry,
-          "Odometry: none (the paper's) or fuse (default: the configuration's "
-          "egomotion.odometry, auto: none)",
+          "Odometry: none (the paper's), fuse, or fill (only along a direction the scans "
+          "leave free); default: the configuration's egomotion.odometry, auto: none",
           kOdometryChoices);
   ego->add_flag("--no-baselines", no_baselines, "Skip the PCL ICP baselines (half the time)");
   ego->add_flag("--force", ego_options.force, "Replace the output directory if it exists");
@@ -456,8 +457,9 @@ int main(int argc, char** argv) {
   navigate->add_option("--record", nav_args.record, "Write the run as a log v1 directory");
   navigate->add_option("--report", nav_args.report, "Write the outcome as JSON");
   AddEnum(navigate, "--odom", &nav_args.odom,
-          "Ego-motion and odometry: fuse or none (scans alone); default: the "
-          "configuration's egomotion.odometry (auto: fuse)",
+          "Ego-motion and odometry: fuse, fill (only along a direction the scans leave "
+          "free) or none (scans alone); default: the configuration's egomotion.odometry "
+          "(auto: fuse)",
           kOdometryChoices);
   navigate->add_flag("--realtime", nav_args.realtime, "Run the simulation at wall-clock speed");
   navigate->add_flag("--window-mode", nav_args.window_mode,

@@ -26,7 +26,8 @@ ros:                          # ROS 1 bags and nodes (docs/formats.md, ROS bags)
     map_publish_rate_hz: 1.0  # the maps and the obstacle cloud
 egomotion:                    # beyond the paper: poses a map can trust (docs/design.md, Ego-motion)
   method: hybrid              # features (Sec. IV alone), icp (PCL ICP alone) or hybrid
-  odometry: auto              # none, fuse, or auto: fuse on the robot (navigate, the node), none for logs
+  odometry: auto              # none, fuse, fill (odometry only along a direction the scans leave free), or
+                              # auto: fuse on the robot (navigate, the node), fill in build, none in `omninav egomotion`
   estimator:                  # scan to scan (egomotion::EstimateMotion)
     corner_points: true       # corners of fitted lines join the legs as point features
     search_skip_score: 0.9    # hybrid: a feature estimate aligning this well needs no search
@@ -212,6 +213,9 @@ mapping:
   stereo_free_sight_gap_rows: 8  # ... neighbouring lines no more rows apart (a line clears only the
                               # heights it passes; 0 m = off, the paper's free space up to R). Image-pair
                               # logs take stereo_matcher.free_sight_gap_rows instead
+  stereo_thin_obstacle_m: 0.0  # beyond the paper: where the lines of sight pass a cell farther apart than
+                              # this, a free event counts only this share of the gap (a seat between two
+                              # lines is unseen); 0 = off
   stereo_count_uncovered: true  # a cell the columns leave uncovered, or one in a direction without a
                               # measurement, counts as observed (the fusion then takes the LRF's
                               # word); image-pair logs: stereo_matcher.count_uncovered
@@ -323,3 +327,6 @@ stereo_matcher:               # image pair -> disparities (stereo::MatchPanorama
   count_uncovered: false      # mapping.stereo_count_uncovered for image-pair logs: what the matcher lost
                               # (uncovered cells, directions without a measurement) is not left to the
                               # LRF's word (a table top: the LRF sees its legs)
+  thin_obstacle_m: 0.02       # mapping.stereo_thin_obstacle_m for image-pair logs: with no row bridged the
+                              # lines are a row apart, and a 4 cm seat seen from afar lies between two of
+                              # them in view after view from the same place

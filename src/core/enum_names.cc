@@ -43,8 +43,10 @@ const EnumNames<egomotion::Method>& NamesOf() {
 template <>
 const EnumNames<egomotion::OdometryUse>& NamesOf() {
   using egomotion::OdometryUse;
-  static const EnumNames<OdometryUse> names{
-      {OdometryUse::kNone, "none"}, {OdometryUse::kFuse, "fuse"}, {OdometryUse::kAuto, "auto"}};
+  static const EnumNames<OdometryUse> names{{OdometryUse::kNone, "none"},
+                                            {OdometryUse::kFuse, "fuse"},
+                                            {OdometryUse::kFill, "fill"},
+                                            {OdometryUse::kAuto, "auto"}};
   return names;
 }
 

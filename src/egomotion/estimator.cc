@@ -7,9 +7,17 @@
 
 namespace omninav::egomotion {
 
-OdometryUse ResolveOdometry(OdometryUse use, bool on_robot) {
+OdometryUse ResolveOdometry(OdometryUse use, TrackingSite site) {
   if (use != OdometryUse::kAuto) return use;
-  return on_robot ? OdometryUse::kFuse : OdometryUse::kNone;
+  switch (site) {
+    case TrackingSite::kRobot:
+      return OdometryUse::kFuse;
+    case TrackingSite::kLog:
+      return OdometryUse::kFill;
+    case TrackingSite::kScanToScanEvaluation:
+      break;
+  }
+  return OdometryUse::kNone;
 }
 
 ScanFeatures ComputeFeatures(const LaserRecord& scan, const LrfConfig& lrf,
@@ -305,11 +313,26 @@ void FuseOdometry(const ScanFeatures& prev, const ScanFeatures& cur, const Pose2
   c->score = Score(prev, cur, c->pose);
 }
 
+// OdometryUse::kFill: the estimate takes odometry's translation along the direction the
+// scans leave free (`hessian`'s weak eigenvector), and nothing else of it.
+void FillFreeDirection(const ScanFeatures& prev, const ScanFeatures& cur, const Pose2& odometry,
+                       EgoMotionEstimate* e, Candidate* c) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(c->hessian.topLeftCorner<2, 2>());
+  const Eigen::Vector2d v = es.eigenvectors().col(0);
+  const Eigen::Vector2d t =
+      c->pose.translation() + v * v.dot(odometry.translation() - c->pose.translation());
+  c->pose = Pose2(t.x(), t.y(), c->pose.theta);
+  c->source += " + odometry along the free direction";
+  c->score = Score(prev, cur, c->pose);
+  e->odometry_filled = true;
+}
+
 // The hybrid: the start (features or search), refined, cross-checked with the features,
-// its information, and odometry fused.
+// its information, and odometry fused (or, `fill`, taken along a free direction).
 EgoMotionEstimate HybridEstimate(const ScanFeatures& prev, const ScanFeatures& cur,
                                  const std::optional<EgoMotionEstimate>& features,
                                  const std::optional<Pose2>& odometry,
+                                 const std::optional<Pose2>& fill,
                                  const EstimatorOptions& options) {
   EgoMotionEstimate e = features.value_or(EgoMotionEstimate{});
   bool searched = false;  // the search overruled the features
@@ -332,6 +355,7 @@ EgoMotionEstimate HybridEstimate(const ScanFeatures& prev, const ScanFeatures& c
     information = ScanInformation(c.hessian, c.used, options, &degenerate);
   }
   if (odometry && c.used > 0) FuseOdometry(prev, cur, *odometry, information, options, &e, &c);
+  if (fill && degenerate && c.used > 0) FillFreeDirection(prev, cur, *fill, &e, &c);
   e.prev_T_cur = c.pose;
   e.score = c.score;
   e.source = c.source;
@@ -359,16 +383,16 @@ std::optional<EgoMotionEstimate> EstimateMotion(const ScanFeatures& prev, const 
                                                 const std::optional<Pose2>& odometry_in) {
   const std::optional<Pose2> odometry =
       options.odometry == OdometryUse::kFuse ? odometry_in : std::nullopt;
-  switch (options.method) {
-    case Method::kFeatures:
-      return FeaturesOrOdometry(prev, cur, FeatureEstimate(prev, cur, options, odometry), odometry);
-    case Method::kIcp:
-      return IcpAlone(prev, cur, odometry.value_or(Pose2()), options);
-    case Method::kHybrid:
-      break;
-  }
-  return HybridEstimate(prev, cur, FeatureEstimate(prev, cur, options, odometry), odometry,
-                        options);
+  // kFill: the scans decide, odometry only what they leave free (the features' eq. (11)
+  // and the hybrid's refinement alike).
+  const std::optional<Pose2> fill =
+      options.odometry == OdometryUse::kFill ? odometry_in : std::nullopt;
+  if (options.method == Method::kIcp)
+    return IcpAlone(prev, cur, odometry.value_or(Pose2()), options);
+  const std::optional<Pose2> given = odometry ? odometry : fill;
+  const std::optional<EgoMotionEstimate> features = FeatureEstimate(prev, cur, options, given);
+  if (options.method == Method::kFeatures) return FeaturesOrOdometry(prev, cur, features, given);
+  return HybridEstimate(prev, cur, features, odometry, fill, options);
 }
 
 }  // namespace omninav::egomotion

@@ -52,6 +52,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("fusion_height_check", &m->fusion_height_check);
   map.Get("stereo_free_sight_height_m", &m->stereo_free_sight_height_m);
   map.Get("stereo_free_sight_gap_rows", &m->stereo_free_sight_gap_rows);
+  map.Get("stereo_thin_obstacle_m", &m->stereo_thin_obstacle_m);
   map.Get("stereo_count_uncovered", &m->stereo_count_uncovered);
   map.Get("fusion_min_views", &m->fusion_min_views);
   map.Get("fusion_surface_radius_m", &m->fusion_surface_radius_m);
@@ -100,6 +101,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.CheckRange("fusion_surface_radius_m", m->fusion_surface_radius_m, 0.0, 5.0);
   map.CheckRange("stereo_free_sight_height_m", m->stereo_free_sight_height_m, 0.0, 10.0);
   map.CheckRange("stereo_free_sight_gap_rows", m->stereo_free_sight_gap_rows, 0.5, 1000.0);
+  map.CheckRange("stereo_thin_obstacle_m", m->stereo_thin_obstacle_m, 0.0, 10.0);
   map.CheckRange("visibility_conflict_heights", m->visibility_conflict_heights,
                  m->visibility_min_heights, 65535);
   map.Finish();
@@ -208,7 +210,8 @@ std::vector<Key> MatcherKeys(StereoMatcherOptions* o) {
           Real("sweep_veto_margin", &o->sweep_veto_margin, -1.0, 2.0),
           Real("sweep_veto_min_ncc", &o->sweep_veto_min_ncc, -1.0, 1.0),
           Real("free_sight_gap_rows", &o->free_sight_gap_rows, 0.5, 1000.0),
-          Flag("count_uncovered", &o->count_uncovered)};
+          Flag("count_uncovered", &o->count_uncovered),
+          Real("thin_obstacle_m", &o->thin_obstacle_m, 0.0, 10.0)};
 }
 
 std::vector<Key> MoverKeys(MoverOptions* o) {
@@ -617,6 +620,7 @@ std::string ConfigToYaml(const Config& c) {
       << "  fusion_surface_radius_m: " << m.fusion_surface_radius_m << "\n"
       << "  stereo_free_sight_height_m: " << m.stereo_free_sight_height_m << "\n"
       << "  stereo_free_sight_gap_rows: " << m.stereo_free_sight_gap_rows << "\n"
+      << "  stereo_thin_obstacle_m: " << m.stereo_thin_obstacle_m << "\n"
       << "  stereo_count_uncovered: " << (m.stereo_count_uncovered ? "true" : "false") << "\n"
       << "  octree_prob_hit: " << m.octree_prob_hit << "\n"
       << "  octree_prob_miss: " << m.octree_prob_miss << "\n"

@@ -20,8 +20,6 @@ const char* CellClassName(CellClass c) {
 
 BayesUpdater::BayesUpdater(const SensorModelOptions& model, const MappingOptions& options)
     : prior_(Logit(options.prior)),
-      miss_(static_cast<float>(
-          std::log((1.0 - model.p_detect_given_occupied) / (1.0 - model.p_detect_given_free)))),
       min_(Logit(options.clamp_min)),
       max_(Logit(options.clamp_max)),
       obstacle_(Logit(options.obstacle_threshold)),
@@ -32,6 +30,7 @@ BayesUpdater::BayesUpdater(const SensorModelOptions& model, const MappingOptions
     const double p_occ = 0.5 + w * (model.p_detect_given_occupied - 0.5);
     const double p_free = 0.5 + w * (model.p_detect_given_free - 0.5);
     hit_[level] = static_cast<float>(std::log(p_occ / p_free));
+    miss_[level] = static_cast<float>(std::log((1.0 - p_occ) / (1.0 - p_free)));
   }
 }
 
@@ -48,7 +47,9 @@ void BayesUpdater::Occupied(LayerCell* cell, int level) const {
   if (cell->hits < UINT16_MAX) ++cell->hits;
   Add(cell, hit_[std::clamp(level, 1, kLevels)]);
 }
-void BayesUpdater::Free(LayerCell* cell) const { Add(cell, miss_); }
+void BayesUpdater::Free(LayerCell* cell, int level) const {
+  Add(cell, miss_[std::clamp(level, 1, kLevels)]);
+}
 
 void BayesUpdater::NoMeasurement(LayerCell* cell) const {
   if (cell->count < UINT16_MAX) ++cell->count;

@@ -38,7 +38,7 @@ void OccupancyMap::Apply(const EventScratch& events, LayerCell MapCell::*layer,
         bayes.Occupied(&cell, level);
         break;
       case kFreeEvent:
-        bayes.Free(&cell);
+        bayes.Free(&cell, level);
         break;
       case kNoMeasurement:
         bayes.NoMeasurement(&cell);

@@ -35,8 +35,8 @@ class EventScratch {
     origin_ = {center.x - radius, center.y - radius};
   }
 
-  // `level` (1..BayesUpdater::kLevels) is the strength of an occupied event; a cell keeps
-  // its strongest event, and the strongest level among its occupied events.
+  // `level` (1..BayesUpdater::kLevels) is the strength of a free or an occupied event; a
+  // cell keeps its strongest event, and the strongest level among its events of that kind.
   void Mark(const CellIndex& c, Event e, int level = BayesUpdater::kLevels) {
     const int x = c.x - origin_.x;
     const int y = c.y - origin_.y;
@@ -44,22 +44,36 @@ class EventScratch {
     const int idx = y * side_ + x;
     uint8_t& v = cells_[idx];
     if (v == 0) touched_.push_back(idx);
-    const uint8_t coded =
-        static_cast<uint8_t>(e == kOccupiedEvent ? kOccupiedEvent + level : static_cast<int>(e));
-    v = std::max(v, coded);
+    v = std::max(v, Code(e, level));
   }
 
   template <typename F>
   void ForEach(F&& f) const {
     for (int idx : touched_) {
       const uint8_t v = cells_[idx];
-      const Event e = v >= kOccupiedEvent ? kOccupiedEvent : static_cast<Event>(v);
-      f(CellIndex{origin_.x + idx % side_, origin_.y + idx / side_}, e,
-        v > kOccupiedEvent ? v - kOccupiedEvent : BayesUpdater::kLevels);
+      const CellIndex c{origin_.x + idx % side_, origin_.y + idx / side_};
+      if (v > kOccupiedBase) {
+        f(c, kOccupiedEvent, v - kOccupiedBase);
+      } else if (v > kFreeBase) {
+        f(c, kFreeEvent, v - kFreeBase);
+      } else {
+        f(c, static_cast<Event>(v), BayesUpdater::kLevels);
+      }
     }
   }
 
  private:
+  // The codes, ordered by strength: 0 none, 1 no measurement, then the free events by level,
+  // then the occupied ones by level.
+  static constexpr int kFreeBase = kNoMeasurement;
+  static constexpr int kOccupiedBase = kFreeBase + BayesUpdater::kLevels;
+  static uint8_t Code(Event e, int level) {
+    level = std::clamp(level, 1, BayesUpdater::kLevels);
+    if (e == kOccupiedEvent) return static_cast<uint8_t>(kOccupiedBase + level);
+    if (e == kFreeEvent) return static_cast<uint8_t>(kFreeBase + level);
+    return static_cast<uint8_t>(e);
+  }
+
   std::vector<uint8_t> cells_;
   std::vector<int> touched_;
   CellIndex origin_;

@@ -71,7 +71,7 @@ struct StereoInserter::State {
   ColumnUpdate update;
   std::vector<Span> spans;
   std::vector<RayCell> ray_cells;
-  std::vector<uint8_t> covered;  // CastColumn: CoverColumn()
+  std::vector<float> cover_gap;  // CastColumn: CoverColumn()
   std::vector<std::pair<float, float>> lines;
   std::vector<float> mover_near;  // per column: the nearest mover's near side (DropMovers)
   EventScratch scratch;
@@ -103,6 +103,7 @@ struct StereoInserter::State {
                   MapCounters* counters);
   bool SkipRay(int col, const OccupancyMap& map) const;
   void CoverColumn(int col, double free_end);
+  int FreeLevel(double gap) const;
 };
 
 StereoInserter::StereoInserter(const MappingOptions& options, const SensorConfig& sensors)
@@ -546,7 +547,8 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
         continue;
       }
       const size_t k = static_cast<size_t>(rc.t / res);
-      if (options.stereo_free_sight_height_m > 0.0 && (k >= covered.size() || !covered[k])) {
+      const bool sights = options.stereo_free_sight_height_m > 0.0;
+      if (sights && (k >= cover_gap.size() || cover_gap[k] < 0.0f)) {
         // Not every height seen: not shown free, and counted as observed only if the
         // options say so (stereo_count_uncovered): counted, the paper's "undecided with
         // observation" takes the LRF's word for what the unseen heights may hold (a table
@@ -554,7 +556,7 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
         if (options.stereo_count_uncovered) scratch.Mark(rc.cell, kNoMeasurement);
         continue;
       }
-      scratch.Mark(rc.cell, kFreeEvent);
+      scratch.Mark(rc.cell, kFreeEvent, sights ? FreeLevel(cover_gap[k]) : BayesUpdater::kLevels);
     } else if (rc.occupied) {
       scratch.Mark(rc.cell, kOccupiedEvent, occupied_level);
     }
@@ -568,15 +570,16 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
 // are not; 8: up to seven): below the lowest line, or in a gap, an obstacle may be unseen - a low
 // box the camera looks over once it is near, a table top it did not match, a plain cabinet. A line
 // is clear up to the near end of its range interval (a floor pixel's up to where its row
-// meets the floor), and up to the column's free end if its point is beyond it. covered[k]:
-// the cells at distance [k res, (k + 1) res).
+// meets the floor), and up to the column's free end if its point is beyond it. cover_gap[k]:
+// for the cells at distance [k res, (k + 1) res), the widest height gap between neighbouring
+// lines there, or -1 where they are not covered.
 void StereoInserter::State::CoverColumn(int col, double free_end) {
   const double res = options.grid.resolution_m;
   const double H = sensors.stereo.mount.z;
   const double low = options.stereo_free_sight_height_m;
   const double top = sensors.robot.height_m;
   const double gap_per_m = options.stereo_free_sight_gap_rows / sensors.stereo.focal_px;
-  covered.assign(static_cast<size_t>(std::ceil(free_end / res)) + 1, 0);
+  cover_gap.assign(static_cast<size_t>(std::ceil(free_end / res)) + 1, -1.0f);
   lines.clear();  // (slope, clear to), by slope
   for (const Sight& s : sights[col]) {
     lines.push_back({s.slope, std::max(s.clear, std::min(s.beyond, static_cast<float>(free_end)))});
@@ -584,11 +587,11 @@ void StereoInserter::State::CoverColumn(int col, double free_end) {
   if (lines.empty() || lines[0].first >= 0.0f) return;
   // Nearer than where the lowest line of all comes down to `low`, nothing is covered.
   const size_t first = static_cast<size_t>(std::max(0.0, (H - low) / -lines[0].first / res - 0.5));
-  for (size_t k = first; k < covered.size(); ++k) {
+  for (size_t k = first; k < cover_gap.size(); ++k) {
     const double t = (k + 0.5) * res;
     const double gap = gap_per_m * t;
     bool started = false;
-    double reached = 0.0;
+    double reached = 0.0, widest = 0.0;
     for (const auto& [slope, clear] : lines) {
       if (clear < t) continue;
       const double h = H + slope * t;
@@ -597,14 +600,27 @@ void StereoInserter::State::CoverColumn(int col, double free_end) {
         started = true;
       } else if (h - reached > gap) {
         break;
+      } else {
+        widest = std::max(widest, h - reached);
       }
       reached = h;
       if (reached >= top) {
-        covered[k] = 1;
+        cover_gap[k] = static_cast<float>(widest);
         break;
       }
     }
   }
+}
+
+// Beyond the paper (option stereo_thin_obstacle_m): an obstacle thinner than the gap between
+// two neighbouring lines of sight (a seat, a shelf board seen from afar) lies between them
+// unseen unless it happens to meet one: of a gap g only thin / g of its heights show it. A
+// free event where the lines are that far apart is weakened to that share, so that the few
+// views which meet the seat outweigh the many which pass over and under it.
+int StereoInserter::State::FreeLevel(double gap) const {
+  const double thin = options.stereo_thin_obstacle_m;
+  if (thin <= 0.0 || gap <= thin) return BayesUpdater::kLevels;
+  return std::max(1, static_cast<int>(std::lround(thin / gap * BayesUpdater::kLevels)));
 }
 
 // Visibility `ray`: the whole ray's free update is left out when the old obstacles in

@@ -214,7 +214,8 @@ NavOptions NavOptionsFrom(const Config& config) {
   o.egomotion = config.egomotion.estimator;
   // A robot has its odometry: fused (and taken along a corridor's unobservable direction)
   // unless the configuration says none.
-  o.egomotion.odometry = egomotion::ResolveOdometry(o.egomotion.odometry, /*on_robot=*/true);
+  o.egomotion.odometry =
+      egomotion::ResolveOdometry(o.egomotion.odometry, egomotion::TrackingSite::kRobot);
   o.limits = config.planning.robot;
   o.planner = config.planning.planner;
   o.speed = config.planning.speed;

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "object_accuracy.h"
 #include "omninav/core/errors.h"
 #include "omninav/io/atomic_output.h"
 #include "omninav/io/bag.h"
@@ -29,6 +30,7 @@
 #include "omninav/mapping/map_evaluation.h"
 #include "omninav/mapping/map_export.h"
 #include "omninav/mapping/sensor_health.h"
+#include "omninav/sim/world_io.h"
 #include "omninav/viz/map_panel.h"
 #include "omninav/viz/map_picture.h"
 #include "printf.h"
@@ -151,9 +153,10 @@ egomotion::LogTrackResult TrackPoses(const std::string& log, io::ReadOptions rea
   auto source = io::OpenLog(log, read);
   egomotion::LogTrackOptions t;
   t.estimator = config.estimator;
-  // A log: the scans alone unless the configuration says fuse (the pose graph's edges are
-  // the scans' motions).
-  t.estimator.odometry = egomotion::ResolveOdometry(t.estimator.odometry, /*on_robot=*/false);
+  // auto: odometry fills what the scans leave free (a corridor's length), nothing else. The
+  // pose graph's edges are the resulting motions.
+  t.estimator.odometry =
+      egomotion::ResolveOdometry(t.estimator.odometry, egomotion::TrackingSite::kLog);
   t.graph = config.pose_graph;
   t.optimise = options.pose == mapping::PoseSource::kSlam;
   t.from_s = options.from_s;
@@ -495,6 +498,26 @@ void ReportPoseErrors(const mapping::MapLogResult& result, const egomotion::LogT
   if (online.pairs > 0) s->online_success = static_cast<double>(online.success) / online.pairs;
 }
 
+// Which of the world's objects the free-space map frees, and how much of each.
+void ReportObjectsFreed(const std::string& world_file, const mapping::MapBuilder& map,
+                        BuildSummary* s, json* report) {
+  const sim::World world = sim::LoadWorld(world_file);
+  const std::vector<ObjectFreed> freed = ObjectsFreed(world, map, map.sensors().robot.height_m);
+  json list = json::array();
+  for (const ObjectFreed& f : freed) {
+    list.push_back({{"index", f.index},
+                    {"world_line", f.source_line},
+                    {"observed_cells", f.observed},
+                    {"free_cells", f.free},
+                    {"description", Describe(f)}});
+    if (s->objects_freed_worst.size() < 5) s->objects_freed_worst.push_back(Describe(f));
+  }
+  s->objects_freed = static_cast<int>(freed.size());
+  s->objects = static_cast<int>(world.objects.size());
+  (*report)["map_accuracy"]["objects"] = world.objects.size();
+  (*report)["map_accuracy"]["objects_with_free_cells"] = std::move(list);
+}
+
 // Map accuracy against the simulator's truth map, when the log has one (a log v1's
 // truth/, or the truth/ beside a bag).
 void ReportMapAccuracy(const std::string& log, const mapping::MapBuilder& map,
@@ -515,6 +538,8 @@ void ReportMapAccuracy(const std::string& log, const mapping::MapBuilder& map,
                                {"truth_free_near_path", acc.truth_free_near_path},
                                {"free_near_path", acc.free_near_path},
                                {"free_coverage", acc.free_coverage()}};
+  const fs::path world_file = truth_map.parent_path().parent_path() / "world.yaml";
+  if (fs::exists(world_file)) ReportObjectsFreed(world_file.string(), map, s, report);
 }
 
 // report.json and the summary of a finished mapping pass.
@@ -624,6 +649,10 @@ std::string FormatBuildSummary(const BuildSummary& s) {
   if (s.false_free_share) {
     add("false-free / coverage",
         Printf("%.3f%% / %.2f%%", 100.0 * *s.false_free_share, 100.0 * *s.free_coverage));
+  }
+  if (s.objects_freed) {
+    add("objects with free cells", Printf("%d of %d", *s.objects_freed, *s.objects));
+    for (const std::string& d : s.objects_freed_worst) add("  freed", d);
   }
   if (s.movers > 0) {
     add("movers", Printf("%ld tracked, kept out of the maps (longest track %.1f m)", s.movers,

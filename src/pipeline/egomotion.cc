@@ -20,7 +20,8 @@ std::string EvaluateEgomotion(const std::string& log, const std::string& out,
   egomotion::EstimatorOptions estimator = config.egomotion.estimator;
   if (options.method) estimator.method = *options.method;
   if (options.odometry) estimator.odometry = *options.odometry;
-  estimator.odometry = egomotion::ResolveOdometry(estimator.odometry, /*on_robot=*/false);
+  estimator.odometry = egomotion::ResolveOdometry(estimator.odometry,
+                                                  egomotion::TrackingSite::kScanToScanEvaluation);
   io::ReadOptions read = ReadOptionsFor(config, options.skip_bad);
   read.load_images = false;  // the LRF alone
   auto source = io::OpenLog(log, read);

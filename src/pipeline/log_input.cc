@@ -32,6 +32,7 @@ MappingOptions MappingOptionsFor(const SensorConfig& log_sensors, const Config& 
   if (log_sensors.has_stereo && log_sensors.stereo.input == StereoInput::kImages) {
     options.stereo_free_sight_gap_rows = config.matcher.free_sight_gap_rows;
     options.stereo_count_uncovered = config.matcher.count_uncovered;
+    options.stereo_thin_obstacle_m = config.matcher.thin_obstacle_m;
   }
   return options;
 }

@@ -141,6 +141,29 @@ TEST_F(StereoWallTest, MissingRowsAreBridgedUpToTheGapAllowance) {
   }
 }
 
+// Beyond the paper (stereo_thin_obstacle_m): at 2.875 m neighbouring rows' lines of sight are
+// 2.875 / 60 = 4.8 cm apart, so a 2 cm board between two of them is unseen in 58% of the
+// heights: the free event there counts round(16 x 2 / 4.8) = 7 of 16 levels (P 0.5 - 7/16 x
+// 0.2 = 0.4125 after one frame, not the paper's 0.3). Nearer, at 2.175 m (3.6 cm apart), 9
+// levels; lines closer than the board is thin count fully.
+TEST_F(StereoWallTest, AFreeEventWhereTheLinesAreFartherApartThanAThinObstacleIsWeaker) {
+  for (double thin : {0.0, 0.02, 0.1}) {
+    MappingOptions options;
+    options.stereo_thin_obstacle_m = thin;
+    MapBuilder map(options, sensors_);
+    map.InsertStereo(Frame().disparity, Pose2(0.0, 0.0, 0.0));
+    const double far = map.StereoProbability(WorldToCell({2.875, 0.01}, 0.05));
+    const double near = map.StereoProbability(WorldToCell({2.175, 0.01}, 0.05));
+    if (thin == 0.02) {
+      EXPECT_NEAR(far, 0.5 - 7.0 / 16 * 0.2, 1e-6);
+      EXPECT_NEAR(near, 0.5 - 9.0 / 16 * 0.2, 1e-6);
+    } else {
+      EXPECT_NEAR(far, 0.3, 1e-6) << thin;
+      EXPECT_NEAR(near, 0.3, 1e-6) << thin;
+    }
+  }
+}
+
 // A column the matcher matched nothing of counts its wedge as observed without a
 // measurement only with stereo_count_uncovered (the disparity logs' default); image-pair logs
 // have it off: such a column is a failure in that direction (a thin top before a plain wall),

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <utility>
+
+#include "mapping/ray_casting.h"
+
 namespace omninav::mapping {
 namespace {
 
@@ -47,6 +52,32 @@ TEST(BayesUpdaterTest, WeakenedDetectionMovesLess) {
   LayerCell cell;
   stereo.Occupied(&cell, BayesUpdater::kLevels / 2);  // P(O|E) 0.6, P(O|not E) 0.4
   EXPECT_NEAR(stereo.Probability(cell), 0.6, 1e-6);
+  LayerCell seen;
+  stereo.Free(&seen, BayesUpdater::kLevels / 2);  // the same model, not-O: 0.4 / (0.4 + 0.6)
+  EXPECT_NEAR(stereo.Probability(seen), 0.4, 1e-6);
+}
+
+// One observation's events: a cell keeps its strongest event (occupied over free over no
+// measurement) and, among events of that kind, the strongest level.
+TEST(EventScratchTest, ACellKeepsItsStrongestEventAndLevel) {
+  EventScratch s;
+  s.Reset({0, 0}, 2);
+  s.Mark({0, 0}, kFreeEvent, 3);
+  s.Mark({0, 0}, kFreeEvent, 9);
+  s.Mark({0, 0}, kNoMeasurement);
+  s.Mark({1, 0}, kFreeEvent);
+  s.Mark({1, 0}, kOccupiedEvent, 2);
+  s.Mark({2, 0}, kOccupiedEvent, 5);
+  s.Mark({2, 0}, kOccupiedEvent, 4);
+  s.Mark({0, 1}, kNoMeasurement);
+  s.Mark({9, 9}, kFreeEvent);  // outside the square: dropped
+  std::map<std::pair<int, int>, std::pair<Event, int>> got;
+  s.ForEach([&](const CellIndex& c, Event e, int level) { got[{c.x, c.y}] = {e, level}; });
+  ASSERT_EQ(got.size(), 4u);
+  EXPECT_EQ(got[std::make_pair(0, 0)], (std::pair<Event, int>(kFreeEvent, 9)));
+  EXPECT_EQ(got[std::make_pair(1, 0)], (std::pair<Event, int>(kOccupiedEvent, 2)));
+  EXPECT_EQ(got[std::make_pair(2, 0)], (std::pair<Event, int>(kOccupiedEvent, 5)));
+  EXPECT_EQ(got[std::make_pair(0, 1)].first, kNoMeasurement);
 }
 
 TEST(BayesUpdaterTest, ClassifiesWithThePapersThresholdsAndCounts) {

@@ -102,7 +102,7 @@ TEST(StereoImagesTest, ARepetitiveWallsWrongMatchesPutNoObstaclesInFrontOfIt) {
     }
     auto source = io::OpenLog(dir / "log", ReadOptionsFor(config));
     mapping::MapBuilder map(MappingOptionsFor(source->sensors(), config),
-                          MappingSensors(source->sensors(), config));
+                            MappingSensors(source->sensors(), config));
     const mapping::MapLogResult run = mapping::MapLog(*source, &map, mapping::MapLogOptions{});
     EXPECT_GT(run.stereo_frames, 50);
     auto obstacle = [&](const mapping::CellIndex& c) {

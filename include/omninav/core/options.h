@@ -76,6 +76,10 @@ struct MappingOptions {
   // holes where it cannot match; image-pair logs take StereoMatcherOptions::free_sight_gap_rows.
   double stereo_free_sight_height_m = 0.15;
   double stereo_free_sight_gap_rows = 8.0;
+  // The thinnest obstacle the stereo's free evidence is weighed against: where neighbouring
+  // lines of sight pass a cell farther apart than this, a free event there counts only this
+  // share of the gap (0: off, every free event counts fully).
+  double stereo_thin_obstacle_m = 0.0;
   // Whether a cell a column leaves uncovered, or one in a direction without a measurement,
   // counts as observed (the paper's "undecided with observation", which takes the LRF's
   // word): yes for a source that leaves holes where it cannot match; image-pair logs take
@@ -238,6 +242,12 @@ struct StereoMatcherOptions {
   // uncovered nor a direction without a measurement counts as observed, or the fusion would
   // take the LRF's word for what the matcher lost (a table top: the LRF sees its legs only).
   bool count_uncovered = false;
+  // ... and in place of mapping.stereo_thin_obstacle_m: with no row bridged the lines of sight
+  // are a row apart (4.8 cm at 2.9 m), and a seat 4 cm thick seen from afar lies between two
+  // of them in view after view from the same place, so that free events from afar outvote
+  // the few near views that see it. 2 cm: a free event where the rows are 4.8 cm apart counts
+  // 7 of 16 levels.
+  double thin_obstacle_m = 0.02;
 };
 
 // How the log readers treat time stamps (docs/formats.md "Clocks"). The record order in the
@@ -442,10 +452,12 @@ struct CorrelativeOptions {
 enum class Method { kFeatures, kIcp, kHybrid };
 // none: the paper's default, scans alone. fuse: odometry centres the search and is fused
 // with the scan estimate by their covariances (a Kalman update); it also fills a direction
-// the scans leave free.
-// auto (the configuration's default): fuse on the robot (navigate, the ROS node), none for
-// logs (build, egomotion); the estimator itself takes auto as none.
-enum class OdometryUse { kNone, kFuse, kAuto };
+// the scans leave free. fill: the scans alone decide, but for the translation along a
+// direction they leave free (a corridor's length), which odometry's step gives.
+// auto (the configuration's default): fuse on the robot (navigate, the ROS node), fill for
+// a log's map (build), none in `omninav egomotion` (the paper's scan-to-scan estimator
+// evaluated); the estimator itself takes auto as none.
+enum class OdometryUse { kNone, kFuse, kFill, kAuto };
 
 struct OdometryNoise {
   double sigma_xy_min_m = 0.02;  // per step, and growing with the distance travelled

@@ -74,9 +74,13 @@ Eigen::Matrix3d OdometryDrift(const Pose2& step, const OdometryNoise& noise);
 
 bool Disagrees(const EgoMotionEstimate& e, const EstimatorOptions& options);
 
-// What OdometryUse::kAuto means where the estimator runs: fuse on a robot (navigate, the ROS
-// node), none for a recorded log (build, egomotion). kNone and kFuse stay as they are.
-OdometryUse ResolveOdometry(OdometryUse use, bool on_robot);
+// Where the estimator runs, for what OdometryUse::kAuto means there: fuse on a robot (navigate,
+// the ROS node); fill for a recorded log's map (build): the scans decide, odometry only along
+// a direction they leave free (a corridor's length); none where the paper's scan-to-scan
+// estimator is evaluated (`omninav egomotion`). The other values stay as they are; without
+// odometry records every value is none.
+enum class TrackingSite { kRobot, kLog, kScanToScanEvaluation };
+OdometryUse ResolveOdometry(OdometryUse use, TrackingSite site);
 
 // The motion between two scans by the chosen method (Sec. IV and the ICP cross-check).
 // `odometry` is the LRF frame's motion by odometry, used only with OdometryUse::kFuse.

@@ -95,8 +95,8 @@ class BayesUpdater {
   // for a detection spread over a wide range interval; kLevels is the paper's model.
   static constexpr int kLevels = 16;
   void Occupied(LayerCell* cell, int level = kLevels) const;
-  // Event not-O (the cell is seen free): eq. (2).
-  void Free(LayerCell* cell) const;
+  // Event not-O (the cell is seen free): eq. (2); `level` weakens it as for event O.
+  void Free(LayerCell* cell, int level = kLevels) const;
   // The direction had no range measurement: only the count grows.
   void NoMeasurement(LayerCell* cell) const;
 
@@ -107,8 +107,8 @@ class BayesUpdater {
   void Add(LayerCell* cell, float delta) const;
 
   float prior_;
-  float hit_[kLevels + 1];  // log(P(O|E) / P(O|not E)), by level
-  float miss_;              // log((1 - P(O|E)) / (1 - P(O|not E)))
+  float hit_[kLevels + 1];   // log(P(O|E) / P(O|not E)), by level
+  float miss_[kLevels + 1];  // log((1 - P(O|E)) / (1 - P(O|not E))), by level
   float min_;
   float max_;
   float obstacle_;

@@ -44,6 +44,10 @@ struct BuildSummary {
   double log_duration_s = 0.0, wall_s = 0.0;
   double median_frame_ms = 0.0, p95_frame_ms = 0.0;       // map update + ego-motion per observation
   std::optional<double> false_free_share, free_coverage;  // when the log has a truth map
+  // ... and, when it has its world file, the objects with free cells, most first (up to 5
+  // described, "box (3.40, 2.60) z 0.42-0.46, world line 41: 2 of 64 cells free").
+  std::optional<int> objects_freed, objects;
+  std::vector<std::string> objects_freed_worst;
   std::optional<double> egomotion_success, end_error_m, travelled_m;  // when it has truth
   std::optional<double> ate_m;                      // ATE after the best rigid alignment
   std::optional<std::pair<double, double>> rpe_1m;  // RPE over 1 m: metres, radians
