@@ -147,6 +147,15 @@ TEST(FusionTest, OdometryFillsTheDirectionACorridorLeavesFree) {
   EXPECT_NEAR(fused->prev_T_cur.x, odometry.x, 0.01) << fused->source;
   EXPECT_NEAR(fused->prev_T_cur.y, b.y, 0.01);
   EXPECT_NEAR(fused->prev_T_cur.theta, b.theta, 0.003);  // the walls fix the heading
+  // kFill (build's default): odometry's step along the free direction and nothing else of
+  // it - a sideways step and a heading 1 degree off leave the scans' estimate as it is.
+  o.odometry = OdometryUse::kFill;
+  const auto filled = EstimateMotion(prev, cur, o, Pose2(0.34, 0.05, 0.01 + 0.0175));
+  ASSERT_TRUE(filled.has_value());
+  EXPECT_TRUE(filled->odometry_filled) << filled->source;
+  EXPECT_NEAR(filled->prev_T_cur.x, 0.34, 0.01) << filled->source;
+  EXPECT_NEAR(filled->prev_T_cur.y, alone->prev_T_cur.y, 0.002);
+  EXPECT_NEAR(filled->prev_T_cur.theta, alone->prev_T_cur.theta, 0.001);
   // With the option off, the same odometry is not used.
   o.odometry = OdometryUse::kNone;
   const auto ignored = EstimateMotion(prev, cur, o, odometry);
