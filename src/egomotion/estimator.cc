@@ -313,14 +313,22 @@ void FuseOdometry(const ScanFeatures& prev, const ScanFeatures& cur, const Pose2
   c->score = Score(prev, cur, c->pose);
 }
 
-// OdometryUse::kFill: the estimate takes odometry's translation along the direction the
-// scans leave free (`hessian`'s weak eigenvector), and nothing else of it.
+// OdometryUse::kFill: along the direction the scans fix least (`hessian`'s weak
+// eigenvector) the estimate's translation and odometry's are weighed by their information
+// there - the scans' little (a corridor's end wall far away, a door) against odometry's -
+// and nothing else of odometry is taken.
 void FillFreeDirection(const ScanFeatures& prev, const ScanFeatures& cur, const Pose2& odometry,
-                       EgoMotionEstimate* e, Candidate* c) {
+                       const EstimatorOptions& options, EgoMotionEstimate* e, Candidate* c) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(c->hessian.topLeftCorner<2, 2>());
   const Eigen::Vector2d v = es.eigenvectors().col(0);
+  const double scans =
+      std::max(0.0, es.eigenvalues()(0)) / (options.scan_sigma_m * options.scan_sigma_m);
+  const Eigen::Matrix2d odometry_cov =
+      OdometryCovariance(odometry, options.odometry_noise).topLeftCorner<2, 2>();
+  const double odo = 1.0 / std::max(1e-12, v.dot(odometry_cov * v));
+  const double w = odo / (odo + scans);
   const Eigen::Vector2d t =
-      c->pose.translation() + v * v.dot(odometry.translation() - c->pose.translation());
+      c->pose.translation() + w * v * v.dot(odometry.translation() - c->pose.translation());
   c->pose = Pose2(t.x(), t.y(), c->pose.theta);
   c->source += " + odometry along the free direction";
   c->score = Score(prev, cur, c->pose);
@@ -355,7 +363,7 @@ EgoMotionEstimate HybridEstimate(const ScanFeatures& prev, const ScanFeatures& c
     information = ScanInformation(c.hessian, c.used, options, &degenerate);
   }
   if (odometry && c.used > 0) FuseOdometry(prev, cur, *odometry, information, options, &e, &c);
-  if (fill && degenerate && c.used > 0) FillFreeDirection(prev, cur, *fill, &e, &c);
+  if (fill && degenerate && c.used > 0) FillFreeDirection(prev, cur, *fill, options, &e, &c);
   e.prev_T_cur = c.pose;
   e.score = c.score;
   e.source = c.source;

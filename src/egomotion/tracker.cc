@@ -88,11 +88,7 @@ std::optional<EgoMotionEstimate> EgoMotionTracker::MatchFirst(
     const std::optional<Pose2>& odom_motion) {
   const LocalMapOptions& o = options_.local_map;
   if (!o.enabled || o.match_first_score > 1.0 || map_.empty()) return std::nullopt;
-  // Odometry predicts when fused, and when filling: along a direction the map leaves free
-  // the match keeps the prediction.
-  const bool fused =
-      (options_.odometry == OdometryUse::kFuse || options_.odometry == OdometryUse::kFill) &&
-      odom_motion;
+  const bool fused = options_.odometry == OdometryUse::kFuse && odom_motion;
   const Pose2 motion = fused ? *odom_motion : last_motion_;
   const MapMatch m = map_.Match(cur, world_T_lrf_prev * motion);
   if (!m.accepted || m.degenerate || m.score < o.match_first_score ||

@@ -547,8 +547,8 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
         continue;
       }
       const size_t k = static_cast<size_t>(rc.t / res);
-      const bool sights = options.stereo_free_sight_height_m > 0.0;
-      if (sights && (k >= cover_gap.size() || cover_gap[k] < 0.0f)) {
+      const bool covering = options.stereo_free_sight_height_m > 0.0;
+      if (covering && (k >= cover_gap.size() || cover_gap[k] < 0.0f)) {
         // Not every height seen: not shown free, and counted as observed only if the
         // options say so (stereo_count_uncovered): counted, the paper's "undecided with
         // observation" takes the LRF's word for what the unseen heights may hold (a table
@@ -556,7 +556,7 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
         if (options.stereo_count_uncovered) scratch.Mark(rc.cell, kNoMeasurement);
         continue;
       }
-      scratch.Mark(rc.cell, kFreeEvent, sights ? FreeLevel(cover_gap[k]) : BayesUpdater::kLevels);
+      scratch.Mark(rc.cell, kFreeEvent, covering ? FreeLevel(cover_gap[k]) : BayesUpdater::kLevels);
     } else if (rc.occupied) {
       scratch.Mark(rc.cell, kOccupiedEvent, occupied_level);
     }

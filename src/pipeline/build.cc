@@ -539,7 +539,12 @@ void ReportMapAccuracy(const std::string& log, const mapping::MapBuilder& map,
                                {"free_near_path", acc.free_near_path},
                                {"free_coverage", acc.free_coverage()}};
   const fs::path world_file = truth_map.parent_path().parent_path() / "world.yaml";
-  if (fs::exists(world_file)) ReportObjectsFreed(world_file.string(), map, s, report);
+  if (!fs::exists(world_file)) return;
+  try {
+    ReportObjectsFreed(world_file.string(), map, s, report);
+  } catch (const std::exception& e) {  // a figure of the evaluation: the maps stand without it
+    (*report)["map_accuracy"]["objects_error"] = e.what();
+  }
 }
 
 // report.json and the summary of a finished mapping pass.
