@@ -42,6 +42,14 @@ double Score(const ScanFeatures& prev, const ScanFeatures& cur, const Pose2& m) 
   return prev.grid ? prev.grid->Score(cur.sparse, m) : 0.0;
 }
 
+// `pose` with its translation moved by the share `w` towards `target` along the unit
+// direction `v` (a direction the scans leave free), its heading kept.
+Pose2 MovedAlong(const Pose2& pose, const Eigen::Vector2d& v, const Eigen::Vector2d& target,
+                 double w) {
+  const Eigen::Vector2d t = pose.translation() + w * v * v.dot(target - pose.translation());
+  return Pose2(t.x(), t.y(), pose.theta);
+}
+
 // Sec. IV: the point features' two-pair search, the lines matched at its motion (or at the
 // odometry's when the points find none), and eq. (11).
 std::optional<EgoMotionEstimate> FromFeatures(const ScanFeatures& prev, const ScanFeatures& cur,
@@ -71,10 +79,7 @@ std::optional<EgoMotionEstimate> FromFeatures(const ScanFeatures& prev, const Sc
   e.degenerate = est->degenerate;
   if (est->degenerate && odometry) {
     // The direction eq. (11) leaves free, from odometry.
-    const Eigen::Vector2d v = est->free_direction;
-    const Eigen::Vector2d t = est->prev_T_cur.translation() +
-                              v * v.dot(odometry->translation() - est->prev_T_cur.translation());
-    e.prev_T_cur = Pose2(t.x(), t.y(), est->prev_T_cur.theta);
+    e.prev_T_cur = MovedAlong(est->prev_T_cur, est->free_direction, odometry->translation(), 1.0);
     e.odometry_filled = true;
   }
   return e;
@@ -326,10 +331,7 @@ void FillFreeDirection(const ScanFeatures& prev, const ScanFeatures& cur, const 
   const Eigen::Matrix2d odometry_cov =
       OdometryCovariance(odometry, options.odometry_noise).topLeftCorner<2, 2>();
   const double odo = 1.0 / std::max(1e-12, v.dot(odometry_cov * v));
-  const double w = odo / (odo + scans);
-  const Eigen::Vector2d t =
-      c->pose.translation() + w * v * v.dot(odometry.translation() - c->pose.translation());
-  c->pose = Pose2(t.x(), t.y(), c->pose.theta);
+  c->pose = MovedAlong(c->pose, v, odometry.translation(), odo / (odo + scans));
   c->source += " + odometry along the free direction";
   c->score = Score(prev, cur, c->pose);
   e->odometry_filled = true;
