@@ -185,15 +185,14 @@ Eigen::Matrix3d StepCovariance(const Pose2& step, const OdometryNoise& n, double
 // translation direction they barely fix (a corridor) is degenerate, and its information -
 // noise on nearly parallel normals - is dropped, so that a fusion takes odometry's value
 // there.
-Eigen::Matrix3d ScanInformation(const Eigen::Matrix3d& hessian, int used,
+Eigen::Matrix3d ScanInformation(const Eigen::Matrix3d& hessian, const TranslationFix& fix, int used,
                                 const EstimatorOptions& options, bool* degenerate) {
   *degenerate = false;
   if (used <= 0) return Eigen::Matrix3d::Zero();
   const Eigen::Matrix3d information = hessian / (options.scan_sigma_m * options.scan_sigma_m);
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(hessian.topLeftCorner<2, 2>());
-  if (es.eigenvalues()(0) >= options.degenerate_ratio * es.eigenvalues()(1)) return information;
+  if (!fix.Degenerate(options.degenerate_ratio)) return information;
   *degenerate = true;
-  return WithoutDirection(information, es.eigenvectors().col(0));
+  return WithoutDirection(information, fix.weak_direction);
 }
 
 // An estimate on its way through the hybrid's stages: the motion, its score, how it was
@@ -323,11 +322,10 @@ void FuseOdometry(const ScanFeatures& prev, const ScanFeatures& cur, const Pose2
 // there - the scans' little (a corridor's end wall far away, a door) against odometry's -
 // and nothing else of odometry is taken.
 void FillFreeDirection(const ScanFeatures& prev, const ScanFeatures& cur, const Pose2& odometry,
-                       const EstimatorOptions& options, EgoMotionEstimate* e, Candidate* c) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(c->hessian.topLeftCorner<2, 2>());
-  const Eigen::Vector2d v = es.eigenvectors().col(0);
-  const double scans =
-      std::max(0.0, es.eigenvalues()(0)) / (options.scan_sigma_m * options.scan_sigma_m);
+                       const TranslationFix& fix, const EstimatorOptions& options,
+                       EgoMotionEstimate* e, Candidate* c) {
+  const Eigen::Vector2d& v = fix.weak_direction;
+  const double scans = std::max(0.0, fix.weak) / (options.scan_sigma_m * options.scan_sigma_m);
   const Eigen::Matrix2d odometry_cov =
       OdometryCovariance(odometry, options.odometry_noise).topLeftCorner<2, 2>();
   const double odo = 1.0 / std::max(1e-12, v.dot(odometry_cov * v));
@@ -351,7 +349,8 @@ EgoMotionEstimate HybridEstimate(const ScanFeatures& prev, const ScanFeatures& c
   Candidate c = Refine(prev, cur, start, options);
   if (features) CrossCheck(*features, options, &e, &c);
   bool degenerate = false;
-  Eigen::Matrix3d information = ScanInformation(c.hessian, c.used, options, &degenerate);
+  TranslationFix fix(c.hessian);
+  Eigen::Matrix3d information = ScanInformation(c.hessian, fix, c.used, options, &degenerate);
   e.degenerate = e.degenerate || degenerate;
   // Along a direction the scans leave free the search's best is the score's noise (a
   // corridor's sampling pattern: tenths of a metre a scan); with the scans alone, the
@@ -362,10 +361,11 @@ EgoMotionEstimate HybridEstimate(const ScanFeatures& prev, const ScanFeatures& c
                                options.point_to_line, &c.hessian, &c.used);
     c.score = Score(prev, cur, c.pose);
     c.source = "refined from " + features->source + " (the search was degenerate)";
-    information = ScanInformation(c.hessian, c.used, options, &degenerate);
+    fix = TranslationFix(c.hessian);
+    information = ScanInformation(c.hessian, fix, c.used, options, &degenerate);
   }
   if (odometry && c.used > 0) FuseOdometry(prev, cur, *odometry, information, options, &e, &c);
-  if (fill && degenerate && c.used > 0) FillFreeDirection(prev, cur, *fill, options, &e, &c);
+  if (fill && degenerate && c.used > 0) FillFreeDirection(prev, cur, *fill, fix, options, &e, &c);
   e.prev_T_cur = c.pose;
   e.score = c.score;
   e.source = c.source;

@@ -16,11 +16,11 @@ namespace {
 // map does not fix (the weak eigenvector of the refinement's J^T J) taken out.
 Pose2 KeepFreeDirection(const Pose2& predicted, const Pose2& matched, const Eigen::Matrix3d& jtj,
                         double degenerate_ratio, bool* degenerate, double* conditioning) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(jtj.topLeftCorner<2, 2>());
-  *conditioning = es.eigenvalues()(1) > 0.0 ? es.eigenvalues()(0) / es.eigenvalues()(1) : 0.0;
-  *degenerate = es.eigenvalues()(0) < degenerate_ratio * es.eigenvalues()(1);
+  const TranslationFix fix(jtj);
+  *conditioning = fix.Conditioning();
+  *degenerate = fix.Degenerate(degenerate_ratio);
   if (!*degenerate) return matched;
-  const Eigen::Vector2d v = es.eigenvectors().col(0);
+  const Eigen::Vector2d& v = fix.weak_direction;
   const Eigen::Vector2d d = matched.translation() - predicted.translation();
   const Eigen::Vector2d t = predicted.translation() + d - v * v.dot(d);
   return Pose2(t.x(), t.y(), matched.theta);
@@ -156,8 +156,7 @@ MapMatch LocalScanMap::Match(const ScanFeatures& scan, const Pose2& predicted) c
   m.accepted = true;
   m.hessian = jtj;
   if (m.degenerate) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(jtj.topLeftCorner<2, 2>());
-    m.hessian = WithoutDirection(jtj, es.eigenvectors().col(0));
+    m.hessian = WithoutDirection(jtj, TranslationFix(jtj).weak_direction);
   }
   return m;
 }

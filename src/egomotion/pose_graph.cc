@@ -248,8 +248,7 @@ bool PoseGraph::MakeClosure(const ScanFeatures& scan, int node, int k, const Pos
   Eigen::Matrix3d jtj;
   int used = 0;
   const Pose2 refined = RefinePointToLine(*s.target, scan.points, found, refine_, &jtj, &used);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(jtj.topLeftCorner<2, 2>());
-  if (used == 0 || es.eigenvalues()(0) < options_.degenerate_ratio * es.eigenvalues()(1)) {
+  if (used == 0 || TranslationFix(jtj).Degenerate(options_.degenerate_ratio)) {
     ++summary_.closures_refused;  // a corridor: the match slides along it
     return false;
   }

@@ -101,6 +101,9 @@ struct StereoInserter::State {
   void CastColumns(const Pose2& world_T_robot, const OccupancyMap& map, MapCounters* counters);
   void CastColumn(const Pose2& world_T_robot, int col, const OccupancyMap& map,
                   MapCounters* counters);
+  void CountUnmeasured(const Pose2& world_T_robot, int col);
+  void GatherWedge(const Pose2& world_T_robot, int col);
+  void MarkWedge(int col, const OccupancyMap& map, MapCounters* counters);
   bool SkipRay(int col, const OccupancyMap& map) const;
   void CoverColumn(int col, double free_end);
   int FreeLevel(double gap) const;
@@ -495,30 +498,54 @@ void StereoInserter::State::CastColumns(const Pose2& world_T_robot, const Occupa
 // before its free end unless the visibility check keeps an old obstacle, O in its interval.
 void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, const OccupancyMap& map,
                                        MapCounters* counters) {
-  const int width = sensors.stereo.width;
-  const double res = options.grid.resolution_m;
-  const double wedge = 2.0 * M_PI / width;
-  const Eigen::Vector2d origin = Origin(world_T_robot);
-  const double bearing = Bearing(world_T_robot, col);
+  CountUnmeasured(world_T_robot, col);
+  if (!spans[col].measured) return;
+  if (options.stereo_free_sight_height_m > 0.0) CoverColumn(col, spans[col].free_end);
+  GatherWedge(world_T_robot, col);
+  MarkWedge(col, map, counters);
+}
+
+// Nothing measured beyond the floor evidence (a textureless object, perhaps), or no range
+// measurement at all in this direction: the counts grow - the latter only if the options
+// say so (stereo_count_uncovered; off, a column the matcher matched nothing of is a
+// failure in that direction, as a blank frame is one everywhere: a table top seen
+// edge-on before a plain wall, which the LRF's word would free).
+void StereoInserter::State::CountUnmeasured(const Pose2& world_T_robot, int col) {
   const Span& span = spans[col];
-  const Span& before = spans[(col + width - 1) % width];
-  const Span& after = spans[(col + 1) % width];
-  // Nothing measured beyond the floor evidence (a textureless object, perhaps), or no range
-  // measurement at all in this direction: the counts grow - the latter only if the options
-  // say so (stereo_count_uncovered; off, a column the matcher matched nothing of is a
-  // failure in that direction, as a blank frame is one everywhere: a table top seen
-  // edge-on before a plain wall, which the LRF's word would free).
   const bool counts = span.measured ? !columns[col].has_obstacle : options.stereo_count_uncovered;
-  if (counts) {
-    const double from = span.measured ? span.free_end : 0.0;
-    const double to = std::min<double>(options.no_return_range_m, mover_near[col]);
-    auto count_reach = [&](const Span&) { return to; };
-    ForEachWedgeCell(origin, bearing, wedge, before, Span{}, after, res, count_reach,
-                     [&](const CellIndex& c, double t, const Span&) {
-                       if (t > from) scratch.Mark(c, kNoMeasurement);
-                     });
-  }
-  if (!span.measured) return;
+  if (!counts) return;
+  const int width = sensors.stereo.width;
+  const double from = span.measured ? span.free_end : 0.0;
+  const double to = std::min<double>(options.no_return_range_m, mover_near[col]);
+  auto count_reach = [&](const Span&) { return to; };
+  ForEachWedgeCell(Origin(world_T_robot), Bearing(world_T_robot, col), 2.0 * M_PI / width,
+                   spans[(col + width - 1) % width], Span{}, spans[(col + 1) % width],
+                   options.grid.resolution_m, count_reach,
+                   [&](const CellIndex& c, double t, const Span&) {
+                     if (t > from) scratch.Mark(c, kNoMeasurement);
+                   });
+}
+
+// The cells of the column's wedge, with what the span (blended with its neighbours' at the
+// wedge's sides) says at each.
+void StereoInserter::State::GatherWedge(const Pose2& world_T_robot, int col) {
+  const int width = sensors.stereo.width;
+  ray_cells.clear();
+  auto free_reach = [](const Span& s) { return s.occupied ? s.occ_end : s.free_end; };
+  ForEachWedgeCell(Origin(world_T_robot), Bearing(world_T_robot, col), 2.0 * M_PI / width,
+                   spans[(col + width - 1) % width], spans[col], spans[(col + 1) % width],
+                   options.grid.resolution_m, free_reach,
+                   [&](const CellIndex& c, double t, const Span& s) {
+                     ray_cells.push_back({c, t, s.free_end, s.occupied && t >= s.occ_start});
+                   });
+}
+
+// The wedge's events: not-O before the free end (left out where the visibility check keeps
+// an old obstacle, or the lines of sight do not cover the heights; weakened where they pass
+// farther apart than a thin obstacle), O in the occupied interval.
+void StereoInserter::State::MarkWedge(int col, const OccupancyMap& map, MapCounters* counters) {
+  const double res = options.grid.resolution_m;
+  const Span& span = spans[col];
   // Beyond the paper (option stereo_interval_ref_m): a detection spread over a wide interval
   // says less about each of its cells.
   int occupied_level = BayesUpdater::kLevels;
@@ -527,39 +554,32 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
     occupied_level = std::clamp(static_cast<int>(std::lround(share * BayesUpdater::kLevels)), 1,
                                 BayesUpdater::kLevels);
   }
-  if (options.stereo_free_sight_height_m > 0.0) CoverColumn(col, span.free_end);
-  ray_cells.clear();
-  auto free_reach = [](const Span& s) { return s.occupied ? s.occ_end : s.free_end; };
-  ForEachWedgeCell(origin, bearing, wedge, before, span, after, res, free_reach,
-                   [&](const CellIndex& c, double t, const Span& s) {
-                     ray_cells.push_back({c, t, s.free_end, s.occupied && t >= s.occ_start});
-                   });
   const VisibilityCheck check(options, sensors.stereo.mount.z, span.range, columns[col].height_m,
                               res, map.stereo_bayes());
   const bool skip_free = options.visibility == VisibilityMode::kRay && SkipRay(col, map);
   if (skip_free) ++counters->stereo_rays_skipped;
+  const bool covering = options.stereo_free_sight_height_m > 0.0;
   for (const RayCell& rc : ray_cells) {
-    if (rc.t < rc.free_end) {
-      const bool keep = skip_free || (options.visibility == VisibilityMode::kCell &&
-                                      check.KeepsOldObstacle(map.cell(rc.cell), rc.t));
-      if (keep) {
-        ++counters->stereo_cells_skipped;
-        continue;
-      }
-      const size_t k = static_cast<size_t>(rc.t / res);
-      const bool covering = options.stereo_free_sight_height_m > 0.0;
-      if (covering && (k >= cover_gap.size() || cover_gap[k] < 0.0f)) {
-        // Not every height seen: not shown free, and counted as observed only if the
-        // options say so (stereo_count_uncovered): counted, the paper's "undecided with
-        // observation" takes the LRF's word for what the unseen heights may hold (a table
-        // top the matcher lost: the LRF sees its legs only).
-        if (options.stereo_count_uncovered) scratch.Mark(rc.cell, kNoMeasurement);
-        continue;
-      }
-      scratch.Mark(rc.cell, kFreeEvent, covering ? FreeLevel(cover_gap[k]) : BayesUpdater::kLevels);
-    } else if (rc.occupied) {
-      scratch.Mark(rc.cell, kOccupiedEvent, occupied_level);
+    if (rc.t >= rc.free_end) {
+      if (rc.occupied) scratch.Mark(rc.cell, kOccupiedEvent, occupied_level);
+      continue;
     }
+    const bool keep = skip_free || (options.visibility == VisibilityMode::kCell &&
+                                    check.KeepsOldObstacle(map.cell(rc.cell), rc.t));
+    if (keep) {
+      ++counters->stereo_cells_skipped;
+      continue;
+    }
+    const size_t k = static_cast<size_t>(rc.t / res);
+    if (covering && (k >= cover_gap.size() || cover_gap[k] < 0.0f)) {
+      // Not every height seen: not shown free, and counted as observed only if the
+      // options say so (stereo_count_uncovered): counted, the paper's "undecided with
+      // observation" takes the LRF's word for what the unseen heights may hold (a table
+      // top the matcher lost: the LRF sees its legs only).
+      if (options.stereo_count_uncovered) scratch.Mark(rc.cell, kNoMeasurement);
+      continue;
+    }
+    scratch.Mark(rc.cell, kFreeEvent, covering ? FreeLevel(cover_gap[k]) : BayesUpdater::kLevels);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 #include "omninav/core/options.h"
 #include "omninav/core/pose2.h"
@@ -95,6 +96,24 @@ Pose2 RefinePointToLine(const LineTarget& target, const Points2& cur, const Pose
 Pose2 RefinePointToLine(const Points2& prev, const Points2& cur, const Pose2& start,
                         const PointToLineOptions& options = {}, Eigen::Matrix3d* hessian = nullptr,
                         int* used = nullptr);
+
+// How well a refinement's J^T J over (x, y, theta) fixes the translation: the eigenvalues
+// of its translation block along its weakest direction (unit) and across it. Degenerate
+// when the weak one is under `ratio` times the strong one: a corridor, along which a
+// match slides.
+struct TranslationFix {
+  explicit TranslationFix(const Eigen::Matrix3d& hessian) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(hessian.topLeftCorner<2, 2>());
+    weak = es.eigenvalues()(0);
+    strong = es.eigenvalues()(1);
+    weak_direction = es.eigenvectors().col(0);
+  }
+  bool Degenerate(double ratio) const { return weak < ratio * strong; }
+  double Conditioning() const { return strong > 0.0 ? weak / strong : 0.0; }
+
+  double weak = 0.0, strong = 0.0;
+  Eigen::Vector2d weak_direction = Eigen::Vector2d::UnitX();
+};
 
 // `information` over (x, y, theta) with the translation direction `v` (unit) taken out: what a
 // degenerate refinement does not fix says nothing.
