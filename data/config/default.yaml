@@ -327,6 +327,7 @@ stereo_matcher:               # image pair -> disparities (stereo::MatchPanorama
   count_uncovered: false      # mapping.stereo_count_uncovered for image-pair logs: what the matcher lost
                               # (uncovered cells, directions without a measurement) is not left to the
                               # LRF's word (a table top: the LRF sees its legs)
-  thin_obstacle_m: 0.02       # mapping.stereo_thin_obstacle_m for image-pair logs: with no row bridged the
+  thin_obstacle_m: 0.01       # mapping.stereo_thin_obstacle_m for image-pair logs: with no row bridged the
                               # lines are a row apart, and a 4 cm seat seen from afar lies between two of
-                              # them in view after view from the same place
+                              # them in view after view from the same place (not independent views:
+                              # well under the seat's thickness)

@@ -163,8 +163,9 @@ int FreeCells(const std::string& log, const Config& config, double x0, double x1
 // wall 0.8 m behind it. From the path the cameras see the top at a grazing angle, in two to
 // five rows that SGBM cannot match and fills with the wall's disparity; the LRF sees only
 // the legs. Those lines of sight would show the table free. With the sweep's checks of the
-// matcher's answers few of its 384 cells are free; without them most are. (The columns' gap
-// rule, which these lines would also defeat, has its own test:
+// matcher's answers few of its 384 cells are free; without them 58 (with the default
+// thin-obstacle weighing, 0.01 m, which weakens the far views' free events as well). (The
+// columns' gap rule, which these lines would also defeat, has its own test:
 // StereoWallTest.MissingRowsAreBridgedUpToTheGapAllowance.)
 TEST(StereoImagesTest, ATableTopSeenEdgeOnIsNotFreed) {
   TempDir dir;
@@ -187,8 +188,9 @@ TEST(StereoImagesTest, ATableTopSeenEdgeOnIsNotFreed) {
   const int free = table(defaults), free_unchecked = table(unchecked);
   std::printf("table top: %d of 384 cells free (the matcher's answers unchecked: %d)\n", free,
               free_unchecked);
-  EXPECT_LE(free, 8);
-  EXPECT_GT(free_unchecked, 100) << "the scene does not test the checks";
+  constexpr int kBound = 8;
+  EXPECT_LE(free, kBound);
+  EXPECT_GT(free_unchecked, 4 * kBound) << "the scene does not test the checks";
 }
 
 }  // namespace

@@ -245,9 +245,10 @@ struct StereoMatcherOptions {
   // ... and in place of mapping.stereo_thin_obstacle_m: with no row bridged the lines of sight
   // are a row apart (4.8 cm at 2.9 m), and a seat 4 cm thick seen from afar lies between two
   // of them in view after view from the same place, so that free events from afar outvote
-  // the few near views that see it. 2 cm: a free event where the rows are 4.8 cm apart counts
-  // 7 of 16 levels.
-  double thin_obstacle_m = 0.02;
+  // the few near views that see it. The views from one place are not independent (they miss
+  // the seat the same way), so the value is well under the seat's thickness: 1 cm, a free
+  // event where the rows are 4.8 cm apart counts 3 of 16 levels.
+  double thin_obstacle_m = 0.01;
 };
 
 // How the log readers treat time stamps (docs/formats.md "Clocks"). The record order in the
