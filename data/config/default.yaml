@@ -230,6 +230,7 @@ mapping:
   octree_clamp_max: 0.971
   octree_free_below: 0.25     # a column's heights hold while a voxel of it is at or above this
   octree_max_halfwidth_m: 0.15  # a surface goes into the tree only where its range interval is this tight
+  octree_lrf_hits: true       # the LRF's returns are hits at the scan plane's voxel (misses: the stereo's)
   lrf_max_range_m: 15.0       # LRF returns farther than this only clear space up to it
   floor_free_evidence: true   # beyond the paper: free floor seen beyond obstacles
   no_return_range_m: 5.0      # directions without a measurement count up to this range

@@ -62,6 +62,7 @@ void ReadMapping(YamlMap map, MappingOptions* m) {
   map.Get("octree_clamp_max", &m->octree_clamp_max);
   map.Get("octree_free_below", &m->octree_free_below);
   map.Get("octree_max_halfwidth_m", &m->octree_max_halfwidth_m);
+  map.Get("octree_lrf_hits", &m->octree_lrf_hits);
   map.Get("lrf_max_range_m", &m->lrf_max_range_m);
   map.Get("floor_free_evidence", &m->floor_free_evidence);
   map.Get("no_return_range_m", &m->no_return_range_m);
@@ -628,6 +629,7 @@ std::string ConfigToYaml(const Config& c) {
       << "  octree_clamp_max: " << m.octree_clamp_max << "\n"
       << "  octree_free_below: " << m.octree_free_below << "\n"
       << "  octree_max_halfwidth_m: " << m.octree_max_halfwidth_m << "\n"
+      << "  octree_lrf_hits: " << (m.octree_lrf_hits ? "true" : "false") << "\n"
 
       << "  lrf_max_range_m: " << m.lrf_max_range_m << "\n"
       << "  floor_free_evidence: " << (m.floor_free_evidence ? "true" : "false") << "\n"

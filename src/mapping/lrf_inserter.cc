@@ -2,6 +2,8 @@
 #include <cmath>
 #include <vector>
 
+#include "column_update.h"
+#include "omninav/mapping/height_tree.h"
 #include "omninav/mapping/inserters.h"
 #include "omninav/mapping/occupancy_map.h"
 #include "ray_casting.h"
@@ -13,12 +15,15 @@ struct LrfInserter::State {
   LrfConfig lrf;
   EventScratch scratch;
   std::vector<Span> spans;
+  ColumnUpdate update;
   int scratch_radius = 0;
 
   void BuildSpans(const LaserRecord& scan);
   void ClearMovers(const std::vector<uint8_t>& mover_beams);
   void ShortenGrazing(const LaserRecord& scan);
   void Cast(const Pose2& world_T_lrf);
+  void ComputeColumnHits(const LaserRecord& scan, const Pose2& world_T_lrf,
+                         const OccupancyMap& map);
 };
 
 LrfInserter::LrfInserter(const MappingOptions& options, const SensorConfig& sensors)
@@ -42,6 +47,11 @@ void LrfInserter::Insert(const LaserRecord& scan, const Pose2& world_T_robot, Oc
   counters->lrf_mover_returns += std::count(mover_beams.begin(), mover_beams.end(), 1);
   s_->Cast(world_T_lrf);
   map->ApplyLrf(s_->scratch);
+  if (s_->options.octree_lrf_hits) {
+    s_->ComputeColumnHits(scan, world_T_lrf, *map);
+    map->ApplyColumns(s_->update);
+    counters->lrf_voxels_inserted += s_->update.HitCount();
+  }
 }
 
 // Each beam: free before R - halfwidth, occupied to R + halfwidth (footnote 1); beyond the
@@ -137,6 +147,27 @@ void LrfInserter::State::Cast(const Pose2& world_T_lrf) {
                          scratch.Mark(c, kOccupiedEvent);
                        }
                      });
+  }
+}
+
+// Option octree_lrf_hits: each return the layer marks occupied is a hit at its point's voxel
+// at the scan plane's height (no view: the height statistics are the stereo's).
+void LrfInserter::State::ComputeColumnHits(const LaserRecord& scan, const Pose2& world_T_lrf,
+                                           const OccupancyMap& map) {
+  const HeightOcTree& tree = map.octree();
+  const ColumnLayout& layout = map.columns();
+  update.Clear();
+  for (size_t i = 0; i < spans.size(); ++i) {
+    if (!spans[i].occupied) continue;
+    const double bearing = world_T_lrf.theta + lrf.BeamBearing(static_cast<int>(i));
+    const Eigen::Vector2d p =
+        world_T_lrf.translation() +
+        scan.ranges_m[i] * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+    octomap::OcTreeKey key;
+    if (!tree.coordToKeyChecked(p.x(), p.y(), lrf.mount.z, key)) continue;
+    const int level = layout.LevelFromKey(key[2]);
+    if (level < 0 || level >= layout.levels()) continue;
+    update.At(KeyCell(key)).hits |= uint64_t{1} << level;
   }
 }
 

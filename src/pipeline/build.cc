@@ -438,6 +438,7 @@ json CountsReport(const mapping::MapLogResult& result, const mapping::MapBuilder
           {"skipped_records", source.skipped_count()},
           {"skipped_examples", skipped},
           {"obstacle_voxels_inserted", map.counters().obstacle_voxels_inserted},
+          {"lrf_voxels_inserted", map.counters().lrf_voxels_inserted},
           {"stereo_cells_skipped_by_visibility", map.counters().stereo_cells_skipped},
           {"map_cells_exported", block.width() * block.height()}};
 }

@@ -43,6 +43,25 @@ TEST(MapBuilderTest, OneLrfReturnMarksFreeThenOccupiedThenNothing) {
   EXPECT_FALSE(map.Observed({22, 0}));
 }
 
+// octree_lrf_hits: the LRF's return is a hit in the tree at the scan plane (0.35 m), with no
+// view for the height statistics; a return beyond lrf_max_range_m, which only clears, is none.
+TEST(MapBuilderTest, AnLrfReturnIsAHitInTheTreeAtTheScanPlane) {
+  for (bool hits : {true, false}) {
+    MappingOptions o;
+    o.octree_lrf_hits = hits;
+    o.lrf_max_range_m = 2.0;
+    MapBuilder map(o, OneBeam());
+    map.InsertScan(LaserRecord{0.0, {1.0}}, Pose2(0.025, 0.025, 0.0));
+    const HeightNode* node = map.octree().search(1.025, 0.025, 0.35);
+    EXPECT_EQ(node != nullptr && map.octree().isNodeOccupied(node), hits);
+    EXPECT_EQ(map.cell({20, 0}).height.n, 0);
+    EXPECT_NEAR(map.LrfProbability({20, 0}), 0.9, 1e-6);  // the layer as without the tree
+    map.InsertScan(LaserRecord{0.1, {3.0}}, Pose2(0.025, 0.025, 0.0));
+    EXPECT_EQ(map.octree().search(3.025, 0.025, 0.35), nullptr);  // beyond lrf_max_range_m
+    EXPECT_EQ(map.counters().lrf_voxels_inserted, hits ? 1 : 0);
+  }
+}
+
 TEST(MapBuilderTest, NoReturnCountsWithoutChangingProbability) {
   MappingOptions o;
   o.no_return_range_m = 1.0;

@@ -105,6 +105,12 @@ struct MappingOptions {
   // look through the tree's voxels in front of it. Wider intervals would smear voxels in
   // front of and behind every surface, and those behind no later view can clear.
   double octree_max_halfwidth_m = 0.15;
+  // The LRF's returns (those within lrf_max_range_m, not on a tracked mover) go into the tree
+  // as hits at the scan plane's voxel: the tree is the store of the obstacle geometry both
+  // sensors measure (a chair leg 3 cm thick, which the stereo resolves only near, the LRF
+  // sees at 4 m). Its misses stay the stereo's lines of sight; the LRF layer stays 2D, and
+  // the height statistics count the stereo's views only.
+  bool octree_lrf_hits = true;
   double lrf_max_range_m = 15.0;     // LRF returns farther than this only clear space
   bool floor_free_evidence = true;   // beyond the paper: free floor seen past obstacles
   double no_return_range_m = 5.0;    // directions without a measurement count up to here

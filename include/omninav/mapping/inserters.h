@@ -20,6 +20,7 @@ struct MapCounters {
   long lrf_scans = 0;
   long stereo_points = 0;
   long obstacle_voxels_inserted = 0;  // per frame, after deduplication, summed
+  long lrf_voxels_inserted = 0;       // the LRF's hits in the tree, per scan, summed
   long voxels_looked_through = 0;     // misses: tree voxels a line of sight passed, summed
   long stereo_rays_skipped = 0;       // free updates left out by the visibility check (ray)
   long stereo_cells_skipped = 0;      // cells left out by the visibility check (cell, ray)
