@@ -613,11 +613,13 @@ BuildSummary BuildMaps(const std::string& log, const std::string& out,
   if (options.visibility) config.mapping.visibility = *options.visibility;
   io::ReadOptions read = ReadOptionsFor(config, options.skip_bad, options.sensors_path);
   const io::LogSummary contents = InspectLog(log, read, options.pose);
+  // Staged before the poses are tracked, so that an output that exists is refused at once,
+  // not after minutes of work.
+  io::StagedDirectory dir(out, options.force);
+  const fs::path d(dir.path());
   egomotion::LogTrackResult track;
   if (Estimated(options.pose)) track = TrackPoses(log, read, options, config.egomotion);
 
-  io::StagedDirectory dir(out, options.force);
-  const fs::path d(dir.path());
   read.load_images = true;
   auto source = io::OpenLog(log, read);
   mapping::MapBuilder map(MappingOptionsFor(source->sensors(), config),

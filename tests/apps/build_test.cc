@@ -310,6 +310,11 @@ TEST(BuildTest, BadInputIsExitTwoWithOneLineAndNoOutput) {
             text.substr(0, first_laser) +
                 text.substr(first_laser, text.find('\n', first_laser) - first_laser + 1));
   expect_refused(log, dir / "b3", "too short to optimise");
+  // An existing output is refused before the poses are tracked (which would fail here, and
+  // take minutes on a long log).
+  fs::create_directory(dir / "kept3");
+  EXPECT_EQ(RunCommand(Bin() + " build " + log + " -q -o " + (dir / "kept3"), &out), 2) << out;
+  EXPECT_NE(out.find("already exists"), std::string::npos) << out;
   WriteText(log + "/log.tsv", text);
   // A sensors.yaml with a wrong key.
   const std::string sensors = ReadText(log + "/sensors.yaml");
