@@ -42,20 +42,41 @@ struct ColumnUpdate {
   // height): into the tree, not into any cell's statistics.
   std::vector<octomap::OcTreeKey> other_hits;
 
-  void Clear() {
+  // Emptied for the next frame, whose columns lie mostly within `radius` cells of `center`
+  // (the sensor): those are found through a dense index over that square, the others
+  // through a hash map. The columns stay in the order of their first use either way.
+  void Clear(const CellIndex& center, int radius) {
+    for (const ColumnChange& c : columns) {
+      const int idx = DenseIndex(c.cell);
+      if (idx >= 0) dense_[idx] = -1;
+    }
     columns.clear();
     other_hits.clear();
-    index_.clear();
+    sparse_.clear();
     last_ = -1;
+    side_ = 2 * radius + 1;
+    if (dense_.size() != static_cast<size_t>(side_) * side_) {
+      dense_.assign(static_cast<size_t>(side_) * side_, -1);
+    }
+    origin_ = {center.x - radius, center.y - radius};
   }
   // The column of a cell, added on first use.
   ColumnChange& At(const CellIndex& c) {
     if (last_ >= 0 && columns[last_].cell == c) return columns[last_];
-    const uint64_t packed =
-        (static_cast<uint64_t>(static_cast<uint32_t>(c.x)) << 32) | static_cast<uint32_t>(c.y);
-    auto [it, inserted] = index_.emplace(packed, static_cast<int>(columns.size()));
-    if (inserted) columns.push_back(ColumnChange{c});
-    last_ = it->second;
+    const int idx = DenseIndex(c);
+    int* slot = nullptr;
+    if (idx >= 0) {
+      slot = &dense_[idx];
+    } else {
+      const uint64_t packed =
+          (static_cast<uint64_t>(static_cast<uint32_t>(c.x)) << 32) | static_cast<uint32_t>(c.y);
+      slot = &sparse_.try_emplace(packed, -1).first->second;
+    }
+    if (*slot < 0) {
+      *slot = static_cast<int>(columns.size());
+      columns.push_back(ColumnChange{c});
+    }
+    last_ = *slot;
     return columns[last_];
   }
   long HitCount() const {
@@ -70,7 +91,16 @@ struct ColumnUpdate {
   }
 
  private:
-  std::unordered_map<uint64_t, int> index_;
+  int DenseIndex(const CellIndex& c) const {
+    const unsigned x = static_cast<unsigned>(c.x - origin_.x);
+    const unsigned y = static_cast<unsigned>(c.y - origin_.y);
+    if (x >= static_cast<unsigned>(side_) || y >= static_cast<unsigned>(side_)) return -1;
+    return static_cast<int>(y) * side_ + static_cast<int>(x);
+  }
+  std::vector<int> dense_;  // per cell of the square: its column, or -1
+  CellIndex origin_{0, 0};
+  int side_ = 0;
+  std::unordered_map<uint64_t, int> sparse_;  // the cells outside it
   int last_ = -1;
 };
 

@@ -156,7 +156,9 @@ void LrfInserter::State::ComputeColumnHits(const LaserRecord& scan, const Pose2&
                                            const OccupancyMap& map) {
   const HeightOcTree& tree = map.octree();
   const ColumnLayout& layout = map.columns();
-  update.Clear();
+  update.Clear(
+      WorldToCell(world_T_lrf.translation(), options.grid.resolution_m),
+      static_cast<int>(std::ceil(options.lrf_max_range_m / options.grid.resolution_m)) + 2);
   for (size_t i = 0; i < spans.size(); ++i) {
     if (!spans[i].occupied) continue;
     const double bearing = world_T_lrf.theta + lrf.BeamBearing(static_cast<int>(i));

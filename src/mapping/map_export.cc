@@ -60,8 +60,9 @@ CellBox ExportBounds(const MapBuilder& map) { return map.ExploredBounds(); }
 
 io::GrayMap FreeSpaceImage(const MapBuilder& map, const CellBox& block) {
   return Render(map, block, [&](const CellIndex& c) -> uint8_t {
-    if (!map.Observed(c)) return io::GrayMap::kUnknown;
-    return map.Free(c) ? io::GrayMap::kFree : io::GrayMap::kOccupied;
+    const OccupancyMap::Classes k = map.Classify(c);
+    if (!k.observed) return io::GrayMap::kUnknown;
+    return k.free ? io::GrayMap::kFree : io::GrayMap::kOccupied;
   });
 }
 

@@ -133,7 +133,8 @@ OccupancyMap::Classes OccupancyMap::Classify(const CellIndex& c) const {
                     lrf == CellClass::kFree && 2 * mc.height.at_plane_n > mc.height.n &&
                     mc.height.at_plane_n >= options_.fusion_min_views && LrfObstacleNear(c);
   const CellClass fused_stereo = blur ? CellClass::kUndecidedWithObservation : stereo;
-  return {stereo, lrf, FusedFree(fused_stereo, lrf, sensors_.has_stereo)};
+  return {stereo, lrf, FusedFree(fused_stereo, lrf, sensors_.has_stereo),
+          mc.stereo.touched || mc.lrf.touched};
 }
 
 CellClass OccupancyMap::StereoClass(const CellIndex& c) const {

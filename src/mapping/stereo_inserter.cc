@@ -76,6 +76,7 @@ struct StereoInserter::State {
   std::vector<float> mover_near;  // per column: the nearest mover's near side (DropMovers)
   EventScratch scratch;
   int scratch_radius = 0;
+  int update_radius = 0;  // of the column update's dense index: the stereo's range
 
   double fb() const { return sensors.stereo.focal_px * sensors.stereo.baseline_m; }
   Eigen::Vector2d Origin(const Pose2& world_T_robot) const {
@@ -123,6 +124,8 @@ StereoInserter::StereoInserter(const MappingOptions& options, const SensorConfig
   co.min_support = options.stereo_min_support;
   co.interval_pixels_max = options.stereo_interval_pixels;
   s.scratch_radius = ScratchRadius(options);
+  s.update_radius =
+      static_cast<int>(std::ceil(options.stereo_max_range_m / options.grid.resolution_m)) + 2;
 }
 
 StereoInserter::~StereoInserter() = default;
@@ -308,7 +311,7 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
   const HeightOcTree& tree = map.octree();
   const ColumnLayout& layout = map.columns();
   stereo::RobotToWorld(points.cloud, world_T_robot, &world_cloud);
-  update.Clear();
+  update.Clear(WorldToCell(Origin(world_T_robot), options.grid.resolution_m), update_radius);
   // Whether the tree holds each column's wide surface already, by the surface's near end.
   known_near.assign(sensors.stereo.width, -1.0f);
   known.assign(sensors.stereo.width, 0);

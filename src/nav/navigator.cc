@@ -155,8 +155,8 @@ void Navigator::UpdateMap(const LaserRecord& scan) {
   }
 }
 
-planning::Space Navigator::SpaceOf(const mapping::CellIndex& c) const {
-  const mapping::OccupancyMap::Classes k = map_.Classify(c);
+planning::Space Navigator::SpaceOf(const mapping::OccupancyMap::Classes& k) {
+  if (!k.observed) return planning::Space::kUnknown;
   if (k.free) return planning::Space::kFree;
   const bool obstacle =
       k.lrf == mapping::CellClass::kObstacle || k.stereo == mapping::CellClass::kObstacle;
@@ -172,9 +172,7 @@ planning::FreeSpaceGrid Navigator::PlanningWindow(
                                planning::Space::kUnknown);
   for (int iy = 0; iy < box.height(); ++iy) {
     for (int ix = 0; ix < box.width(); ++ix) {
-      const mapping::CellIndex c{box.min.x + ix, box.min.y + iy};
-      if (!map_.Observed(c)) continue;
-      grid.cell(ix, iy) = SpaceOf(c);
+      grid.cell(ix, iy) = SpaceOf(map_.Classify({box.min.x + ix, box.min.y + iy}));
     }
   }
   // The robot stands on its own footprint: free, whatever the map says of it (the sensors do

@@ -48,6 +48,7 @@ class OccupancyMap {
     CellClass stereo;  // as the layer says, before fusion_height_check
     CellClass lrf;
     bool free;
+    bool observed;  // as Observed()
   };
   Classes Classify(const CellIndex& c) const;
   // Whether either layer has seen the cell (an O or not-O event; directions without a

@@ -90,8 +90,8 @@ class Navigator {
   planning::PoseSpread Spread() const;
   // The scan into the map; in window mode, the map beyond the window forgotten now and then.
   void UpdateMap(const LaserRecord& scan);
-  // What the planner makes of an observed cell of the map.
-  planning::Space SpaceOf(const mapping::CellIndex& c) const;
+  // What the planner makes of a cell of the map (unknown where neither layer observed it).
+  static planning::Space SpaceOf(const mapping::OccupancyMap::Classes& k);
   // The planning window round the estimate, from the fused free-space map and the movers'
   // predicted footprints (MoverTracker::PredictedFrom), the robot's own footprint free.
   planning::FreeSpaceGrid PlanningWindow(const std::vector<mapping::MoverDisc>& movers) const;
