@@ -24,6 +24,12 @@ struct LrfInserter::State {
   void Cast(const Pose2& world_T_lrf);
   void ComputeColumnHits(const LaserRecord& scan, const Pose2& world_T_lrf,
                          const OccupancyMap& map);
+  // Where beam i hit, in the frame of `frame_T_lrf`.
+  Eigen::Vector2d BeamPoint(const LaserRecord& scan, int i, const Pose2& frame_T_lrf) const {
+    const double bearing = frame_T_lrf.theta + lrf.BeamBearing(i);
+    return frame_T_lrf.translation() +
+           scan.ranges_m[i] * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+  }
 };
 
 LrfInserter::LrfInserter(const MappingOptions& options, const SensorConfig& sensors)
@@ -84,10 +90,7 @@ void LrfInserter::State::BuildSpans(const LaserRecord& scan) {
 void LrfInserter::State::ShortenGrazing(const LaserRecord& scan) {
   const double res = options.grid.resolution_m;
   const int n = static_cast<int>(spans.size());
-  auto hit_point = [&](int i) {
-    const double b = lrf.BeamBearing(i);
-    return Eigen::Vector2d(scan.ranges_m[i] * std::cos(b), scan.ranges_m[i] * std::sin(b));
-  };
+  auto hit_point = [&](int i) { return BeamPoint(scan, i, Pose2()); };  // the LRF's frame
   for (int i = 0; i < n; ++i) {
     Span& span = spans[i];
     if (!span.occupied) continue;
@@ -161,10 +164,7 @@ void LrfInserter::State::ComputeColumnHits(const LaserRecord& scan, const Pose2&
       static_cast<int>(std::ceil(options.lrf_max_range_m / options.grid.resolution_m)) + 2);
   for (size_t i = 0; i < spans.size(); ++i) {
     if (!spans[i].occupied) continue;
-    const double bearing = world_T_lrf.theta + lrf.BeamBearing(static_cast<int>(i));
-    const Eigen::Vector2d p =
-        world_T_lrf.translation() +
-        scan.ranges_m[i] * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+    const Eigen::Vector2d p = BeamPoint(scan, static_cast<int>(i), world_T_lrf);
     octomap::OcTreeKey key;
     if (!tree.coordToKeyChecked(p.x(), p.y(), lrf.mount.z, key)) continue;
     const int level = layout.LevelFromKey(key[2]);

@@ -85,6 +85,15 @@ struct StereoInserter::State {
   double Bearing(const Pose2& world_T_robot, int col) const {
     return world_T_robot.theta + model.ColumnBearing(col);
   }
+  // ForEachWedgeCell for column col's wedge, with `mid` its span and its neighbours' beside.
+  template <typename Reach, typename F>
+  void ForEachColumnWedgeCell(const Pose2& world_T_robot, int col, const Span& mid, Reach&& reach,
+                              F&& f) const {
+    const int width = sensors.stereo.width;
+    ForEachWedgeCell(Origin(world_T_robot), Bearing(world_T_robot, col), 2.0 * M_PI / width,
+                     spans[(col + width - 1) % width], mid, spans[(col + 1) % width],
+                     options.grid.resolution_m, reach, f);
+  }
 
   bool Reproject(const DisparityImage& image, MapCounters* counters);
   void DropMovers(const Pose2& world_T_robot, const std::vector<MoverDisc>& movers,
@@ -517,30 +526,24 @@ void StereoInserter::State::CountUnmeasured(const Pose2& world_T_robot, int col)
   const Span& span = spans[col];
   const bool counts = span.measured ? !columns[col].has_obstacle : options.stereo_count_uncovered;
   if (!counts) return;
-  const int width = sensors.stereo.width;
   const double from = span.measured ? span.free_end : 0.0;
   const double to = std::min<double>(options.no_return_range_m, mover_near[col]);
   auto count_reach = [&](const Span&) { return to; };
-  ForEachWedgeCell(Origin(world_T_robot), Bearing(world_T_robot, col), 2.0 * M_PI / width,
-                   spans[(col + width - 1) % width], Span{}, spans[(col + 1) % width],
-                   options.grid.resolution_m, count_reach,
-                   [&](const CellIndex& c, double t, const Span&) {
-                     if (t > from) scratch.Mark(c, kNoMeasurement);
-                   });
+  ForEachColumnWedgeCell(world_T_robot, col, Span{}, count_reach,
+                         [&](const CellIndex& c, double t, const Span&) {
+                           if (t > from) scratch.Mark(c, kNoMeasurement);
+                         });
 }
 
 // The cells of the column's wedge, with what the span (blended with its neighbours' at the
 // wedge's sides) says at each.
 void StereoInserter::State::GatherWedge(const Pose2& world_T_robot, int col) {
-  const int width = sensors.stereo.width;
   ray_cells.clear();
   auto free_reach = [](const Span& s) { return s.occupied ? s.occ_end : s.free_end; };
-  ForEachWedgeCell(Origin(world_T_robot), Bearing(world_T_robot, col), 2.0 * M_PI / width,
-                   spans[(col + width - 1) % width], spans[col], spans[(col + 1) % width],
-                   options.grid.resolution_m, free_reach,
-                   [&](const CellIndex& c, double t, const Span& s) {
-                     ray_cells.push_back({c, t, s.free_end, s.occupied && t >= s.occ_start});
-                   });
+  ForEachColumnWedgeCell(world_T_robot, col, spans[col], free_reach,
+                         [&](const CellIndex& c, double t, const Span& s) {
+                           ray_cells.push_back({c, t, s.free_end, s.occupied && t >= s.occ_start});
+                         });
 }
 
 // The wedge's events: not-O before the free end (left out where the visibility check keeps
