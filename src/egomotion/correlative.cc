@@ -107,10 +107,18 @@ Eigen::Array2i LikelihoodGrid::Cell(const Eigen::Vector2d& p) const {
   return {static_cast<int>(std::floor(c.x())), static_cast<int>(std::floor(c.y()))};
 }
 
-int LikelihoodGrid::Bound(int h, int x, int y) const {
-  const int X = (x >> h) + 1, Y = (y >> h) + 1;  // arithmetic shift: floor division
-  if (X < 0 || Y < 0 || X >= level_w_[h] || Y >= level_h_[h]) return 0;
-  return levels_[h][static_cast<size_t>(Y) * level_w_[h] + X];
+long LikelihoodGrid::SumAt(int h, const std::vector<Eigen::Array2i>& cells, int tx, int ty) const {
+  const uint8_t* level = levels_[h].data();
+  const unsigned w = static_cast<unsigned>(level_w_[h]), rows = static_cast<unsigned>(level_h_[h]);
+  const int shift = h == 0 ? 0 : 1;  // levels above the field are stored shifted by one block
+  long sum = 0;
+  for (const auto& c : cells) {
+    // Arithmetic shifts: floor division; a negative cell wraps to a large unsigned one.
+    const unsigned x = static_cast<unsigned>(((c.x() + tx) >> h) + shift);
+    const unsigned y = static_cast<unsigned>(((c.y() + ty) >> h) + shift);
+    if (x < w && y < rows) sum += level[static_cast<size_t>(y) * w + x];
+  }
+  return sum;
 }
 
 double LikelihoodGrid::Score(const Points2& cur, const Pose2& prev_T_cur) const {
@@ -190,13 +198,7 @@ class CorrelativeSearch {
  private:
   long Sum(int r, int h, int tx, int ty) {
     ++nodes_;
-    long sum = 0;
-    if (h == 0) {
-      for (const auto& c : rotations_[r].cells) sum += grid_.Fine(c.x() + tx, c.y() + ty);
-    } else {
-      for (const auto& c : rotations_[r].cells) sum += grid_.Bound(h, c.x() + tx, c.y() + ty);
-    }
-    return sum;
+    return grid_.SumAt(h, rotations_[r].cells, tx, ty);
   }
 
   void Descend(int r, int h, int tx, int ty) {

@@ -46,8 +46,9 @@ class LikelihoodGrid {
   int Fine(int x, int y) const {
     return x < 0 || y < 0 || x >= w_ || y >= h_ ? 0 : levels_[0][static_cast<size_t>(y) * w_ + x];
   }
-  // The bound at level h >= 1 for fine cell (x, y) shifted by any offset in [0, 2^h)^2.
-  int Bound(int h, int x, int y) const;
+  // The sum over `cells`, each moved by (tx, ty), of level h: the field itself at h = 0; above,
+  // the bound for a fine cell shifted by any offset in [0, 2^h)^2. Nothing outside the grid.
+  long SumAt(int h, const std::vector<Eigen::Array2i>& cells, int tx, int ty) const;
   Eigen::Array2i Cell(const Eigen::Vector2d& p) const;
 
   CorrelativeOptions options_;
