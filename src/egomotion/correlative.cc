@@ -71,10 +71,15 @@ LikelihoodGrid::LikelihoodGrid(const Points2& all_points, const CorrelativeOptio
   for (int h = 1; h <= depth; ++h) {
     const int nw = (bw + 1) / 2, nh = (bh + 1) / 2;
     std::vector<uint8_t> next(static_cast<size_t>(nw) * nh, 0);
-    for (int y = 0; y < bh; ++y) {
-      const uint8_t* in = &blocks[static_cast<size_t>(y) * bw];
-      uint8_t* out = &next[static_cast<size_t>(y / 2) * nw];
-      for (int x = 0; x < bw; ++x) out[x >> 1] = std::max(out[x >> 1], in[x]);
+    for (int Y = 0; Y < nh; ++Y) {
+      // Rows 2Y and 2Y + 1 (the last row alone when bh is odd), two cells at a time.
+      const uint8_t* a = &blocks[static_cast<size_t>(2 * Y) * bw];
+      const uint8_t* b = 2 * Y + 1 < bh ? a + bw : a;
+      uint8_t* out = &next[static_cast<size_t>(Y) * nw];
+      for (int X = 0; X < bw / 2; ++X) {
+        out[X] = std::max(std::max(a[2 * X], a[2 * X + 1]), std::max(b[2 * X], b[2 * X + 1]));
+      }
+      if (bw % 2 == 1) out[nw - 1] = std::max(a[bw - 1], b[bw - 1]);
     }
     // Dilated: D(X, Y) = max of blocks X..X+1, Y..Y+1; stored at (X + 1, Y + 1).
     const int dw = nw + 1, dh = nh + 1;
