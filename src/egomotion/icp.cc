@@ -5,11 +5,14 @@
 #include <pcl/point_types.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/transformation_estimation_2D.h>
+#include <pcl/search/kdtree.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "nearest_points.h"
@@ -25,6 +28,49 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr ToCloud(const Points2& points) {
   }
   return cloud;
 }
+
+// The correspondence search given to PCL's ICP: exhaustive, exact. PCL's default, KdTreeFLANN,
+// enters an OpenMP parallel region for every query (FLANN's knnSearch), which costs 2.6 us a
+// query on one core here where a scan's few hundred points are searched whole in 0.2-0.4 us.
+// The same answers: the nearest points by the same single-precision squared distance (x, y
+// and z summed in that order, as FLANN's L2_Simple), the lower index first on a tie.
+class ExhaustiveSearch : public pcl::search::KdTree<pcl::PointXYZ> {
+ public:
+  ExhaustiveSearch() : pcl::search::KdTree<pcl::PointXYZ>(/*sorted=*/true) {}
+  void setInputCloud(const PointCloudConstPtr& cloud,
+                     const IndicesConstPtr& indices = IndicesConstPtr()) override {
+    input_ = cloud;
+    indices_ = indices;
+  }
+  int nearestKSearch(const pcl::PointXYZ& q, int k, pcl::Indices& k_indices,
+                     std::vector<float>& k_sqr_distances) const override {
+    k_indices.clear();
+    k_sqr_distances.clear();
+    if (!input_ || k <= 0) return 0;
+    candidates_.clear();
+    auto consider = [&](pcl::index_t i) {
+      const pcl::PointXYZ& p = (*input_)[i];
+      float d = 0.0f;
+      for (const float diff : {q.x - p.x, q.y - p.y, q.z - p.z}) d += diff * diff;
+      candidates_.emplace_back(d, i);
+    };
+    if (indices_) {
+      for (const pcl::index_t i : *indices_) consider(i);
+    } else {
+      for (size_t i = 0; i < input_->size(); ++i) consider(static_cast<pcl::index_t>(i));
+    }
+    const size_t n = std::min(candidates_.size(), static_cast<size_t>(k));
+    std::partial_sort(candidates_.begin(), candidates_.begin() + n, candidates_.end());
+    for (size_t j = 0; j < n; ++j) {
+      k_sqr_distances.push_back(candidates_[j].first);
+      k_indices.push_back(candidates_[j].second);
+    }
+    return static_cast<int>(n);
+  }
+
+ private:
+  mutable std::vector<std::pair<float, pcl::index_t>> candidates_;
+};
 
 }  // namespace
 
@@ -43,6 +89,7 @@ IcpResult IcpAlign(const Points2& prev, const Points2& cur, const Pose2& initial
   icp.setTransformationEstimation(
       pcl::make_shared<
           pcl::registration::TransformationEstimation2D<pcl::PointXYZ, pcl::PointXYZ>>());
+  icp.setSearchMethodTarget(pcl::make_shared<ExhaustiveSearch>());
   icp.setInputSource(ToCloud(cur));
   icp.setInputTarget(ToCloud(prev));
   icp.setMaxCorrespondenceDistance(options.max_correspondence_m);
