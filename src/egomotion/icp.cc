@@ -47,12 +47,10 @@ class ExhaustiveSearch : public pcl::search::KdTree<pcl::PointXYZ> {
     k_indices.clear();
     k_sqr_distances.clear();
     if (!input_ || k <= 0) return 0;
+    if (k == 1 && !indices_) return Nearest(q, &k_indices, &k_sqr_distances);  // what ICP asks
     candidates_.clear();
     auto consider = [&](pcl::index_t i) {
-      const pcl::PointXYZ& p = (*input_)[i];
-      float d = 0.0f;
-      for (const float diff : {q.x - p.x, q.y - p.y, q.z - p.z}) d += diff * diff;
-      candidates_.emplace_back(d, i);
+      candidates_.emplace_back(SquaredDistance(q, (*input_)[i]), i);
     };
     if (indices_) {
       for (const pcl::index_t i : *indices_) consider(i);
@@ -69,6 +67,27 @@ class ExhaustiveSearch : public pcl::search::KdTree<pcl::PointXYZ> {
   }
 
  private:
+  static float SquaredDistance(const pcl::PointXYZ& q, const pcl::PointXYZ& p) {
+    float d = 0.0f;
+    for (const float diff : {q.x - p.x, q.y - p.y, q.z - p.z}) d += diff * diff;
+    return d;
+  }
+  int Nearest(const pcl::PointXYZ& q, pcl::Indices* k_indices,
+              std::vector<float>* k_sqr_distances) const {
+    if (input_->empty()) return 0;
+    float best = SquaredDistance(q, (*input_)[0]);
+    pcl::index_t best_i = 0;
+    for (size_t i = 1; i < input_->size(); ++i) {
+      const float d = SquaredDistance(q, (*input_)[i]);
+      if (d < best) {
+        best = d;
+        best_i = static_cast<pcl::index_t>(i);
+      }
+    }
+    k_indices->push_back(best_i);
+    k_sqr_distances->push_back(best);
+    return 1;
+  }
   mutable std::vector<std::pair<float, pcl::index_t>> candidates_;
 };
 
