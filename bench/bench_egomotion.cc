@@ -3,7 +3,10 @@
 // its per-scan work on the new scan (points, features, likelihood grid) and the estimate.
 // "scan to map" is the tracker: the hybrid scan-to-scan estimate, then its refinement
 // against the local map of key scans and the map's update (the default pose source online).
-// Medians and 95th percentiles over all pairs and rounds, on one core.
+// Medians and 95th percentiles over all pairs and rounds, on one core. Every ICP here (the
+// baseline and the hybrid's cross-check) is PCL's IterativeClosestPoint with omninav's
+// exhaustive correspondence search (egomotion/icp.cc: KdTreeFLANN's per-query OpenMP region
+// cost more than the search).
 //
 //   build/bench/bench_egomotion [LOG] [--rounds N] [--pairs N]
 //   (LOG: a Carmen log or a log v1; default: the bundled sample, data/sample)
