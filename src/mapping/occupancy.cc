@@ -34,49 +34,8 @@ BayesUpdater::BayesUpdater(const SensorModelOptions& model, const MappingOptions
   }
 }
 
-void BayesUpdater::Add(LayerCell* cell, float delta) const {
-  if (!cell->touched) {
-    cell->log_odds = prior_;
-    cell->touched = true;
-  }
-  cell->log_odds = std::clamp(cell->log_odds + delta, min_, max_);
-  if (cell->count < UINT16_MAX) ++cell->count;
-}
-
-void BayesUpdater::Occupied(LayerCell* cell, int level) const {
-  if (cell->hits < UINT16_MAX) ++cell->hits;
-  Add(cell, hit_[std::clamp(level, 1, kLevels)]);
-}
-void BayesUpdater::Free(LayerCell* cell, int level) const {
-  Add(cell, miss_[std::clamp(level, 1, kLevels)]);
-}
-
-void BayesUpdater::NoMeasurement(LayerCell* cell) const {
-  if (cell->count < UINT16_MAX) ++cell->count;
-}
-
 double BayesUpdater::Probability(const LayerCell& cell) const {
   return FromLogit(cell.touched ? cell.log_odds : prior_);
-}
-
-CellClass BayesUpdater::Classify(const LayerCell& cell) const {
-  const float l = cell.touched ? cell.log_odds : prior_;
-  // Strict comparisons, as in the paper: obstacle if P > 0.7, free space if P < 0.2. A
-  // small margin keeps values that equal a threshold in exact arithmetic (0.7 after one
-  // stereo hit) on the side the paper puts them.
-  constexpr float kEps = 1e-5f;
-  if (l > obstacle_ + kEps) return CellClass::kObstacle;
-  if (l < free_ - kEps) return CellClass::kFree;
-  return cell.count > threshold_ ? CellClass::kUndecidedWithObservation
-                                 : CellClass::kUndecidedWithoutObservation;
-}
-
-bool FusedFree(CellClass stereo, CellClass lrf, bool stereo_present) {
-  if (!stereo_present) return lrf == CellClass::kFree;
-  if (stereo == CellClass::kFree) {
-    return lrf == CellClass::kFree || lrf == CellClass::kUndecidedWithObservation;
-  }
-  return lrf == CellClass::kFree && stereo == CellClass::kUndecidedWithObservation;
 }
 
 }  // namespace omninav::mapping

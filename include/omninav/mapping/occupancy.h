@@ -94,17 +94,42 @@ class BayesUpdater {
   // the observation model towards uninformative (P(O|E) = P(O|not E) = 0.5) in proportion,
   // for a detection spread over a wide range interval; kLevels is the paper's model.
   static constexpr int kLevels = 16;
-  void Occupied(LayerCell* cell, int level = kLevels) const;
+  void Occupied(LayerCell* cell, int level = kLevels) const {
+    if (cell->hits < UINT16_MAX) ++cell->hits;
+    Add(cell, hit_[std::clamp(level, 1, kLevels)]);
+  }
   // Event not-O (the cell is seen free): eq. (2); `level` weakens it as for event O.
-  void Free(LayerCell* cell, int level = kLevels) const;
+  void Free(LayerCell* cell, int level = kLevels) const {
+    Add(cell, miss_[std::clamp(level, 1, kLevels)]);
+  }
   // The direction had no range measurement: only the count grows.
-  void NoMeasurement(LayerCell* cell) const;
+  void NoMeasurement(LayerCell* cell) const {
+    if (cell->count < UINT16_MAX) ++cell->count;
+  }
 
   double Probability(const LayerCell& cell) const;
-  CellClass Classify(const LayerCell& cell) const;
+  // Inline: every cell of every window is classified, every event is added.
+  CellClass Classify(const LayerCell& cell) const {
+    const float l = cell.touched ? cell.log_odds : prior_;
+    // Strict comparisons, as in the paper: obstacle if P > 0.7, free space if P < 0.2. A
+    // small margin keeps values that equal a threshold in exact arithmetic (0.7 after one
+    // stereo hit) on the side the paper puts them.
+    constexpr float kEps = 1e-5f;
+    if (l > obstacle_ + kEps) return CellClass::kObstacle;
+    if (l < free_ - kEps) return CellClass::kFree;
+    return cell.count > threshold_ ? CellClass::kUndecidedWithObservation
+                                   : CellClass::kUndecidedWithoutObservation;
+  }
 
  private:
-  void Add(LayerCell* cell, float delta) const;
+  void Add(LayerCell* cell, float delta) const {
+    if (!cell->touched) {
+      cell->log_odds = prior_;
+      cell->touched = true;
+    }
+    cell->log_odds = std::clamp(cell->log_odds + delta, min_, max_);
+    if (cell->count < UINT16_MAX) ++cell->count;
+  }
 
   float prior_;
   float hit_[kLevels + 1];   // log(P(O|E) / P(O|not E)), by level
@@ -119,6 +144,12 @@ class BayesUpdater {
 // Sec. II-B.2: free when both say free, or one says free and the other is undecided with
 // observation; otherwise occupied. With `stereo_present` false (an LRF-only log), the LRF
 // class alone decides.
-bool FusedFree(CellClass stereo, CellClass lrf, bool stereo_present = true);
+inline bool FusedFree(CellClass stereo, CellClass lrf, bool stereo_present = true) {
+  if (!stereo_present) return lrf == CellClass::kFree;
+  if (stereo == CellClass::kFree) {
+    return lrf == CellClass::kFree || lrf == CellClass::kUndecidedWithObservation;
+  }
+  return lrf == CellClass::kFree && stereo == CellClass::kUndecidedWithObservation;
+}
 
 }  // namespace omninav::mapping
