@@ -66,16 +66,18 @@ LikelihoodGrid::LikelihoodGrid(const Points2& all_points, const CorrelativeOptio
   const int n = static_cast<int>(std::ceil(options.window_m / res));
   int depth = 0;
   while ((1 << depth) < n) ++depth;
-  std::vector<uint8_t> blocks = levels_[0];  // plain block maxima of the previous level
+  levels_.reserve(depth + 1);   // `prev` below points into it on the first level
+  std::vector<uint8_t> blocks;  // plain block maxima of the level below (the field itself first)
+  const std::vector<uint8_t>* prev = &levels_[0];
   int bw = w_, bh = h_;
   for (int h = 1; h <= depth; ++h) {
     const int nw = (bw + 1) / 2, nh = (bh + 1) / 2;
     std::vector<uint8_t> next(static_cast<size_t>(nw) * nh, 0);
     for (int Y = 0; Y < nh; ++Y) {
       // Rows 2Y and 2Y + 1 (the last row alone when bh is odd), two cells at a time.
-      const uint8_t* a = &blocks[static_cast<size_t>(2 * Y) * bw];
-      const uint8_t* b = 2 * Y + 1 < bh ? a + bw : a;
-      uint8_t* out = &next[static_cast<size_t>(Y) * nw];
+      const uint8_t* __restrict a = prev->data() + static_cast<size_t>(2 * Y) * bw;
+      const uint8_t* __restrict b = 2 * Y + 1 < bh ? a + bw : a;
+      uint8_t* __restrict out = next.data() + static_cast<size_t>(Y) * nw;
       for (int X = 0; X < bw / 2; ++X) {
         out[X] = std::max(std::max(a[2 * X], a[2 * X + 1]), std::max(b[2 * X], b[2 * X + 1]));
       }
@@ -85,23 +87,27 @@ LikelihoodGrid::LikelihoodGrid(const Points2& all_points, const CorrelativeOptio
     const int dw = nw + 1, dh = nh + 1;
     std::vector<uint8_t> rows(static_cast<size_t>(dw) * nh, 0);  // max of blocks X, X + 1
     for (int y = 0; y < nh; ++y) {
-      const uint8_t* in = &next[static_cast<size_t>(y) * nw];
-      uint8_t* out = &rows[static_cast<size_t>(y) * dw];
+      const uint8_t* __restrict in = next.data() + static_cast<size_t>(y) * nw;
+      uint8_t* __restrict out = rows.data() + static_cast<size_t>(y) * dw;
       out[0] = in[0];
       for (int X = 0; X + 1 < nw; ++X) out[X + 1] = std::max(in[X], in[X + 1]);
       out[nw] = in[nw - 1];
     }
-    std::vector<uint8_t> dilated(static_cast<size_t>(dw) * dh, 0);  // and of rows Y, Y + 1
-    for (int Y = -1; Y < nh; ++Y) {
-      uint8_t* out = &dilated[static_cast<size_t>(Y + 1) * dw];
-      const uint8_t* a = Y >= 0 ? &rows[static_cast<size_t>(Y) * dw] : nullptr;
-      const uint8_t* b = Y + 1 < nh ? &rows[static_cast<size_t>(Y + 1) * dw] : nullptr;
-      for (int X = 0; X < dw; ++X) out[X] = std::max(a ? a[X] : uint8_t{0}, b ? b[X] : uint8_t{0});
+    // ... and of rows Y, Y + 1: the first and the last row of the dilated level have one.
+    std::vector<uint8_t> dilated(static_cast<size_t>(dw) * dh, 0);
+    std::copy(rows.begin(), rows.begin() + dw, dilated.begin());
+    for (int Y = 0; Y + 1 < nh; ++Y) {
+      const uint8_t* __restrict a = rows.data() + static_cast<size_t>(Y) * dw;
+      const uint8_t* __restrict b = a + dw;
+      uint8_t* __restrict out = dilated.data() + static_cast<size_t>(Y + 1) * dw;
+      for (int X = 0; X < dw; ++X) out[X] = std::max(a[X], b[X]);
     }
+    std::copy(rows.end() - dw, rows.end(), dilated.begin() + static_cast<size_t>(nh) * dw);
     levels_.push_back(std::move(dilated));
     level_w_.push_back(dw);
     level_h_.push_back(dh);
     blocks = std::move(next);
+    prev = &blocks;
     bw = nw;
     bh = nh;
   }
