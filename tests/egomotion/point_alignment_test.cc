@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <pcl/kdtree/kdtree_flann.h>
+
 #include <cmath>
 #include <random>
 
+#include "egomotion/exhaustive_search.h"
 #include "helpers/test_helpers.h"
 #include "omninav/egomotion/icp.h"
 #include "omninav/egomotion/scan_features.h"
@@ -129,6 +132,30 @@ TEST(IcpTest, PclIcpRecoversASmallMotionBetweenSimulatedScans) {
   EXPECT_NEAR(r.prev_T_cur.y, 0.05, 0.01);
   EXPECT_NEAR(r.prev_T_cur.theta, 0.04, 0.005);
   EXPECT_LT(r.fitness, 0.001);
+}
+
+TEST(IcpTest, TheExhaustiveSearchFindsWhatPclsKdTreeFinds) {
+  // A scan-sized cloud on the plane, queried near and far: the same nearest points, at the
+  // same single-precision distances, as KdTreeFLANN (what ICP would search with by default).
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-8.0f, 8.0f);
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (int i = 0; i < 361; ++i) cloud->push_back(pcl::PointXYZ(u(rng), u(rng), 0.0f));
+  pcl::KdTreeFLANN<pcl::PointXYZ> flann;
+  flann.setInputCloud(cloud);
+  ExhaustiveSearch exhaustive;
+  exhaustive.setInputCloud(cloud);
+  pcl::Indices want, got;
+  std::vector<float> want_d2, got_d2;
+  for (int q = 0; q < 2000; ++q) {
+    const pcl::PointXYZ p(1.5f * u(rng), 1.5f * u(rng), 0.0f);
+    for (int k : {1, 4}) {
+      ASSERT_EQ(flann.nearestKSearch(p, k, want, want_d2), k);
+      ASSERT_EQ(exhaustive.nearestKSearch(p, k, got, got_d2), k);
+      EXPECT_EQ(got, want) << "query " << q << " k " << k;
+      EXPECT_EQ(got_d2, want_d2) << "query " << q << " k " << k;
+    }
+  }
 }
 
 }  // namespace
