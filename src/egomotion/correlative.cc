@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace omninav::egomotion {
 namespace {
@@ -49,10 +50,22 @@ LikelihoodGrid::LikelihoodGrid(const Points2& all_points, const CorrelativeOptio
           std::lround(kMaxLikelihood * std::exp(-d2 / (2.0 * options.sigma_m * options.sigma_m))));
     }
   }
+  // The points of one cell stamp the same kernel: each occupied cell is stamped once (a
+  // local map's keys see the same walls; near surfaces are sampled densely).
+  std::vector<size_t> occupied;
+  occupied.reserve(points.size());
   for (const auto& p : points) {
     const Eigen::Array2i c = Cell(p);
+    const size_t i = static_cast<size_t>(c.y()) * w_ + c.x();
+    if (fine[i] == 0) {
+      fine[i] = 1;
+      occupied.push_back(i);
+    }
+  }
+  for (const size_t i : occupied) fine[i] = 0;
+  for (const size_t i : occupied) {
     for (int dy = -kernel; dy <= kernel; ++dy) {
-      uint8_t* row = &fine[static_cast<size_t>(c.y() + dy) * w_ + c.x()];
+      uint8_t* row = fine.data() + i + static_cast<std::ptrdiff_t>(dy) * w_;
       const uint8_t* s = &stamp[(dy + kernel) * (2 * kernel + 1) + kernel];
       for (int dx = -kernel; dx <= kernel; ++dx) row[dx] = std::max(row[dx], s[dx]);
     }

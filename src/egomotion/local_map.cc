@@ -32,9 +32,10 @@ Pose2 KeepFreeDirection(const Pose2& predicted, const Pose2& matched, const Eige
 // (corners, clutter) stay as they are, and neither the two walls of a corner in one cell nor
 // the two faces of a thin wall are mixed: a centroid there would lie on neither (a noise-free
 // log then optimises 1.2 cm off the truth).
-void AverageInCells(double cell_m, Points2* points, std::vector<Eigen::Vector2d>* normals,
-                    std::vector<char>* has_normal) {
+void AverageInCells(double cell_m, const std::vector<uint8_t>& direction_bin, Points2* points,
+                    std::vector<Eigen::Vector2d>* normals, std::vector<char>* has_normal) {
   std::unordered_map<uint64_t, int> cell_of;
+  cell_of.reserve(points->size());
   Points2 out;
   std::vector<Eigen::Vector2d> out_normals;
   std::vector<char> out_has;
@@ -49,8 +50,7 @@ void AverageInCells(double cell_m, Points2* points, std::vector<Eigen::Vector2d>
       count.push_back(1);
       continue;
     }
-    const double direction = std::atan2(n.y(), n.x()) + M_PI;  // [0, 2 pi]
-    const auto bin = static_cast<uint64_t>(std::min(7.0, std::floor(direction / (M_PI / 4.0))));
+    const uint64_t bin = direction_bin[i];
     const auto ix = static_cast<uint32_t>(static_cast<int32_t>(std::floor(p.x() / cell_m)));
     const auto iy = static_cast<uint32_t>(static_cast<int32_t>(std::floor(p.y() / cell_m)));
     // 29 bits a coordinate: unique within 8000 km of the origin at 3 cm.
@@ -76,6 +76,12 @@ void AverageInCells(double cell_m, Points2* points, std::vector<Eigen::Vector2d>
   *points = std::move(out);
   *normals = std::move(out_normals);
   *has_normal = std::move(out_has);
+}
+
+// The normal's direction in one of eight bins of 45 degrees.
+uint8_t DirectionBin(const Eigen::Vector2d& n) {
+  const double direction = std::atan2(n.y(), n.x()) + M_PI;  // [0, 2 pi]
+  return static_cast<uint8_t>(std::min(7.0, std::floor(direction / (M_PI / 4.0))));
 }
 
 }  // namespace
@@ -115,7 +121,7 @@ LocalScanMap::~LocalScanMap() = default;
 size_t LocalScanMap::memory_bytes() const {
   size_t bytes = 0;
   for (const Key& k : keys_) {
-    bytes += k.points_world.size() * (2 * sizeof(Eigen::Vector2d) + sizeof(char));
+    bytes += k.points_world.size() * (2 * sizeof(Eigen::Vector2d) + sizeof(char) + sizeof(uint8_t));
   }
   // The likelihood field with its pyramid, and the target's points, normals and index.
   if (grid_) bytes += grid_->memory_bytes();
@@ -183,6 +189,7 @@ bool LocalScanMap::Insert(const ScanFeatures& scan, const Pose2& world_T_lrf) {
   for (size_t i = 0; i < near.size(); ++i) {
     key.points_world.push_back(R * near[i] + t);
     key.normals_world.push_back(R * normals[i]);
+    key.direction_bin.push_back(key.has_normal[i] ? DirectionBin(key.normals_world.back()) : 0);
   }
   keys_.push_back(std::move(key));
   while (static_cast<int>(keys_.size()) > options_.max_scans) {
@@ -198,17 +205,25 @@ bool LocalScanMap::Insert(const ScanFeatures& scan, const Pose2& world_T_lrf) {
 }
 
 void LocalScanMap::Rebuild() {
+  size_t n = 0;
+  for (const Key& k : keys_) n += k.points_world.size();
   Points2 points;
   std::vector<Eigen::Vector2d> normals;
   std::vector<char> has_normal;
+  std::vector<uint8_t> direction_bin;
+  points.reserve(n);
+  normals.reserve(n);
+  has_normal.reserve(n);
+  direction_bin.reserve(n);
   for (const Key& k : keys_) {
     points.insert(points.end(), k.points_world.begin(), k.points_world.end());
     normals.insert(normals.end(), k.normals_world.begin(), k.normals_world.end());
     has_normal.insert(has_normal.end(), k.has_normal.begin(), k.has_normal.end());
+    direction_bin.insert(direction_bin.end(), k.direction_bin.begin(), k.direction_bin.end());
   }
   grid_.reset();  // built again when a search needs it
   if (options_.target_cell_m > 0.0) {
-    AverageInCells(options_.target_cell_m, &points, &normals, &has_normal);
+    AverageInCells(options_.target_cell_m, direction_bin, &points, &normals, &has_normal);
   }
   target_ = std::make_unique<LineTarget>(std::move(points), std::move(normals),
                                          std::move(has_normal), refine_.max_distance_m, true);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <deque>
 #include <memory>
 #include <vector>
@@ -59,6 +60,7 @@ class LocalScanMap {
     Points2 points_world;  // its returns within key_range_m, and their normals (world frame),
     std::vector<Eigen::Vector2d> normals_world;  // computed once, from the key's own scan order
     std::vector<char> has_normal;
+    std::vector<uint8_t> direction_bin;  // of the normal, in eight bins of 45 degrees
   };
   void Rebuild();
   // Mean likelihood exp(-d^2 / 2 sigma^2) of the points at `world_T_lrf`, d to the nearest
