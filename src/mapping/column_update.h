@@ -4,6 +4,7 @@
 
 #include <octomap/OcTreeKey.h>
 
+#include <cmath>
 #include <unordered_map>
 #include <vector>
 
@@ -16,6 +17,11 @@ namespace omninav::mapping {
 constexpr int kKeyCenter = 32768;
 inline CellIndex KeyCell(const octomap::OcTreeKey& key) {
   return {static_cast<int>(key[0]) - kKeyCenter, static_cast<int>(key[1]) - kKeyCenter};
+}
+
+// The half-width, in cells, of a column update's dense index for a sensor of this range.
+inline int DenseRadius(double range_m, double resolution_m) {
+  return static_cast<int>(std::ceil(range_m / resolution_m)) + 2;
 }
 
 // One column's share of a frame's change to the tree.

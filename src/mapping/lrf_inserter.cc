@@ -17,6 +17,7 @@ struct LrfInserter::State {
   std::vector<Span> spans;
   ColumnUpdate update;
   int scratch_radius = 0;
+  int update_radius = 0;  // of the column update's dense index: the LRF's range
 
   void BuildSpans(const LaserRecord& scan);
   void ClearMovers(const std::vector<uint8_t>& mover_beams);
@@ -37,6 +38,7 @@ LrfInserter::LrfInserter(const MappingOptions& options, const SensorConfig& sens
   s_->options = options;
   s_->lrf = sensors.lrf;
   s_->scratch_radius = ScratchRadius(options);
+  s_->update_radius = DenseRadius(options.lrf_max_range_m, options.grid.resolution_m);
 }
 
 LrfInserter::~LrfInserter() = default;
@@ -159,9 +161,7 @@ void LrfInserter::State::ComputeColumnHits(const LaserRecord& scan, const Pose2&
                                            const OccupancyMap& map) {
   const HeightOcTree& tree = map.octree();
   const ColumnLayout& layout = map.columns();
-  update.Clear(
-      WorldToCell(world_T_lrf.translation(), options.grid.resolution_m),
-      static_cast<int>(std::ceil(options.lrf_max_range_m / options.grid.resolution_m)) + 2);
+  update.Clear(WorldToCell(world_T_lrf.translation(), options.grid.resolution_m), update_radius);
   for (size_t i = 0; i < spans.size(); ++i) {
     if (!spans[i].occupied) continue;
     const Eigen::Vector2d p = BeamPoint(scan, static_cast<int>(i), world_T_lrf);

@@ -133,8 +133,7 @@ StereoInserter::StereoInserter(const MappingOptions& options, const SensorConfig
   co.min_support = options.stereo_min_support;
   co.interval_pixels_max = options.stereo_interval_pixels;
   s.scratch_radius = ScratchRadius(options);
-  s.update_radius =
-      static_cast<int>(std::ceil(options.stereo_max_range_m / options.grid.resolution_m)) + 2;
+  s.update_radius = DenseRadius(options.stereo_max_range_m, options.grid.resolution_m);
 }
 
 StereoInserter::~StereoInserter() = default;
