@@ -51,7 +51,8 @@ LikelihoodGrid::LikelihoodGrid(const Points2& all_points, const CorrelativeOptio
     }
   }
   // The points of one cell stamp the same kernel: each occupied cell is stamped once (a
-  // local map's keys see the same walls; near surfaces are sampled densely).
+  // local map's keys see the same walls; near surfaces are sampled densely). The mark is
+  // overwritten by the kernel's centre.
   std::vector<size_t> occupied;
   occupied.reserve(points.size());
   for (const auto& p : points) {
@@ -62,7 +63,6 @@ LikelihoodGrid::LikelihoodGrid(const Points2& all_points, const CorrelativeOptio
       occupied.push_back(i);
     }
   }
-  for (const size_t i : occupied) fine[i] = 0;
   for (const size_t i : occupied) {
     for (int dy = -kernel; dy <= kernel; ++dy) {
       uint8_t* row = fine.data() + i + static_cast<std::ptrdiff_t>(dy) * w_;

@@ -71,6 +71,53 @@ TEST(NearestPointsTest, AgreesWithABruteForceSearch) {
   EXPECT_GT(found, 300);  // the radius is large enough for the test to mean something
 }
 
+// The field at a cell is the largest of the points' kernels there (a kernel spans 3 sigma
+// each way, the likelihood rounded to 0..255): points sharing a cell, near and far, as a
+// local map's keys give them.
+TEST(LikelihoodGridTest, TheFieldIsTheLargestKernelOfThePoints) {
+  CorrelativeOptions o;
+  o.resolution_m = 0.05;
+  o.sigma_m = 0.1;
+  o.max_range_m = 100.0;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-2.0, 2.0), jitter(-0.02, 0.02);
+  // The lowest point fixes the grid's lattice: the kernel and one more cell from the grid's
+  // corner (on a cell's edge itself, it is left out of the comparison: it lies far from the
+  // others).
+  const double low = -3.0;
+  Points2 points = {Eigen::Vector2d(low, low)};
+  for (int i = 0; i < 60; ++i) {
+    const Eigen::Vector2d p(u(rng), u(rng));
+    for (int k = 0; k < 3; ++k) points.push_back(p + Eigen::Vector2d(jitter(rng), jitter(rng)));
+  }
+  const LikelihoodGrid grid(points, o);
+  // ceil(3 sigma / resolution), as the grid computes it: 7 cells here (3 * 0.1 / 0.05 rounds up).
+  const int kernel = static_cast<int>(std::ceil(3.0 * o.sigma_m / o.resolution_m));
+  const double origin = low - (kernel + 1) * o.resolution_m;
+  auto cell = [&](double v) { return static_cast<int>(std::floor((v - origin) / o.resolution_m)); };
+  int nonzero = 0;
+  for (int cx = 20; cx < 120; ++cx) {
+    for (int cy = 20; cy < 120; ++cy) {
+      long expected = 0;
+      for (size_t i = 1; i < points.size(); ++i) {
+        const Eigen::Vector2d& p = points[i];
+        const int dx = cx - cell(p.x()), dy = cy - cell(p.y());
+        if (std::abs(dx) > kernel || std::abs(dy) > kernel) continue;
+        const double d2 = (dx * dx + dy * dy) * o.resolution_m * o.resolution_m;
+        expected =
+            std::max(expected, std::lround(255.0 * std::exp(-d2 / (2.0 * o.sigma_m * o.sigma_m))));
+      }
+      // A probe at the cell's centre reads the cell alone.
+      const Eigen::Vector2d centre =
+          Eigen::Vector2d::Constant(origin) + o.resolution_m * Eigen::Vector2d(cx + 0.5, cy + 0.5);
+      const double got = grid.Score({centre}, Pose2()) * 255.0;
+      ASSERT_NEAR(got, static_cast<double>(expected), 1e-6) << "cell " << cx << ", " << cy;
+      nonzero += expected > 0;
+    }
+  }
+  EXPECT_GT(nonzero, 1000);
+}
+
 TEST(CorrelativeTest, BranchAndBoundFindsTheExhaustiveOptimum) {
   EstimatorOptions o;
   const Pose2 b(0.23, -0.17, 0.09);
