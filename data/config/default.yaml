@@ -110,6 +110,8 @@ egomotion:                    # beyond the paper: poses a map can trust (docs/de
                               # estimate, else the scan-to-scan estimator runs (> 1: always)
     match_first_min_conditioning: 0.15 # ... and only where the map fixes its weakest direction this
                               # well (smaller / larger eigenvalue): in a corridor the match slides
+    match_first_from_features: true # no odometry: a match the map refuses from the last motion (a
+                              # turn it did not predict) is tried again from the features' estimate
     target_cell_m: 0.03       # the keys' points on lines averaged per cell this size and normal
                               # direction: one wall seen by many keys is one line, not a band
                               # (0: as they are)

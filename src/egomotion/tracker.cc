@@ -89,8 +89,30 @@ std::optional<EgoMotionEstimate> EgoMotionTracker::MatchFirst(
   const LocalMapOptions& o = options_.local_map;
   if (!o.enabled || o.match_first_score > 1.0 || map_.empty()) return std::nullopt;
   const bool fused = options_.odometry == OdometryUse::kFuse && odom_motion;
-  const Pose2 motion = fused ? *odom_motion : last_motion_;
+  bool matched = false;
+  if (auto e = MatchFrom(cur, world_T_lrf_prev, fused ? *odom_motion : last_motion_,
+                         fused ? "odometry" : "the last motion", &matched)) {
+    return e;
+  }
+  if (matched || fused || !o.match_first_from_features) return std::nullopt;
+  // Without odometry, a turn the last motion did not predict puts the scan outside the map's
+  // search window (fhw: scans 0.83 m apart, turns of tens of degrees between them): the
+  // features' estimate (Sec. IV; a tenth of the hybrid's time) predicts once more.
+  EstimatorOptions features = options_;
+  features.method = Method::kFeatures;
+  const auto f = EstimateMotion(*prev_, cur, features, std::nullopt);
+  if (!f) return std::nullopt;
+  return MatchFrom(cur, world_T_lrf_prev, f->prev_T_cur, "the features", &matched);
+}
+
+std::optional<EgoMotionEstimate> EgoMotionTracker::MatchFrom(const ScanFeatures& cur,
+                                                             const Pose2& world_T_lrf_prev,
+                                                             const Pose2& motion,
+                                                             const char* predictor,
+                                                             bool* accepted) {
+  const LocalMapOptions& o = options_.local_map;
   const MapMatch m = map_.Match(cur, world_T_lrf_prev * motion);
+  *accepted = m.accepted;
   if (!m.accepted || m.degenerate || m.score < o.match_first_score ||
       m.conditioning < o.match_first_min_conditioning) {
     return std::nullopt;
@@ -98,8 +120,7 @@ std::optional<EgoMotionEstimate> EgoMotionTracker::MatchFirst(
   EgoMotionEstimate e;
   e.prev_T_cur = Between(world_T_lrf_prev, m.world_T_lrf);
   e.scan_to_scan = motion;
-  e.source = std::string("local map from ") + (fused ? "odometry" : "the last motion") +
-             (m.searched ? " (searched)" : "");
+  e.source = std::string("local map from ") + predictor + (m.searched ? " (searched)" : "");
   e.map_matched = true;
   const Pose2 correction = Between(motion, e.prev_T_cur);
   e.map_correction_m = correction.translation().norm();

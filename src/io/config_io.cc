@@ -144,6 +144,7 @@ std::vector<Key> LocalMapKeys(LocalMapOptions* o) {
           Real("max_score_drop", &o->max_score_drop, 0.0, 1.0),
           Real("match_first_score", &o->match_first_score, 0.0, 2.0),
           Real("match_first_min_conditioning", &o->match_first_min_conditioning, 0.0, 1.0),
+          Flag("match_first_from_features", &o->match_first_from_features),
           Real("target_cell_m", &o->target_cell_m, 0.0, 1.0)};
 }
 

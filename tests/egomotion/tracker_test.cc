@@ -9,6 +9,8 @@
 #include "helpers/test_helpers.h"
 #include "omninav/io/log_reader.h"
 #include "omninav/nav/navigate.h"
+#include "omninav/sim/ray_caster.h"
+#include "omninav/sim/sensor_simulators.h"
 #include "omninav/sim/simulate.h"
 #include "omninav/sim/world_io.h"
 
@@ -115,6 +117,40 @@ TEST_F(BackAndForthTest, TheLocalMapKeepsTheHeadingErrorAndTheCovarianceBounded)
   EXPECT_LT(with_map.max_sigma_m, 0.05);
   EXPECT_GT(scan_to_scan.end_sigma_m, 3.0 * with_map.max_sigma_m);
   EXPECT_GT(scan_to_scan.end_heading_sigma_deg, 3.0 * with_map.end_heading_sigma_deg);
+}
+
+// match_first_from_features: without odometry the map is matched first from the last
+// motion, and a turn that motion did not predict (here 30 degrees, twice the search window)
+// puts the scan beyond the map's reach; the features' estimate predicts once more, and the
+// map, not the scan-to-scan fallback, gives the pose. Scans of a room with furniture: three
+// straight steps of 0.3 m, then a step with the turn.
+TEST(TrackerTurnTest, ATurnTheLastMotionDidNotPredictIsMatchedFromTheFeatures) {
+  sim::World room;
+  using omninav::testing::Box;
+  using omninav::testing::Cylinder;
+  room.objects = {Box(4.05, 0.0, 0.1, 8.2, 0.0, 2.0), Box(-2.05, 0.0, 0.1, 8.2, 0.0, 2.0),
+                  Box(1.0, 4.05, 6.2, 0.1, 0.0, 2.0), Box(1.0, -4.05, 6.2, 0.1, 0.0, 2.0),
+                  Box(2.5, 2.0, 0.8, 0.5, 0.0, 1.0),  Box(-0.8, -2.6, 1.0, 0.6, 0.0, 1.0),
+                  Cylinder(1.5, -1.0, 0.2, 0.0, 1.0), Cylinder(-1.0, 1.5, 0.03, 0.0, 0.7)};
+  const sim::RayCaster caster(room);
+  LrfConfig lrf;
+  lrf.mount = Mount{0.0, 0.0, 0.35, 0.0};
+  const std::vector<Pose2> path = {Pose2(0.0, 0.0, 0.0), Pose2(0.3, 0.0, 0.0), Pose2(0.6, 0.0, 0.0),
+                                   Pose2(0.9, 0.0, 0.0), Pose2(1.2, 0.05, 30.0 * M_PI / 180.0)};
+  for (const bool retry : {true, false}) {
+    SCOPED_TRACE(retry ? "from the features" : "without the retry");
+    EstimatorOptions o;
+    o.local_map.match_first_from_features = retry;
+    sim::LrfSimulator sim(caster, lrf, SimulatorOptions{}, 3);
+    EgoMotionTracker tracker(lrf, o, path[0]);
+    std::optional<EgoMotionEstimate> e;
+    for (size_t i = 0; i < path.size(); ++i) e = tracker.AddScan(sim.Scan(0.1 * i, path[i]));
+    ASSERT_TRUE(e.has_value());
+    EXPECT_EQ(e->source.rfind("local map from the features", 0) == 0, retry) << e->source;
+    const Pose2 error = Between(path.back(), tracker.world_T_robot());
+    EXPECT_LT(error.translation().norm(), 0.02);  // the fallback finds the turn too
+    EXPECT_LT(std::fabs(error.theta), 0.5 * M_PI / 180.0);
+  }
 }
 
 // Through the lab's door into its plain corridor the key scans fix the motion along the

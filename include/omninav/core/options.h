@@ -329,6 +329,10 @@ struct LocalMapOptions {
   // eigenvalue of the refinement's normal matrix): from the last motion, a near-degenerate
   // match (a corridor) slides along the map and the slide feeds the next prediction.
   double match_first_min_conditioning = 0.15;
+  // Without odometry, a match the map does not accept from the last motion (a turn it did not
+  // predict, beyond the search window) is tried once more from the features' estimate (Sec.
+  // IV), before the scan-to-scan estimator runs.
+  bool match_first_from_features = true;
   // The keys' points with a normal are averaged per cell of this size and normal direction
   // (their normals too): a wall that many keys saw, each at a slightly different pose, is one
   // line in the map, not a band whose nearest points jitter the refinement. Points without a

@@ -47,6 +47,11 @@ class EgoMotionTracker {
   std::optional<EgoMotionEstimate> MatchFirst(const ScanFeatures& cur,
                                               const Pose2& world_T_lrf_prev,
                                               const std::optional<Pose2>& odom_motion);
+  // The scan matched against the local map from `motion` (from the previous scan's pose),
+  // when that match is confident; `accepted`: the map accepted the match at all.
+  std::optional<EgoMotionEstimate> MatchFrom(const ScanFeatures& cur,
+                                             const Pose2& world_T_lrf_prev, const Pose2& motion,
+                                             const char* predictor, bool* accepted);
   // Refines `e` (from the previous scan's pose) against the local map.
   Pose2 MatchLocalMap(const ScanFeatures& cur, const Pose2& world_T_lrf_prev,
                       std::optional<EgoMotionEstimate>* e);
