@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
 
 #include "omninav/egomotion/estimator.h"
 
@@ -26,6 +25,36 @@ Pose2 KeepFreeDirection(const Pose2& predicted, const Pose2& matched, const Eige
   return Pose2(t.x(), t.y(), matched.theta);
 }
 
+// Cell keys to the index of their averaged point: open addressing with linear probing, one
+// allocation for the table (a std::unordered_map allocates a node per cell, thousands per
+// rebuild). No key is ~0 (the direction bin takes 3 of its 6 low bits).
+class CellSlots {
+ public:
+  explicit CellSlots(size_t n) {
+    while ((size_t{1} << bits_) < 2 * n) ++bits_;
+    keys_.assign(size_t{1} << bits_, kEmpty);
+    slots_.resize(keys_.size());
+  }
+  // The index of `key`'s point; `next` when the key is new.
+  int Find(uint64_t key, int next) {
+    const size_t mask = keys_.size() - 1;
+    for (size_t i = (key * 0x9E3779B97F4A7C15ull) >> (64 - bits_);; i = (i + 1) & mask) {
+      if (keys_[i] == key) return slots_[i];
+      if (keys_[i] == kEmpty) {
+        keys_[i] = key;
+        slots_[i] = next;
+        return next;
+      }
+    }
+  }
+
+ private:
+  static constexpr uint64_t kEmpty = ~uint64_t{0};
+  int bits_ = 4;
+  std::vector<uint64_t> keys_;
+  std::vector<int> slots_;
+};
+
 // The points on lines averaged per cell of `cell_m` and direction of their normal (eight bins
 // of 45 degrees; the normals face the keys' sensors and are averaged too): the keys' points of
 // one wall, a little apart as the keys' poses are, become one line. Points without a normal
@@ -34,12 +63,15 @@ Pose2 KeepFreeDirection(const Pose2& predicted, const Pose2& matched, const Eige
 // log then optimises 1.2 cm off the truth).
 void AverageInCells(double cell_m, const std::vector<uint8_t>& direction_bin, Points2* points,
                     std::vector<Eigen::Vector2d>* normals, std::vector<char>* has_normal) {
-  std::unordered_map<uint64_t, int> cell_of;
-  cell_of.reserve(points->size());
+  CellSlots cell_of(points->size());
   Points2 out;
   std::vector<Eigen::Vector2d> out_normals;
   std::vector<char> out_has;
   std::vector<int> count;
+  out.reserve(points->size());
+  out_normals.reserve(points->size());
+  out_has.reserve(points->size());
+  count.reserve(points->size());
   for (size_t i = 0; i < points->size(); ++i) {
     const Eigen::Vector2d& p = (*points)[i];
     const Eigen::Vector2d& n = (*normals)[i];
@@ -56,14 +88,13 @@ void AverageInCells(double cell_m, const std::vector<uint8_t>& direction_bin, Po
     // 29 bits a coordinate: unique within 8000 km of the origin at 3 cm.
     const uint64_t key =
         (uint64_t(ix & 0x1fffffffu) << 35) | (uint64_t(iy & 0x1fffffffu) << 6) | bin;
-    const auto [it, fresh] = cell_of.emplace(key, static_cast<int>(out.size()));
-    if (fresh) {
+    const int c = cell_of.Find(key, static_cast<int>(out.size()));
+    if (c == static_cast<int>(out.size())) {
       out.emplace_back(Eigen::Vector2d::Zero());
       out_normals.emplace_back(Eigen::Vector2d::Zero());
       out_has.push_back(1);
       count.push_back(0);
     }
-    const int c = it->second;
     out[c] += p;
     out_normals[c] += n;
     ++count[c];
