@@ -37,16 +37,21 @@ LikelihoodGrid::LikelihoodGrid(const Points2& all_points, const CorrelativeOptio
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
+  // The kernel's rows padded with zeros to whole blocks of kLanes bytes, which the stamping
+  // below takes a block at a time (a vector max); the grid has room for the padding on the
+  // right.
+  constexpr int kLanes = 16;
+  const int span = (2 * kernel + 1 + kLanes - 1) / kLanes * kLanes;
   origin_ = lo - Eigen::Vector2d::Constant((kernel + 1) * res);
-  w_ = static_cast<int>((hi.x() - origin_.x()) / res) + kernel + 2;
+  w_ = static_cast<int>((hi.x() - origin_.x()) / res) + 1 + std::max(kernel + 1, span - kernel);
   h_ = static_cast<int>((hi.y() - origin_.y()) / res) + kernel + 2;
   // Level 0: the likelihood field, max over the points' kernels.
   std::vector<uint8_t> fine(static_cast<size_t>(w_) * h_, 0);
-  std::vector<uint8_t> stamp((2 * kernel + 1) * (2 * kernel + 1));
+  std::vector<uint8_t> stamp(static_cast<size_t>(2 * kernel + 1) * span, 0);
   for (int dy = -kernel; dy <= kernel; ++dy) {
     for (int dx = -kernel; dx <= kernel; ++dx) {
       const double d2 = (dx * dx + dy * dy) * res * res;
-      stamp[(dy + kernel) * (2 * kernel + 1) + dx + kernel] = static_cast<uint8_t>(
+      stamp[(dy + kernel) * span + dx + kernel] = static_cast<uint8_t>(
           std::lround(kMaxLikelihood * std::exp(-d2 / (2.0 * options.sigma_m * options.sigma_m))));
     }
   }
@@ -65,9 +70,11 @@ LikelihoodGrid::LikelihoodGrid(const Points2& all_points, const CorrelativeOptio
   }
   for (const size_t i : occupied) {
     for (int dy = -kernel; dy <= kernel; ++dy) {
-      uint8_t* row = fine.data() + i + static_cast<std::ptrdiff_t>(dy) * w_;
-      const uint8_t* s = &stamp[(dy + kernel) * (2 * kernel + 1) + kernel];
-      for (int dx = -kernel; dx <= kernel; ++dx) row[dx] = std::max(row[dx], s[dx]);
+      uint8_t* __restrict row = fine.data() + i + static_cast<std::ptrdiff_t>(dy) * w_ - kernel;
+      const uint8_t* __restrict s = &stamp[(dy + kernel) * span];
+      for (int x = 0; x < span; x += kLanes) {
+        for (int j = 0; j < kLanes; ++j) row[x + j] = std::max(row[x + j], s[x + j]);
+      }
     }
   }
   levels_.push_back(std::move(fine));
