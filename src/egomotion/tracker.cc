@@ -10,10 +10,13 @@ EgoMotionTracker::EgoMotionTracker(const LrfConfig& lrf, const EstimatorOptions&
                                    const Pose2& world_T_robot_start)
     : lrf_(lrf),
       options_(options),
+      features_options_(options),
       robot_T_lrf_(lrf.mount.planar()),
       world_T_robot_(world_T_robot_start),
       map_(options.local_map, options.correlative, options.point_to_line,
-           options.degenerate_ratio) {}
+           options.degenerate_ratio) {
+  features_options_.method = Method::kFeatures;
+}
 
 Eigen::Matrix3d EgoMotionTracker::MapInformation(const MapMatch& m) const {
   return m.hessian / (options_.scan_sigma_m * options_.scan_sigma_m);
@@ -98,9 +101,7 @@ std::optional<EgoMotionEstimate> EgoMotionTracker::MatchFirst(
   // Without odometry, a turn the last motion did not predict puts the scan outside the map's
   // search window (fhw: scans 0.83 m apart, turns of tens of degrees between them): the
   // features' estimate (Sec. IV; a tenth of the hybrid's time) predicts once more.
-  EstimatorOptions features = options_;
-  features.method = Method::kFeatures;
-  const auto f = EstimateMotion(*prev_, cur, features, std::nullopt);
+  const auto f = EstimateMotion(*prev_, cur, features_options_, std::nullopt);
   if (!f) return std::nullopt;
   return MatchFrom(cur, world_T_lrf_prev, f->prev_T_cur, "the features", &matched);
 }

@@ -49,9 +49,9 @@ class EgoMotionTracker {
                                               const std::optional<Pose2>& odom_motion);
   // The scan matched against the local map from `motion` (from the previous scan's pose),
   // when that match is confident; `accepted`: the map accepted the match at all.
-  std::optional<EgoMotionEstimate> MatchFrom(const ScanFeatures& cur,
-                                             const Pose2& world_T_lrf_prev, const Pose2& motion,
-                                             const char* predictor, bool* accepted);
+  std::optional<EgoMotionEstimate> MatchFrom(const ScanFeatures& cur, const Pose2& world_T_lrf_prev,
+                                             const Pose2& motion, const char* predictor,
+                                             bool* accepted);
   // Refines `e` (from the previous scan's pose) against the local map.
   Pose2 MatchLocalMap(const ScanFeatures& cur, const Pose2& world_T_lrf_prev,
                       std::optional<EgoMotionEstimate>* e);
@@ -63,6 +63,7 @@ class EgoMotionTracker {
 
   LrfConfig lrf_;
   EstimatorOptions options_;
+  EstimatorOptions features_options_;  // options_ with the features' method (MatchFirst)
   Pose2 robot_T_lrf_;
   Pose2 world_T_robot_;
   std::optional<ScanFeatures> prev_;
