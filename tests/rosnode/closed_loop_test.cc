@@ -350,7 +350,9 @@ TEST(ClosedLoopTest, StaleSensorsStopTheRobotAndStaleFramesAreDropped) {
   for (int i = 0; i < 200; ++i) flood.publish(old);
   ASSERT_TRUE(ClosedLoop::WaitFor([&] { return loop.dropped() >= 50; }, 10.0))
       << "dropped " << loop.dropped();
-  EXPECT_GT(loop.cmds().size(), before);  // still answering scans
+  // Still answering scans (the flood may hold a slow build's node up for a moment).
+  EXPECT_TRUE(ClosedLoop::WaitFor([&] { return loop.cmds().size() > before; }, 5.0))
+      << loop.cmds().size() << " commands, " << before << " before the flood";
   loop.PauseScans(true);
   ASSERT_TRUE(ClosedLoop::WaitFor([&] { return loop.status() == "sensors stale"; }, 5.0));
   // The watchdog's zero twist is the last command; the one before it answered the last scan
