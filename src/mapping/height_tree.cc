@@ -54,12 +54,27 @@ HeightNode* VoxelColumn::Find(octomap::key_type z) {
 }
 
 HeightNode* VoxelColumn::Update(octomap::key_type z, bool hit) {
+  const float log_odds = hit ? tree_->getProbHitLog() : tree_->getProbMissLog();
   if (HeightNode* node = Find(z)) {
-    tree_->updateNodeLogOdds(node, hit ? tree_->getProbHitLog() : tree_->getProbMissLog());
+    tree_->updateNodeLogOdds(node, log_odds);
     return node;
   }
-  if (block_ == nullptr) block_z_ = -1;  // the block may be new
-  return tree_->updateNode(Key(z), hit, /*lazy_eval=*/true);
+  if (block_ == nullptr) {
+    block_z_ = -1;  // the block may be new
+    return tree_->updateNode(Key(z), log_odds, /*lazy_eval=*/true);
+  }
+  // A new voxel in a block the tree holds: its missing nodes are created below the block,
+  // as updateNode does below the deepest node it finds (the tree is never pruned, so a node
+  // without a child there is never a pruned leaf to expand).
+  const octomap::OcTreeKey key = Key(z);
+  HeightNode* node = block_;
+  for (int bit = kBlockBits - 1; bit >= 0; --bit) {
+    const unsigned int child = octomap::computeChildIdx(key, bit);
+    node = tree_->nodeChildExists(node, child) ? tree_->getNodeChild(node, child)
+                                               : tree_->createNodeChild(node, child);
+  }
+  tree_->updateNodeLogOdds(node, log_odds);
+  return node;
 }
 
 void CopySensorModel(const octomap::AbstractOccupancyOcTree& from,

@@ -48,6 +48,9 @@ struct Sight {
   float beyond;  // its point's range less a cell: clear up to the column's free end if less
 };
 
+// How far a column's (or sub-ray's) span says anything: to the end of its obstacle.
+double FreeReach(const Span& s) { return s.occupied ? s.occ_end : s.free_end; }
+
 }  // namespace
 
 struct StereoInserter::State {
@@ -113,7 +116,8 @@ struct StereoInserter::State {
                   MapCounters* counters);
   void CountUnmeasured(const Pose2& world_T_robot, int col);
   void GatherWedge(const Pose2& world_T_robot, int col);
-  void MarkWedge(int col, const OccupancyMap& map, MapCounters* counters);
+  void MarkWedge(const Pose2& world_T_robot, int col, const OccupancyMap& map,
+                 MapCounters* counters);
   bool SkipRay(int col, const OccupancyMap& map) const;
   void CoverColumn(int col, double free_end);
   int FreeLevel(double gap) const;
@@ -512,8 +516,7 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
   CountUnmeasured(world_T_robot, col);
   if (!spans[col].measured) return;
   if (options.stereo_free_sight_height_m > 0.0) CoverColumn(col, spans[col].free_end);
-  GatherWedge(world_T_robot, col);
-  MarkWedge(col, map, counters);
+  MarkWedge(world_T_robot, col, map, counters);
 }
 
 // Nothing measured beyond the floor evidence (a textureless object, perhaps), or no range
@@ -538,8 +541,7 @@ void StereoInserter::State::CountUnmeasured(const Pose2& world_T_robot, int col)
 // wedge's sides) says at each.
 void StereoInserter::State::GatherWedge(const Pose2& world_T_robot, int col) {
   ray_cells.clear();
-  auto free_reach = [](const Span& s) { return s.occupied ? s.occ_end : s.free_end; };
-  ForEachColumnWedgeCell(world_T_robot, col, spans[col], free_reach,
+  ForEachColumnWedgeCell(world_T_robot, col, spans[col], FreeReach,
                          [&](const CellIndex& c, double t, const Span& s) {
                            ray_cells.push_back({c, t, s.free_end, s.occupied && t >= s.occ_start});
                          });
@@ -548,7 +550,8 @@ void StereoInserter::State::GatherWedge(const Pose2& world_T_robot, int col) {
 // The wedge's events: not-O before the free end (left out where the visibility check keeps
 // an old obstacle, or the lines of sight do not cover the heights; weakened where they pass
 // farther apart than a thin obstacle), O in the occupied interval.
-void StereoInserter::State::MarkWedge(int col, const OccupancyMap& map, MapCounters* counters) {
+void StereoInserter::State::MarkWedge(const Pose2& world_T_robot, int col, const OccupancyMap& map,
+                                      MapCounters* counters) {
   const double res = options.grid.resolution_m;
   const Span& span = spans[col];
   // Beyond the paper (option stereo_interval_ref_m): a detection spread over a wide interval
@@ -561,31 +564,44 @@ void StereoInserter::State::MarkWedge(int col, const OccupancyMap& map, MapCount
   }
   const VisibilityCheck check(options, sensors.stereo.mount.z, span.range, columns[col].height_m,
                               res, map.stereo_bayes());
-  const bool skip_free = options.visibility == VisibilityMode::kRay && SkipRay(col, map);
-  if (skip_free) ++counters->stereo_rays_skipped;
+  const bool by_ray = options.visibility == VisibilityMode::kRay;
+  bool skip_free = false;
+  if (by_ray) {  // the whole ray is looked at before any of it is marked
+    GatherWedge(world_T_robot, col);
+    skip_free = SkipRay(col, map);
+    if (skip_free) ++counters->stereo_rays_skipped;
+  }
   const bool covering = options.stereo_free_sight_height_m > 0.0;
-  for (const RayCell& rc : ray_cells) {
-    if (rc.t >= rc.free_end) {
-      if (rc.occupied) scratch.Mark(rc.cell, kOccupiedEvent, occupied_level);
-      continue;
+  auto mark = [&](const CellIndex& cell, double t, double free_end, bool occupied) {
+    if (t >= free_end) {
+      if (occupied) scratch.Mark(cell, kOccupiedEvent, occupied_level);
+      return;
     }
     const bool keep = skip_free || (options.visibility == VisibilityMode::kCell &&
-                                    check.KeepsOldObstacle(map.cell(rc.cell), rc.t));
+                                    check.KeepsOldObstacle(map.cell(cell), t));
     if (keep) {
       ++counters->stereo_cells_skipped;
-      continue;
+      return;
     }
-    const size_t k = static_cast<size_t>(rc.t / res);
+    const size_t k = static_cast<size_t>(t / res);
     if (covering && (k >= cover_gap.size() || cover_gap[k] < 0.0f)) {
       // Not every height seen: not shown free, and counted as observed only if the
       // options say so (stereo_count_uncovered): counted, the paper's "undecided with
       // observation" takes the LRF's word for what the unseen heights may hold (a table
       // top the matcher lost: the LRF sees its legs only).
-      if (options.stereo_count_uncovered) scratch.Mark(rc.cell, kNoMeasurement);
-      continue;
+      if (options.stereo_count_uncovered) scratch.Mark(cell, kNoMeasurement);
+      return;
     }
-    scratch.Mark(rc.cell, kFreeEvent, covering ? FreeLevel(cover_gap[k]) : BayesUpdater::kLevels);
+    scratch.Mark(cell, kFreeEvent, covering ? FreeLevel(cover_gap[k]) : BayesUpdater::kLevels);
+  };
+  if (by_ray) {
+    for (const RayCell& rc : ray_cells) mark(rc.cell, rc.t, rc.free_end, rc.occupied);
+    return;
   }
+  ForEachColumnWedgeCell(world_T_robot, col, span, FreeReach,
+                         [&](const CellIndex& c, double t, const Span& s) {
+                           mark(c, t, s.free_end, s.occupied && t >= s.occ_start);
+                         });
 }
 
 // Beyond the paper (option stereo_free_sight_height_m): a line of sight shows free only the
