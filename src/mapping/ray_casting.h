@@ -128,7 +128,8 @@ void ForEachWedgeCell(const Eigen::Vector2d& origin, double bearing, double widt
   auto cast = [&](double angle, double t_start, const Span& span) {
     const double max_range = reach(span);
     if (t_start >= max_range) return;
-    for (GridRayIterator it(origin, {std::cos(angle), std::sin(angle)}, max_range, resolution);
+    for (GridRayIterator it(origin, {std::cos(angle), std::sin(angle)}, max_range, resolution,
+                            t_start);
          !it.done(); it.Next()) {
       if (it.t_exit() <= t_start) continue;
       f(it.cell(), it.t_mid(), span);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -40,6 +41,42 @@ TEST(GridRayIteratorTest, DiagonalRayVisitsEveryCrossedCellInOrder) {
   const std::vector<CellIndex> expected = {{0, 0}, {0, 1}, {1, 1}, {2, 1}, {2, 2}, {3, 2}};
   ASSERT_EQ(cells.size(), expected.size());
   for (size_t i = 0; i < cells.size(); ++i) EXPECT_EQ(cells[i], expected[i]) << i;
+}
+
+// Started at a distance, the traversal is the walk from the origin less the cells it leaves
+// before that distance: the same cells, entered and left at the same distances (to rounding),
+// in every direction (the axes, the diagonals, negative cells) and from a boundary (not a
+// corner: a ray through corners may pass either cell beside them).
+TEST(GridRayIteratorTest, AStartedTraversalIsTheWalkBeyondItsStart) {
+  const Eigen::Vector2d origins[] = {{0.01, 0.03}, {-1.234, 2.5}, {0.05, 0.0213}, {-0.024, -0.07}};
+  int compared = 0;
+  for (const Eigen::Vector2d& o : origins) {
+    for (int a = 0; a < 360; a += 5) {
+      const Eigen::Vector2d dir(std::cos(a * M_PI / 180.0), std::sin(a * M_PI / 180.0));
+      for (double start : {0.0, 0.03, 0.05, 1.0, 2.857, 4.4, 6.0}) {
+        std::vector<std::array<double, 4>> walked, started;
+        // (A cell left within rounding of the start, or entered within rounding of the end,
+        // may be in one list and not the other.)
+        for (GridRayIterator it(o, dir, 4.5, 0.05); !it.done(); it.Next()) {
+          if (it.t_exit() <= start + 1e-9 || it.t_enter() >= 4.5 - 1e-9) continue;
+          walked.push_back({double(it.cell().x), double(it.cell().y), it.t_enter(), it.t_exit()});
+        }
+        for (GridRayIterator it(o, dir, 4.5, 0.05, start); !it.done(); it.Next()) {
+          if (it.t_exit() <= start + 1e-9 || it.t_enter() >= 4.5 - 1e-9) continue;
+          started.push_back({double(it.cell().x), double(it.cell().y), it.t_enter(), it.t_exit()});
+        }
+        ASSERT_EQ(walked.size(), started.size()) << a << " deg from " << start;
+        for (size_t i = 0; i < walked.size(); ++i) {
+          EXPECT_EQ(walked[i][0], started[i][0]);
+          EXPECT_EQ(walked[i][1], started[i][1]);
+          EXPECT_NEAR(walked[i][2], started[i][2], 1e-9);
+          EXPECT_NEAR(walked[i][3], started[i][3], 1e-9);
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 100000);
 }
 
 TEST(GridRayIteratorTest, NegativeDirectionAndNegativeCells) {

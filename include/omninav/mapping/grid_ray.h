@@ -42,6 +42,37 @@ class GridRayIterator {
     t_exit_ = std::min(std::min(t_max_[0], t_max_[1]), max_range_);
   }
 
+  // The same traversal from the first cell the ray leaves beyond `start_m`: the boundaries
+  // it crosses before are counted, not walked (the distances are then computed from the
+  // origin directly, where the walk adds them up: they agree to rounding).
+  GridRayIterator(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir, double max_range_m,
+                  double resolution_m, double start_m)
+      : GridRayIterator(origin, dir, max_range_m, resolution_m) {
+    if (start_m <= t_exit_) return;
+    int crossed[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      if (step_[k] == 0) continue;
+      // Boundaries at t_max_ + m t_delta_ (m = 0, 1, ...): those at or before start_m.
+      int m = static_cast<int>(std::max(0.0, std::floor((start_m - t_max_[k]) / t_delta_[k])));
+      while (m > 0 && t_max_[k] + m * t_delta_[k] > start_m) --m;
+      while (t_max_[k] + m * t_delta_[k] <= start_m) ++m;
+      crossed[k] = m;
+    }
+    t_enter_ = 0.0;
+    for (int k = 0; k < 2; ++k) {
+      if (crossed[k] == 0) continue;
+      const int c = (k == 0 ? cell_.x : cell_.y) + step_[k] * crossed[k];
+      (k == 0 ? cell_.x : cell_.y) = c;
+      const double o = origin[k], d = dir[k];
+      // The boundary the ray crossed last on this axis, and the next one, from the origin.
+      const double last = ((step_[k] > 0 ? c : c + 1) * resolution_m - o) / d;
+      t_enter_ = std::max(t_enter_, last);
+      t_max_[k] = ((step_[k] > 0 ? c + 1 : c) * resolution_m - o) / d;
+    }
+    t_enter_ = std::min(t_enter_, max_range_);
+    t_exit_ = std::min(std::min(t_max_[0], t_max_[1]), max_range_);
+  }
+
   bool done() const { return t_enter_ >= max_range_; }
   const CellIndex& cell() const { return cell_; }
   double t_enter() const { return t_enter_; }
