@@ -363,8 +363,9 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
 bool StereoInserter::State::SurfaceInTree(const Pose2& world_T_robot, int col, double near,
                                           double far, const OccupancyMap& map) const {
   const double bearing = Bearing(world_T_robot, col);
-  for (GridRayIterator it(Origin(world_T_robot), {std::cos(bearing), std::sin(bearing)}, far,
-                          options.grid.resolution_m);
+  const double res = options.grid.resolution_m;
+  for (GridRayIterator it(Origin(world_T_robot), {std::cos(bearing), std::sin(bearing)}, far, res,
+                          near - res);
        !it.done(); it.Next()) {
     if (it.t_exit() < near) continue;
     if (map.cell(it.cell()).column_occupied != 0) return true;
@@ -489,7 +490,7 @@ bool StereoInserter::State::TakeLrfRange(const Pose2& world_T_robot, int col,
   const StereoColumn& column = columns[col];
   const double bearing = Bearing(world_T_robot, col);
   for (GridRayIterator it(Origin(world_T_robot), {std::cos(bearing), std::sin(bearing)},
-                          column.range_max_m, res);
+                          column.range_max_m, res, column.range_min_m - res);
        !it.done(); it.Next()) {
     if (it.t_exit() < column.range_min_m) continue;
     if (map.LrfClass(it.cell()) != CellClass::kObstacle) continue;
