@@ -62,15 +62,16 @@ struct StereoInserter::State {
   stereo::StereoPoints points;
   pcl::PointCloud<pcl::PointXYZ> world_cloud;
   std::vector<StereoColumn> columns;
-  std::vector<uint8_t> kinds;               // per point: stereo::PixelKind
-  std::vector<uint8_t> insert;              // per point: goes into the OcTree
-  std::vector<float> near_m;                // per point: near end of its range interval
-  std::vector<float> far_m;                 // ... and far end (runs too wide for the tree)
-  std::vector<std::vector<int>> by_column;  // obstacle point indices per column
-  std::vector<std::vector<Sight>> sights;   // per column
-  std::vector<Sight> live;                  // LookThrough: one column's lines reaching on
-  std::vector<float> known_near;            // per column: the wide surface last looked up
-  std::vector<uint8_t> known;               // ... and whether the tree holds it
+  std::vector<uint8_t> kinds;                 // per point: stereo::PixelKind
+  std::vector<uint8_t> insert;                // per point: goes into the OcTree
+  std::vector<float> near_m;                  // per point: near end of its range interval
+  std::vector<float> far_m;                   // ... and far end (runs too wide for the tree)
+  std::vector<std::vector<int>> by_column;    // obstacle point indices per column
+  std::vector<std::vector<Sight>> sights;     // per column
+  std::vector<float> live_slope, live_reach;  // LookThrough: one column's lines reaching on
+  std::vector<double> band_low;               // ... and each level's band's foot (camera: 0)
+  std::vector<float> known_near;              // per column: the wide surface last looked up
+  std::vector<uint8_t> known;                 // ... and whether the tree holds it
   ColumnUpdate update;
   std::vector<Span> spans;
   std::vector<RayCell> ray_cells;
@@ -401,6 +402,8 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
                                         static_cast<float>(rho - res)});
   }
   const ColumnLayout& layout = map.columns();
+  band_low.resize(64);
+  for (int l = 0; l < 64; ++l) band_low[l] = layout.LevelZ(l) - 0.5 * res - H;
   const Eigen::Vector2d origin = Origin(world_T_robot);
   for (int col = 0; col < width; ++col) {
     std::vector<Sight>& sight = sights[col];
@@ -409,10 +412,16 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
               [](const Sight& x, const Sight& y) { return x.slope < y.slope; });
     float far = 0.0f;
     for (const Sight& s : sight) far = std::max(far, s.reach);
-    // The lines still reaching the cell: those that end before it are dropped as the walk
-    // passes their reach (at `next_end`, the nearest reach among the lines kept).
+    // The lines still reaching the cell (slope, reach): those that end before it are dropped
+    // as the walk passes their reach (at `next_end`, the nearest reach among the lines kept).
     float next_end = 0.0f;
-    live.assign(sight.begin(), sight.end());
+    live_slope.clear();
+    live_reach.clear();
+    for (const Sight& s : sight) {
+      live_slope.push_back(s.slope);
+      live_reach.push_back(s.reach);
+    }
+    size_t n = live_slope.size();
     const double bearing = Bearing(world_T_robot, col);
     const Eigen::Vector2d dir(std::cos(bearing), std::sin(bearing));
     for (GridRayIterator it(origin, dir, far, res); !it.done(); it.Next()) {
@@ -420,27 +429,32 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
       if (present == 0) continue;
       const double t0 = std::max(it.t_enter(), 1e-6), t1 = it.t_exit();
       if (next_end < t1) {
-        live.erase(
-            std::remove_if(live.begin(), live.end(), [&](const Sight& s) { return s.reach < t1; }),
-            live.end());
-        if (live.empty()) break;
+        size_t kept = 0;
         next_end = far;
-        for (const Sight& s : live) next_end = std::min(next_end, s.reach);
+        for (size_t i = 0; i < n; ++i) {
+          if (live_reach[i] < t1) continue;
+          live_slope[kept] = live_slope[i];
+          live_reach[kept] = live_reach[i];
+          next_end = std::min(next_end, live_reach[kept]);
+          ++kept;
+        }
+        n = kept;
+        if (n == 0) break;
       }
       const double inv0 = 1.0 / t0, inv1 = 1.0 / t1;
-      auto first = live.begin();
+      size_t first = 0;
       uint64_t misses = 0;
       for (uint64_t levels = present; levels != 0; levels &= levels - 1) {
         const int l = __builtin_ctzll(levels);
         // The slopes whose lines pass the voxel's height band [a, b] (relative to the
         // camera) somewhere within the cell's [t0, t1]. Both bounds grow with the level, so
         // each level's search starts where the one below it ended.
-        const double a = layout.LevelZ(l) - 0.5 * res - H, b = a + res;
+        const double a = band_low[l], b = a + res;
         const float lo = static_cast<float>(std::min(a * inv0, a * inv1));
         const float hi = static_cast<float>(std::max(b * inv0, b * inv1));
-        while (first != live.end() && first->slope < lo) ++first;
-        if (first == live.end()) break;  // every line passes below the higher levels
-        if (first->slope <= hi) misses |= uint64_t{1} << l;
+        while (first != n && live_slope[first] < lo) ++first;
+        if (first == n) break;  // every line passes below the higher levels
+        if (live_slope[first] <= hi) misses |= uint64_t{1} << l;
       }
       if (misses != 0) update.At(it.cell()).misses |= misses;
     }
