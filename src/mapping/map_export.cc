@@ -59,11 +59,15 @@ void MoveIntoPlace(const std::string& tmp, const std::string& path) {
 CellBox ExportBounds(const MapBuilder& map) { return map.ExploredBounds(); }
 
 io::GrayMap FreeSpaceImage(const MapBuilder& map, const CellBox& block) {
-  return Render(map, block, [&](const CellIndex& c) -> uint8_t {
-    const OccupancyMap::Classes k = map.Classify(c);
-    if (!k.observed) return io::GrayMap::kUnknown;
-    return k.free ? io::GrayMap::kFree : io::GrayMap::kOccupied;
+  const double res = map.options().grid.resolution_m;
+  io::GrayMap img(block.width(), block.height(), res, block.min.x * res, block.min.y * res,
+                  io::GrayMap::kUnknown);
+  map.ForEachClassified(block, [&](const CellIndex& c, const OccupancyMap::Classes& k) {
+    if (!k.observed) return;
+    img.cell(c.x - block.min.x, c.y - block.min.y) =
+        k.free ? io::GrayMap::kFree : io::GrayMap::kOccupied;
   });
+  return img;
 }
 
 io::GrayMap StereoImage(const MapBuilder& map, const CellBox& block) {

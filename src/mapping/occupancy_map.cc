@@ -120,7 +120,10 @@ void OccupancyMap::AddView(MapCell* mc, VoxelColumn* column, int top_level, bool
 }
 
 OccupancyMap::Classes OccupancyMap::Classify(const CellIndex& c) const {
-  const MapCell& mc = grid_.Get(c);
+  return Classify(c, grid_.Get(c));
+}
+
+OccupancyMap::Classes OccupancyMap::Classify(const CellIndex& c, const MapCell& mc) const {
   const CellClass stereo = stereo_bayes_.Classify(mc.stereo);
   const CellClass lrf = lrf_bayes_.Classify(mc.lrf);
   // Beyond the paper (option fusion_height_check): where the LRF sees free space, a stereo

@@ -51,6 +51,11 @@ class OccupancyMap {
     bool observed;  // as Observed()
   };
   Classes Classify(const CellIndex& c) const;
+  // Calls f(cell, classes) for every cell of `block` (in no particular order: a tile at a time).
+  template <typename F>
+  void ForEachClassified(const CellBox& block, F&& f) const {
+    grid_.ForEachIn(block, [&](const CellIndex& c, const MapCell& mc) { f(c, Classify(c, mc)); });
+  }
   // Whether either layer has seen the cell (an O or not-O event; directions without a
   // measurement only count, and do not make a cell known).
   bool Observed(const CellIndex& c) const;
@@ -99,6 +104,7 @@ class OccupancyMap {
   // Keeps the cell's column masks and height statistics true to the tree after a voxel's
   // update: the statistics hold while one voxel of the column is at or above
   // octree_free_below.
+  Classes Classify(const CellIndex& c, const MapCell& mc) const;
   void Track(const octomap::OcTreeKey& key, const HeightNode* node);
   void Track(MapCell* mc, int level, const HeightNode* node);
   // One voxel's hit or miss (lazy, as OctoMap's updateNode).

@@ -34,6 +34,26 @@ class TiledGrid {
     return tile->cells[Offset(c)];
   }
 
+  // Calls f(cell, value) for every cell of `box`, a tile at a time (one lookup per tile).
+  template <typename F>
+  void ForEachIn(const CellBox& box, F&& f) const {
+    for (int ty = box.min.y >> kTileBits; ty <= box.max.y >> kTileBits; ++ty) {
+      const int y0 = std::max(box.min.y, ty * kTileSize);
+      const int y1 = std::min(box.max.y, ty * kTileSize + kTileSize - 1);
+      for (int tx = box.min.x >> kTileBits; tx <= box.max.x >> kTileBits; ++tx) {
+        const int x0 = std::max(box.min.x, tx * kTileSize);
+        const int x1 = std::min(box.max.x, tx * kTileSize + kTileSize - 1);
+        const Tile* tile = FindTile(tx, ty);
+        for (int y = y0; y <= y1; ++y) {
+          for (int x = x0; x <= x1; ++x) {
+            const CellIndex c{x, y};
+            f(c, tile ? tile->cells[Offset(c)] : default_);
+          }
+        }
+      }
+    }
+  }
+
   // The block of cells covered by allocated tiles (empty when nothing was written).
   CellBox Bounds() const {
     if (tiles_.empty()) return CellBox{{1, 1}, {0, 0}};
