@@ -428,18 +428,16 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
       const uint64_t present = map.cell(it.cell()).column_present;
       if (present == 0) continue;
       const double t0 = std::max(it.t_enter(), 1e-6), t1 = it.t_exit();
-      if (next_end < t1) {
+      if (next_end < t1) {  // (branch-free: which lines end where is anyone's guess)
         size_t kept = 0;
-        next_end = far;
         for (size_t i = 0; i < n; ++i) {
-          if (live_reach[i] < t1) continue;
           live_slope[kept] = live_slope[i];
           live_reach[kept] = live_reach[i];
-          next_end = std::min(next_end, live_reach[kept]);
-          ++kept;
+          kept += live_reach[i] >= t1 ? 1 : 0;
         }
         n = kept;
         if (n == 0) break;
+        next_end = *std::min_element(live_reach.begin(), live_reach.begin() + static_cast<long>(n));
       }
       const double inv0 = 1.0 / t0, inv1 = 1.0 / t1;
       size_t first = 0;
