@@ -136,15 +136,16 @@ void LrfInserter::State::Cast(const Pose2& world_T_lrf) {
   const int n = static_cast<int>(spans.size());
   for (int i = 0; i < n; ++i) {
     const double bearing = world_T_lrf.theta + lrf.BeamBearing(i);
+    const Eigen::Vector2d dir(std::cos(bearing), std::sin(bearing));
     const Span& before = i > 0 ? spans[i - 1] : none;
     const Span& after = i + 1 < n ? spans[i + 1] : none;
     if (!spans[i].measured) {
       ForEachWedgeCell(
-          origin, bearing, width, before, spans[i], after, res, count_reach,
+          origin, bearing, dir, width, before, spans[i], after, res, count_reach,
           [&](const CellIndex& c, double, const Span&) { scratch.Mark(c, kNoMeasurement); });
       continue;
     }
-    ForEachWedgeCell(origin, bearing, width, before, spans[i], after, res, free_reach,
+    ForEachWedgeCell(origin, bearing, dir, width, before, spans[i], after, res, free_reach,
                      [&](const CellIndex& c, double t, const Span& s) {
                        if (t < s.free_end) {
                          scratch.Mark(c, kFreeEvent);

@@ -121,21 +121,20 @@ inline Span BlendSpan(const Span& a, const Span& b, double w) {
 // distance where the wedge grows wider than a cell, more rays with blended spans, so that
 // far cells between two directions are neither missed nor wrongly cleared. Cells may be
 // visited more than once; `reach(span)` is how far a ray goes.
+// `dir` is the unit vector of `bearing`.
 template <typename Reach, typename F>
-void ForEachWedgeCell(const Eigen::Vector2d& origin, double bearing, double width,
-                      const Span& before, const Span& mid, const Span& after, double resolution,
-                      Reach&& reach, F&& f) {
-  auto cast = [&](double angle, double t_start, const Span& span) {
+void ForEachWedgeCell(const Eigen::Vector2d& origin, double bearing, const Eigen::Vector2d& dir,
+                      double width, const Span& before, const Span& mid, const Span& after,
+                      double resolution, Reach&& reach, F&& f) {
+  auto cast = [&](const Eigen::Vector2d& d, double t_start, const Span& span) {
     const double max_range = reach(span);
     if (t_start >= max_range) return;
-    for (GridRayIterator it(origin, {std::cos(angle), std::sin(angle)}, max_range, resolution,
-                            t_start);
-         !it.done(); it.Next()) {
+    for (GridRayIterator it(origin, d, max_range, resolution, t_start); !it.done(); it.Next()) {
       if (it.t_exit() <= t_start) continue;
       f(it.cell(), it.t_mid(), span);
     }
   };
-  cast(bearing, 0.0, mid);
+  cast(dir, 0.0, mid);
   const double far = reach(mid);
   const int n = std::min(static_cast<int>(std::ceil(width * far / resolution)), 16);
   if (n <= 1) return;
@@ -143,7 +142,9 @@ void ForEachWedgeCell(const Eigen::Vector2d& origin, double bearing, double widt
   for (int j = 0; j < n; ++j) {
     const double u = (j + 0.5) / n - 0.5;  // in (-0.5, 0.5)
     if (u == 0.0) continue;
-    cast(bearing + u * width, t_split, BlendSpan(mid, u < 0 ? before : after, std::fabs(u)));
+    const double angle = bearing + u * width;
+    cast({std::cos(angle), std::sin(angle)}, t_split,
+         BlendSpan(mid, u < 0 ? before : after, std::fabs(u)));
   }
 }
 

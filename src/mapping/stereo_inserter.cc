@@ -62,6 +62,7 @@ struct StereoInserter::State {
   stereo::StereoPoints points;
   pcl::PointCloud<pcl::PointXYZ> world_cloud;
   std::vector<StereoColumn> columns;
+  std::vector<Eigen::Vector2d> dirs;          // per column: its bearing's unit vector in the world
   std::vector<uint8_t> kinds;                 // per point: stereo::PixelKind
   std::vector<uint8_t> insert;                // per point: goes into the OcTree
   std::vector<float> near_m;                  // per point: near end of its range interval
@@ -94,9 +95,9 @@ struct StereoInserter::State {
   void ForEachColumnWedgeCell(const Pose2& world_T_robot, int col, const Span& mid, Reach&& reach,
                               F&& f) const {
     const int width = sensors.stereo.width;
-    ForEachWedgeCell(Origin(world_T_robot), Bearing(world_T_robot, col), 2.0 * M_PI / width,
-                     spans[(col + width - 1) % width], mid, spans[(col + 1) % width],
-                     options.grid.resolution_m, reach, f);
+    ForEachWedgeCell(Origin(world_T_robot), Bearing(world_T_robot, col), dirs[col],
+                     2.0 * M_PI / width, spans[(col + width - 1) % width], mid,
+                     spans[(col + 1) % width], options.grid.resolution_m, reach, f);
   }
 
   bool Reproject(const DisparityImage& image, MapCounters* counters);
@@ -323,6 +324,11 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
                                                 const OccupancyMap& map) {
   const HeightOcTree& tree = map.octree();
   const ColumnLayout& layout = map.columns();
+  dirs.resize(sensors.stereo.width);
+  for (int col = 0; col < sensors.stereo.width; ++col) {
+    const double bearing = Bearing(world_T_robot, col);
+    dirs[col] = {std::cos(bearing), std::sin(bearing)};
+  }
   stereo::RobotToWorld(points.cloud, world_T_robot, &world_cloud);
   update.Clear(WorldToCell(Origin(world_T_robot), options.grid.resolution_m), update_radius);
   // Whether the tree holds each column's wide surface already, by the surface's near end.
@@ -363,11 +369,9 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
 // Whether the tree holds an occupied voxel on column col's ray within [near, far].
 bool StereoInserter::State::SurfaceInTree(const Pose2& world_T_robot, int col, double near,
                                           double far, const OccupancyMap& map) const {
-  const double bearing = Bearing(world_T_robot, col);
   const double res = options.grid.resolution_m;
-  for (GridRayIterator it(Origin(world_T_robot), {std::cos(bearing), std::sin(bearing)}, far, res,
-                          near - res);
-       !it.done(); it.Next()) {
+  for (GridRayIterator it(Origin(world_T_robot), dirs[col], far, res, near - res); !it.done();
+       it.Next()) {
     if (it.t_exit() < near) continue;
     if (map.cell(it.cell()).column_occupied != 0) return true;
   }
@@ -422,9 +426,7 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
       live_reach.push_back(s.reach);
     }
     size_t n = live_slope.size();
-    const double bearing = Bearing(world_T_robot, col);
-    const Eigen::Vector2d dir(std::cos(bearing), std::sin(bearing));
-    for (GridRayIterator it(origin, dir, far, res); !it.done(); it.Next()) {
+    for (GridRayIterator it(origin, dirs[col], far, res); !it.done(); it.Next()) {
       const uint64_t present = map.cell(it.cell()).column_present;
       if (present == 0) continue;
       const double t0 = std::max(it.t_enter(), 1e-6), t1 = it.t_exit();
@@ -500,9 +502,8 @@ bool StereoInserter::State::TakeLrfRange(const Pose2& world_T_robot, int col,
                                          const OccupancyMap& map, Span* span) {
   const double res = options.grid.resolution_m;
   const StereoColumn& column = columns[col];
-  const double bearing = Bearing(world_T_robot, col);
-  for (GridRayIterator it(Origin(world_T_robot), {std::cos(bearing), std::sin(bearing)},
-                          column.range_max_m, res, column.range_min_m - res);
+  for (GridRayIterator it(Origin(world_T_robot), dirs[col], column.range_max_m, res,
+                          column.range_min_m - res);
        !it.done(); it.Next()) {
     if (it.t_exit() < column.range_min_m) continue;
     if (map.LrfClass(it.cell()) != CellClass::kObstacle) continue;
