@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "omninav/core/enum_names.h"
@@ -125,6 +127,12 @@ struct BuildArgs {
   bool window = false, save_clouds = false, force = false, skip_bad = false, quiet = false;
 };
 
+// The progress line's estimate of the time left (none at the mapping pass's first frame).
+std::string TimeLeft(const omninav::pipeline::BuildProgress& p) {
+  if (p.fraction <= 0.0) return "starting";
+  return std::to_string(static_cast<long>(std::lround(p.eta_s))) + " s left";
+}
+
 int RunBuild(const BuildArgs& a) {
   omninav::pipeline::BuildOptions o;
   o.config_path = a.config;
@@ -145,12 +153,12 @@ int RunBuild(const BuildArgs& a) {
         // A bar: frames done, frames per second, time left.
         const int width = 30;
         const int filled = static_cast<int>(p.fraction * width);
-        std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  %ld frames  %.0f/s  %.0f s left ", filled,
+        std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  %ld frames  %.0f/s  %s ", filled,
                      "##############################", width - filled, "", 100.0 * p.fraction,
-                     p.frames, p.frames_per_s, p.eta_s);
+                     p.frames, p.frames_per_s, TimeLeft(p).c_str());
       } else {
-        std::fprintf(stderr, "build: %.0f%%, %ld frames, %.0f frames/s, %.0f s left\n",
-                     100.0 * p.fraction, p.frames, p.frames_per_s, p.eta_s);
+        std::fprintf(stderr, "build: %.0f%%, %ld frames, %.0f frames/s, %s\n", 100.0 * p.fraction,
+                     p.frames, p.frames_per_s, TimeLeft(p).c_str());
       }
     };
   }

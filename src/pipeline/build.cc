@@ -311,7 +311,8 @@ bool Estimated(mapping::PoseSource pose) {
 }
 
 // The progress callback of the mapping pass: the share of the log's time span between --from
-// and --to that is mapped, about twice a second.
+// and --to that is mapped, at the pass's first frame (the user sees it start), then about
+// twice a second.
 std::function<void(double)> ProgressReporter(const io::LogSummary& contents,
                                              const BuildOptions& options, Clock::time_point wall0,
                                              long* frames) {
@@ -324,7 +325,7 @@ std::function<void(double)> ProgressReporter(const io::LogSummary& contents,
   t_first = std::max(t_first, options.from_s);
   t_last = std::min(t_last, options.to_s);
   const double span = std::max(1e-9, t_last - t_first);
-  return [=, &options, last_report = Clock::now()](double t) mutable {
+  return [=, &options, last_report = Clock::time_point{}](double t) mutable {
     ++*frames;
     if (!options.progress) return;
     const auto now = Clock::now();

@@ -354,7 +354,8 @@ TEST(BuildTest, CtrlCWritesThePartialMapsMarkedPartial) {
     _exit(127);
   }
   close(err[1]);
-  // Progress lines come twice a second (stderr is no terminal): interrupt after the first.
+  // A progress line comes at the mapping pass's first frame, then twice a second (stderr is
+  // no terminal): interrupt after the first, while the pass runs.
   std::string seen;
   char buf[256];
   ssize_t n;
