@@ -120,8 +120,8 @@ inline Span BlendSpan(const Span& a, const Span& b, double w) {
 // at bearing + width): one central ray from the origin with `mid` itself, and, beyond the
 // distance where the wedge grows wider than a cell, more rays with blended spans, so that
 // far cells between two directions are neither missed nor wrongly cleared. Cells may be
-// visited more than once; `reach(span)` is how far a ray goes.
-// `dir` is the unit vector of `bearing`.
+// visited more than once; `reach(span)` is how far a ray goes; `dir` is the unit vector of
+// `bearing` (the caller's, computed once).
 template <typename Reach, typename F>
 void ForEachWedgeCell(const Eigen::Vector2d& origin, double bearing, const Eigen::Vector2d& dir,
                       double width, const Span& before, const Span& mid, const Span& after,

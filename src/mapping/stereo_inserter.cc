@@ -430,7 +430,9 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
       const uint64_t present = map.cell(it.cell()).column_present;
       if (present == 0) continue;
       const double t0 = std::max(it.t_enter(), 1e-6), t1 = it.t_exit();
-      if (next_end < t1) {  // (branch-free: which lines end where is anyone's guess)
+      if (next_end < t1) {
+        // Without a branch per line: which lines end at a cell depends on the data, and the
+        // mispredicted branches cost more than copying every line.
         size_t kept = 0;
         for (size_t i = 0; i < n; ++i) {
           live_slope[kept] = live_slope[i];

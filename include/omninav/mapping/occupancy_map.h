@@ -101,10 +101,11 @@ class OccupancyMap {
   void Apply(const EventScratch& events, LayerCell MapCell::*layer, const BayesUpdater& bayes);
   // Whether the LRF layer has an obstacle within fusion_surface_radius_m of c.
   bool LrfObstacleNear(const CellIndex& c) const;
+  // Classify() of a cell already looked up.
+  Classes Classify(const CellIndex& c, const MapCell& mc) const;
   // Keeps the cell's column masks and height statistics true to the tree after a voxel's
   // update: the statistics hold while one voxel of the column is at or above
   // octree_free_below.
-  Classes Classify(const CellIndex& c, const MapCell& mc) const;
   void Track(const octomap::OcTreeKey& key, const HeightNode* node);
   void Track(MapCell* mc, int level, const HeightNode* node);
   // One voxel's hit or miss (lazy, as OctoMap's updateNode).
