@@ -28,11 +28,16 @@ namespace fs = std::filesystem;
 namespace omninav::mapping {
 namespace {
 
+// The image of `block`, unknown everywhere.
+io::GrayMap BlankImage(const MapBuilder& map, const CellBox& block) {
+  const double res = map.options().grid.resolution_m;
+  return io::GrayMap(block.width(), block.height(), res, block.min.x * res, block.min.y * res,
+                     io::GrayMap::kUnknown);
+}
+
 template <typename F>
 io::GrayMap Render(const MapBuilder& map, const CellBox& block, F&& value) {
-  const double res = map.options().grid.resolution_m;
-  io::GrayMap img(block.width(), block.height(), res, block.min.x * res, block.min.y * res,
-                  io::GrayMap::kUnknown);
+  io::GrayMap img = BlankImage(map, block);
   for (int iy = 0; iy < block.height(); ++iy) {
     for (int ix = 0; ix < block.width(); ++ix) {
       img.cell(ix, iy) = value(CellIndex{block.min.x + ix, block.min.y + iy});
@@ -59,9 +64,7 @@ void MoveIntoPlace(const std::string& tmp, const std::string& path) {
 CellBox ExportBounds(const MapBuilder& map) { return map.ExploredBounds(); }
 
 io::GrayMap FreeSpaceImage(const MapBuilder& map, const CellBox& block) {
-  const double res = map.options().grid.resolution_m;
-  io::GrayMap img(block.width(), block.height(), res, block.min.x * res, block.min.y * res,
-                  io::GrayMap::kUnknown);
+  io::GrayMap img = BlankImage(map, block);
   map.ForEachClassified(block, [&](const CellIndex& c, const OccupancyMap::Classes& k) {
     if (!k.observed) return;
     img.cell(c.x - block.min.x, c.y - block.min.y) =

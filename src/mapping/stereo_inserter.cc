@@ -109,6 +109,7 @@ struct StereoInserter::State {
   void ComputeColumnUpdate(const Pose2& world_T_robot, const OccupancyMap& map);
   void LookThrough(const Pose2& world_T_robot, const OccupancyMap& map);
   void ExtractColumns();
+  void AimColumns(const Pose2& world_T_robot);
   bool SurfaceInTree(const Pose2& world_T_robot, int col, double near, double far,
                      const OccupancyMap& map) const;
   void BuildSpans(const Pose2& world_T_robot, const OccupancyMap& map, MapCounters* counters);
@@ -155,6 +156,7 @@ void StereoInserter::Insert(const DisparityImage& image, const Pose2& world_T_ro
   s.ExtractColumns();
   s.PickObstaclePoints();
   if (s.options.stereo_snap_to_range) s.SnapToRange();
+  s.AimColumns(world_T_robot);
   s.ComputeColumnUpdate(world_T_robot, *map);
   map->ApplyColumns(s.update);
   counters->obstacle_voxels_inserted += s.update.HitCount();
@@ -217,6 +219,15 @@ void StereoInserter::State::DropMovers(const Pose2& world_T_robot,
   points.row.resize(kept);
   points.column.resize(kept);
   points.disparity_px.resize(kept);
+}
+
+// Each column's direction in the world, for every walk along it this frame.
+void StereoInserter::State::AimColumns(const Pose2& world_T_robot) {
+  dirs.resize(sensors.stereo.width);
+  for (int col = 0; col < sensors.stereo.width; ++col) {
+    const double bearing = Bearing(world_T_robot, col);
+    dirs[col] = {std::cos(bearing), std::sin(bearing)};
+  }
 }
 
 void StereoInserter::State::ExtractColumns() {
@@ -324,11 +335,6 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
                                                 const OccupancyMap& map) {
   const HeightOcTree& tree = map.octree();
   const ColumnLayout& layout = map.columns();
-  dirs.resize(sensors.stereo.width);
-  for (int col = 0; col < sensors.stereo.width; ++col) {
-    const double bearing = Bearing(world_T_robot, col);
-    dirs[col] = {std::cos(bearing), std::sin(bearing)};
-  }
   stereo::RobotToWorld(points.cloud, world_T_robot, &world_cloud);
   update.Clear(WorldToCell(Origin(world_T_robot), options.grid.resolution_m), update_radius);
   // Whether the tree holds each column's wide surface already, by the surface's near end.
