@@ -23,6 +23,10 @@ OccupancyMap::OccupancyMap(const MappingOptions& options, const SensorConfig& se
   octree_->setProbMiss(options.octree_prob_miss);
   octree_->setClampingThresMin(options.octree_clamp_min);
   octree_->setClampingThresMax(options.octree_clamp_max);
+  clamp_min_ = octree_->getClampingThresMinLog();
+  clamp_max_ = octree_->getClampingThresMaxLog();
+  miss_saturates_ = octree_->getProbMissLog() <= 0.0f;
+  hit_saturates_ = octree_->getProbHitLog() >= 0.0f;
   layout_ = std::make_unique<ColumnLayout>(*octree_, options.floor_margin_m, sensors.robot.height_m,
                                            sensors.lrf.mount.z);
 }
@@ -58,11 +62,15 @@ void OccupancyMap::ApplyColumn(const ColumnChange& c) {
   MapCell& mc = grid_.Mutable(c.cell);
   VoxelColumn column(octree_.get(), static_cast<octomap::key_type>(c.cell.x + kKeyCenter),
                      static_cast<octomap::key_type>(c.cell.y + kKeyCenter));
-  for (uint64_t levels = c.misses & ~c.hits; levels != 0; levels &= levels - 1) {
+  // A voxel clamped at the bound an update pushes it to stays there (OctoMap's
+  // updateNodeLogOdds clamps after adding): such updates are left out, exactly.
+  const uint64_t misses = c.misses & ~c.hits & ~(miss_saturates_ ? mc.column_at_min : 0);
+  const uint64_t hits = c.hits & ~(hit_saturates_ ? mc.column_at_max : 0);
+  for (uint64_t levels = misses; levels != 0; levels &= levels - 1) {
     const int l = __builtin_ctzll(levels);
     Track(&mc, l, column.Update(layout_->KeyZ(l), false));
   }
-  for (uint64_t levels = c.hits; levels != 0; levels &= levels - 1) {
+  for (uint64_t levels = hits; levels != 0; levels &= levels - 1) {
     const int l = __builtin_ctzll(levels);
     Track(&mc, l, column.Update(layout_->KeyZ(l), true));
   }
@@ -99,6 +107,8 @@ void OccupancyMap::Track(MapCell* mc, int level, const HeightNode* node) {
   const float log_odds = node->getLogOdds();
   mc->column_occupied = log_odds > 0.0f ? mc->column_occupied | bit : mc->column_occupied & ~bit;
   mc->column_held = log_odds >= free_below_ ? mc->column_held | bit : mc->column_held & ~bit;
+  mc->column_at_min = log_odds <= clamp_min_ ? mc->column_at_min | bit : mc->column_at_min & ~bit;
+  mc->column_at_max = log_odds >= clamp_max_ ? mc->column_at_max | bit : mc->column_at_max & ~bit;
   if (was != (mc->column_held != 0)) {
     mc->height.Derive(mc->column_held != 0, layout_->LevelZ(0), layout_->resolution());
   }

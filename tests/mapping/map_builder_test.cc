@@ -270,6 +270,36 @@ TEST_F(StereoWallTest, APhantomLookedThroughLeavesTheTreeAndTheStatistics) {
   EXPECT_TRUE(map.octree().isNodeOccupied(wall));
 }
 
+// A voxel at the tree's clamping minimum that is looked through, or at its maximum that is
+// hit, stays where it is (the map leaves those updates out); one moved off its bound by an
+// edit is updated again, as OctoMap's updateNodeLogOdds would.
+TEST_F(StereoWallTest, ClampedVoxelsStayAndUnclampedOnesAreUpdated) {
+  MapBuilder map(MappingOptions{}, sensors_);
+  const HeightOcTree& bounds = map.octree();
+  const float lo = bounds.getClampingThresMinLog(), hi = bounds.getClampingThresMaxLog();
+  const float miss = bounds.getProbMissLog(), hit = bounds.getProbHitLog();
+  auto log_odds = [&](double x, double z) {
+    return map.octree().search(x, 0.025, z)->getLogOdds();
+  };
+  const StereoRecord frame = Frame();
+  map.InsertStereo(frame.disparity, Pose2());
+  // In front of the wall at 3 m, where the lines of sight pass; and the wall itself.
+  const double x = 1.475, z = 0.425, wall_x = 3.025, wall_z = 0.525;
+  ASSERT_NE(map.octree().search(wall_x, 0.025, wall_z), nullptr);
+  map.SetVoxel(x, 0.025, z, lo);
+  map.SetVoxel(wall_x, 0.025, wall_z, hi);
+  map.InsertStereo(frame.disparity, Pose2());
+  EXPECT_EQ(log_odds(x, z), lo);
+  EXPECT_EQ(log_odds(wall_x, wall_z), hi);
+  map.SetVoxel(x, 0.025, z, lo + 1.0f);
+  map.SetVoxel(wall_x, 0.025, wall_z, hi - 2.0f);
+  map.InsertStereo(frame.disparity, Pose2());
+  EXPECT_EQ(log_odds(x, z), std::max(lo, (lo + 1.0f) + miss));
+  EXPECT_EQ(log_odds(wall_x, wall_z), std::min(hi, (hi - 2.0f) + hit));
+  EXPECT_LT(log_odds(x, z), lo + 1.0f);
+  EXPECT_GT(log_odds(wall_x, wall_z), hi - 2.0f);
+}
+
 // Sec. III's statistics over frames: noisy views of a table top from several places give,
 // at its cells, a mean at the top voxel and a spread within two voxels.
 TEST(HeightStatisticsTest, FramesOfATableGiveAMeanAtItsTop) {

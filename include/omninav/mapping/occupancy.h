@@ -73,6 +73,8 @@ struct MapCell {
   uint64_t column_present = 0;
   uint64_t column_occupied = 0;  // ... and which of them are occupied (p > 0.5)
   uint64_t column_held = 0;      // ... and which are not observed free (p >= octree_free_below)
+  uint64_t column_at_min = 0;    // ... and which are at the tree's clamping minimum (a miss
+  uint64_t column_at_max = 0;    // changes nothing there) or maximum (nor does a hit)
 };
 
 // Sec. II-B.2, first and second step.

@@ -122,7 +122,9 @@ class OccupancyMap {
   TiledGrid<MapCell> grid_;
   std::unique_ptr<HeightOcTree> octree_;
   std::unique_ptr<ColumnLayout> layout_;
-  float free_below_;  // log-odds under which a voxel is observed free
+  float free_below_;                           // log-odds under which a voxel is observed free
+  float clamp_min_ = 0.0f, clamp_max_ = 0.0f;  // the tree's clamping bounds (log-odds)
+  bool miss_saturates_ = true, hit_saturates_ = true;  // a miss lowers, a hit raises
 };
 
 }  // namespace omninav::mapping
