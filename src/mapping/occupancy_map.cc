@@ -133,23 +133,6 @@ OccupancyMap::Classes OccupancyMap::Classify(const CellIndex& c) const {
   return Classify(c, grid_.Get(c));
 }
 
-OccupancyMap::Classes OccupancyMap::Classify(const CellIndex& c, const MapCell& mc) const {
-  const CellClass stereo = stereo_bayes_.Classify(mc.stereo);
-  const CellClass lrf = lrf_bayes_.Classify(mc.lrf);
-  // Beyond the paper (option fusion_height_check): where the LRF sees free space, a stereo
-  // obstacle with material across the LRF's scan plane in most of the stereo's views of the
-  // cell is one the LRF would see: it is the blur of the stereo's range intervals. Table tops and
-  // seats above thin legs, and low boxes, which the LRF cannot see, are not affected. Blur lies
-  // near the surface it blurs, which the LRF sees: a stereo obstacle far from every LRF
-  // obstacle is one the LRF cannot see (glass) and stays.
-  const bool blur = options_.fusion_height_check && stereo == CellClass::kObstacle &&
-                    lrf == CellClass::kFree && 2 * mc.height.at_plane_n > mc.height.n &&
-                    mc.height.at_plane_n >= options_.fusion_min_views && LrfObstacleNear(c);
-  const CellClass fused_stereo = blur ? CellClass::kUndecidedWithObservation : stereo;
-  return {stereo, lrf, FusedFree(fused_stereo, lrf, sensors_.has_stereo),
-          mc.stereo.touched || mc.lrf.touched};
-}
-
 CellClass OccupancyMap::StereoClass(const CellIndex& c) const {
   return stereo_bayes_.Classify(grid_.Get(c).stereo);
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "omninav/stereo/disparity_cloud.h"
 
@@ -16,6 +18,24 @@ struct ColumnPoint {
 };
 // Obstacle points per column as (rho, z, disparity), sorted by rho.
 using PointsByColumn = std::vector<std::vector<ColumnPoint>>;
+
+// A column's points by range: sorted as keys (a positive float's bits order as the float
+// does; the point's index below them), then gathered. Points of equal range are equal as
+// far as ResolveColumn can tell, in whichever order.
+void SortByRange(std::vector<ColumnPoint>* pts) {
+  static thread_local std::vector<uint64_t> keys;
+  static thread_local std::vector<ColumnPoint> sorted;
+  keys.resize(pts->size());
+  for (size_t i = 0; i < pts->size(); ++i) {
+    uint32_t bits;
+    std::memcpy(&bits, &(*pts)[i].rho, sizeof(bits));
+    keys[i] = (static_cast<uint64_t>(bits) << 32) | i;
+  }
+  std::sort(keys.begin(), keys.end());
+  sorted.resize(pts->size());
+  for (size_t i = 0; i < keys.size(); ++i) sorted[i] = (*pts)[keys[i] & 0xffffffffu];
+  pts->swap(sorted);
+}
 
 // The first pass: every pixel classified; floor pixels extend their column's floor, obstacle
 // points below the robot's height are gathered per column.
@@ -46,10 +66,7 @@ void GatherPoints(const stereo::StereoPoints& points, const stereo::OmniStereoMo
           {static_cast<float>(rho), static_cast<float>(z), static_cast<float>(d)});
     }
   }
-  for (auto& pts : *per_column) {
-    std::sort(pts.begin(), pts.end(),
-              [](const ColumnPoint& a, const ColumnPoint& b) { return a.rho < b.rho; });
-  }
+  for (auto& pts : *per_column) SortByRange(&pts);
 }
 
 // Obstacle points of a column and its two neighbours within [lo, hi], and the lowest of

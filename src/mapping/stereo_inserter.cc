@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <tuple>
 #include <vector>
@@ -68,6 +70,7 @@ struct StereoInserter::State {
   std::vector<float> near_m;                  // per point: near end of its range interval
   std::vector<float> far_m;                   // ... and far end (runs too wide for the tree)
   std::vector<std::vector<int>> by_column;    // obstacle point indices per column
+  std::vector<uint64_t> sort_keys;            // SnapToRange's
   std::vector<std::vector<Sight>> sights;     // per column
   std::vector<float> live_slope, live_reach;  // LookThrough: one column's lines reaching on
   std::vector<double> band_low;               // ... and each level's band's foot (camera: 0)
@@ -105,6 +108,7 @@ struct StereoInserter::State {
                   MapCounters* counters);
   void PickObstaclePoints();
   void SnapToRange();
+  void SortNearestFirst(std::vector<int>* idx);
   void SnapRun(int col, size_t first, size_t last);
   void ComputeColumnUpdate(const Pose2& world_T_robot, const OccupancyMap& map);
   void LookThrough(const Pose2& world_T_robot, const OccupancyMap& map);
@@ -263,9 +267,7 @@ void StereoInserter::State::PickObstaclePoints() {
 void StereoInserter::State::SnapToRange() {
   for (int col = 0; col < sensors.stereo.width; ++col) {
     std::vector<int>& idx = by_column[col];
-    std::sort(idx.begin(), idx.end(), [&](int a, int b) {
-      return points.disparity_px[a] > points.disparity_px[b];  // nearest first
-    });
+    SortNearestFirst(&idx);
     for (size_t first = 0; first < idx.size();) {
       const double far =
           model.RhoInterval(points.disparity_px[idx[first]], options.stereo_range_k).second;
@@ -275,6 +277,19 @@ void StereoInserter::State::SnapToRange() {
       first = last;
     }
   }
+}
+
+// Point indices by disparity, largest (nearest) first, then by index: sorted as keys (a
+// positive float's bits order as the float does).
+void StereoInserter::State::SortNearestFirst(std::vector<int>* idx) {
+  sort_keys.resize(idx->size());
+  for (size_t k = 0; k < idx->size(); ++k) {
+    uint32_t bits;
+    std::memcpy(&bits, &points.disparity_px[(*idx)[k]], sizeof(bits));
+    sort_keys[k] = (static_cast<uint64_t>(~bits) << 32) | static_cast<uint32_t>((*idx)[k]);
+  }
+  std::sort(sort_keys.begin(), sort_keys.end());
+  for (size_t k = 0; k < idx->size(); ++k) (*idx)[k] = static_cast<int>(sort_keys[k] & 0xffffffffu);
 }
 
 // One run [first, last) of a column's obstacle pixels. Only a surface that stands up is one
@@ -418,8 +433,13 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
   for (int col = 0; col < width; ++col) {
     std::vector<Sight>& sight = sights[col];
     if (sight.empty()) continue;
-    std::sort(sight.begin(), sight.end(),
-              [](const Sight& x, const Sight& y) { return x.slope < y.slope; });
+    // The points came row by row, so the slopes fall: reversed, they are in order (sorted
+    // only if a model's rows are not).
+    std::reverse(sight.begin(), sight.end());
+    auto by_slope = [](const Sight& x, const Sight& y) { return x.slope < y.slope; };
+    if (!std::is_sorted(sight.begin(), sight.end(), by_slope)) {
+      std::sort(sight.begin(), sight.end(), by_slope);
+    }
     float far = 0.0f;
     for (const Sight& s : sight) far = std::max(far, s.reach);
     // The lines still reaching the cell (slope, reach): those that end before it are dropped

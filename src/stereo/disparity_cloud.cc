@@ -29,16 +29,6 @@ void ReprojectDisparity(const DisparityImage& image, const OmniStereoModel& mode
   }
 }
 
-PixelKind ClassifyPixel(const OmniStereoModel& model, int row, double disparity_px, double k) {
-  const double slope = model.RowSlope(row);
-  if (slope >= 0.0) return PixelKind::kAboveFloor;
-  const double d_floor = model.DisparityFromRho(model.config().mount.z / -slope);
-  const double tolerance = k * model.config().disparity_sigma_px;
-  if (disparity_px > d_floor + tolerance) return PixelKind::kAboveFloor;
-  if (disparity_px < d_floor - tolerance) return PixelKind::kBelowFloor;
-  return PixelKind::kFloor;
-}
-
 void RobotToWorld(const pcl::PointCloud<pcl::PointXYZ>& robot, const Pose2& world_T_robot,
                   pcl::PointCloud<pcl::PointXYZ>* world) {
   Eigen::Affine3f t = Eigen::Affine3f::Identity();

@@ -101,7 +101,7 @@ class OccupancyMap {
   void Apply(const EventScratch& events, LayerCell MapCell::*layer, const BayesUpdater& bayes);
   // Whether the LRF layer has an obstacle within fusion_surface_radius_m of c.
   bool LrfObstacleNear(const CellIndex& c) const;
-  // Classify() of a cell already looked up.
+  // Classify() of a cell already looked up (inline: every cell of every window).
   Classes Classify(const CellIndex& c, const MapCell& mc) const;
   // Keeps the cell's column masks and height statistics true to the tree after a voxel's
   // update: the statistics hold while one voxel of the column is at or above
@@ -126,5 +126,22 @@ class OccupancyMap {
   float clamp_min_ = 0.0f, clamp_max_ = 0.0f;  // the tree's clamping bounds (log-odds)
   bool miss_saturates_ = true, hit_saturates_ = true;  // a miss lowers, a hit raises
 };
+
+inline OccupancyMap::Classes OccupancyMap::Classify(const CellIndex& c, const MapCell& mc) const {
+  const CellClass stereo = stereo_bayes_.Classify(mc.stereo);
+  const CellClass lrf = lrf_bayes_.Classify(mc.lrf);
+  // Beyond the paper (option fusion_height_check): where the LRF sees free space, a stereo
+  // obstacle with material across the LRF's scan plane in most of the stereo's views of the
+  // cell is one the LRF would see: it is the blur of the stereo's range intervals. Table tops and
+  // seats above thin legs, and low boxes, which the LRF cannot see, are not affected. Blur lies
+  // near the surface it blurs, which the LRF sees: a stereo obstacle far from every LRF
+  // obstacle is one the LRF cannot see (glass) and stays.
+  const bool blur = options_.fusion_height_check && stereo == CellClass::kObstacle &&
+                    lrf == CellClass::kFree && 2 * mc.height.at_plane_n > mc.height.n &&
+                    mc.height.at_plane_n >= options_.fusion_min_views && LrfObstacleNear(c);
+  const CellClass fused_stereo = blur ? CellClass::kUndecidedWithObservation : stereo;
+  return {stereo, lrf, FusedFree(fused_stereo, lrf, sensors_.has_stereo),
+          mc.stereo.touched || mc.lrf.touched};
+}
 
 }  // namespace omninav::mapping

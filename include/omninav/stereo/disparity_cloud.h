@@ -30,7 +30,16 @@ struct StereoPoints {
 // floor, clearly nearer it is something standing on the floor, clearly farther it is a
 // mismatch (nothing is seen through the floor). Pixels looking up are never floor.
 enum class PixelKind { kFloor, kAboveFloor, kBelowFloor };
-PixelKind ClassifyPixel(const OmniStereoModel& model, int row, double disparity_px, double k);
+inline PixelKind ClassifyPixel(const OmniStereoModel& model, int row, double disparity_px,
+                               double k) {
+  const double slope = model.RowSlope(row);
+  if (slope >= 0.0) return PixelKind::kAboveFloor;
+  const double d_floor = model.DisparityFromRho(model.config().mount.z / -slope);
+  const double tolerance = k * model.config().disparity_sigma_px;
+  if (disparity_px > d_floor + tolerance) return PixelKind::kAboveFloor;
+  if (disparity_px < d_floor - tolerance) return PixelKind::kBelowFloor;
+  return PixelKind::kFloor;
+}
 
 // Reprojects every matched pixel (log v1 model) into the robot frame; `out` is reused.
 void ReprojectDisparity(const DisparityImage& image, const OmniStereoModel& model,

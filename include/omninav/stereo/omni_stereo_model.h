@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -19,7 +21,9 @@ class OmniStereoModel {
 
   const StereoConfig& config() const { return config_; }
   // Bearing of column `col` in the robot frame (rad).
-  double ColumnBearing(int col) const;
+  double ColumnBearing(int col) const {
+    return config_.mount.yaw + 2.0 * M_PI * col / config_.width;
+  }
   double ColumnCos(int col) const { return cos_[col]; }
   double ColumnSin(int col) const { return sin_[col]; }
   // dz / drho of the line of sight of row `row`: (v0 - row) / focal.
@@ -29,10 +33,21 @@ class OmniStereoModel {
   double DisparityFromRho(double rho_m) const { return fb_ / rho_m; }
   // The range interval of a measured disparity, from d + k*sigma (near) to d - k*sigma
   // (far); the far end is infinite when d - k*sigma reaches zero.
-  std::pair<double, double> RhoInterval(double disparity_px, double k) const;
+  // (Inline, as the rest: called for every pixel of every frame.)
+  std::pair<double, double> RhoInterval(double disparity_px, double k) const {
+    const double spread = k * config_.disparity_sigma_px;
+    const double near = fb_ / (disparity_px + spread);
+    const double far_d = disparity_px - spread;
+    const double far = far_d > 0.0 ? fb_ / far_d : std::numeric_limits<double>::infinity();
+    return {near, far};
+  }
 
   // The point seen at (row, col) with `disparity_px`, in the robot frame (m).
-  Eigen::Vector3d Reproject(int row, int col, double disparity_px) const;
+  Eigen::Vector3d Reproject(int row, int col, double disparity_px) const {
+    const double rho = fb_ / disparity_px;
+    return {config_.mount.x + rho * cos_[col], config_.mount.y + rho * sin_[col],
+            config_.mount.z + rho * slope_[row]};
+  }
 
  private:
   StereoConfig config_;
