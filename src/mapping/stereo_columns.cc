@@ -15,21 +15,22 @@ struct ColumnPoint {
   float rho;
   float z;
   float disparity;
+  int index;  // in the frame's points
 };
 // Obstacle points per column as (rho, z, disparity), sorted by rho.
 using PointsByColumn = std::vector<std::vector<ColumnPoint>>;
 
-// A column's points by range: sorted as keys (a positive float's bits order as the float
-// does; the point's index below them), then gathered. Points of equal range are equal as
-// far as ResolveColumn can tell, in whichever order.
-void SortByRange(std::vector<ColumnPoint>* pts) {
+// A column's points nearest first: by disparity, largest first (so by rho), then as they
+// came (by index). Sorted as keys (a positive float's bits order as the float does; the
+// position below them), then gathered.
+void SortNearestFirst(std::vector<ColumnPoint>* pts) {
   static thread_local std::vector<uint64_t> keys;
   static thread_local std::vector<ColumnPoint> sorted;
   keys.resize(pts->size());
   for (size_t i = 0; i < pts->size(); ++i) {
     uint32_t bits;
-    std::memcpy(&bits, &(*pts)[i].rho, sizeof(bits));
-    keys[i] = (static_cast<uint64_t>(bits) << 32) | i;
+    std::memcpy(&bits, &(*pts)[i].disparity, sizeof(bits));
+    keys[i] = (static_cast<uint64_t>(~bits) << 32) | i;
   }
   std::sort(keys.begin(), keys.end());
   sorted.resize(pts->size());
@@ -62,11 +63,11 @@ void GatherPoints(const stereo::StereoPoints& points, const stereo::OmniStereoMo
       out.has_floor = true;
       out.floor_far_m = std::max(out.floor_far_m, model.config().mount.z / -slope);
     } else if (z < options.robot_height_m) {
-      (*per_column)[col].push_back(
-          {static_cast<float>(rho), static_cast<float>(z), static_cast<float>(d)});
+      (*per_column)[col].push_back({static_cast<float>(rho), static_cast<float>(z),
+                                    static_cast<float>(d), static_cast<int>(i)});
     }
   }
-  for (auto& pts : *per_column) SortByRange(&pts);
+  for (auto& pts : *per_column) SortNearestFirst(&pts);
 }
 
 // Obstacle points of a column and its two neighbours within [lo, hi], and the lowest of
@@ -128,7 +129,7 @@ void ResolveColumn(const PointsByColumn& per_column, int col, const stereo::Omni
 
 void ExtractColumns(const stereo::StereoPoints& points, const stereo::OmniStereoModel& model,
                     const ColumnOptions& options, std::vector<StereoColumn>* columns,
-                    std::vector<uint8_t>* kinds) {
+                    std::vector<uint8_t>* kinds, std::vector<std::vector<int>>* nearest_first) {
   const int width = model.config().width;
   if (kinds) kinds->assign(points.cloud.size(), 0);
   columns->assign(width, StereoColumn{});
@@ -138,6 +139,13 @@ void ExtractColumns(const stereo::StereoPoints& points, const stereo::OmniStereo
   GatherPoints(points, model, options, columns, kinds, &per_column);
   for (int col = 0; col < width; ++col) {
     ResolveColumn(per_column, col, model, options, &(*columns)[col]);
+  }
+  if (nearest_first == nullptr) return;
+  nearest_first->resize(width);
+  for (int col = 0; col < width; ++col) {
+    std::vector<int>& out = (*nearest_first)[col];
+    out.clear();
+    for (const ColumnPoint& p : per_column[col]) out.push_back(p.index);
   }
 }
 

@@ -64,13 +64,13 @@ struct StereoInserter::State {
   stereo::StereoPoints points;
   pcl::PointCloud<pcl::PointXYZ> world_cloud;
   std::vector<StereoColumn> columns;
+  Eigen::Vector2d origin{0.0, 0.0};           // the camera in the world (AimColumns)
   std::vector<Eigen::Vector2d> dirs;          // per column: its bearing's unit vector in the world
   std::vector<uint8_t> kinds;                 // per point: stereo::PixelKind
   std::vector<uint8_t> insert;                // per point: goes into the OcTree
   std::vector<float> near_m;                  // per point: near end of its range interval
   std::vector<float> far_m;                   // ... and far end (runs too wide for the tree)
-  std::vector<std::vector<int>> by_column;    // obstacle point indices per column
-  std::vector<uint64_t> sort_keys;            // SnapToRange's
+  std::vector<std::vector<int>> by_column;    // obstacle point indices per column, nearest first
   std::vector<std::vector<Sight>> sights;     // per column
   std::vector<float> live_slope, live_reach;  // LookThrough: one column's lines reaching on
   std::vector<double> band_low;               // ... and each level's band's foot (camera: 0)
@@ -87,9 +87,6 @@ struct StereoInserter::State {
   int update_radius = 0;  // of the column update's dense index: the stereo's range
 
   double fb() const { return sensors.stereo.focal_px * sensors.stereo.baseline_m; }
-  Eigen::Vector2d Origin(const Pose2& world_T_robot) const {
-    return world_T_robot * Eigen::Vector2d(sensors.stereo.mount.x, sensors.stereo.mount.y);
-  }
   double Bearing(const Pose2& world_T_robot, int col) const {
     return world_T_robot.theta + model.ColumnBearing(col);
   }
@@ -98,9 +95,9 @@ struct StereoInserter::State {
   void ForEachColumnWedgeCell(const Pose2& world_T_robot, int col, const Span& mid, Reach&& reach,
                               F&& f) const {
     const int width = sensors.stereo.width;
-    ForEachWedgeCell(Origin(world_T_robot), Bearing(world_T_robot, col), dirs[col],
-                     2.0 * M_PI / width, spans[(col + width - 1) % width], mid,
-                     spans[(col + 1) % width], options.grid.resolution_m, reach, f);
+    ForEachWedgeCell(origin, Bearing(world_T_robot, col), dirs[col], 2.0 * M_PI / width,
+                     spans[(col + width - 1) % width], mid, spans[(col + 1) % width],
+                     options.grid.resolution_m, reach, f);
   }
 
   bool Reproject(const DisparityImage& image, MapCounters* counters);
@@ -108,16 +105,14 @@ struct StereoInserter::State {
                   MapCounters* counters);
   void PickObstaclePoints();
   void SnapToRange();
-  void SortNearestFirst(std::vector<int>* idx);
   void SnapRun(int col, size_t first, size_t last);
   void ComputeColumnUpdate(const Pose2& world_T_robot, const OccupancyMap& map);
-  void LookThrough(const Pose2& world_T_robot, const OccupancyMap& map);
+  void LookThrough(const OccupancyMap& map);
   void ExtractColumns();
   void AimColumns(const Pose2& world_T_robot);
-  bool SurfaceInTree(const Pose2& world_T_robot, int col, double near, double far,
-                     const OccupancyMap& map) const;
-  void BuildSpans(const Pose2& world_T_robot, const OccupancyMap& map, MapCounters* counters);
-  bool TakeLrfRange(const Pose2& world_T_robot, int col, const OccupancyMap& map, Span* span);
+  bool SurfaceInTree(int col, double near, double far, const OccupancyMap& map) const;
+  void BuildSpans(const OccupancyMap& map, MapCounters* counters);
+  bool TakeLrfRange(int col, const OccupancyMap& map, Span* span);
   void CastColumns(const Pose2& world_T_robot, const OccupancyMap& map, MapCounters* counters);
   void CastColumn(const Pose2& world_T_robot, int col, const OccupancyMap& map,
                   MapCounters* counters);
@@ -165,7 +160,7 @@ void StereoInserter::Insert(const DisparityImage& image, const Pose2& world_T_ro
   map->ApplyColumns(s.update);
   counters->obstacle_voxels_inserted += s.update.HitCount();
   counters->voxels_looked_through += s.update.MissCount();
-  s.BuildSpans(world_T_robot, *map, counters);
+  s.BuildSpans(*map, counters);
   s.CastColumns(world_T_robot, *map, counters);
   map->ApplyStereo(s.scratch);
 }
@@ -225,8 +220,10 @@ void StereoInserter::State::DropMovers(const Pose2& world_T_robot,
   points.disparity_px.resize(kept);
 }
 
-// Each column's direction in the world, for every walk along it this frame.
+// The camera's position and each column's direction in the world, for every walk along
+// them this frame.
 void StereoInserter::State::AimColumns(const Pose2& world_T_robot) {
+  origin = world_T_robot * Eigen::Vector2d(sensors.stereo.mount.x, sensors.stereo.mount.y);
   dirs.resize(sensors.stereo.width);
   for (int col = 0; col < sensors.stereo.width; ++col) {
     const double bearing = Bearing(world_T_robot, col);
@@ -235,7 +232,7 @@ void StereoInserter::State::AimColumns(const Pose2& world_T_robot) {
 }
 
 void StereoInserter::State::ExtractColumns() {
-  mapping::ExtractColumns(points, model, column_options, &columns, &kinds);
+  mapping::ExtractColumns(points, model, column_options, &columns, &kinds, &by_column);
 }
 
 // Obstacle points: clearly above the floor, below the robot's height, within range.
@@ -247,15 +244,15 @@ void StereoInserter::State::PickObstaclePoints() {
     near_m[i] =
         static_cast<float>(model.RhoInterval(points.disparity_px[i], options.stereo_range_k).first);
   }
-  for (auto& v : by_column) v.clear();
-  by_column.resize(sensors.stereo.width);
-  for (size_t i = 0; i < points.cloud.size(); ++i) {
-    const float z = points.cloud[i].z;
-    if (z <= options.floor_margin_m || z >= sensors.robot.height_m) continue;
-    if (fb() / points.disparity_px[i] > options.stereo_max_range_m) continue;
-    if (kinds[i] != static_cast<uint8_t>(stereo::PixelKind::kAboveFloor)) continue;
-    insert[i] = kYes;
-    by_column[points.column[i]].push_back(static_cast<int>(i));
+  // ExtractColumns' obstacle points within range (by_column keeps their order).
+  for (std::vector<int>& idx : by_column) {
+    size_t kept = 0;
+    for (const int i : idx) {
+      if (fb() / points.disparity_px[i] > options.stereo_max_range_m) continue;
+      insert[i] = kYes;
+      idx[kept++] = i;
+    }
+    idx.resize(kept);
   }
 }
 
@@ -266,8 +263,7 @@ void StereoInserter::State::PickObstaclePoints() {
 // front of and behind every surface.
 void StereoInserter::State::SnapToRange() {
   for (int col = 0; col < sensors.stereo.width; ++col) {
-    std::vector<int>& idx = by_column[col];
-    SortNearestFirst(&idx);
+    const std::vector<int>& idx = by_column[col];  // nearest first
     for (size_t first = 0; first < idx.size();) {
       const double far =
           model.RhoInterval(points.disparity_px[idx[first]], options.stereo_range_k).second;
@@ -277,19 +273,6 @@ void StereoInserter::State::SnapToRange() {
       first = last;
     }
   }
-}
-
-// Point indices by disparity, largest (nearest) first, then by index: sorted as keys (a
-// positive float's bits order as the float does).
-void StereoInserter::State::SortNearestFirst(std::vector<int>* idx) {
-  sort_keys.resize(idx->size());
-  for (size_t k = 0; k < idx->size(); ++k) {
-    uint32_t bits;
-    std::memcpy(&bits, &points.disparity_px[(*idx)[k]], sizeof(bits));
-    sort_keys[k] = (static_cast<uint64_t>(~bits) << 32) | static_cast<uint32_t>((*idx)[k]);
-  }
-  std::sort(sort_keys.begin(), sort_keys.end());
-  for (size_t k = 0; k < idx->size(); ++k) (*idx)[k] = static_cast<int>(sort_keys[k] & 0xffffffffu);
 }
 
 // One run [first, last) of a column's obstacle pixels. Only a surface that stands up is one
@@ -351,7 +334,7 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
   const HeightOcTree& tree = map.octree();
   const ColumnLayout& layout = map.columns();
   stereo::RobotToWorld(points.cloud, world_T_robot, &world_cloud);
-  update.Clear(WorldToCell(Origin(world_T_robot), options.grid.resolution_m), update_radius);
+  update.Clear(WorldToCell(origin, options.grid.resolution_m), update_radius);
   // Whether the tree holds each column's wide surface already, by the surface's near end.
   known_near.assign(sensors.stereo.width, -1.0f);
   known.assign(sensors.stereo.width, 0);
@@ -371,7 +354,7 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
       const int col = points.column[i];
       if (near_m[i] != known_near[col]) {
         known_near[col] = near_m[i];
-        known[col] = SurfaceInTree(world_T_robot, col, near_m[i], far_m[i], map);
+        known[col] = SurfaceInTree(col, near_m[i], far_m[i], map);
       }
       if (known[col]) continue;
     }
@@ -384,15 +367,14 @@ void StereoInserter::State::ComputeColumnUpdate(const Pose2& world_T_robot,
   std::sort(update.other_hits.begin(), update.other_hits.end(), KeyLess);
   update.other_hits.erase(std::unique(update.other_hits.begin(), update.other_hits.end()),
                           update.other_hits.end());
-  LookThrough(world_T_robot, map);
+  LookThrough(map);
 }
 
 // Whether the tree holds an occupied voxel on column col's ray within [near, far].
-bool StereoInserter::State::SurfaceInTree(const Pose2& world_T_robot, int col, double near,
-                                          double far, const OccupancyMap& map) const {
+bool StereoInserter::State::SurfaceInTree(int col, double near, double far,
+                                          const OccupancyMap& map) const {
   const double res = options.grid.resolution_m;
-  for (GridRayIterator it(Origin(world_T_robot), dirs[col], far, res, near - res); !it.done();
-       it.Next()) {
+  for (GridRayIterator it(origin, dirs[col], far, res, near - res); !it.done(); it.Next()) {
     if (it.t_exit() < near) continue;
     if (map.cell(it.cell()).column_occupied != 0) return true;
   }
@@ -403,7 +385,7 @@ bool StereoInserter::State::SurfaceInTree(const Pose2& world_T_robot, int col, d
 // voxels of the columns it crosses at the heights it passes, in front of the near end of the
 // pixel's range interval (less one voxel), are seen free (not by mismatches below the floor). Only
 // voxels the tree holds are looked up (MapCell::column_present), along each column's central ray.
-void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const OccupancyMap& map) {
+void StereoInserter::State::LookThrough(const OccupancyMap& map) {
   const int width = sensors.stereo.width;
   const double H = sensors.stereo.mount.z;
   const double res = options.grid.resolution_m;
@@ -429,7 +411,6 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
   const ColumnLayout& layout = map.columns();
   band_low.resize(64);
   for (int l = 0; l < 64; ++l) band_low[l] = layout.LevelZ(l) - 0.5 * res - H;
-  const Eigen::Vector2d origin = Origin(world_T_robot);
   for (int col = 0; col < width; ++col) {
     std::vector<Sight>& sight = sights[col];
     if (sight.empty()) continue;
@@ -491,8 +472,7 @@ void StereoInserter::State::LookThrough(const Pose2& world_T_robot, const Occupa
 
 // What each column says, as spans: free before R_min, occupied over [R_min, R_max] when R is
 // within the obstacle range.
-void StereoInserter::State::BuildSpans(const Pose2& world_T_robot, const OccupancyMap& map,
-                                       MapCounters* counters) {
+void StereoInserter::State::BuildSpans(const OccupancyMap& map, MapCounters* counters) {
   const double res = options.grid.resolution_m;
   spans.assign(sensors.stereo.width, Span{});
   for (int col = 0; col < sensors.stereo.width; ++col) {
@@ -511,7 +491,7 @@ void StereoInserter::State::BuildSpans(const Pose2& world_T_robot, const Occupan
       span.occupied = true;
       span.occ_end = column.range_max_m;
       if (options.lrf_resolves_stereo_range && column.height_m <= sensors.lrf.mount.z + res &&
-          TakeLrfRange(world_T_robot, col, map, &span)) {
+          TakeLrfRange(col, map, &span)) {
         ++counters->stereo_ranges_from_lrf;
       }
     } else if (column.has_floor && options.floor_free_evidence) {
@@ -526,12 +506,10 @@ void StereoInserter::State::BuildSpans(const Pose2& world_T_robot, const Occupan
 // to the LRF's scan height, and the LRF layer has an obstacle inside its range interval:
 // the same surface, whose range the LRF knows to a few centimetres. The stereo's detection
 // is put there instead of over its whole interval.
-bool StereoInserter::State::TakeLrfRange(const Pose2& world_T_robot, int col,
-                                         const OccupancyMap& map, Span* span) {
+bool StereoInserter::State::TakeLrfRange(int col, const OccupancyMap& map, Span* span) {
   const double res = options.grid.resolution_m;
   const StereoColumn& column = columns[col];
-  for (GridRayIterator it(Origin(world_T_robot), dirs[col], column.range_max_m, res,
-                          column.range_min_m - res);
+  for (GridRayIterator it(origin, dirs[col], column.range_max_m, res, column.range_min_m - res);
        !it.done(); it.Next()) {
     if (it.t_exit() < column.range_min_m) continue;
     if (map.LrfClass(it.cell()) != CellClass::kObstacle) continue;
@@ -545,7 +523,7 @@ bool StereoInserter::State::TakeLrfRange(const Pose2& world_T_robot, int col,
 
 void StereoInserter::State::CastColumns(const Pose2& world_T_robot, const OccupancyMap& map,
                                         MapCounters* counters) {
-  scratch.Reset(WorldToCell(Origin(world_T_robot), options.grid.resolution_m), scratch_radius);
+  scratch.Reset(WorldToCell(origin, options.grid.resolution_m), scratch_radius);
   for (int col = 0; col < sensors.stereo.width; ++col) {
     CastColumn(world_T_robot, col, map, counters);
   }
