@@ -5,6 +5,7 @@
 // direction says along its ray, and the wedge of rays that covers a direction's cells.
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -26,7 +27,8 @@ enum Event : uint8_t { kNoEvent = 0, kNoMeasurement = 1, kFreeEvent = 2, kOccupi
 class EventScratch {
  public:
   void Reset(const CellIndex& center, int radius) {
-    for (int idx : touched_) cells_[idx] = kNoEvent;
+    assert(radius < (1 << 15));
+    for (const uint32_t xy : touched_) cells_[Index(xy)] = kNoEvent;
     touched_.clear();
     side_ = 2 * radius + 1;
     if (cells_.size() != static_cast<size_t>(side_) * side_) {
@@ -41,17 +43,17 @@ class EventScratch {
     const int x = c.x - origin_.x;
     const int y = c.y - origin_.y;
     if (x < 0 || y < 0 || x >= side_ || y >= side_) return;
-    const int idx = y * side_ + x;
-    uint8_t& v = cells_[idx];
-    if (v == 0) touched_.push_back(idx);
+    uint8_t& v = cells_[y * side_ + x];
+    if (v == 0) touched_.push_back(static_cast<uint32_t>(y) << 16 | static_cast<uint32_t>(x));
     v = std::max(v, Code(e, level));
   }
 
   template <typename F>
   void ForEach(F&& f) const {
-    for (int idx : touched_) {
-      const uint8_t v = cells_[idx];
-      const CellIndex c{origin_.x + idx % side_, origin_.y + idx / side_};
+    for (const uint32_t xy : touched_) {
+      const uint8_t v = cells_[Index(xy)];
+      const CellIndex c{origin_.x + static_cast<int>(xy & 0xffffu),
+                        origin_.y + static_cast<int>(xy >> 16)};
       if (v > kOccupiedBase) {
         f(c, kOccupiedEvent, v - kOccupiedBase);
       } else if (v > kFreeBase) {
@@ -74,8 +76,14 @@ class EventScratch {
     return static_cast<uint8_t>(e);
   }
 
+  // A touched cell's (x, y) in the square, packed: y above x (the side is far below 2^16),
+  // so that ForEach needs no division.
+  size_t Index(uint32_t xy) const {
+    return static_cast<size_t>(xy >> 16) * static_cast<size_t>(side_) + (xy & 0xffffu);
+  }
+
   std::vector<uint8_t> cells_;
-  std::vector<int> touched_;
+  std::vector<uint32_t> touched_;
   CellIndex origin_;
   int side_ = 0;
 };
