@@ -79,7 +79,7 @@ struct StereoInserter::State {
   ColumnUpdate update;
   std::vector<Span> spans;
   std::vector<RayCell> ray_cells;
-  std::vector<float> cover_gap;  // CastColumn: CoverColumn()
+  std::vector<uint8_t> cover_level;  // CastColumn: CoverColumn()
   std::vector<std::pair<float, float>> lines;
   std::vector<float> mover_near;  // per column: the nearest mover's near side (DropMovers)
   EventScratch scratch;
@@ -604,7 +604,7 @@ void StereoInserter::State::MarkWedge(const Pose2& world_T_robot, int col, const
       return;
     }
     const size_t k = static_cast<size_t>(t / res);
-    if (covering && (k >= cover_gap.size() || cover_gap[k] < 0.0f)) {
+    if (covering && (k >= cover_level.size() || cover_level[k] == 0)) {
       // Not every height seen: not shown free, and counted as observed only if the
       // options say so (stereo_count_uncovered): counted, the paper's "undecided with
       // observation" takes the LRF's word for what the unseen heights may hold (a table
@@ -612,7 +612,7 @@ void StereoInserter::State::MarkWedge(const Pose2& world_T_robot, int col, const
       if (options.stereo_count_uncovered) scratch.Mark(cell, kNoMeasurement);
       return;
     }
-    scratch.Mark(cell, kFreeEvent, covering ? FreeLevel(cover_gap[k]) : BayesUpdater::kLevels);
+    scratch.Mark(cell, kFreeEvent, covering ? cover_level[k] : BayesUpdater::kLevels);
   };
   if (by_ray) {
     for (const RayCell& rc : ray_cells) mark(rc.cell, rc.t, rc.free_end, rc.occupied);
@@ -631,16 +631,17 @@ void StereoInserter::State::MarkWedge(const Pose2& world_T_robot, int col, const
 // are not; 8: up to seven): below the lowest line, or in a gap, an obstacle may be unseen - a low
 // box the camera looks over once it is near, a table top it did not match, a plain cabinet. A line
 // is clear up to the near end of its range interval (a floor pixel's up to where its row
-// meets the floor), and up to the column's free end if its point is beyond it. cover_gap[k]:
-// for the cells at distance [k res, (k + 1) res), the widest height gap between neighbouring
-// lines there, or -1 where they are not covered.
+// meets the floor), and up to the column's free end if its point is beyond it. cover_level[k]:
+// for the cells at distance [k res, (k + 1) res), the strength of their free event by the
+// widest height gap between neighbouring lines there (FreeLevel), or 0 where they are not
+// covered.
 void StereoInserter::State::CoverColumn(int col, double free_end) {
   const double res = options.grid.resolution_m;
   const double H = sensors.stereo.mount.z;
   const double low = options.stereo_free_sight_height_m;
   const double top = sensors.robot.height_m;
   const double gap_per_m = options.stereo_free_sight_gap_rows / sensors.stereo.focal_px;
-  cover_gap.assign(static_cast<size_t>(std::ceil(free_end / res)) + 1, -1.0f);
+  cover_level.assign(static_cast<size_t>(std::ceil(free_end / res)) + 1, 0);
   lines.clear();  // (slope, clear to), by slope
   for (const Sight& s : sights[col]) {
     lines.push_back({s.slope, std::max(s.clear, std::min(s.beyond, static_cast<float>(free_end)))});
@@ -648,7 +649,7 @@ void StereoInserter::State::CoverColumn(int col, double free_end) {
   if (lines.empty() || lines[0].first >= 0.0f) return;
   // Nearer than where the lowest line of all comes down to `low`, nothing is covered.
   const size_t first = static_cast<size_t>(std::max(0.0, (H - low) / -lines[0].first / res - 0.5));
-  for (size_t k = first; k < cover_gap.size(); ++k) {
+  for (size_t k = first; k < cover_level.size(); ++k) {
     const double t = (k + 0.5) * res;
     const double gap = gap_per_m * t;
     bool started = false;
@@ -666,7 +667,7 @@ void StereoInserter::State::CoverColumn(int col, double free_end) {
       }
       reached = h;
       if (reached >= top) {
-        cover_gap[k] = static_cast<float>(widest);
+        cover_level[k] = static_cast<uint8_t>(FreeLevel(static_cast<float>(widest)));
         break;
       }
     }
