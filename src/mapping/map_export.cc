@@ -65,8 +65,7 @@ CellBox ExportBounds(const MapBuilder& map) { return map.ExploredBounds(); }
 
 io::GrayMap FreeSpaceImage(const MapBuilder& map, const CellBox& block) {
   io::GrayMap img = BlankImage(map, block);
-  map.ForEachClassified(block, [&](const CellIndex& c, const OccupancyMap::Classes& k) {
-    if (!k.observed) return;
+  map.ForEachObserved(block, [&](const CellIndex& c, const OccupancyMap::Classes& k) {
     img.cell(c.x - block.min.x, c.y - block.min.y) =
         k.free ? io::GrayMap::kFree : io::GrayMap::kOccupied;
   });

@@ -170,10 +170,10 @@ planning::FreeSpaceGrid Navigator::PlanningWindow(
   planning::FreeSpaceGrid grid(box.width(), box.height(), res,
                                Eigen::Vector2d(box.min.x * res, box.min.y * res),
                                planning::Space::kUnknown);
-  map_.ForEachClassified(box,
-                         [&](const mapping::CellIndex& c, const mapping::OccupancyMap::Classes& k) {
-                           grid.cell(c.x - box.min.x, c.y - box.min.y) = SpaceOf(k);
-                         });
+  map_.ForEachObserved(box,
+                       [&](const mapping::CellIndex& c, const mapping::OccupancyMap::Classes& k) {
+                         grid.cell(c.x - box.min.x, c.y - box.min.y) = SpaceOf(k);
+                       });
   // The robot stands on its own footprint: free, whatever the map says of it (the sensors do
   // not see under the robot, or right behind it) - else no path could start.
   const double own = options_.limits.radius_m + options_.limits.margin_m + 0.05;

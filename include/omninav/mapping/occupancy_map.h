@@ -51,10 +51,13 @@ class OccupancyMap {
     bool observed;  // as Observed()
   };
   Classes Classify(const CellIndex& c) const;
-  // Calls f(cell, classes) for every cell of `block` (in no particular order: a tile at a time).
+  // Calls f(cell, classes) for every observed cell of `block` (in no particular order: a
+  // tile at a time); the others are unknown to every reader, and left out unclassified.
   template <typename F>
-  void ForEachClassified(const CellBox& block, F&& f) const {
-    grid_.ForEachIn(block, [&](const CellIndex& c, const MapCell& mc) { f(c, Classify(c, mc)); });
+  void ForEachObserved(const CellBox& block, F&& f) const {
+    grid_.ForEachIn(block, [&](const CellIndex& c, const MapCell& mc) {
+      if (mc.stereo.touched || mc.lrf.touched) f(c, Classify(c, mc));
+    });
   }
   // Whether either layer has seen the cell (an O or not-O event; directions without a
   // measurement only count, and do not make a cell known).
