@@ -15,6 +15,10 @@ OmniStereoModel::OmniStereoModel(const StereoConfig& config)
   }
   slope_.resize(config.height);
   for (int r = 0; r < config.height; ++r) slope_[r] = (config.v0_px - r) / config.focal_px;
+  floor_disparity_.resize(config.height);
+  for (int r = 0; r < config.height; ++r) {
+    floor_disparity_[r] = slope_[r] < 0.0 ? DisparityFromRho(config.mount.z / -slope_[r]) : 0.0;
+  }
 }
 
 }  // namespace omninav::stereo

@@ -34,7 +34,7 @@ inline PixelKind ClassifyPixel(const OmniStereoModel& model, int row, double dis
                                double k) {
   const double slope = model.RowSlope(row);
   if (slope >= 0.0) return PixelKind::kAboveFloor;
-  const double d_floor = model.DisparityFromRho(model.config().mount.z / -slope);
+  const double d_floor = model.FloorDisparity(row);
   const double tolerance = k * model.config().disparity_sigma_px;
   if (disparity_px > d_floor + tolerance) return PixelKind::kAboveFloor;
   if (disparity_px < d_floor - tolerance) return PixelKind::kBelowFloor;

@@ -28,6 +28,9 @@ class OmniStereoModel {
   double ColumnSin(int col) const { return sin_[col]; }
   // dz / drho of the line of sight of row `row`: (v0 - row) / focal.
   double RowSlope(int row) const { return slope_[row]; }
+  // The disparity of the floor seen along row `row`'s line of sight (one looking down):
+  // DisparityFromRho(mount.z / -RowSlope(row)), kept per row.
+  double FloorDisparity(int row) const { return floor_disparity_[row]; }
 
   double RhoFromDisparity(double disparity_px) const { return fb_ / disparity_px; }
   double DisparityFromRho(double rho_m) const { return fb_ / rho_m; }
@@ -55,6 +58,7 @@ class OmniStereoModel {
   std::vector<double> cos_;
   std::vector<double> sin_;
   std::vector<double> slope_;
+  std::vector<double> floor_disparity_;
 };
 
 }  // namespace omninav::stereo
