@@ -108,6 +108,19 @@ struct StereoInserter::State {
   void SnapRun(int col, size_t first, size_t last);
   void ComputeColumnUpdate(const Pose2& world_T_robot, const OccupancyMap& map);
   void LookThrough(const OccupancyMap& map);
+  // LookThrough: the lowest level whose band's top a line of slope s reaches within a cell's
+  // [t0, t1] - the first with slope_to(top) >= s (the tops' slopes grow with the level):
+  // estimated from the height, then settled by that comparison (64: none).
+  template <typename F>
+  int LowestLevelReached(float s, double t0, double t1, F&& slope_to) const {
+    const double res = options.grid.resolution_m;
+    auto top = [&](int l) { return band_low[l] + res; };
+    const double z = s * (s >= 0.0f ? t0 : t1);
+    int l = static_cast<int>(std::clamp((z - top(0)) / res, 0.0, 64.0));
+    while (l > 0 && slope_to(top(l - 1)) >= s) --l;
+    while (l < 64 && slope_to(top(l)) < s) ++l;
+    return l;
+  }
   void ExtractColumns();
   void AimColumns(const Pose2& world_T_robot);
   bool SurfaceInTree(int col, double near, double far, const OccupancyMap& map) const;
@@ -451,16 +464,20 @@ void StereoInserter::State::LookThrough(const OccupancyMap& map) {
         next_end = *std::min_element(live_reach.begin(), live_reach.begin() + static_cast<long>(n));
       }
       const double inv0 = 1.0 / t0, inv1 = 1.0 / t1;
+      // The slopes whose lines pass the voxel's height band [a, b] (relative to the camera)
+      // somewhere within the cell's [t0, t1] lie in [lo(a), hi(b)]. Both bounds grow with
+      // the level, so each level's search starts where the one below it ended, and the
+      // levels whose band every line passes above are left out at once.
+      auto slope_to = [&](double z) { return static_cast<float>(std::max(z * inv0, z * inv1)); };
       size_t first = 0;
       uint64_t misses = 0;
-      for (uint64_t levels = present; levels != 0; levels &= levels - 1) {
+      const int lowest = LowestLevelReached(live_slope[0], t0, t1, slope_to);
+      const uint64_t reached = lowest >= 64 ? 0 : ~uint64_t{0} << lowest;
+      for (uint64_t levels = present & reached; levels != 0; levels &= levels - 1) {
         const int l = __builtin_ctzll(levels);
-        // The slopes whose lines pass the voxel's height band [a, b] (relative to the
-        // camera) somewhere within the cell's [t0, t1]. Both bounds grow with the level, so
-        // each level's search starts where the one below it ended.
         const double a = band_low[l], b = a + res;
         const float lo = static_cast<float>(std::min(a * inv0, a * inv1));
-        const float hi = static_cast<float>(std::max(b * inv0, b * inv1));
+        const float hi = slope_to(b);
         while (first != n && live_slope[first] < lo) ++first;
         if (first == n) break;  // every line passes below the higher levels
         if (live_slope[first] <= hi) misses |= uint64_t{1} << l;
