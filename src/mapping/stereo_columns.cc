@@ -70,23 +70,35 @@ void GatherPoints(const stereo::StereoPoints& points, const stereo::OmniStereoMo
   for (auto& pts : *per_column) SortNearestFirst(&pts);
 }
 
-// Obstacle points of a column and its two neighbours within [lo, hi], and the lowest of
-// those in the column itself. Counting the neighbours keeps thin horizontal edges (a table
-// top seen by a single row from afar spans many columns) while a mismatch, which is alone,
-// still finds no support.
-int SupportIn(const PointsByColumn& per_column, int col, double lo, double hi, double* lowest) {
+// The points of a column with rho within [lo, hi] (sorted by rho).
+std::pair<std::vector<ColumnPoint>::const_iterator, std::vector<ColumnPoint>::const_iterator>
+PointsIn(const std::vector<ColumnPoint>& pts, double lo, double hi) {
+  auto first = std::lower_bound(pts.begin(), pts.end(), lo,
+                                [](const ColumnPoint& p, double v) { return p.rho < v; });
+  auto last = first;
+  while (last != pts.end() && last->rho <= hi) ++last;
+  return {first, last};
+}
+
+// Obstacle points of a column and its two neighbours within [lo, hi]. Counting the
+// neighbours keeps thin horizontal edges (a table top seen by a single row from afar spans
+// many columns) while a mismatch, which is alone, still finds no support.
+int SupportIn(const PointsByColumn& per_column, int col, double lo, double hi) {
   const int width = static_cast<int>(per_column.size());
   int support = 0;
   for (int dc = -1; dc <= 1; ++dc) {
-    const std::vector<ColumnPoint>& pts = per_column[(col + dc + width) % width];
-    auto it = std::lower_bound(pts.begin(), pts.end(), lo,
-                               [](const ColumnPoint& p, double v) { return p.rho < v; });
-    for (; it != pts.end() && it->rho <= hi; ++it) {
-      ++support;
-      if (dc == 0) *lowest = std::min(*lowest, static_cast<double>(it->z));
-    }
+    const auto [first, last] = PointsIn(per_column[(col + dc + width) % width], lo, hi);
+    support += static_cast<int>(last - first);
   }
   return support;
+}
+
+// The lowest of a column's points within [lo, hi] (1e9 if none).
+double LowestIn(const std::vector<ColumnPoint>& pts, double lo, double hi) {
+  double lowest = 1e9;
+  const auto [first, last] = PointsIn(pts, lo, hi);
+  for (auto it = first; it != last; ++it) lowest = std::min(lowest, static_cast<double>(it->z));
+  return lowest;
 }
 
 // The second pass, for one column: its nearest supported surface (range R, its interval
@@ -96,21 +108,14 @@ void ResolveColumn(const PointsByColumn& per_column, int col, const stereo::Omni
   const std::vector<ColumnPoint>& pts = per_column[col];
   for (const ColumnPoint& p : pts) {
     const auto [lo, hi] = model.RhoInterval(p.disparity, options.range_k);
-    double lowest = 1e9;
-    if (SupportIn(per_column, col, lo, hi, &lowest) < options.min_support) continue;
-    lowest = 1e9;
-    SupportIn(per_column, col, p.rho, hi, &lowest);
+    if (SupportIn(per_column, col, lo, hi) < options.min_support) continue;
+    const double lowest = LowestIn(pts, p.rho, hi);
     // Beyond the paper: the column's own pixels on this surface measure its range
     // independently, so R is their mean disparity's range and the interval shrinks with
     // their number (capped: neighbouring pixels' matching errors are not independent).
     double sum_d = 0.0;
     int n = 0;
-    for (const ColumnPoint& q : pts) {
-      if (q.rho < lo) continue;
-      if (q.rho > hi) break;
-      sum_d += q.disparity;
-      ++n;
-    }
+    for (auto [q, end] = PointsIn(pts, lo, hi); q != end; ++q, ++n) sum_d += q->disparity;
     const double mean_d = sum_d / n;
     const double k = options.range_k / std::sqrt(std::min(n, options.interval_pixels_max));
     const auto [r_lo, r_hi] = model.RhoInterval(mean_d, k);
