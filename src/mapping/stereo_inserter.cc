@@ -446,6 +446,10 @@ void StereoInserter::State::LookThrough(const OccupancyMap& map) {
       live_reach.push_back(s.reach);
     }
     size_t n = live_slope.size();
+    // Past the lines kept, kPad slopes that no band starts above (see the level loop).
+    constexpr size_t kPad = 4;
+    constexpr float kAbove = std::numeric_limits<float>::infinity();
+    live_slope.resize(n + kPad, kAbove);
     for (GridRayIterator it(origin, dirs[col], far, res); !it.done(); it.Next()) {
       const uint64_t present = map.cell(it.cell()).column_present;
       if (present == 0) continue;
@@ -461,6 +465,8 @@ void StereoInserter::State::LookThrough(const OccupancyMap& map) {
         }
         n = kept;
         if (n == 0) break;
+        std::fill(live_slope.begin() + static_cast<long>(n),
+                  live_slope.begin() + static_cast<long>(n + kPad), kAbove);
         next_end = *std::min_element(live_reach.begin(), live_reach.begin() + static_cast<long>(n));
       }
       const double inv0 = 1.0 / t0, inv1 = 1.0 / t1;
@@ -478,9 +484,15 @@ void StereoInserter::State::LookThrough(const OccupancyMap& map) {
         const double a = band_low[l], b = a + res;
         const float lo = static_cast<float>(std::min(a * inv0, a * inv1));
         const float hi = slope_to(b);
-        while (first != n && live_slope[first] < lo) ++first;
-        if (first == n) break;  // every line passes below the higher levels
-        if (live_slope[first] <= hi) misses |= uint64_t{1} << l;
+        // The lines below the band, kPad at a time: as the slopes are sorted, the count of
+        // those below lo among the next kPad is the step (the loop's exit is then taken
+        // almost always at once, where one comparison per line would mispredict it).
+        for (size_t step = kPad; step == kPad; first += step) {
+          step = 0;
+          for (size_t k = 0; k < kPad; ++k) step += live_slope[first + k] < lo ? 1 : 0;
+        }
+        if (first >= n) break;  // every line passes below the higher levels
+        misses |= static_cast<uint64_t>(live_slope[first] <= hi) << l;
       }
       if (misses != 0) update.At(it.cell()).misses |= misses;
     }
