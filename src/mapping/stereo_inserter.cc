@@ -404,7 +404,9 @@ void StereoInserter::State::LookThrough(const OccupancyMap& map) {
   const double res = options.grid.resolution_m;
   for (auto& v : sights) v.clear();
   sights.resize(width);
-  for (size_t i = 0; i < points.cloud.size(); ++i) {
+  // The points came row by row, so the slopes fall: taken last first, each column's lines
+  // are in order (sorted below only if a model's rows are not).
+  for (size_t i = points.cloud.size(); i-- > 0;) {
     // A pixel whose disparity puts its point below the floor is a mismatch: what it saw is
     // nearer than its range, so its line of sight shows nothing free.
     if (kinds[i] == static_cast<uint8_t>(stereo::PixelKind::kBelowFloor)) continue;
@@ -427,9 +429,6 @@ void StereoInserter::State::LookThrough(const OccupancyMap& map) {
   for (int col = 0; col < width; ++col) {
     std::vector<Sight>& sight = sights[col];
     if (sight.empty()) continue;
-    // The points came row by row, so the slopes fall: reversed, they are in order (sorted
-    // only if a model's rows are not).
-    std::reverse(sight.begin(), sight.end());
     auto by_slope = [](const Sight& x, const Sight& y) { return x.slope < y.slope; };
     if (!std::is_sorted(sight.begin(), sight.end(), by_slope)) {
       std::sort(sight.begin(), sight.end(), by_slope);
@@ -678,27 +677,27 @@ void StereoInserter::State::CoverColumn(int col, double free_end) {
   if (lines.empty() || lines[0].first >= 0.0f) return;
   // Nearer than where the lowest line of all comes down to `low`, nothing is covered.
   const size_t first = static_cast<size_t>(std::max(0.0, (H - low) / -lines[0].first / res - 0.5));
+  // The climb from the lowest line clear at the distance; the lines not clear at the front
+  // are not clear farther either, so the front only moves on.
+  size_t front = 0;
   for (size_t k = first; k < cover_level.size(); ++k) {
     const double t = (k + 0.5) * res;
+    while (front < lines.size() && lines[front].second < t) ++front;
+    if (front == lines.size()) return;  // no line reaches this far
+    double reached = H + lines[front].first * t;
+    if (reached > low) continue;  // the lowest line passes above `low`
     const double gap = gap_per_m * t;
-    bool started = false;
-    double reached = 0.0, widest = 0.0;
-    for (const auto& [slope, clear] : lines) {
-      if (clear < t) continue;
-      const double h = H + slope * t;
-      if (!started) {
-        if (h > low) break;
-        started = true;
-      } else if (h - reached > gap) {
-        break;
-      } else {
-        widest = std::max(widest, h - reached);
-      }
+    double widest = 0.0;
+    for (size_t i = front; reached < top;) {
+      if (++i == lines.size()) break;
+      if (lines[i].second < t) continue;
+      const double h = H + lines[i].first * t;
+      if (h - reached > gap) break;
+      widest = std::max(widest, h - reached);
       reached = h;
-      if (reached >= top) {
-        cover_level[k] = static_cast<uint8_t>(FreeLevel(static_cast<float>(widest)));
-        break;
-      }
+    }
+    if (reached >= top) {
+      cover_level[k] = static_cast<uint8_t>(FreeLevel(static_cast<float>(widest)));
     }
   }
 }
