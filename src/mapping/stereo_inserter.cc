@@ -72,10 +72,13 @@ struct StereoInserter::State {
   std::vector<float> far_m;                   // ... and far end (runs too wide for the tree)
   std::vector<std::vector<int>> by_column;    // obstacle point indices per column, nearest first
   std::vector<std::vector<Sight>> sights;     // per column
-  std::vector<float> live_slope, live_reach;  // LookThrough: one column's lines reaching on
-  std::vector<double> band_low;               // ... and each level's band's foot (camera: 0)
-  std::vector<float> known_near;              // per column: the wide surface last looked up
-  std::vector<uint8_t> known;                 // ... and whether the tree holds it
+  std::vector<float> live_slope, live_reach;  // LookThrough: one column's lines reaching on,
+  // and past the n kept, kLinePad slopes that no band starts above (LookAlong)
+  static constexpr size_t kLinePad = 4;
+  static constexpr float kAboveAll = std::numeric_limits<float>::infinity();
+  std::vector<double> band_low;   // ... and each level's band's foot (camera: 0)
+  std::vector<float> known_near;  // per column: the wide surface last looked up
+  std::vector<uint8_t> known;     // ... and whether the tree holds it
   ColumnUpdate update;
   std::vector<Span> spans;
   std::vector<RayCell> ray_cells;
@@ -108,6 +111,9 @@ struct StereoInserter::State {
   void SnapRun(int col, size_t first, size_t last);
   void ComputeColumnUpdate(const Pose2& world_T_robot, const OccupancyMap& map);
   void LookThrough(const OccupancyMap& map);
+  void GatherSights();
+  void LookAlong(int col, const OccupancyMap& map);
+  size_t DropEndedLines(double t1, size_t n, float* next_end);
   // LookThrough: the lowest level whose band's top a line of slope s reaches within a cell's
   // [t0, t1] - the first with slope_to(top) >= s (the tops' slopes grow with the level):
   // estimated from the height, then settled by that comparison (64: none).
@@ -399,13 +405,22 @@ bool StereoInserter::State::SurfaceInTree(int col, double near, double far,
 // pixel's range interval (less one voxel), are seen free (not by mismatches below the floor). Only
 // voxels the tree holds are looked up (MapCell::column_present), along each column's central ray.
 void StereoInserter::State::LookThrough(const OccupancyMap& map) {
-  const int width = sensors.stereo.width;
+  GatherSights();
+  const ColumnLayout& layout = map.columns();
+  const double res = options.grid.resolution_m;
+  band_low.resize(64);
+  for (int l = 0; l < 64; ++l) band_low[l] = layout.LevelZ(l) - 0.5 * res - sensors.stereo.mount.z;
+  for (int col = 0; col < sensors.stereo.width; ++col) LookAlong(col, map);
+}
+
+// Each column's lines of sight.
+void StereoInserter::State::GatherSights() {
   const double H = sensors.stereo.mount.z;
   const double res = options.grid.resolution_m;
   for (auto& v : sights) v.clear();
-  sights.resize(width);
+  sights.resize(sensors.stereo.width);
   // The points came row by row, so the slopes fall: taken last first, each column's lines
-  // are in order (sorted below only if a model's rows are not).
+  // are in order (LookAlong sorts them only if a model's rows are not).
   for (size_t i = points.cloud.size(); i-- > 0;) {
     // A pixel whose disparity puts its point below the floor is a mismatch: what it saw is
     // nearer than its range, so its line of sight shows nothing free.
@@ -423,79 +438,83 @@ void StereoInserter::State::LookThrough(const OccupancyMap& map) {
                                         static_cast<float>(reach), static_cast<float>(clear),
                                         static_cast<float>(rho - res)});
   }
-  const ColumnLayout& layout = map.columns();
-  band_low.resize(64);
-  for (int l = 0; l < 64; ++l) band_low[l] = layout.LevelZ(l) - 0.5 * res - H;
-  for (int col = 0; col < width; ++col) {
-    std::vector<Sight>& sight = sights[col];
-    if (sight.empty()) continue;
-    auto by_slope = [](const Sight& x, const Sight& y) { return x.slope < y.slope; };
-    if (!std::is_sorted(sight.begin(), sight.end(), by_slope)) {
-      std::sort(sight.begin(), sight.end(), by_slope);
-    }
-    float far = 0.0f;
-    for (const Sight& s : sight) far = std::max(far, s.reach);
-    // The lines still reaching the cell (slope, reach): those that end before it are dropped
-    // as the walk passes their reach (at `next_end`, the nearest reach among the lines kept).
-    float next_end = 0.0f;
-    live_slope.clear();
-    live_reach.clear();
-    for (const Sight& s : sight) {
-      live_slope.push_back(s.slope);
-      live_reach.push_back(s.reach);
-    }
-    size_t n = live_slope.size();
-    // Past the lines kept, kPad slopes that no band starts above (see the level loop).
-    constexpr size_t kPad = 4;
-    constexpr float kAbove = std::numeric_limits<float>::infinity();
-    live_slope.resize(n + kPad, kAbove);
-    for (GridRayIterator it(origin, dirs[col], far, res); !it.done(); it.Next()) {
-      const uint64_t present = map.cell(it.cell()).column_present;
-      if (present == 0) continue;
-      const double t0 = std::max(it.t_enter(), 1e-6), t1 = it.t_exit();
-      if (next_end < t1) {
-        // Without a branch per line: which lines end at a cell depends on the data, and the
-        // mispredicted branches cost more than copying every line.
-        size_t kept = 0;
-        for (size_t i = 0; i < n; ++i) {
-          live_slope[kept] = live_slope[i];
-          live_reach[kept] = live_reach[i];
-          kept += live_reach[i] >= t1 ? 1 : 0;
-        }
-        n = kept;
-        if (n == 0) break;
-        std::fill(live_slope.begin() + static_cast<long>(n),
-                  live_slope.begin() + static_cast<long>(n + kPad), kAbove);
-        next_end = *std::min_element(live_reach.begin(), live_reach.begin() + static_cast<long>(n));
-      }
-      const double inv0 = 1.0 / t0, inv1 = 1.0 / t1;
-      // The slopes whose lines pass the voxel's height band [a, b] (relative to the camera)
-      // somewhere within the cell's [t0, t1] lie in [lo(a), hi(b)]. Both bounds grow with
-      // the level, so each level's search starts where the one below it ended, and the
-      // levels whose band every line passes above are left out at once.
-      auto slope_to = [&](double z) { return static_cast<float>(std::max(z * inv0, z * inv1)); };
-      size_t first = 0;
-      uint64_t misses = 0;
-      const int lowest = LowestLevelReached(live_slope[0], t0, t1, slope_to);
-      const uint64_t reached = lowest >= 64 ? 0 : ~uint64_t{0} << lowest;
-      for (uint64_t levels = present & reached; levels != 0; levels &= levels - 1) {
-        const int l = __builtin_ctzll(levels);
-        const double a = band_low[l], b = a + res;
-        const float lo = static_cast<float>(std::min(a * inv0, a * inv1));
-        const float hi = slope_to(b);
-        // The lines below the band, kPad at a time: as the slopes are sorted, the count of
-        // those below lo among the next kPad is the step (the loop's exit is then taken
-        // almost always at once, where one comparison per line would mispredict it).
-        for (size_t step = kPad; step == kPad; first += step) {
-          step = 0;
-          for (size_t k = 0; k < kPad; ++k) step += live_slope[first + k] < lo ? 1 : 0;
-        }
-        if (first >= n) break;  // every line passes below the higher levels
-        misses |= static_cast<uint64_t>(live_slope[first] <= hi) << l;
-      }
-      if (misses != 0) update.At(it.cell()).misses |= misses;
-    }
+}
+
+// One column's central ray, out to its farthest line's reach: the misses at every cell the
+// tree holds voxels in.
+void StereoInserter::State::LookAlong(int col, const OccupancyMap& map) {
+  std::vector<Sight>& sight = sights[col];
+  if (sight.empty()) return;
+  auto by_slope = [](const Sight& x, const Sight& y) { return x.slope < y.slope; };
+  if (!std::is_sorted(sight.begin(), sight.end(), by_slope)) {
+    std::sort(sight.begin(), sight.end(), by_slope);
   }
+  float far = 0.0f;
+  live_slope.clear();
+  live_reach.clear();
+  for (const Sight& s : sight) {
+    far = std::max(far, s.reach);
+    live_slope.push_back(s.slope);
+    live_reach.push_back(s.reach);
+  }
+  size_t n = live_slope.size();
+  live_slope.resize(n + kLinePad, kAboveAll);
+  float next_end = 0.0f;
+  const double res = options.grid.resolution_m;
+  for (GridRayIterator it(origin, dirs[col], far, res); !it.done(); it.Next()) {
+    const uint64_t present = map.cell(it.cell()).column_present;
+    if (present == 0) continue;
+    const double t0 = std::max(it.t_enter(), 1e-6), t1 = it.t_exit();
+    if (next_end < t1) {
+      n = DropEndedLines(t1, n, &next_end);
+      if (n == 0) return;
+    }
+    // The levels of `present` whose voxel a live line passes within the cell's [t0, t1]. The
+    // slopes whose lines pass a voxel's height band [a, b] (relative to the camera) there lie
+    // in [lo(a), hi(b)]. Both bounds grow with the level, so each level's search starts where
+    // the one below it ended, and the levels whose band every line passes above are left out
+    // at once.
+    const double inv0 = 1.0 / t0, inv1 = 1.0 / t1;
+    auto slope_to = [&](double z) { return static_cast<float>(std::max(z * inv0, z * inv1)); };
+    size_t first = 0;
+    uint64_t misses = 0;
+    const int lowest = LowestLevelReached(live_slope[0], t0, t1, slope_to);
+    const uint64_t reached = lowest >= 64 ? 0 : ~uint64_t{0} << lowest;
+    for (uint64_t levels = present & reached; levels != 0; levels &= levels - 1) {
+      const int l = __builtin_ctzll(levels);
+      const double a = band_low[l], b = a + res;
+      const float lo = static_cast<float>(std::min(a * inv0, a * inv1));
+      const float hi = slope_to(b);
+      // The lines below the band, kLinePad at a time: as the slopes are sorted, the count of
+      // those below lo among the next kLinePad is the step (the loop's exit is then taken
+      // almost always at once, where one comparison per line would mispredict it).
+      for (size_t step = kLinePad; step == kLinePad; first += step) {
+        step = 0;
+        for (size_t k = 0; k < kLinePad; ++k) step += live_slope[first + k] < lo ? 1 : 0;
+      }
+      if (first >= n) break;  // every line passes below the higher levels
+      misses |= static_cast<uint64_t>(live_slope[first] <= hi) << l;
+    }
+    if (misses != 0) update.At(it.cell()).misses |= misses;
+  }
+}
+
+// Of the first n lines, those still reaching past t1, kept in order (slope, reach): how
+// many, and *next_end the nearest of their reaches. Without a branch per line: which lines
+// end at a cell depends on the data, and the mispredicted branches cost more than copying
+// every line.
+size_t StereoInserter::State::DropEndedLines(double t1, size_t n, float* next_end) {
+  size_t kept = 0;
+  for (size_t i = 0; i < n; ++i) {
+    live_slope[kept] = live_slope[i];
+    live_reach[kept] = live_reach[i];
+    kept += live_reach[i] >= t1 ? 1 : 0;
+  }
+  if (kept == 0) return 0;
+  std::fill(live_slope.begin() + static_cast<long>(kept),
+            live_slope.begin() + static_cast<long>(kept + kLinePad), kAboveAll);
+  *next_end = *std::min_element(live_reach.begin(), live_reach.begin() + static_cast<long>(kept));
+  return kept;
 }
 
 // What each column says, as spans: free before R_min, occupied over [R_min, R_max] when R is
