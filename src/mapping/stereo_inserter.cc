@@ -64,19 +64,20 @@ struct StereoInserter::State {
   stereo::StereoPoints points;
   pcl::PointCloud<pcl::PointXYZ> world_cloud;
   std::vector<StereoColumn> columns;
-  Eigen::Vector2d origin{0.0, 0.0};           // the camera in the world (AimColumns)
-  std::vector<Eigen::Vector2d> dirs;          // per column: its bearing's unit vector in the world
-  std::vector<uint8_t> kinds;                 // per point: stereo::PixelKind
-  std::vector<uint8_t> insert;                // per point: goes into the OcTree
-  std::vector<float> near_m;                  // per point: near end of its range interval
-  std::vector<float> far_m;                   // ... and far end (runs too wide for the tree)
-  std::vector<std::vector<int>> by_column;    // obstacle point indices per column, nearest first
-  std::vector<std::vector<Sight>> sights;     // per column
-  std::vector<float> live_slope, live_reach;  // LookThrough: one column's lines reaching on,
-  // and past the n kept, kLinePad slopes that no band starts above (LookAlong)
+  Eigen::Vector2d origin{0.0, 0.0};         // the camera in the world (AimColumns)
+  std::vector<Eigen::Vector2d> dirs;        // per column: its bearing's unit vector in the world
+  std::vector<uint8_t> kinds;               // per point: stereo::PixelKind
+  std::vector<uint8_t> insert;              // per point: goes into the OcTree
+  std::vector<float> near_m;                // per point: near end of its range interval
+  std::vector<float> far_m;                 // ... and far end (runs too wide for the tree)
+  std::vector<std::vector<int>> by_column;  // obstacle point indices per column, nearest first
+  std::vector<std::vector<Sight>> sights;   // per column
+  // LookThrough: one column's lines reaching on (past the n kept, kLinePad slopes that no
+  // band starts above), and each level's band's foot (camera: 0).
   static constexpr size_t kLinePad = 4;
   static constexpr float kAboveAll = std::numeric_limits<float>::infinity();
-  std::vector<double> band_low;   // ... and each level's band's foot (camera: 0)
+  std::vector<float> live_slope, live_reach;
+  std::vector<double> band_low;
   std::vector<float> known_near;  // per column: the wide surface last looked up
   std::vector<uint8_t> known;     // ... and whether the tree holds it
   ColumnUpdate update;
