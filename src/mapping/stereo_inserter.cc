@@ -25,6 +25,13 @@
 namespace omninav::mapping {
 namespace {
 
+// A point's horizontal distance from (x, y). Not std::hypot, which guards against an
+// overflow that a range cannot reach and costs a library call per point.
+double HorizontalRange(const pcl::PointXYZ& p, double x, double y) {
+  const double dx = p.x - x, dy = p.y - y;
+  return std::sqrt(dx * dx + dy * dy);
+}
+
 bool KeyLess(const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) {
   return std::tie(a[0], a[1], a[2]) < std::tie(b[0], b[1], b[2]);
 }
@@ -222,7 +229,7 @@ void StereoInserter::State::DropMovers(const Pose2& world_T_robot,
   }
   size_t kept = 0;
   for (size_t i = 0; i < points.cloud.size(); ++i) {
-    const double rho = std::hypot(points.cloud[i].x - camera.x(), points.cloud[i].y - camera.y());
+    const double rho = HorizontalRange(points.cloud[i], camera.x(), camera.y());
     const double far = model.RhoInterval(points.disparity_px[i], options.stereo_range_k).second;
     if (std::max(far, rho) >= mover_near[points.column[i]]) continue;
     points.cloud[kept] = points.cloud[i];
@@ -426,8 +433,8 @@ void StereoInserter::State::GatherSights() {
     // A pixel whose disparity puts its point below the floor is a mismatch: what it saw is
     // nearer than its range, so its line of sight shows nothing free.
     if (kinds[i] == static_cast<uint8_t>(stereo::PixelKind::kBelowFloor)) continue;
-    const double rho = std::hypot(points.cloud[i].x - sensors.stereo.mount.x,
-                                  points.cloud[i].y - sensors.stereo.mount.y);
+    const double rho =
+        HorizontalRange(points.cloud[i], sensors.stereo.mount.x, sensors.stereo.mount.y);
     const double reach = std::min<double>(near_m[i], options.stereo_max_range_m) - res;
     if (reach <= 0.0) continue;
     double clear = reach;
