@@ -84,6 +84,12 @@ struct StereoInserter::State {
   static constexpr size_t kLinePad = 4;
   static constexpr float kAboveAll = std::numeric_limits<float>::infinity();
   std::vector<float> live_slope, live_reach;
+  struct HeldCell {
+    CellIndex cell;
+    double t_enter, t_exit;
+    uint64_t present;  // MapCell::column_present
+  };
+  std::vector<HeldCell> held;  // the cells of the ray the tree holds voxels in
   std::vector<double> band_low;
   std::vector<float> known_near;  // per column: the wide surface last looked up
   std::vector<uint8_t> known;     // ... and whether the tree holds it
@@ -469,10 +475,16 @@ void StereoInserter::State::LookAlong(int col, const OccupancyMap& map) {
   live_slope.resize(n + kLinePad, kAboveAll);
   float next_end = 0.0f;
   const double res = options.grid.resolution_m;
+  // The cells the tree holds voxels in first, then their levels: the walk alone is a tight
+  // loop, and nine cells in ten hold none.
+  held.clear();
   for (GridRayIterator it(origin, dirs[col], far, res); !it.done(); it.Next()) {
     const uint64_t present = map.cell(it.cell()).column_present;
-    if (present == 0) continue;
-    const double t0 = std::max(it.t_enter(), 1e-6), t1 = it.t_exit();
+    if (present != 0) held.push_back({it.cell(), it.t_enter(), it.t_exit(), present});
+  }
+  for (const HeldCell& h : held) {
+    const uint64_t present = h.present;
+    const double t0 = std::max(h.t_enter, 1e-6), t1 = h.t_exit;
     if (next_end < t1) {
       n = DropEndedLines(t1, n, &next_end);
       if (n == 0) return;
@@ -503,7 +515,7 @@ void StereoInserter::State::LookAlong(int col, const OccupancyMap& map) {
       if (first >= n) break;  // every line passes below the higher levels
       misses |= static_cast<uint64_t>(live_slope[first] <= hi) << l;
     }
-    if (misses != 0) update.At(it.cell()).misses |= misses;
+    if (misses != 0) update.At(h.cell).misses |= misses;
   }
 }
 
