@@ -34,7 +34,8 @@ class TiledGrid {
     return tile->cells[Offset(c)];
   }
 
-  // Calls f(cell, value) for every cell of `box`, a tile at a time (one lookup per tile).
+  // Calls f(cell, value) for every cell of `box` in a tile ever written, a tile at a time (one
+  // lookup per tile); the cells of the others, which read T{}, are left out.
   template <typename F>
   void ForEachIn(const CellBox& box, F&& f) const {
     for (int ty = box.min.y >> kTileBits; ty <= box.max.y >> kTileBits; ++ty) {
@@ -44,10 +45,11 @@ class TiledGrid {
         const int x0 = std::max(box.min.x, tx * kTileSize);
         const int x1 = std::min(box.max.x, tx * kTileSize + kTileSize - 1);
         const Tile* tile = FindTile(tx, ty);
+        if (tile == nullptr) continue;
         for (int y = y0; y <= y1; ++y) {
           for (int x = x0; x <= x1; ++x) {
             const CellIndex c{x, y};
-            f(c, tile ? tile->cells[Offset(c)] : default_);
+            f(c, tile->cells[Offset(c)]);
           }
         }
       }
