@@ -72,7 +72,8 @@ struct StereoInserter::State {
   pcl::PointCloud<pcl::PointXYZ> world_cloud;
   std::vector<StereoColumn> columns;
   Eigen::Vector2d origin{0.0, 0.0};         // the camera in the world (AimColumns)
-  std::vector<Eigen::Vector2d> dirs;        // per column: its bearing's unit vector in the world
+  std::vector<double> bearings;             // per column: its bearing in the world
+  std::vector<Eigen::Vector2d> dirs;        // ... and its unit vector
   std::vector<uint8_t> kinds;               // per point: stereo::PixelKind
   std::vector<uint8_t> insert;              // per point: goes into the OcTree
   std::vector<float> near_m;                // per point: near end of its range interval
@@ -104,15 +105,11 @@ struct StereoInserter::State {
   int update_radius = 0;  // of the column update's dense index: the stereo's range
 
   double fb() const { return sensors.stereo.focal_px * sensors.stereo.baseline_m; }
-  double Bearing(const Pose2& world_T_robot, int col) const {
-    return world_T_robot.theta + model.ColumnBearing(col);
-  }
   // ForEachWedgeCell for column col's wedge, with `mid` its span and its neighbours' beside.
   template <typename Reach, typename F>
-  void ForEachColumnWedgeCell(const Pose2& world_T_robot, int col, const Span& mid, Reach&& reach,
-                              F&& f) const {
+  void ForEachColumnWedgeCell(int col, const Span& mid, Reach&& reach, F&& f) const {
     const int width = sensors.stereo.width;
-    ForEachWedgeCell(origin, Bearing(world_T_robot, col), dirs[col], 2.0 * M_PI / width,
+    ForEachWedgeCell(origin, bearings[col], dirs[col], 2.0 * M_PI / width,
                      spans[(col + width - 1) % width], mid, spans[(col + 1) % width],
                      options.grid.resolution_m, reach, f);
   }
@@ -146,13 +143,11 @@ struct StereoInserter::State {
   bool SurfaceInTree(int col, double near, double far, const OccupancyMap& map) const;
   void BuildSpans(const OccupancyMap& map, MapCounters* counters);
   bool TakeLrfRange(int col, const OccupancyMap& map, Span* span);
-  void CastColumns(const Pose2& world_T_robot, const OccupancyMap& map, MapCounters* counters);
-  void CastColumn(const Pose2& world_T_robot, int col, const OccupancyMap& map,
-                  MapCounters* counters);
-  void CountUnmeasured(const Pose2& world_T_robot, int col);
-  void GatherWedge(const Pose2& world_T_robot, int col);
-  void MarkWedge(const Pose2& world_T_robot, int col, const OccupancyMap& map,
-                 MapCounters* counters);
+  void CastColumns(const OccupancyMap& map, MapCounters* counters);
+  void CastColumn(int col, const OccupancyMap& map, MapCounters* counters);
+  void CountUnmeasured(int col);
+  void GatherWedge(int col);
+  void MarkWedge(int col, const OccupancyMap& map, MapCounters* counters);
   bool SkipRay(int col, const OccupancyMap& map) const;
   void CoverColumn(int col, double free_end);
   int FreeLevel(double gap) const;
@@ -194,7 +189,7 @@ void StereoInserter::Insert(const DisparityImage& image, const Pose2& world_T_ro
   counters->obstacle_voxels_inserted += s.update.HitCount();
   counters->voxels_looked_through += s.update.MissCount();
   s.BuildSpans(*map, counters);
-  s.CastColumns(world_T_robot, *map, counters);
+  s.CastColumns(*map, counters);
   map->ApplyStereo(s.scratch);
 }
 
@@ -257,10 +252,11 @@ void StereoInserter::State::DropMovers(const Pose2& world_T_robot,
 // them this frame.
 void StereoInserter::State::AimColumns(const Pose2& world_T_robot) {
   origin = world_T_robot * Eigen::Vector2d(sensors.stereo.mount.x, sensors.stereo.mount.y);
+  bearings.resize(sensors.stereo.width);
   dirs.resize(sensors.stereo.width);
   for (int col = 0; col < sensors.stereo.width; ++col) {
-    const double bearing = Bearing(world_T_robot, col);
-    dirs[col] = {std::cos(bearing), std::sin(bearing)};
+    bearings[col] = world_T_robot.theta + model.ColumnBearing(col);
+    dirs[col] = {std::cos(bearings[col]), std::sin(bearings[col])};
   }
 }
 
@@ -588,22 +584,20 @@ bool StereoInserter::State::TakeLrfRange(int col, const OccupancyMap& map, Span*
   return false;
 }
 
-void StereoInserter::State::CastColumns(const Pose2& world_T_robot, const OccupancyMap& map,
-                                        MapCounters* counters) {
+void StereoInserter::State::CastColumns(const OccupancyMap& map, MapCounters* counters) {
   scratch.Reset(WorldToCell(origin, options.grid.resolution_m), scratch_radius);
   for (int col = 0; col < sensors.stereo.width; ++col) {
-    CastColumn(world_T_robot, col, map, counters);
+    CastColumn(col, map, counters);
   }
 }
 
 // One column's wedge into the scratch: no measurement where nothing was measured, not-O
 // before its free end unless the visibility check keeps an old obstacle, O in its interval.
-void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, const OccupancyMap& map,
-                                       MapCounters* counters) {
-  CountUnmeasured(world_T_robot, col);
+void StereoInserter::State::CastColumn(int col, const OccupancyMap& map, MapCounters* counters) {
+  CountUnmeasured(col);
   if (!spans[col].measured) return;
   if (options.stereo_free_sight_height_m > 0.0) CoverColumn(col, spans[col].free_end);
-  MarkWedge(world_T_robot, col, map, counters);
+  MarkWedge(col, map, counters);
 }
 
 // Nothing measured beyond the floor evidence (a textureless object, perhaps), or no range
@@ -611,24 +605,23 @@ void StereoInserter::State::CastColumn(const Pose2& world_T_robot, int col, cons
 // say so (stereo_count_uncovered; off, a column the matcher matched nothing of is a
 // failure in that direction, as a blank frame is one everywhere: a table top seen
 // edge-on before a plain wall, which the LRF's word would free).
-void StereoInserter::State::CountUnmeasured(const Pose2& world_T_robot, int col) {
+void StereoInserter::State::CountUnmeasured(int col) {
   const Span& span = spans[col];
   const bool counts = span.measured ? !columns[col].has_obstacle : options.stereo_count_uncovered;
   if (!counts) return;
   const double from = span.measured ? span.free_end : 0.0;
   const double to = std::min<double>(options.no_return_range_m, mover_near[col]);
   auto count_reach = [&](const Span&) { return to; };
-  ForEachColumnWedgeCell(world_T_robot, col, Span{}, count_reach,
-                         [&](const CellIndex& c, double t, const Span&) {
-                           if (t > from) scratch.Mark(c, kNoMeasurement);
-                         });
+  ForEachColumnWedgeCell(col, Span{}, count_reach, [&](const CellIndex& c, double t, const Span&) {
+    if (t > from) scratch.Mark(c, kNoMeasurement);
+  });
 }
 
 // The cells of the column's wedge, with what the span (blended with its neighbours' at the
 // wedge's sides) says at each.
-void StereoInserter::State::GatherWedge(const Pose2& world_T_robot, int col) {
+void StereoInserter::State::GatherWedge(int col) {
   ray_cells.clear();
-  ForEachColumnWedgeCell(world_T_robot, col, spans[col], FreeReach,
+  ForEachColumnWedgeCell(col, spans[col], FreeReach,
                          [&](const CellIndex& c, double t, const Span& s) {
                            ray_cells.push_back({c, t, s.free_end, s.occupied && t >= s.occ_start});
                          });
@@ -637,8 +630,7 @@ void StereoInserter::State::GatherWedge(const Pose2& world_T_robot, int col) {
 // The wedge's events: not-O before the free end (left out where the visibility check keeps
 // an old obstacle, or the lines of sight do not cover the heights; weakened where they pass
 // farther apart than a thin obstacle), O in the occupied interval.
-void StereoInserter::State::MarkWedge(const Pose2& world_T_robot, int col, const OccupancyMap& map,
-                                      MapCounters* counters) {
+void StereoInserter::State::MarkWedge(int col, const OccupancyMap& map, MapCounters* counters) {
   const double res = options.grid.resolution_m;
   const Span& span = spans[col];
   // Beyond the paper (option stereo_interval_ref_m): a detection spread over a wide interval
@@ -654,7 +646,7 @@ void StereoInserter::State::MarkWedge(const Pose2& world_T_robot, int col, const
   const bool by_ray = options.visibility == VisibilityMode::kRay;
   bool skip_free = false;
   if (by_ray) {  // the whole ray is looked at before any of it is marked
-    GatherWedge(world_T_robot, col);
+    GatherWedge(col);
     skip_free = SkipRay(col, map);
     if (skip_free) ++counters->stereo_rays_skipped;
   }
@@ -685,10 +677,9 @@ void StereoInserter::State::MarkWedge(const Pose2& world_T_robot, int col, const
     for (const RayCell& rc : ray_cells) mark(rc.cell, rc.t, rc.free_end, rc.occupied);
     return;
   }
-  ForEachColumnWedgeCell(world_T_robot, col, span, FreeReach,
-                         [&](const CellIndex& c, double t, const Span& s) {
-                           mark(c, t, s.free_end, s.occupied && t >= s.occ_start);
-                         });
+  ForEachColumnWedgeCell(col, span, FreeReach, [&](const CellIndex& c, double t, const Span& s) {
+    mark(c, t, s.free_end, s.occupied && t >= s.occ_start);
+  });
 }
 
 // Beyond the paper (option stereo_free_sight_height_m): a line of sight shows free only the
