@@ -468,7 +468,7 @@ void StereoInserter::State::LookAlong(int col, const OccupancyMap& map) {
     live_reach.push_back(s.reach);
   }
   size_t n = live_slope.size();
-  live_slope.resize(n + kLinePad, kAboveAll);
+  live_slope.resize(n + kLinePad);  // the padding is written by DropEndedLines, at the first cell
   float next_end = 0.0f;
   const double res = options.grid.resolution_m;
   // The cells the tree holds voxels in first, then their levels: the walk alone is a tight

@@ -1,4 +1,5 @@
 #include "omninav/mapping/map_builder.h"
+#include "omninav/mapping/column_layout.h"
 #include "omninav/mapping/height_tree.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include "helpers/test_helpers.h"
 #include "omninav/sim/ray_caster.h"
 #include "omninav/sim/sensor_simulators.h"
+#include "omninav/stereo/omni_stereo_model.h"
 
 namespace omninav::mapping {
 namespace {
@@ -268,6 +270,61 @@ TEST_F(StereoWallTest, APhantomLookedThroughLeavesTheTreeAndTheStatistics) {
   const octomap::OcTreeNode* wall = map.octree().search(3.025, 0.025, 0.525);
   ASSERT_NE(wall, nullptr);
   EXPECT_TRUE(map.octree().isNodeOccupied(wall));
+}
+
+// Eq. (3) in 3D, level by level: the columns at 0.5 and 1.5 m in front of the wall are looked
+// through at exactly the levels whose height band one of the camera's lines of sight (one a
+// row, each to the wall or the floor) passes within the cell, and behind the wall at none.
+// The robot is made 2 m tall, so that its columns reach above the highest line. The levels
+// passed by the highest line alone, and those above it where the near column's many lines
+// all pass below, are where a search that steps past the lines below a band several at a
+// time has to stop exactly.
+TEST_F(StereoWallTest, EveryLevelALineOfSightPassesIsLookedThrough) {
+  sensors_.robot.height_m = 2.0;
+  MapBuilder map(PaperFreeSpace(), sensors_);
+  const ColumnLayout& layout = map.columns();
+  const double res = 0.05, behind = 3.275;
+  const float start = 1.0f;  // occupied, clear of the clamping bounds
+  for (double at : {0.525, 1.475, behind}) {
+    for (int l = 0; l < layout.levels(); ++l) map.SetVoxel(at, 0.025, layout.LevelZ(l), start);
+  }
+  map.InsertStereo(Frame().disparity, Pose2());
+  const stereo::OmniStereoModel model(sensors_.stereo);
+  const double H = sensors_.stereo.mount.z;
+  for (const double t0 : {0.5, 1.45}) {
+    const double t1 = t0 + res, x = t0 + 0.5 * res;
+    // How many rows' lines have their slope within level l's [lo, hi] at the cell, widened
+    // by `margin` (the map's slopes are the points', in floats).
+    auto rows_passing = [&](int l, double margin) {
+      const double a = layout.LevelZ(l) - 0.5 * res - H, b = a + res;
+      const double lo = std::min(a / t0, a / t1) - margin, hi = std::max(b / t0, b / t1) + margin;
+      int n = 0;
+      for (int r = 0; r < sensors_.stereo.height; ++r) {
+        n += model.RowSlope(r) >= lo && model.RowSlope(r) <= hi;
+      }
+      return n;
+    };
+    int passed = 0, by_one = 0, above = 0;
+    for (int l = 0; l < layout.levels(); ++l) {
+      const bool missed = map.octree().search(x, 0.025, layout.LevelZ(l))->getLogOdds() < start;
+      if (rows_passing(l, -1e-4) > 0) {
+        EXPECT_TRUE(missed) << x << " m, level " << l;
+        ++passed;
+        by_one += rows_passing(l, 1e-4) == 1;
+      } else if (rows_passing(l, 1e-4) == 0) {
+        EXPECT_FALSE(missed) << x << " m, level " << l;
+        above += layout.LevelZ(l) > H;
+      }
+    }
+    EXPECT_GE(passed, t0 < 1.0 ? 8 : 25) << x;
+    EXPECT_GE(above, 8) << x;
+    if (t0 > 1.0) {
+      EXPECT_GE(by_one, 1);
+    }
+  }
+  for (int l = 0; l < layout.levels(); ++l) {
+    EXPECT_EQ(map.octree().search(behind, 0.025, layout.LevelZ(l))->getLogOdds(), start) << l;
+  }
 }
 
 // A voxel at the tree's clamping minimum that is looked through, or at its maximum that is
