@@ -97,8 +97,8 @@ struct StereoInserter::State {
   ColumnUpdate update;
   std::vector<Span> spans;
   std::vector<RayCell> ray_cells;
-  std::vector<uint8_t> cover_level;  // CastColumn: CoverColumn()
-  std::vector<std::pair<float, float>> lines;
+  std::vector<uint8_t> cover_level;              // CastColumn: CoverColumn()
+  std::vector<std::pair<double, double>> lines;  // (slope, clear to): the floats, widened once
   std::vector<float> mover_near;  // per column: the nearest mover's near side (DropMovers)
   EventScratch scratch;
   int scratch_radius = 0;
@@ -704,7 +704,7 @@ void StereoInserter::State::CoverColumn(int col, double free_end) {
   for (const Sight& s : sights[col]) {
     lines.push_back({s.slope, std::max(s.clear, std::min(s.beyond, static_cast<float>(free_end)))});
   }
-  if (lines.empty() || lines[0].first >= 0.0f) return;
+  if (lines.empty() || lines[0].first >= 0.0) return;
   // Nearer than where the lowest line of all comes down to `low`, nothing is covered.
   const size_t first = static_cast<size_t>(std::max(0.0, (H - low) / -lines[0].first / res - 0.5));
   // The climb from the lowest line clear at the distance; the lines not clear at the front
