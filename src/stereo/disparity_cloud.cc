@@ -11,8 +11,8 @@ void ReprojectDisparity(const DisparityImage& image, const OmniStereoModel& mode
                         StereoPoints* out) {
   const StereoConfig& c = model.config();
   // Counted first, then written in place: four push_backs a pixel cost more than the count.
-  const size_t n = image.data.size() -
-                   static_cast<size_t>(std::count(image.data.begin(), image.data.end(), 0));
+  const size_t n =
+      image.data.size() - static_cast<size_t>(std::count(image.data.begin(), image.data.end(), 0));
   out->cloud.resize(n);
   out->row.resize(n);
   out->column.resize(n);
