@@ -459,16 +459,15 @@ void StereoInserter::State::LookAlong(int col, const OccupancyMap& map) {
   if (!std::is_sorted(sight.begin(), sight.end(), by_slope)) {
     std::sort(sight.begin(), sight.end(), by_slope);
   }
-  float far = 0.0f;
-  live_slope.clear();
-  live_reach.clear();
-  for (const Sight& s : sight) {
-    far = std::max(far, s.reach);
-    live_slope.push_back(s.slope);
-    live_reach.push_back(s.reach);
-  }
-  size_t n = live_slope.size();
+  size_t n = sight.size();
   live_slope.resize(n + kLinePad);  // the padding is written by DropEndedLines, at the first cell
+  live_reach.resize(n);
+  float far = 0.0f;
+  for (size_t i = 0; i < n; ++i) {
+    far = std::max(far, sight[i].reach);
+    live_slope[i] = sight[i].slope;
+    live_reach[i] = sight[i].reach;
+  }
   float next_end = 0.0f;
   const double res = options.grid.resolution_m;
   // The cells the tree holds voxels in first, then their levels: the walk alone is a tight
