@@ -74,13 +74,13 @@ io::GrayMap FreeSpaceImage(const MapBuilder& map, const CellBox& block) {
 
 io::GrayMap StereoImage(const MapBuilder& map, const CellBox& block) {
   return Render(map, block, [&](const CellIndex& c) {
-    return ProbabilityValue(map.StereoProbability(c), map.cell(c).stereo.touched);
+    return ProbabilityValue(map.StereoProbability(c), map.layers(c).stereo.touched);
   });
 }
 
 io::GrayMap LrfImage(const MapBuilder& map, const CellBox& block) {
   return Render(map, block, [&](const CellIndex& c) {
-    return ProbabilityValue(map.LrfProbability(c), map.cell(c).lrf.touched);
+    return ProbabilityValue(map.LrfProbability(c), map.layers(c).lrf.touched);
   });
 }
 

@@ -33,10 +33,10 @@ OccupancyMap::OccupancyMap(const MappingOptions& options, const SensorConfig& se
 
 OccupancyMap::~OccupancyMap() = default;
 
-void OccupancyMap::Apply(const EventScratch& events, LayerCell MapCell::*layer,
+void OccupancyMap::Apply(const EventScratch& events, LayerCell CellLayers::*layer,
                          const BayesUpdater& bayes) {
   events.ForEach([&](const CellIndex& c, Event e, int level) {
-    LayerCell& cell = grid_.Mutable(c).*layer;
+    LayerCell& cell = layers_.Mutable(c).*layer;
     switch (e) {
       case kOccupiedEvent:
         bayes.Occupied(&cell, level);
@@ -59,7 +59,7 @@ void OccupancyMap::ApplyColumns(const ColumnUpdate& update) {
 }
 
 void OccupancyMap::ApplyColumn(const ColumnChange& c) {
-  MapCell& mc = grid_.Mutable(c.cell);
+  CellColumn& mc = column_cells_.Mutable(c.cell);
   VoxelColumn column(octree_.get(), static_cast<octomap::key_type>(c.cell.x + kKeyCenter),
                      static_cast<octomap::key_type>(c.cell.y + kKeyCenter));
   // A voxel clamped at the bound an update pushes it to stays there (OctoMap's
@@ -96,10 +96,10 @@ void OccupancyMap::SetVoxel(double x, double y, double z, float log_odds) {
 
 void OccupancyMap::Track(const octomap::OcTreeKey& key, const HeightNode* node) {
   const int level = layout_->Level(key[2]);
-  if (level >= 0) Track(&grid_.Mutable(KeyCell(key)), level, node);
+  if (level >= 0) Track(&column_cells_.Mutable(KeyCell(key)), level, node);
 }
 
-void OccupancyMap::Track(MapCell* mc, int level, const HeightNode* node) {
+void OccupancyMap::Track(CellColumn* mc, int level, const HeightNode* node) {
   if (node == nullptr) return;
   const uint64_t bit = uint64_t{1} << level;
   mc->column_present |= bit;
@@ -114,7 +114,7 @@ void OccupancyMap::Track(MapCell* mc, int level, const HeightNode* node) {
   }
 }
 
-void OccupancyMap::AddView(MapCell* mc, VoxelColumn* column, int top_level, bool across_plane) {
+void OccupancyMap::AddView(CellColumn* mc, VoxelColumn* column, int top_level, bool across_plane) {
   // The view counts at the column's highest voxel at or below its top that the tree holds
   // (occupied or not), else at the lowest above it.
   const uint64_t bit = top_level >= 63 ? ~uint64_t{0} : (uint64_t{2} << top_level) - 1;
@@ -130,20 +130,20 @@ void OccupancyMap::AddView(MapCell* mc, VoxelColumn* column, int top_level, bool
 }
 
 OccupancyMap::Classes OccupancyMap::Classify(const CellIndex& c) const {
-  return Classify(c, grid_.Get(c));
+  return Classify(c, layers_.Get(c), stereo_bayes_, lrf_bayes_);
 }
 
 CellClass OccupancyMap::StereoClass(const CellIndex& c) const {
-  return stereo_bayes_.Classify(grid_.Get(c).stereo);
+  return stereo_bayes_.Classify(layers_.Get(c).stereo);
 }
 CellClass OccupancyMap::LrfClass(const CellIndex& c) const {
-  return lrf_bayes_.Classify(grid_.Get(c).lrf);
+  return lrf_bayes_.Classify(layers_.Get(c).lrf);
 }
 double OccupancyMap::StereoProbability(const CellIndex& c) const {
-  return stereo_bayes_.Probability(grid_.Get(c).stereo);
+  return stereo_bayes_.Probability(layers_.Get(c).stereo);
 }
 double OccupancyMap::LrfProbability(const CellIndex& c) const {
-  return lrf_bayes_.Probability(grid_.Get(c).lrf);
+  return lrf_bayes_.Probability(layers_.Get(c).lrf);
 }
 
 bool OccupancyMap::Free(const CellIndex& c) const { return Classify(c).free; }
@@ -156,15 +156,23 @@ bool OccupancyMap::LrfObstacleNear(const CellIndex& c) const {
     for (int dx = -r; dx <= r; ++dx) {
       if (dx * dx + dy * dy > r * r) continue;
       const CellIndex n{c.x + dx, c.y + dy};
-      if (lrf_bayes_.Classify(grid_.Get(n).lrf) == CellClass::kObstacle) return true;
+      if (lrf_bayes_.Classify(layers_.Get(n).lrf) == CellClass::kObstacle) return true;
     }
   }
   return false;
 }
 
 bool OccupancyMap::Observed(const CellIndex& c) const {
-  const MapCell& mc = grid_.Get(c);
-  return mc.stereo.touched || mc.lrf.touched;
+  const CellLayers& l = layers_.Get(c);
+  return l.stereo.touched || l.lrf.touched;
+}
+
+CellBox OccupancyMap::ExploredBounds() const {
+  const CellBox a = layers_.Bounds(), b = column_cells_.Bounds();
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return {{std::min(a.min.x, b.min.x), std::min(a.min.y, b.min.y)},
+          {std::max(a.max.x, b.max.x), std::max(a.max.y, b.max.y)}};
 }
 
 CellBox OccupancyMap::Window(const Pose2& world_T_robot) const {
@@ -173,7 +181,8 @@ CellBox OccupancyMap::Window(const Pose2& world_T_robot) const {
 }
 
 void OccupancyMap::ForgetOutside(const CellBox& keep) {
-  grid_.EraseTilesOutside(keep);
+  layers_.EraseTilesOutside(keep);
+  column_cells_.EraseTilesOutside(keep);
   // Rebuild the tree from the voxels inside the kept block, with their views (deleting
   // nodes one by one from a lazily updated tree is not supported by OctoMap).
   const double res = options_.grid.resolution_m;

@@ -88,7 +88,7 @@ struct StereoInserter::State {
   struct HeldCell {
     CellIndex cell;
     double t_enter, t_exit;
-    uint64_t present;  // MapCell::column_present
+    uint64_t present;  // CellColumn::column_present
   };
   std::vector<HeldCell> held;  // the cells of the ray the tree holds voxels in
   std::vector<double> band_low;
@@ -405,7 +405,7 @@ bool StereoInserter::State::SurfaceInTree(int col, double near, double far,
   const double res = options.grid.resolution_m;
   for (GridRayIterator it(origin, dirs[col], far, res, near - res); !it.done(); it.Next()) {
     if (it.t_exit() < near) continue;
-    if (map.cell(it.cell()).column_occupied != 0) return true;
+    if (map.column_cell(it.cell()).column_occupied != 0) return true;
   }
   return false;
 }
@@ -413,7 +413,8 @@ bool StereoInserter::State::SurfaceInTree(int col, double near, double far,
 // Eq. (3) in 3D: a pixel's line of sight runs from the camera (height H) to its point; the
 // voxels of the columns it crosses at the heights it passes, in front of the near end of the
 // pixel's range interval (less one voxel), are seen free (not by mismatches below the floor). Only
-// voxels the tree holds are looked up (MapCell::column_present), along each column's central ray.
+// voxels the tree holds are looked up (CellColumn::column_present), along each column's central
+// ray.
 void StereoInserter::State::LookThrough(const OccupancyMap& map) {
   GatherSights();
   const ColumnLayout& layout = map.columns();
@@ -474,7 +475,7 @@ void StereoInserter::State::LookAlong(int col, const OccupancyMap& map) {
   // loop, and nine cells in ten hold none.
   held.clear();
   for (GridRayIterator it(origin, dirs[col], far, res); !it.done(); it.Next()) {
-    const uint64_t present = map.cell(it.cell()).column_present;
+    const uint64_t present = map.column_cell(it.cell()).column_present;
     if (present != 0) held.push_back({it.cell(), it.t_enter(), it.t_exit(), present});
   }
   for (const HeldCell& h : held) {
@@ -655,8 +656,9 @@ void StereoInserter::State::MarkWedge(int col, const OccupancyMap& map, MapCount
       if (occupied) scratch.Mark(cell, kOccupiedEvent, occupied_level);
       return;
     }
-    const bool keep = skip_free || (options.visibility == VisibilityMode::kCell &&
-                                    check.KeepsOldObstacle(map.cell(cell), t));
+    const bool keep =
+        skip_free || (options.visibility == VisibilityMode::kCell &&
+                      check.KeepsOldObstacle(map.heights(cell), map.layers(cell).stereo, t));
     if (keep) {
       ++counters->stereo_cells_skipped;
       return;
@@ -760,11 +762,11 @@ bool StereoInserter::State::SkipRay(int col, const OccupancyMap& map) const {
   bool any = false;
   for (const RayCell& rc : ray_cells) {
     if (rc.t >= std::min(rc.free_end, span.range - blur)) continue;
-    const MapCell& mc = map.cell(rc.cell);
-    if (!check.IsOldObstacle(mc)) continue;
-    if (check.BelowLineOfSight(mc, rc.t)) {
+    const HeightStats& height = map.heights(rc.cell);
+    if (!check.IsOldObstacle(height, map.layers(rc.cell).stereo)) continue;
+    if (check.BelowLineOfSight(height, rc.t)) {
       any = true;
-    } else if (mc.height.n >= options.visibility_conflict_heights) {
+    } else if (height.n >= options.visibility_conflict_heights) {
       // Only an obstacle measured often enough overrules the others: a few heights may be
       // the blur of an obstacle behind.
       return false;

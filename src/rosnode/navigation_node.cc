@@ -214,12 +214,12 @@ class NavigationNode {
       return map.Observed(c) ? (map.Free(c) ? int8_t{0} : int8_t{100}) : int8_t{-1};
     }));
     lrf_map_pub_.publish(Grid(block, res, ros_.map_frame, now, [&](const mapping::CellIndex& c) {
-      return Percent(map.LrfProbability(c), map.cell(c).lrf.touched);
+      return Percent(map.LrfProbability(c), map.layers(c).lrf.touched);
     }));
     if (sensors_.has_stereo) {
       stereo_map_pub_.publish(
           Grid(block, res, ros_.map_frame, now, [&](const mapping::CellIndex& c) {
-            return Percent(map.StereoProbability(c), map.cell(c).stereo.touched);
+            return Percent(map.StereoProbability(c), map.layers(c).stereo.touched);
           }));
     }
     pcl::PointCloud<pcl::PointXYZ> cloud;

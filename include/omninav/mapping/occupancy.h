@@ -62,10 +62,15 @@ struct HeightStats {
   double variance() const { return static_cast<double>(sigma_m) * sigma_m; }
 };
 
-// Everything the map keeps per 2D cell.
-struct MapCell {
+// What the map keeps per 2D cell, in two parts stored apart: the two layers, which every
+// event and every window reads, and the cell's OctoMap column, which the tree's updates
+// and the lines of sight read.
+struct CellLayers {
   LayerCell stereo;
   LayerCell lrf;
+};
+
+struct CellColumn {
   // The statistics of the views counted in the cell's OctoMap column, and which levels of
   // the column the tree holds a voxel at (so that lines of sight look up only those), kept
   // by the map with every update of the tree.
@@ -76,6 +81,9 @@ struct MapCell {
   uint64_t column_at_min = 0;    // ... and which are at the tree's clamping minimum (a miss
   uint64_t column_at_max = 0;    // changes nothing there) or maximum (nor does a hit)
 };
+
+// Everything the map keeps per 2D cell, together (a copy, for readers of whole cells).
+struct MapCell : CellLayers, CellColumn {};
 
 // Sec. II-B.2, first and second step.
 enum class CellClass : uint8_t {

@@ -55,21 +55,27 @@ class OccupancyMap {
   // tile at a time); the others are unknown to every reader, and left out unclassified.
   template <typename F>
   void ForEachObserved(const CellBox& block, F&& f) const {
-    grid_.ForEachIn(block, [&](const CellIndex& c, const MapCell& mc) {
-      if (mc.stereo.touched || mc.lrf.touched) f(c, Classify(c, mc));
+    // The classifiers copied into locals: f may write bytes (an image), which the compiler
+    // must assume alias the map's members, and would read them again for every cell.
+    const BayesUpdater stereo = stereo_bayes_, lrf = lrf_bayes_;
+    layers_.ForEachIn(block, [&](const CellIndex& c, const CellLayers& l) {
+      if (l.stereo.touched || l.lrf.touched) f(c, Classify(c, l, stereo, lrf));
     });
   }
   // Whether either layer has seen the cell (an O or not-O event; directions without a
   // measurement only count, and do not make a cell known).
   bool Observed(const CellIndex& c) const;
-  const MapCell& cell(const CellIndex& c) const { return grid_.Get(c); }
+  MapCell cell(const CellIndex& c) const { return MapCell{layers_.Get(c), column_cell(c)}; }
+  // The cell's two layers, and its column (cheaper than cell() for a reader of one part).
+  const CellLayers& layers(const CellIndex& c) const { return layers_.Get(c); }
+  const CellColumn& column_cell(const CellIndex& c) const { return column_cells_.Get(c); }
   // The cell's obstacle height statistics (Sec. III), from its tree column.
-  const HeightStats& heights(const CellIndex& c) const { return grid_.Get(c).height; }
+  const HeightStats& heights(const CellIndex& c) const { return column_cells_.Get(c).height; }
 
   // The robot-centred navigation window (window_cells x window_cells) at a pose.
   CellBox Window(const Pose2& world_T_robot) const;
   // The block of every cell ever written.
-  CellBox ExploredBounds() const { return grid_.Bounds(); }
+  CellBox ExploredBounds() const;
   // Frees what lies outside `keep` (window mode: memory stays flat over long runs).
   void ForgetOutside(const CellBox& keep);
 
@@ -82,8 +88,10 @@ class OccupancyMap {
 
   // Updates, from the inserters. One observation's staged events by Bayes' rule, eqs. (1)
   // and (2), into one layer.
-  void ApplyStereo(const EventScratch& events) { Apply(events, &MapCell::stereo, stereo_bayes_); }
-  void ApplyLrf(const EventScratch& events) { Apply(events, &MapCell::lrf, lrf_bayes_); }
+  void ApplyStereo(const EventScratch& events) {
+    Apply(events, &CellLayers::stereo, stereo_bayes_);
+  }
+  void ApplyLrf(const EventScratch& events) { Apply(events, &CellLayers::lrf, lrf_bayes_); }
   // One frame's voxel hits and misses into the tree (misses first, as OctoMap's
   // insertPointCloud; a key in both is a hit), then its view of each column it saw, counted
   // at the column's highest voxel in the tree at or below the frame's top (else the lowest
@@ -98,31 +106,34 @@ class OccupancyMap {
   bool stereo_present() const { return sensors_.has_stereo; }
   const MappingOptions& options() const { return options_; }
   const SensorConfig& sensors() const { return sensors_; }
-  size_t MemoryBytes() const { return grid_.MemoryBytes(); }
+  size_t MemoryBytes() const { return layers_.MemoryBytes() + column_cells_.MemoryBytes(); }
 
  private:
-  void Apply(const EventScratch& events, LayerCell MapCell::*layer, const BayesUpdater& bayes);
+  void Apply(const EventScratch& events, LayerCell CellLayers::*layer, const BayesUpdater& bayes);
   // Whether the LRF layer has an obstacle within fusion_surface_radius_m of c.
   bool LrfObstacleNear(const CellIndex& c) const;
-  // Classify() of a cell already looked up (inline: every cell of every window).
-  Classes Classify(const CellIndex& c, const MapCell& mc) const;
+  // Classify() of a cell's layers already looked up, by the layers' classifiers (inline:
+  // every cell of every window).
+  Classes Classify(const CellIndex& c, const CellLayers& l, const BayesUpdater& stereo_bayes,
+                   const BayesUpdater& lrf_bayes) const;
   // Keeps the cell's column masks and height statistics true to the tree after a voxel's
   // update: the statistics hold while one voxel of the column is at or above
   // octree_free_below.
   void Track(const octomap::OcTreeKey& key, const HeightNode* node);
-  void Track(MapCell* mc, int level, const HeightNode* node);
+  void Track(CellColumn* cc, int level, const HeightNode* node);
   // One voxel's hit or miss (lazy, as OctoMap's updateNode).
   const HeightNode* UpdateVoxel(const octomap::OcTreeKey& key, bool hit);
   // One column's share of ApplyColumns.
   void ApplyColumn(const ColumnChange& c);
   // Counts one view of a column in the tree and in the cell's statistics.
-  void AddView(MapCell* mc, VoxelColumn* column, int top_level, bool across_plane);
+  void AddView(CellColumn* cc, VoxelColumn* column, int top_level, bool across_plane);
 
   MappingOptions options_;
   SensorConfig sensors_;
   BayesUpdater stereo_bayes_;
   BayesUpdater lrf_bayes_;
-  TiledGrid<MapCell> grid_;
+  TiledGrid<CellLayers> layers_;
+  TiledGrid<CellColumn> column_cells_;
   std::unique_ptr<HeightOcTree> octree_;
   std::unique_ptr<ColumnLayout> layout_;
   float free_below_;                           // log-odds under which a voxel is observed free
@@ -130,21 +141,26 @@ class OccupancyMap {
   bool miss_saturates_ = true, hit_saturates_ = true;  // a miss lowers, a hit raises
 };
 
-inline OccupancyMap::Classes OccupancyMap::Classify(const CellIndex& c, const MapCell& mc) const {
-  const CellClass stereo = stereo_bayes_.Classify(mc.stereo);
-  const CellClass lrf = lrf_bayes_.Classify(mc.lrf);
+inline OccupancyMap::Classes OccupancyMap::Classify(const CellIndex& c, const CellLayers& l,
+                                                    const BayesUpdater& stereo_bayes,
+                                                    const BayesUpdater& lrf_bayes) const {
+  const CellClass stereo = stereo_bayes.Classify(l.stereo);
+  const CellClass lrf = lrf_bayes.Classify(l.lrf);
   // Beyond the paper (option fusion_height_check): where the LRF sees free space, a stereo
   // obstacle with material across the LRF's scan plane in most of the stereo's views of the
   // cell is one the LRF would see: it is the blur of the stereo's range intervals. Table tops and
   // seats above thin legs, and low boxes, which the LRF cannot see, are not affected. Blur lies
   // near the surface it blurs, which the LRF sees: a stereo obstacle far from every LRF
   // obstacle is one the LRF cannot see (glass) and stays.
+  auto blurred = [&] {
+    const HeightStats& h = heights(c);
+    return 2 * h.at_plane_n > h.n && h.at_plane_n >= options_.fusion_min_views;
+  };
   const bool blur = options_.fusion_height_check && stereo == CellClass::kObstacle &&
-                    lrf == CellClass::kFree && 2 * mc.height.at_plane_n > mc.height.n &&
-                    mc.height.at_plane_n >= options_.fusion_min_views && LrfObstacleNear(c);
+                    lrf == CellClass::kFree && blurred() && LrfObstacleNear(c);
   const CellClass fused_stereo = blur ? CellClass::kUndecidedWithObservation : stereo;
   return {stereo, lrf, FusedFree(fused_stereo, lrf, sensors_.has_stereo),
-          mc.stereo.touched || mc.lrf.touched};
+          l.stereo.touched || l.lrf.touched};
 }
 
 }  // namespace omninav::mapping

@@ -24,24 +24,23 @@ class VisibilityCheck {
   // An obstacle recognised as such: one of the stereo layer whose height was measured often
   // enough to be trusted (one far, noisy view leaves blur that eq. (3) would mistake
   // for an obstacle in front).
-  bool IsOldObstacle(const MapCell& mc) const {
-    return mc.height.n >= options_.visibility_min_heights &&
-           stereo_.Classify(mc.stereo) == CellClass::kObstacle;
+  bool IsOldObstacle(const HeightStats& height, const LayerCell& stereo) const {
+    return height.n >= options_.visibility_min_heights &&
+           stereo_.Classify(stereo) == CellClass::kObstacle;
   }
   // Eq. (3). An old obstacle no taller than the newly seen point (within its spread, and one
   // voxel) is below the line of sight too: the line descends from H > h to h, and testing
   // mu + k sigma against it there would call the near half of a flat top, seen at a grazing
   // angle from its far half, a conflict.
-  bool BelowLineOfSight(const MapCell& mc, double d1) const {
+  bool BelowLineOfSight(const HeightStats& c, double d1) const {
     const double k = options_.visibility_sigma_factor;
-    const HeightStats& c = mc.height;
     return c.mean_m + k * c.sigma() <= (h_ - H_) * d1 / d_ + H_ ||
            c.mean_m - k * c.sigma() <= h_ + res_;
   }
   // `cell` mode: the free update of a cell at range d1 is left out for an old obstacle
   // below the line of sight.
-  bool KeepsOldObstacle(const MapCell& mc, double d1) const {
-    return IsOldObstacle(mc) && BelowLineOfSight(mc, d1);
+  bool KeepsOldObstacle(const HeightStats& height, const LayerCell& stereo, double d1) const {
+    return IsOldObstacle(height, stereo) && BelowLineOfSight(height, d1);
   }
 
  private:
