@@ -43,7 +43,7 @@ class EventScratch {
     const int x = c.x - origin_.x;
     const int y = c.y - origin_.y;
     if (x < 0 || y < 0 || x >= side_ || y >= side_) return;
-    uint8_t& v = cells_[y * side_ + x];
+    uint16_t& v = cells_[y * side_ + x];
     if (v == 0) touched_.push_back(static_cast<uint32_t>(y) << 16 | static_cast<uint32_t>(x));
     v = std::max(v, Code(e, level));
   }
@@ -51,7 +51,7 @@ class EventScratch {
   template <typename F>
   void ForEach(F&& f) const {
     for (const uint32_t xy : touched_) {
-      const uint8_t v = cells_[Index(xy)];
+      const uint16_t v = cells_[Index(xy)];
       const CellIndex c{origin_.x + static_cast<int>(xy & 0xffffu),
                         origin_.y + static_cast<int>(xy >> 16)};
       if (v > kOccupiedBase) {
@@ -69,11 +69,11 @@ class EventScratch {
   // then the occupied ones by level.
   static constexpr int kFreeBase = kNoMeasurement;
   static constexpr int kOccupiedBase = kFreeBase + BayesUpdater::kLevels;
-  static uint8_t Code(Event e, int level) {
+  static uint16_t Code(Event e, int level) {
     level = std::clamp(level, 1, BayesUpdater::kLevels);
-    if (e == kOccupiedEvent) return static_cast<uint8_t>(kOccupiedBase + level);
-    if (e == kFreeEvent) return static_cast<uint8_t>(kFreeBase + level);
-    return static_cast<uint8_t>(e);
+    if (e == kOccupiedEvent) return static_cast<uint16_t>(kOccupiedBase + level);
+    if (e == kFreeEvent) return static_cast<uint16_t>(kFreeBase + level);
+    return static_cast<uint16_t>(e);
   }
 
   // A touched cell's (x, y) in the square, packed: y above x (the side is far below 2^16),
@@ -82,7 +82,9 @@ class EventScratch {
     return static_cast<size_t>(xy >> 16) * static_cast<size_t>(side_) + (xy & 0xffffu);
   }
 
-  std::vector<uint8_t> cells_;
+  // Two bytes a code, where one would do: a byte's store may alias anything, so every
+  // Mark() would make the casting loops read their state from memory again.
+  std::vector<uint16_t> cells_;
   std::vector<uint32_t> touched_;
   CellIndex origin_;
   int side_ = 0;

@@ -42,7 +42,7 @@ void SortNearestFirst(std::vector<ColumnPoint>* pts) {
 // points below the robot's height are gathered per column.
 void GatherPoints(const stereo::StereoPoints& points, const stereo::OmniStereoModel& model,
                   const ColumnOptions& options, std::vector<StereoColumn>* columns,
-                  std::vector<uint8_t>* kinds, PointsByColumn* per_column) {
+                  std::vector<stereo::PixelKind>* kinds, PointsByColumn* per_column) {
   for (size_t i = 0; i < points.cloud.size(); ++i) {
     const int col = points.column[i];
     StereoColumn& out = (*columns)[col];
@@ -51,7 +51,7 @@ void GatherPoints(const stereo::StereoPoints& points, const stereo::OmniStereoMo
     const double rho = model.RhoFromDisparity(d);
     const double z = points.cloud[i].z;
     const stereo::PixelKind kind = stereo::ClassifyPixel(model, points.row[i], d, options.floor_k);
-    if (kinds) (*kinds)[i] = static_cast<uint8_t>(kind);
+    if (kinds) (*kinds)[i] = kind;
     if (kind == stereo::PixelKind::kBelowFloor) continue;  // a mismatch
     if (kind == stereo::PixelKind::kFloor || z <= options.floor_margin_m) {
       if (rho > options.max_range_m) continue;
@@ -134,9 +134,10 @@ void ResolveColumn(const PointsByColumn& per_column, int col, const stereo::Omni
 
 void ExtractColumns(const stereo::StereoPoints& points, const stereo::OmniStereoModel& model,
                     const ColumnOptions& options, std::vector<StereoColumn>* columns,
-                    std::vector<uint8_t>* kinds, std::vector<std::vector<int>>* nearest_first) {
+                    std::vector<stereo::PixelKind>* kinds,
+                    std::vector<std::vector<int>>* nearest_first) {
   const int width = model.config().width;
-  if (kinds) kinds->assign(points.cloud.size(), 0);
+  if (kinds) kinds->assign(points.cloud.size(), stereo::PixelKind::kFloor);
   columns->assign(width, StereoColumn{});
   static thread_local PointsByColumn per_column;
   per_column.resize(width);

@@ -74,7 +74,7 @@ struct StereoInserter::State {
   Eigen::Vector2d origin{0.0, 0.0};         // the camera in the world (AimColumns)
   std::vector<double> bearings;             // per column: its bearing in the world
   std::vector<Eigen::Vector2d> dirs;        // ... and its unit vector
-  std::vector<uint8_t> kinds;               // per point: stereo::PixelKind
+  std::vector<stereo::PixelKind> kinds;     // per point
   std::vector<uint8_t> insert;              // per point: goes into the OcTree
   std::vector<float> near_m;                // per point: near end of its range interval
   std::vector<float> far_m;                 // ... and far end (runs too wide for the tree)
@@ -435,13 +435,13 @@ void StereoInserter::State::GatherSights() {
   for (size_t i = points.cloud.size(); i-- > 0;) {
     // A pixel whose disparity puts its point below the floor is a mismatch: what it saw is
     // nearer than its range, so its line of sight shows nothing free.
-    if (kinds[i] == static_cast<uint8_t>(stereo::PixelKind::kBelowFloor)) continue;
+    if (kinds[i] == stereo::PixelKind::kBelowFloor) continue;
     const double rho =
         HorizontalRange(points.cloud[i], sensors.stereo.mount.x, sensors.stereo.mount.y);
     const double reach = std::min<double>(near_m[i], options.stereo_max_range_m) - res;
     if (reach <= 0.0) continue;
     double clear = reach;
-    if (kinds[i] == static_cast<uint8_t>(stereo::PixelKind::kFloor)) {
+    if (kinds[i] == stereo::PixelKind::kFloor) {
       const double down = model.RowSlope(points.row[i]);
       if (down < 0.0) clear = std::min(H / -down, options.stereo_max_range_m);
     }

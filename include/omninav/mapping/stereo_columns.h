@@ -8,7 +8,8 @@
 
 namespace omninav::stereo {
 struct StereoPoints;
-}
+enum class PixelKind : uint8_t;
+}  // namespace omninav::stereo
 
 namespace omninav::mapping {
 
@@ -37,13 +38,13 @@ struct ColumnOptions {
 };
 
 // Summarises a reprojected frame column by column; `columns` gets model.width() entries.
-// `kinds`, when given, gets each point's stereo::PixelKind (as uint8_t), so that callers do
+// `kinds`, when given, gets each point's stereo::PixelKind, so that callers do
 // not classify the pixels again; `nearest_first`, per column, the indices of the points it
 // took for obstacle points (above the floor, below the robot's height, at any range), by
 // disparity, largest first, then by index.
 void ExtractColumns(const stereo::StereoPoints& points, const stereo::OmniStereoModel& model,
                     const ColumnOptions& options, std::vector<StereoColumn>* columns,
-                    std::vector<uint8_t>* kinds = nullptr,
+                    std::vector<stereo::PixelKind>* kinds = nullptr,
                     std::vector<std::vector<int>>* nearest_first = nullptr);
 
 }  // namespace omninav::mapping

@@ -29,7 +29,7 @@ struct StereoPoints {
 // rho_f = H / -s, i.e. disparity d_f = focal * baseline / rho_f. Within k sigma of d_f it is
 // floor, clearly nearer it is something standing on the floor, clearly farther it is a
 // mismatch (nothing is seen through the floor). Pixels looking up are never floor.
-enum class PixelKind { kFloor, kAboveFloor, kBelowFloor };
+enum class PixelKind : uint8_t { kFloor, kAboveFloor, kBelowFloor };
 inline PixelKind ClassifyPixel(const OmniStereoModel& model, int row, double disparity_px,
                                double k) {
   const double slope = model.RowSlope(row);
