@@ -656,9 +656,8 @@ void StereoInserter::State::MarkWedge(int col, const OccupancyMap& map, MapCount
       if (occupied) scratch.Mark(cell, kOccupiedEvent, occupied_level);
       return;
     }
-    const bool keep =
-        skip_free || (options.visibility == VisibilityMode::kCell &&
-                      check.KeepsOldObstacle(map.heights(cell), map.layers(cell).stereo, t));
+    const bool keep = skip_free || (options.visibility == VisibilityMode::kCell &&
+                                    check.KeepsOldObstacle(map, cell, t));
     if (keep) {
       ++counters->stereo_cells_skipped;
       return;
@@ -762,8 +761,8 @@ bool StereoInserter::State::SkipRay(int col, const OccupancyMap& map) const {
   bool any = false;
   for (const RayCell& rc : ray_cells) {
     if (rc.t >= std::min(rc.free_end, span.range - blur)) continue;
+    if (!check.IsOldObstacle(map, rc.cell)) continue;
     const HeightStats& height = map.heights(rc.cell);
-    if (!check.IsOldObstacle(height, map.layers(rc.cell).stereo)) continue;
     if (check.BelowLineOfSight(height, rc.t)) {
       any = true;
     } else if (height.n >= options.visibility_conflict_heights) {

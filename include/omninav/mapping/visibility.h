@@ -2,6 +2,7 @@
 
 #include "omninav/core/options.h"
 #include "omninav/mapping/occupancy.h"
+#include "omninav/mapping/occupancy_map.h"
 
 namespace omninav::mapping {
 
@@ -24,9 +25,9 @@ class VisibilityCheck {
   // An obstacle recognised as such: one of the stereo layer whose height was measured often
   // enough to be trusted (one far, noisy view leaves blur that eq. (3) would mistake
   // for an obstacle in front).
-  bool IsOldObstacle(const HeightStats& height, const LayerCell& stereo) const {
-    return height.n >= options_.visibility_min_heights &&
-           stereo_.Classify(stereo) == CellClass::kObstacle;
+  bool IsOldObstacle(const OccupancyMap& map, const CellIndex& c) const {
+    return map.heights(c).n >= options_.visibility_min_heights &&
+           stereo_.Classify(map.layers(c).stereo) == CellClass::kObstacle;
   }
   // Eq. (3). An old obstacle no taller than the newly seen point (within its spread, and one
   // voxel) is below the line of sight too: the line descends from H > h to h, and testing
@@ -39,8 +40,8 @@ class VisibilityCheck {
   }
   // `cell` mode: the free update of a cell at range d1 is left out for an old obstacle
   // below the line of sight.
-  bool KeepsOldObstacle(const HeightStats& height, const LayerCell& stereo, double d1) const {
-    return IsOldObstacle(height, stereo) && BelowLineOfSight(height, d1);
+  bool KeepsOldObstacle(const OccupancyMap& map, const CellIndex& c, double d1) const {
+    return IsOldObstacle(map, c) && BelowLineOfSight(map.heights(c), d1);
   }
 
  private:
