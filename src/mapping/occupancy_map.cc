@@ -59,22 +59,22 @@ void OccupancyMap::ApplyColumns(const ColumnUpdate& update) {
 }
 
 void OccupancyMap::ApplyColumn(const ColumnChange& c) {
-  CellColumn& mc = column_cells_.Mutable(c.cell);
+  CellColumn& cc = column_cells_.Mutable(c.cell);
   VoxelColumn column(octree_.get(), static_cast<octomap::key_type>(c.cell.x + kKeyCenter),
                      static_cast<octomap::key_type>(c.cell.y + kKeyCenter));
   // A voxel clamped at the bound an update pushes it to stays there (OctoMap's
   // updateNodeLogOdds clamps after adding): such updates are left out, exactly.
-  const uint64_t misses = c.misses & ~c.hits & ~(miss_saturates_ ? mc.column_at_min : 0);
-  const uint64_t hits = c.hits & ~(hit_saturates_ ? mc.column_at_max : 0);
+  const uint64_t misses = c.misses & ~c.hits & ~(miss_saturates_ ? cc.column_at_min : 0);
+  const uint64_t hits = c.hits & ~(hit_saturates_ ? cc.column_at_max : 0);
   for (uint64_t levels = misses; levels != 0; levels &= levels - 1) {
     const int l = __builtin_ctzll(levels);
-    Track(&mc, l, column.Update(layout_->KeyZ(l), false));
+    Track(&cc, l, column.Update(layout_->KeyZ(l), false));
   }
   for (uint64_t levels = hits; levels != 0; levels &= levels - 1) {
     const int l = __builtin_ctzll(levels);
-    Track(&mc, l, column.Update(layout_->KeyZ(l), true));
+    Track(&cc, l, column.Update(layout_->KeyZ(l), true));
   }
-  if (c.top_level >= 0) AddView(&mc, &column, c.top_level, c.across_plane());
+  if (c.top_level >= 0) AddView(&cc, &column, c.top_level, c.across_plane());
 }
 
 const HeightNode* OccupancyMap::UpdateVoxel(const octomap::OcTreeKey& key, bool hit) {
@@ -99,34 +99,34 @@ void OccupancyMap::Track(const octomap::OcTreeKey& key, const HeightNode* node) 
   if (level >= 0) Track(&column_cells_.Mutable(KeyCell(key)), level, node);
 }
 
-void OccupancyMap::Track(CellColumn* mc, int level, const HeightNode* node) {
+void OccupancyMap::Track(CellColumn* cc, int level, const HeightNode* node) {
   if (node == nullptr) return;
   const uint64_t bit = uint64_t{1} << level;
-  mc->column_present |= bit;
-  const bool was = mc->column_held != 0;
+  cc->column_present |= bit;
+  const bool was = cc->column_held != 0;
   const float log_odds = node->getLogOdds();
-  mc->column_occupied = log_odds > 0.0f ? mc->column_occupied | bit : mc->column_occupied & ~bit;
-  mc->column_held = log_odds >= free_below_ ? mc->column_held | bit : mc->column_held & ~bit;
-  mc->column_at_min = log_odds <= clamp_min_ ? mc->column_at_min | bit : mc->column_at_min & ~bit;
-  mc->column_at_max = log_odds >= clamp_max_ ? mc->column_at_max | bit : mc->column_at_max & ~bit;
-  if (was != (mc->column_held != 0)) {
-    mc->height.Derive(mc->column_held != 0, layout_->LevelZ(0), layout_->resolution());
+  cc->column_occupied = log_odds > 0.0f ? cc->column_occupied | bit : cc->column_occupied & ~bit;
+  cc->column_held = log_odds >= free_below_ ? cc->column_held | bit : cc->column_held & ~bit;
+  cc->column_at_min = log_odds <= clamp_min_ ? cc->column_at_min | bit : cc->column_at_min & ~bit;
+  cc->column_at_max = log_odds >= clamp_max_ ? cc->column_at_max | bit : cc->column_at_max & ~bit;
+  if (was != (cc->column_held != 0)) {
+    cc->height.Derive(cc->column_held != 0, layout_->LevelZ(0), layout_->resolution());
   }
 }
 
-void OccupancyMap::AddView(CellColumn* mc, VoxelColumn* column, int top_level, bool across_plane) {
+void OccupancyMap::AddView(CellColumn* cc, VoxelColumn* column, int top_level, bool across_plane) {
   // The view counts at the column's highest voxel at or below its top that the tree holds
   // (occupied or not), else at the lowest above it.
   const uint64_t bit = top_level >= 63 ? ~uint64_t{0} : (uint64_t{2} << top_level) - 1;
-  const uint64_t below = mc->column_present & bit, above = mc->column_present & ~bit;
+  const uint64_t below = cc->column_present & bit, above = cc->column_present & ~bit;
   if (below == 0 && above == 0) return;  // the tree holds none of the column
   const int level = below ? 63 - __builtin_clzll(below) : __builtin_ctzll(above);
   HeightNode* node = column->Find(layout_->KeyZ(level));
   if (node == nullptr || node->views == UINT16_MAX) return;
   ++node->views;
   node->views_across_plane += across_plane;
-  mc->height.Change(+1, level, 1, across_plane);
-  mc->height.Derive(mc->column_held != 0, layout_->LevelZ(0), layout_->resolution());
+  cc->height.Change(+1, level, 1, across_plane);
+  cc->height.Derive(cc->column_held != 0, layout_->LevelZ(0), layout_->resolution());
 }
 
 OccupancyMap::Classes OccupancyMap::Classify(const CellIndex& c) const {
