@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -57,6 +58,34 @@ double Chi2(const Pose2& a, const Pose2& b, const Pose2& measured, const Eigen::
 }
 
 }  // namespace
+
+TurnSpan LocateTurn(const Points2& before, const std::vector<const Points2*>& scans,
+                    const std::vector<Pose2>& online, const std::vector<Pose2>& corrected,
+                    int split, const CorrelativeOptions& grid_options, double min_score,
+                    double window_m, double window_rad) {
+  assert(scans.size() == online.size() && scans.size() == corrected.size());
+  Points2 points = before;
+  for (size_t i = split; i < scans.size(); ++i) {
+    const Eigen::Matrix2d R = corrected[i].rotation();
+    for (const auto& p : *scans[i]) points.push_back(R * p + corrected[i].translation());
+  }
+  const LikelihoodGrid grid(points, grid_options);
+  const auto located = [&](int i, const Pose2& pose) {
+    const auto found = CorrelativeMatch(grid, *scans[i], pose, min_score, window_m, window_rad);
+    return found ? found->score : 0.0;
+  };
+  TurnSpan span{-1, split};
+  for (int i = split - 1; i >= 0; --i) {
+    const double at_online = located(i, online[i]), at_corrected = located(i, corrected[i]);
+    if (at_corrected > at_online) {
+      span.first_after = i;
+    } else if (at_online > 0.0) {
+      span.last_before = i;
+      break;
+    }
+  }
+  return span;
+}
 
 // Consecutive scans in the frame of their first (the anchor), at the online poses.
 struct PoseGraph::Submap {
@@ -313,19 +342,32 @@ void PoseGraph::ResolveEpisode(int id, int node) {
   const Pose2 moved = Between(search_[node], g * search_[node]);
   const bool wrong = moved.translation().norm() > options_.global_agree_m ||
                      std::fabs(moved.theta) > options_.global_agree_rad;
-  const int split = wrong ? WrongLink(e, g) : e.start;
-  for (int n = split; n <= node; ++n) search_[n] = g * search_[n];
-  if (wrong) loosened_[split] = true;
+  const TurnSpan span = wrong ? PlaceTurn(e, g, WrongLink(e, g)) : TurnSpan{e.start, e.start};
+  for (int n = span.first_after; n <= node; ++n) search_[n] = g * search_[n];
+  if (wrong) {
+    // The turn is spread over the span's doubtful links (over all of them when none is).
+    const auto from = doubtful_.begin() + span.last_before + 1;
+    const auto to = doubtful_.begin() + span.first_after + 1;
+    const bool any = std::any_of(from, to, [](bool d) { return d; });
+    for (int n = span.last_before + 1; n <= span.first_after; ++n) {
+      loosened_[n] = doubtful_[n] || !any;
+    }
+  }
   for (int n = e.start; n <= std::min(e.search_end, node); ++n) Points2().swap(window_scans_[n]);
   correction_ = g * correction_;
+}
+
+int PoseGraph::SubmapBefore(const Episode& e) const {
+  int k = 0;
+  while (k + 1 < static_cast<int>(submaps_.size()) && submaps_[k + 1]->last < e.start) ++k;
+  return k;
 }
 
 int PoseGraph::WrongLink(const Episode& e, const Pose2& g) {
   // The scans of the episode's window before the wrong link align with the chain before the
   // doubt at their online poses, those after it at the corrected ones: the link is where the
   // sum of the better alignments is highest (scored in the last submap before the doubt).
-  int k = 0;
-  while (k + 1 < static_cast<int>(submaps_.size()) && submaps_[k + 1]->last < e.start) ++k;
+  const int k = SubmapBefore(e);
   const LikelihoodGrid& grid = SubmapGrid(k);
   const Pose2& anchor = search_[submaps_[k]->anchor];
   const int last = std::min(e.search_end, static_cast<int>(search_.size()) - 1);
@@ -348,6 +390,25 @@ int PoseGraph::WrongLink(const Episode& e, const Pose2& g) {
   return best;
 }
 
+TurnSpan PoseGraph::PlaceTurn(const Episode& e, const Pose2& g, int split) {
+  const Submap& before = *submaps_[SubmapBefore(e)];
+  const Pose2& anchor = search_[before.anchor];
+  const int last = std::min(e.search_end, static_cast<int>(search_.size()) - 1);
+  std::vector<const Points2*> scans;
+  std::vector<Pose2> online, corrected;
+  for (int n = e.start; n <= last; ++n) {
+    scans.push_back(&window_scans_[n]);
+    online.push_back(Between(anchor, search_[n]));
+    corrected.push_back(Between(anchor, g * search_[n]));
+  }
+  CorrelativeOptions o = grid_options_;
+  o.max_range_m = std::numeric_limits<double>::max() / 4;  // already within range
+  const TurnSpan span = LocateTurn(before.points, scans, online, corrected, split - e.start, o,
+                                   options_.closure_min_score, options_.closure_window_m,
+                                   options_.closure_window_rad);
+  return {span.last_before + e.start, span.first_after + e.start};
+}
+
 void PoseGraph::AddClosure(const LoopClosure& closure) {
   LoopClosure c = closure;
   c.anchor = submaps_.at(c.submap)->anchor;
@@ -364,9 +425,14 @@ bool PoseGraph::Solve(bool first) {
   const PoseGraphOptions& o = options_;
   for (size_t i = 1; i < n; ++i) {
     const Pose2 step = Between(online_[i - 1], online_[i]);
-    const double sm = o.odometry_sigma_m + o.odometry_sigma_per_m * step.translation().norm();
+    double sm = o.odometry_sigma_m + o.odometry_sigma_per_m * step.translation().norm();
     double sr = o.odometry_sigma_rad + o.odometry_sigma_rad_per_rad * std::fabs(step.theta);
-    if (loosened_[i]) sr = o.doubtful_sigma_rad;  // the turn it hid; its step stands
+    if (loosened_[i]) {
+      // The turn it hid, and with it the step's direction: the length stands (a robot
+      // turning on the spot hides a turn, not a journey), its direction is as unknown.
+      sm = o.odometry_sigma_m + step.translation().norm();
+      sr = o.doubtful_sigma_rad;
+    }
     problem.AddResidualBlock(RelativePoseError::Create(step, Eigen::Vector3d(sm, sm, sr)), nullptr,
                              x[i - 1].data(), x[i].data());
   }

@@ -139,6 +139,85 @@ TEST_F(OfficeLoopTest, AWrongTurnAtADoubtfulLinkIsUndoneByGlobalClosures) {
   EXPECT_GT(unresolved_m, 3.0);
 }
 
+// A room of 14 m x 10 m with six boxes, as points 5 cm apart, and what a 180-degree LRF
+// sees of them from a pose (no occlusion: enough for a likelihood field).
+class TurnRoom {
+ public:
+  TurnRoom() {
+    Edge({-7, -5}, {7, -5});
+    Edge({7, -5}, {7, 5});
+    Edge({7, 5}, {-7, 5});
+    Edge({-7, 5}, {-7, -5});
+    for (const Eigen::Vector2d& c :
+         {Eigen::Vector2d(3.0, 2.0), Eigen::Vector2d(4.5, -3.0), Eigen::Vector2d(-2.0, 3.5),
+          Eigen::Vector2d(-5.0, -1.5), Eigen::Vector2d(1.0, -4.0), Eigen::Vector2d(-4.0, 2.5)}) {
+      const Eigen::Vector2d a = c + Eigen::Vector2d(-0.3, -0.2), b = c + Eigen::Vector2d(0.3, 0.2);
+      Edge(a, {b.x(), a.y()});
+      Edge({b.x(), a.y()}, b);
+      Edge(b, {a.x(), b.y()});
+      Edge({a.x(), b.y()}, a);
+    }
+  }
+  Points2 Scan(const Pose2& world_T_lrf) const {
+    Points2 scan;
+    const Pose2 lrf_T_world = world_T_lrf.inverse();
+    for (const auto& w : points_) {
+      const Eigen::Vector2d p = lrf_T_world.rotation() * w + lrf_T_world.translation();
+      if (p.x() > 0.0 && p.norm() < 8.0) scan.push_back(p);
+    }
+    return scan;
+  }
+
+ private:
+  void Edge(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const int n = static_cast<int>((b - a).norm() / 0.05);
+    for (int i = 0; i < n; ++i) points_.push_back(a + (b - a) * (static_cast<double>(i) / n));
+  }
+  Points2 points_;
+};
+
+// A robot drives east to (1, 0), turns on the spot to face west in steps of 20 degrees (scans
+// 0-9), then drives west (scans 10-19). The chain missed 60 degrees of the turn at scan 6.
+// Facing west, the scans see what the points before the doubt (seen driving east) do not:
+// only the corrected scans from the split on locate them.
+TEST(LocateTurnTest, TheTurnIsWhereTheScansFacingTheUnseenSideMatchTheCorrectedOnes) {
+  const TurnRoom room;
+  Points2 before;
+  for (int j = 0; j < 10; ++j) {
+    const Pose2 pose(-1.0 + 0.2 * j, 0.0, 0.0);
+    for (const auto& p : room.Scan(pose))
+      before.push_back(pose.rotation() * p + pose.translation());
+  }
+  const Pose2 at(1.0, 0.0, 0.0);
+  const Pose2 missed = at * Pose2(0.0, 0.0, -M_PI / 3.0) * at.inverse();  // about (1, 0)
+  std::vector<Points2> scans;
+  std::vector<Pose2> online, corrected;
+  for (int i = 0; i < 20; ++i) {
+    const Pose2 truth =
+        i < 10 ? Pose2(1.0, 0.0, i * 20.0 * M_PI / 180.0) : Pose2(1.0 - 0.3 * (i - 9), 0.0, M_PI);
+    scans.push_back(room.Scan(truth));
+    online.push_back(i < 6 ? truth : missed * truth);
+    corrected.push_back(missed.inverse() * online.back());
+  }
+  CorrelativeOptions grid;
+  grid.max_range_m = 1e6;
+  const PoseGraphOptions o;
+  auto locate = [&](const std::vector<Points2>& s) {
+    std::vector<const Points2*> p;
+    for (const auto& scan : s) p.push_back(&scan);
+    return LocateTurn(before, p, online, corrected, 10, grid, o.closure_min_score,
+                      o.closure_window_m, o.closure_window_rad);
+  };
+  const TurnSpan span = locate(scans);
+  EXPECT_EQ(span.last_before, 5);
+  EXPECT_EQ(span.first_after, 6);
+  // A scan that matches nothing (people all round) decides nothing.
+  scans[5].clear();
+  const TurnSpan blind = locate(scans);
+  EXPECT_EQ(blind.last_before, 4);
+  EXPECT_EQ(blind.first_after, 6);
+}
+
 // A long corridor ring of featureless walls: nodes 0..99 along x (0.2 m apart) and a
 // closure offered between node 0's submap and node 60 that puts it 2 m off along the
 // corridor, beside a right one between the same submap and node 50.

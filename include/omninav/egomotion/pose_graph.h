@@ -57,6 +57,24 @@ struct PoseGraphSummary {
   double optimise_ms = 0.0;
 };
 
+// Where in a run of scans the turn that a correction undoes happened: scan i is at
+// `online[i]` if it was taken before the turn, at `corrected[i]` if after (both in the frame
+// of `before`, the points the chain saw before the doubt). The scans from `split` on are
+// after it. A robot turning among people faces, after the turn, what `before` never saw (the
+// LRF looks ahead), so the earlier scans are searched for, near both of their poses
+// (`window_m`, `window_rad`), in one field of `before` and the scans from `split` on at their
+// corrected poses. Going back from `split`: a scan located at its corrected pose is after the
+// turn; the first located at its online pose is before it, and so is every scan before that;
+// a scan matching neither as well as `min_score` decides nothing.
+struct TurnSpan {
+  int last_before = -1;  // the last scan before the turn (-1: none)
+  int first_after = 0;   // the first scan after it
+};
+TurnSpan LocateTurn(const Points2& before, const std::vector<const Points2*>& scans,
+                    const std::vector<Pose2>& online, const std::vector<Pose2>& corrected,
+                    int split, const CorrelativeOptions& grid, double min_score, double window_m,
+                    double window_rad);
+
 class PoseGraph {
  public:
   PoseGraph(const PoseGraphOptions& options, const CorrelativeOptions& grid,
@@ -105,6 +123,10 @@ class PoseGraph {
   void ResolveEpisode(int id, int node);
   // The doubtful link of episode e at which correction g happened (see the .cc).
   int WrongLink(const Episode& e, const Pose2& g);
+  // The nodes between which the turn g undoes happened (LocateTurn, from WrongLink's split).
+  TurnSpan PlaceTurn(const Episode& e, const Pose2& g, int split);
+  // The last submap finished before episode e.
+  int SubmapBefore(const Episode& e) const;
   // The distance from node to the submap's nearest scan (search poses).
   double NearestScan(const Submap& s, int node) const;
   // The correction of the chain after the episode that closure c implies (search frame).
