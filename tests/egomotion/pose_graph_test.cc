@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "helpers/test_helpers.h"
@@ -139,18 +140,18 @@ TEST_F(OfficeLoopTest, AWrongTurnAtADoubtfulLinkIsUndoneByGlobalClosures) {
   EXPECT_GT(unresolved_m, 3.0);
 }
 
-// A room of 14 m x 10 m with six boxes, as points 5 cm apart, and what a 180-degree LRF
+// A room of 14 m by 7-10 m with six boxes, as points 5 cm apart, and what a 180-degree LRF
 // sees of them from a pose (no occlusion: enough for a likelihood field).
 class TurnRoom {
  public:
   TurnRoom() {
     Edge({-7, -5}, {7, -5});
     Edge({7, -5}, {7, 5});
-    Edge({7, 5}, {-7, 5});
-    Edge({-7, 5}, {-7, -5});
+    Edge({7, 5}, {-7, 2});  // slanted: the room looks different from either end
+    Edge({-7, 2}, {-7, -5});
     for (const Eigen::Vector2d& c :
-         {Eigen::Vector2d(3.0, 2.0), Eigen::Vector2d(4.5, -3.0), Eigen::Vector2d(-2.0, 3.5),
-          Eigen::Vector2d(-5.0, -1.5), Eigen::Vector2d(1.0, -4.0), Eigen::Vector2d(-4.0, 2.5)}) {
+         {Eigen::Vector2d(3.0, 2.0), Eigen::Vector2d(4.5, -3.0), Eigen::Vector2d(-2.0, 2.5),
+          Eigen::Vector2d(-5.0, -1.5), Eigen::Vector2d(1.0, -4.0), Eigen::Vector2d(-4.0, 1.0)}) {
       const Eigen::Vector2d a = c + Eigen::Vector2d(-0.3, -0.2), b = c + Eigen::Vector2d(0.3, 0.2);
       Edge(a, {b.x(), a.y()});
       Edge({b.x(), a.y()}, b);
@@ -165,6 +166,9 @@ class TurnRoom {
       const Eigen::Vector2d p = lrf_T_world.rotation() * w + lrf_T_world.translation();
       if (p.x() > 0.0 && p.norm() < 8.0) scan.push_back(p);
     }
+    std::sort(scan.begin(), scan.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return std::atan2(a.y(), a.x()) < std::atan2(b.y(), b.x());  // in beam order
+    });
     return scan;
   }
 
@@ -216,6 +220,48 @@ TEST(LocateTurnTest, TheTurnIsWhereTheScansFacingTheUnseenSideMatchTheCorrectedO
   const TurnSpan blind = locate(scans);
   EXPECT_EQ(blind.last_before, 4);
   EXPECT_EQ(blind.first_after, 6);
+}
+
+// The room driven east (45 scans), a turn on the spot to face west (9 scans, their links
+// doubtful), west (30 scans), a turn back east and east past the start (the far search finds
+// the closures that resolve the doubt episode). At scan 50 the chain missed 60 degrees of the
+// turn, and the wrong match also moved the robot 0.3 m (scans 51 and 52 see nothing but
+// people). The turn is undone, and the wrong step, whose direction is as unknown as the turn,
+// does not pull the scans round it off.
+TEST(PoseGraphTest, AMissedTurnOnTheSpotIsUndoneAndItsWrongStepMovesNothing) {
+  const TurnRoom room;
+  const double deg = M_PI / 180.0;
+  std::vector<Pose2> truth;
+  for (int j = 0; j < 45; ++j) truth.emplace_back(-1.0 + 0.05 * j, 0.0, 0.0);
+  for (int j = 1; j <= 9; ++j) truth.emplace_back(1.2, 0.0, j * 20.0 * deg);
+  for (int j = 1; j <= 30; ++j) truth.emplace_back(1.2 - 0.1 * j, 0.0, M_PI);
+  for (int j = 1; j <= 9; ++j) truth.emplace_back(-1.8, 0.0, M_PI - j * 20.0 * deg);
+  for (int j = 1; j <= 60; ++j) truth.emplace_back(-1.8 + 0.1 * j, 0.0, 0.0);
+  const size_t turn = 50;
+  const Pose2 missed = truth[turn - 1] * Pose2(0.3, 0.0, -60.0 * deg) * truth[turn - 1].inverse();
+  const EstimatorOptions estimator;
+  PoseGraphOptions o;
+  o.global_min_agreeing = 8;  // the episode stays open past the turn
+  PoseGraph graph(o, estimator.correlative, estimator.point_to_line);
+  for (size_t i = 0; i < truth.size(); ++i) {
+    ScanFeatures f;
+    if (i != turn + 1 && i != turn + 2) f.points = room.Scan(truth[i]);
+    f.sparse = ThinPoints(f.points, estimator.correlative);
+    const bool doubtful = i >= 45 && i <= 53;
+    graph.AddScan(f, i >= turn ? missed * truth[i] : truth[i], doubtful ? 0.2 : 0.8);
+  }
+  graph.Optimise();
+  double worst_m = 0.0, worst_deg = 0.0;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const Pose2 e = Between(truth[i], graph.poses()[i]);
+    worst_m = std::max(worst_m, e.translation().norm());
+    worst_deg = std::max(worst_deg, std::fabs(e.theta) / deg);
+  }
+  std::printf("worst error %.3f m, %.2f deg (%ld episodes, %ld resolved)\n", worst_m, worst_deg,
+              graph.summary().doubt_episodes, graph.summary().episodes_resolved);
+  EXPECT_EQ(graph.summary().episodes_resolved, 1);
+  EXPECT_LT(worst_m, 0.05);
+  EXPECT_LT(worst_deg, 2.0);
 }
 
 // A long corridor ring of featureless walls: nodes 0..99 along x (0.2 m apart) and a
