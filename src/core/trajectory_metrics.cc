@@ -60,10 +60,8 @@ std::optional<AbsoluteTrajectoryError> ComputeAte(const Trajectory& estimate,
   return ComputeAte(PosesOf(estimate), PosesOf(reference));
 }
 
-std::optional<RelativePoseError> ComputeRpe(const std::vector<Pose2>& estimate,
-                                            const std::vector<Pose2>& reference,
-                                            double distance_m) {
-  assert(estimate.size() == reference.size());
+std::vector<std::pair<size_t, size_t>> RpePairs(const std::vector<Pose2>& reference,
+                                                double distance_m) {
   assert(distance_m > 0.0);
   const size_t n = reference.size();
   // along[k]: the reference's path length from pose 0 to pose k.
@@ -71,15 +69,26 @@ std::optional<RelativePoseError> ComputeRpe(const std::vector<Pose2>& estimate,
   for (size_t k = 1; k < n; ++k) {
     along[k] = along[k - 1] + (reference[k].translation() - reference[k - 1].translation()).norm();
   }
-  RelativePoseError rpe;
-  rpe.distance_m = distance_m;
-  double sum_t = 0.0, sum_r = 0.0;
+  std::vector<std::pair<size_t, size_t>> pairs;
   size_t j = 0;
   for (size_t i = 0; i < n; ++i) {
     // j(i) never decreases with i: path length only grows.
     if (j <= i) j = i + 1;
     while (j < n && along[j] - along[i] < distance_m) ++j;
     if (j >= n) break;  // no later pose is far enough, nor for any later i
+    pairs.emplace_back(i, j);
+  }
+  return pairs;
+}
+
+std::optional<RelativePoseError> ComputeRpe(const std::vector<Pose2>& estimate,
+                                            const std::vector<Pose2>& reference,
+                                            double distance_m) {
+  assert(estimate.size() == reference.size());
+  RelativePoseError rpe;
+  rpe.distance_m = distance_m;
+  double sum_t = 0.0, sum_r = 0.0;
+  for (const auto& [i, j] : RpePairs(reference, distance_m)) {
     const Pose2 error =
         Between(Between(reference[i], reference[j]), Between(estimate[i], estimate[j]));
     sum_t += error.translation().norm();

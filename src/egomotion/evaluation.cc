@@ -376,25 +376,28 @@ std::optional<double> MedianResidual(const NearestPoints& prev, const Points2& c
   return Percentile(d, 0.5);
 }
 
-}  // namespace
-
-PairAlignment ComparePairAlignment(const std::vector<const Points2*>& scans,
-                                   const std::vector<Pose2>& estimate,
-                                   const std::vector<Pose2>& reference, double max_distance_m) {
+// The alignment of `pairs` of scans with each trajectory; `miss` says which pairs' motions
+// disagree.
+template <typename Miss>
+PairAlignment CompareAlignment(const std::vector<const Points2*>& scans,
+                               const std::vector<Pose2>& estimate,
+                               const std::vector<Pose2>& reference,
+                               const std::vector<std::pair<size_t, size_t>>& pairs,
+                               double max_distance_m, Miss miss) {
   assert(scans.size() == estimate.size() && scans.size() == reference.size());
   PairAlignment a;
   std::vector<double> est, ref;
-  for (size_t i = 1; i < scans.size(); ++i) {
-    const NearestPoints prev(*scans[i - 1], max_distance_m);
-    const Pose2 est_motion = Between(estimate[i - 1], estimate[i]);
-    const Pose2 ref_motion = Between(reference[i - 1], reference[i]);
-    const auto e = MedianResidual(prev, *scans[i], est_motion);
-    const auto r = MedianResidual(prev, *scans[i], ref_motion);
+  for (const auto& [i, j] : pairs) {
+    const NearestPoints first(*scans[i], max_distance_m);
+    const Pose2 est_motion = Between(estimate[i], estimate[j]);
+    const Pose2 ref_motion = Between(reference[i], reference[j]);
+    const auto e = MedianResidual(first, *scans[j], est_motion);
+    const auto r = MedianResidual(first, *scans[j], ref_motion);
     if (!e || !r) continue;
     ++a.pairs;
     est.push_back(*e);
     ref.push_back(*r);
-    if (!WithinSuccess(Between(ref_motion, est_motion))) {
+    if (miss(Between(ref_motion, est_motion))) {
       ++a.misses;
       a.misses_estimate_tighter += *e < *r;
     }
@@ -402,6 +405,26 @@ PairAlignment ComparePairAlignment(const std::vector<const Points2*>& scans,
   a.median_estimate_m = Percentile(est, 0.5);
   a.median_reference_m = Percentile(ref, 0.5);
   return a;
+}
+
+}  // namespace
+
+PairAlignment ComparePairAlignment(const std::vector<const Points2*>& scans,
+                                   const std::vector<Pose2>& estimate,
+                                   const std::vector<Pose2>& reference, double max_distance_m) {
+  std::vector<std::pair<size_t, size_t>> consecutive;
+  for (size_t i = 1; i < scans.size(); ++i) consecutive.emplace_back(i - 1, i);
+  return CompareAlignment(scans, estimate, reference, consecutive, max_distance_m,
+                          [](const Pose2& error) { return !WithinSuccess(error); });
+}
+
+PairAlignment CompareWindowAlignment(const std::vector<const Points2*>& scans,
+                                     const std::vector<Pose2>& estimate,
+                                     const std::vector<Pose2>& reference, double window_m,
+                                     double off_rad, double max_distance_m) {
+  return CompareAlignment(
+      scans, estimate, reference, RpePairs(reference, window_m), max_distance_m,
+      [off_rad](const Pose2& error) { return std::fabs(NormalizeAngle(error.theta)) > off_rad; });
 }
 
 }  // namespace omninav::egomotion

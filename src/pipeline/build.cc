@@ -208,11 +208,18 @@ struct PoseFigures {
   }
 };
 
-// The scans the tracker kept, put together by `poses` and by `truth` (ComparePairAlignment).
-std::optional<egomotion::PairAlignment> AlignmentAgainst(const egomotion::LogTrackResult& track,
-                                                         const Trajectory& poses,
-                                                         const Trajectory& truth,
-                                                         const LrfConfig& lrf) {
+// The turn by which two trajectories' 1 m windows must differ to count as off the reference
+// in "1 m windows off the reference": the RPE over 1 m asked of issue 13 (0.5 degree).
+constexpr double kWindowOffRad = 0.5 * M_PI / 180.0;
+
+// The scans the tracker kept, put together by `poses` and by `truth`: consecutive pairs
+// (ComparePairAlignment) and 1 m windows (CompareWindowAlignment).
+struct Alignments {
+  egomotion::PairAlignment pairs, windows_1m;
+};
+std::optional<Alignments> AlignmentAgainst(const egomotion::LogTrackResult& track,
+                                           const Trajectory& poses, const Trajectory& truth,
+                                           const LrfConfig& lrf) {
   const Pose2 robot_T_lrf = lrf.mount.planar();
   std::vector<const egomotion::Points2*> scans;
   std::vector<Pose2> est, ref;
@@ -225,7 +232,16 @@ std::optional<egomotion::PairAlignment> AlignmentAgainst(const egomotion::LogTra
     ref.push_back(*r * robot_T_lrf);
   }
   if (scans.size() < 2) return std::nullopt;
-  return egomotion::ComparePairAlignment(scans, est, ref);
+  return Alignments{egomotion::ComparePairAlignment(scans, est, ref),
+                    egomotion::CompareWindowAlignment(scans, est, ref, 1.0, kWindowOffRad)};
+}
+
+json AlignmentJson(const egomotion::PairAlignment& a) {
+  return {{"pairs", a.pairs},
+          {"median_residual_estimate_m", a.median_estimate_m},
+          {"median_residual_reference_m", a.median_reference_m},
+          {"misses", a.misses},
+          {"misses_estimate_aligns_tighter", a.misses_estimate_tighter}};
 }
 
 PoseFigures EvaluatePoses(const Trajectory& poses, const Trajectory& truth) {
@@ -482,13 +498,11 @@ void ReportPoseErrors(const mapping::MapLogResult& result, const egomotion::LogT
   if (f.rpe_1m) s->rpe_1m = {f.rpe_1m->mean_translation_m, f.rpe_1m->mean_rotation_rad};
   (*report)["pose_errors"] = f.ToJson();
   if (const auto a = AlignmentAgainst(track, poses, result.truth, lrf)) {
-    s->alignment = a;
-    (*report)["pose_errors"]["scan_alignment"] = {
-        {"pairs", a->pairs},
-        {"median_residual_estimate_m", a->median_estimate_m},
-        {"median_residual_reference_m", a->median_reference_m},
-        {"misses", a->misses},
-        {"misses_estimate_aligns_tighter", a->misses_estimate_tighter}};
+    s->alignment = a->pairs;
+    s->window_alignment = a->windows_1m;
+    (*report)["pose_errors"]["scan_alignment"] = AlignmentJson(a->pairs);
+    (*report)["pose_errors"]["window_alignment_1m"] = AlignmentJson(a->windows_1m);
+    (*report)["pose_errors"]["window_alignment_1m"]["off_deg"] = kWindowOffRad * 180.0 / M_PI;
   }
   if (pose != mapping::PoseSource::kSlam) return;
   const PoseFigures online = EvaluatePoses(track.online, result.truth);
@@ -700,6 +714,14 @@ std::string FormatBuildSummary(const BuildSummary& s) {
                "nearest-point distance over all pairs: estimate %.1f cm, reference %.1f cm)",
                a.misses, a.misses_estimate_tighter, 100.0 * a.median_estimate_m,
                100.0 * a.median_reference_m));
+  }
+  if (s.window_alignment && s.window_alignment->misses > 0) {
+    const egomotion::PairAlignment& a = *s.window_alignment;
+    add("1 m windows off it",
+        Printf("%ld of %ld turn over %.1f deg off; on %ld of them the estimate aligns the two "
+               "scans tighter (median: estimate %.1f cm, reference %.1f cm)",
+               a.misses, a.pairs, kWindowOffRad * 180.0 / M_PI, a.misses_estimate_tighter,
+               100.0 * a.median_estimate_m, 100.0 * a.median_reference_m));
   }
   if (s.ate_m) add("ATE", Printf("%.3f m", *s.ate_m) + online(s.online_ate_m, " (online %.3f m)"));
   if (s.rpe_1m) {

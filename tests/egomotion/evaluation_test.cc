@@ -142,5 +142,26 @@ TEST(EvaluationTest, PairAlignmentTellsWhichTrajectoryPutsTheScansTogether) {
   EXPECT_LT(b.median_estimate_m, 0.005);
 }
 
+// Over 1 m windows (poses 0.25 m apart: each with the fourth after it): a pose 3 degrees off
+// turns the two windows it ends or starts by 3 degrees, and there the truth aligns the scans
+// tighter - the other way round when the roles are swapped.
+TEST(EvaluationTest, WindowAlignmentTellsWhichTrajectoryPutsScansAMetreApartTogether) {
+  std::vector<Pose2> truth;
+  for (int k = 0; k < 12; ++k) truth.emplace_back(0.5 + 0.25 * k, 1.0 + 0.05 * k, 0.02 * k);
+  std::vector<Pose2> off = truth;
+  off[6] = off[6] * Pose2(0.0, 0.0, 3.0 * kDeg);
+  const std::vector<Points2> room = RoomScans(truth);
+  std::vector<const Points2*> scans;
+  for (const Points2& s : room) scans.push_back(&s);
+  const PairAlignment a = CompareWindowAlignment(scans, off, truth, 1.0, 0.5 * kDeg);
+  EXPECT_EQ(a.pairs, 8);
+  EXPECT_EQ(a.misses, 2);
+  EXPECT_EQ(a.misses_estimate_tighter, 0);
+  const PairAlignment b = CompareWindowAlignment(scans, truth, off, 1.0, 0.5 * kDeg);
+  EXPECT_EQ(b.misses, 2);
+  EXPECT_EQ(b.misses_estimate_tighter, 2);
+  EXPECT_LT(b.median_estimate_m, 0.005);
+}
+
 }  // namespace
 }  // namespace omninav::egomotion

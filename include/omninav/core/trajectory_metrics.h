@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "omninav/core/pose2.h"
@@ -53,6 +54,10 @@ struct RelativePoseError {
   double mean_rotation_rad = 0.0;
   long count = 0;  // pose pairs (i, j(i)) averaged
 };
+
+// The pairs (i, j(i)) above, in order of i. `distance_m` > 0.
+std::vector<std::pair<size_t, size_t>> RpePairs(const std::vector<Pose2>& reference,
+                                                double distance_m);
 
 // std::nullopt when no pose pair is `distance_m` apart along the reference (a path shorter
 // than D). `distance_m` > 0.

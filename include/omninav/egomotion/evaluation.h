@@ -97,5 +97,13 @@ PairAlignment ComparePairAlignment(const std::vector<const Points2*>& scans,
                                    const std::vector<Pose2>& estimate,
                                    const std::vector<Pose2>& reference,
                                    double max_distance_m = 0.5);
+// The same over the relative pose error's pairs (RpePairs: each scan and the first one
+// `window_m` of the reference's travel later): which of the two puts scans a metre apart
+// together better where their turns differ by more than `off_rad` (a miss). The estimate's
+// motion over a window is the sum of many matches, none of them between those two scans.
+PairAlignment CompareWindowAlignment(const std::vector<const Points2*>& scans,
+                                     const std::vector<Pose2>& estimate,
+                                     const std::vector<Pose2>& reference, double window_m,
+                                     double off_rad, double max_distance_m = 0.5);
 
 }  // namespace omninav::egomotion

@@ -53,6 +53,8 @@ struct BuildSummary {
   std::optional<std::pair<double, double>> rpe_1m;  // RPE over 1 m: metres, radians
   // Consecutive scans put together by the pose source and by the reference (evaluation.h).
   std::optional<egomotion::PairAlignment> alignment;
+  // ... and scans 1 m apart (the RPE's windows; CompareWindowAlignment).
+  std::optional<egomotion::PairAlignment> window_alignment;
   // slam: the online trajectory's figures beside, and the pose graph.
   std::optional<double> online_success, online_ate_m;
   std::optional<std::pair<double, double>> online_rpe_1m;
