@@ -144,7 +144,6 @@ egomotion:                    # beyond the paper: poses a map can trust (docs/de
     global_agree_deg: 5
     global_far_every_scans: 10  # unresolved then: every this many scans, anywhere in those submaps
     global_far_window_m: 20   # ... within this half-width at most
-    doubtful_sigma_deg: 90    # the doubtful link the correction happened at: its rotation's sigma
 planning:                     # Sec. V: the two-arc planner and adaptive speed
   robot:
     radius_m: 0.3             # the footprint

@@ -87,6 +87,17 @@ TurnSpan LocateTurn(const Points2& before, const std::vector<const Points2*>& sc
   return span;
 }
 
+std::vector<int> TurnLinks(const std::vector<bool>& doubtful, const TurnSpan& span) {
+  std::vector<int> links;
+  for (int n = span.last_before + 1; n <= span.first_after; ++n) {
+    if (doubtful[n]) links.push_back(n);
+  }
+  if (links.empty()) {
+    for (int n = span.last_before + 1; n <= span.first_after; ++n) links.push_back(n);
+  }
+  return links;
+}
+
 // Consecutive scans in the frame of their first (the anchor), at the online poses.
 struct PoseGraph::Submap {
   int anchor = 0;
@@ -111,7 +122,8 @@ PoseGraph::~PoseGraph() = default;
 
 size_t PoseGraph::memory_bytes() const {
   size_t bytes = (online_.size() + poses_.size() + search_.size()) * sizeof(Pose2) +
-                 travel_m_.size() * sizeof(double) + closures_.size() * sizeof(LoopClosure);
+                 (travel_m_.size() + missed_turn_rad_.size()) * sizeof(double) +
+                 closures_.size() * sizeof(LoopClosure);
   for (const auto& s : submaps_) {
     bytes += s->points.size() * (sizeof(Eigen::Vector2d) + sizeof(double));
     if (s->grid) bytes += s->grid->memory_bytes();
@@ -179,6 +191,7 @@ void PoseGraph::NoteLink(int node, double link_score) {
   const bool doubtful = node > 0 && link_score < options_.doubt_score;
   doubtful_.push_back(doubtful);
   loosened_.push_back(false);
+  missed_turn_rad_.push_back(0.0);
   if (!doubtful || options_.global_search_scans <= 0) return;
   if (!episodes_.empty() && !episodes_.back().resolved && node <= episodes_.back().search_end) {
     episodes_.back().search_end = node + options_.global_search_scans;
@@ -345,12 +358,11 @@ void PoseGraph::ResolveEpisode(int id, int node) {
   const TurnSpan span = wrong ? PlaceTurn(e, g, WrongLink(e, g)) : TurnSpan{e.start, e.start};
   for (int n = span.first_after; n <= node; ++n) search_[n] = g * search_[n];
   if (wrong) {
-    // The turn is spread over the span's doubtful links (over all of them when none is).
-    const auto from = doubtful_.begin() + span.last_before + 1;
-    const auto to = doubtful_.begin() + span.first_after + 1;
-    const bool any = std::any_of(from, to, [](bool d) { return d; });
-    for (int n = span.last_before + 1; n <= span.first_after; ++n) {
-      loosened_[n] = doubtful_[n] || !any;
+    // The scans do not say which of the span's links turned: each takes an even share.
+    const std::vector<int> links = TurnLinks(doubtful_, span);
+    for (int n : links) {
+      loosened_[n] = true;
+      missed_turn_rad_[n] = NormalizeAngle(g.theta) / static_cast<double>(links.size());
     }
   }
   for (int n = e.start; n <= std::min(e.search_end, node); ++n) Points2().swap(window_scans_[n]);
@@ -424,14 +436,16 @@ bool PoseGraph::Solve(bool first) {
   ceres::Problem problem;
   const PoseGraphOptions& o = options_;
   for (size_t i = 1; i < n; ++i) {
-    const Pose2 step = Between(online_[i - 1], online_[i]);
+    Pose2 step = Between(online_[i - 1], online_[i]);
     double sm = o.odometry_sigma_m + o.odometry_sigma_per_m * step.translation().norm();
     double sr = o.odometry_sigma_rad + o.odometry_sigma_rad_per_rad * std::fabs(step.theta);
     if (loosened_[i]) {
-      // The turn it hid, and with it the step's direction: the length stands (a robot
-      // turning on the spot hides a turn, not a journey), its direction is as unknown.
+      // Its share of the turn the scans missed, as uncertain as itself, and with the turn
+      // the step's direction: the length stands (a robot turning on the spot hides a turn,
+      // not a journey), its direction is as unknown.
+      step.theta = NormalizeAngle(step.theta + missed_turn_rad_[i]);
+      sr = std::max(sr, std::fabs(missed_turn_rad_[i]));
       sm = o.odometry_sigma_m + step.translation().norm();
-      sr = o.doubtful_sigma_rad;
     }
     problem.AddResidualBlock(RelativePoseError::Create(step, Eigen::Vector3d(sm, sm, sr)), nullptr,
                              x[i - 1].data(), x[i].data());

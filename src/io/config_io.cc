@@ -176,8 +176,7 @@ std::vector<Key> PoseGraphKeys(PoseGraphOptions* o) {
           Real("global_agree_m", &o->global_agree_m, 0.0, 100.0),
           Degrees("global_agree_deg", &o->global_agree_rad, 0.0, 180.0),
           Integer("global_far_every_scans", &o->global_far_every_scans, 1, 100000),
-          Real("global_far_window_m", &o->global_far_window_m, 0.05, 500.0),
-          Degrees("doubtful_sigma_deg", &o->doubtful_sigma_rad, 1e-6, 1e4)};
+          Real("global_far_window_m", &o->global_far_window_m, 0.05, 500.0)};
 }
 
 std::vector<Key> ImageKeys(ImageOptions* o) {

@@ -222,6 +222,16 @@ TEST(LocateTurnTest, TheTurnIsWhereTheScansFacingTheUnseenSideMatchTheCorrectedO
   EXPECT_EQ(blind.first_after, 6);
 }
 
+// The turn a doubt episode's correction undoes is shared by the span's doubtful links, or by
+// all of its links when the scans flagged none.
+TEST(LocateTurnTest, TheMissedTurnIsSharedByTheSpansDoubtfulLinks) {
+  const std::vector<bool> doubtful = {false, true, true, false, true, false, false};
+  EXPECT_EQ(TurnLinks(doubtful, TurnSpan{0, 4}), (std::vector<int>{1, 2, 4}));
+  EXPECT_EQ(TurnLinks(doubtful, TurnSpan{2, 3}), (std::vector<int>{3}));
+  EXPECT_EQ(TurnLinks(doubtful, TurnSpan{4, 6}), (std::vector<int>{5, 6}));
+  EXPECT_EQ(TurnLinks(doubtful, TurnSpan{-1, 1}), (std::vector<int>{1}));
+}
+
 // The room driven east (45 scans), a turn on the spot to face west (9 scans, their links
 // doubtful), west (30 scans), a turn back east and east past the start (the far search finds
 // the closures that resolve the doubt episode). At scan 50 the chain missed 60 degrees of the

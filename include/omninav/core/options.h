@@ -375,11 +375,12 @@ struct PoseGraphOptions {
   // global_window_m). The episode is resolved when global_min_agreeing of those closures
   // imply the same correction of the chain after it (within global_agree_m at the scans and
   // global_agree_rad): they are kept, the others found for it rejected, the closure search
-  // goes on at the corrected poses. A correction beyond that tolerance happened at one of
-  // the episode's doubtful links: the one that best splits the episode's scans into those
-  // aligning with the chain before at their online poses and those aligning at the
-  // corrected ones; its edge's rotation is loosened to doubtful_sigma_rad (its step keeps
-  // its sigma). An episode left unresolved changes nothing.
+  // goes on at the corrected poses. A correction beyond that tolerance happened among the
+  // episode's doubtful links: between the last of its scans located at its online pose and
+  // the first located at its corrected one (egomotion::LocateTurn); the correction's turn is
+  // spread evenly over the doubtful links between, each share as uncertain as itself, and
+  // their steps keep their length, not their direction. An episode left unresolved changes
+  // nothing.
   double doubt_score = 0.5;
   int global_search_scans = 30;
   int global_every_scans = 2;
@@ -392,7 +393,6 @@ struct PoseGraphOptions {
   // the submap (half-widths up to global_far_window_m), until resolved.
   int global_far_every_scans = 10;
   double global_far_window_m = 20.0;
-  double doubtful_sigma_rad = 90.0 * M_PI / 180.0;
 };
 
 // The scan-to-scan estimator (egomotion::EstimateMotion, egomotion/estimator.h) and its

@@ -75,6 +75,10 @@ TurnSpan LocateTurn(const Points2& before, const std::vector<const Points2*>& sc
                     int split, const CorrelativeOptions& grid, double min_score, double window_m,
                     double window_rad);
 
+// The links of `span` (from last_before + 1 to first_after; link n joins node n - 1 to n)
+// among which the missed turn is shared evenly: its doubtful links, all of them when none is.
+std::vector<int> TurnLinks(const std::vector<bool>& doubtful, const TurnSpan& span);
+
 class PoseGraph {
  public:
   PoseGraph(const PoseGraphOptions& options, const CorrelativeOptions& grid,
@@ -140,10 +144,11 @@ class PoseGraph {
   PointToLineOptions refine_;
   std::vector<Pose2> online_;  // world_T_lrf at the online estimate
   std::vector<Pose2> poses_;
-  std::vector<Pose2> search_;   // the online poses corrected by the resolved episodes
-  Pose2 correction_;            // ... the newest node's correction
-  std::vector<bool> doubtful_;  // node's link from the one before
-  std::vector<bool> loosened_;  // ... and its edge loosened by a resolved episode
+  std::vector<Pose2> search_;            // the online poses corrected by the resolved episodes
+  Pose2 correction_;                     // ... the newest node's correction
+  std::vector<bool> doubtful_;           // node's link from the one before
+  std::vector<bool> loosened_;           // ... and in a resolved episode's turn span
+  std::vector<double> missed_turn_rad_;  // ... the share of the turn its scans missed
   std::vector<Episode> episodes_;
   std::vector<Points2> window_scans_;  // sparse points of the nodes in an open episode's window
   std::vector<double> travel_m_;       // distance travelled up to each node (online)
