@@ -355,7 +355,8 @@ void PoseGraph::ResolveEpisode(int id, int node) {
   const Pose2 moved = Between(search_[node], g * search_[node]);
   const bool wrong = moved.translation().norm() > options_.global_agree_m ||
                      std::fabs(moved.theta) > options_.global_agree_rad;
-  const TurnSpan span = wrong ? PlaceTurn(e, g, WrongLink(e, g)) : TurnSpan{e.start, e.start};
+  // A right chain is corrected from the episode's start, and no link of it turned.
+  const TurnSpan span = wrong ? PlaceTurn(e, g, WrongLink(e, g)) : TurnSpan{e.start - 1, e.start};
   for (int n = span.first_after; n <= node; ++n) search_[n] = g * search_[n];
   if (wrong) {
     // The scans do not say which of the span's links turned: each takes an even share.

@@ -209,7 +209,7 @@ struct PoseFigures {
 };
 
 // The turn by which two trajectories' 1 m windows must differ to count as off the reference
-// in "1 m windows off the reference": the RPE over 1 m asked of issue 13 (0.5 degree).
+// ("1 m windows off it" in the summary): the RPE over 1 m asked of issue 13 (0.5 degree).
 constexpr double kWindowOffRad = 0.5 * M_PI / 180.0;
 
 // The scans the tracker kept, put together by `poses` and by `truth`: consecutive pairs
