@@ -103,13 +103,34 @@ struct PoseGraph::Submap {
   int anchor = 0;
   int last = 0;
   double end_travel_m = 0.0;
-  Points2 points;  // anchor LRF frame
+  Points2 points;              // anchor LRF frame
+  std::vector<int> seen_from;  // the node each point is from
   std::vector<double> ranges_m;
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector2d hi = -lo;                     // the points' box
   std::unique_ptr<LikelihoodGrid> grid;         // built on demand for the closure search
   std::unique_ptr<LikelihoodGrid> global_grid;  // ... for the global one (every heading)
   std::unique_ptr<LineTarget> target;
+
+  // The nodes whose points are nearest (in `target`, built on `points`) to `scan`'s at
+  // anchor_T_scan, and the share of those points each has.
+  std::vector<std::pair<int, double>> SeenBy(const Points2& scan,
+                                             const Pose2& anchor_T_scan) const {
+    std::vector<int> votes(last - anchor + 1, 0);
+    int total = 0;
+    const Eigen::Matrix2d R = anchor_T_scan.rotation();
+    for (const auto& p : scan) {
+      const int i = target->Nearest(R * p + anchor_T_scan.translation());
+      if (i < 0) continue;
+      ++votes[seen_from[i] - anchor];
+      ++total;
+    }
+    std::vector<std::pair<int, double>> seen;
+    for (size_t k = 0; k < votes.size(); ++k) {
+      if (votes[k] > 0) seen.emplace_back(anchor + static_cast<int>(k), double(votes[k]) / total);
+    }
+    return seen;
+  }
 };
 
 PoseGraph::PoseGraph(const PoseGraphOptions& options, const CorrelativeOptions& grid,
@@ -124,8 +145,9 @@ size_t PoseGraph::memory_bytes() const {
   size_t bytes = (online_.size() + poses_.size() + search_.size()) * sizeof(Pose2) +
                  (travel_m_.size() + missed_turn_rad_.size()) * sizeof(double) +
                  closures_.size() * sizeof(LoopClosure);
+  for (const auto& c : closures_) bytes += c.seen_by.size() * sizeof(c.seen_by[0]);
   for (const auto& s : submaps_) {
-    bytes += s->points.size() * (sizeof(Eigen::Vector2d) + sizeof(double));
+    bytes += s->points.size() * (sizeof(Eigen::Vector2d) + sizeof(double) + sizeof(int));
     if (s->grid) bytes += s->grid->memory_bytes();
     if (s->global_grid) bytes += s->global_grid->memory_bytes();
     if (s->target) bytes += s->points.size() * (2 * sizeof(Eigen::Vector2d) + 3 * sizeof(int));
@@ -160,6 +182,7 @@ void PoseGraph::AddScan(const ScanFeatures& scan, const Pose2& world_T_lrf, doub
   for (const auto& p : scan.points) {
     if (p.norm() > grid_options_.max_range_m) continue;
     s.points.push_back(R * p + t);
+    s.seen_from.push_back(node);
     s.ranges_m.push_back(p.norm());
     s.lo = s.lo.cwiseMin(s.points.back());
     s.hi = s.hi.cwiseMax(s.points.back());
@@ -304,6 +327,7 @@ bool PoseGraph::MakeClosure(const ScanFeatures& scan, int node, int k, const Pos
   closure->anchor = s.anchor;
   closure->anchor_T_scan = stays ? refined : found;
   closure->score = (s.grid ? *s.grid : *s.global_grid).Score(scan.sparse, closure->anchor_T_scan);
+  closure->seen_by = s.SeenBy(scan.points, closure->anchor_T_scan);
   return true;
 }
 
@@ -422,6 +446,31 @@ TurnSpan PoseGraph::PlaceTurn(const Episode& e, const Pose2& g, int split) {
   return {span.last_before + e.start, span.first_after + e.start};
 }
 
+// A submap is its scans at their online poses, and those drift: on fhw (scans 0.83 m apart)
+// 40 scans span 33 m. Tied to the anchor alone, a match in the submap's far end carries the
+// drift in between into the graph. The match is a fit to the points of the scans that saw
+// what it matched, so it ties the scan to each of those, weighted by its share of the matched
+// points: the shares' costs add up to the closure's one, and where the submap holds together
+// (its scans' relative online poses are right) the ties agree and act as the one closure.
+std::vector<PoseGraph::Tie> PoseGraph::Ties(const LoopClosure& c) const {
+  if (c.seen_by.empty()) return {Tie{c.anchor, c.anchor_T_scan, 1.0}};
+  std::vector<Tie> ties;
+  for (const auto& [node, share] : c.seen_by) {
+    ties.push_back({node, Between(online_[node], online_[c.anchor]) * c.anchor_T_scan, share});
+  }
+  return ties;
+}
+
+double PoseGraph::ClosureChi2(const LoopClosure& c) const {
+  const Eigen::Vector3d sigma(options_.closure_sigma_m, options_.closure_sigma_m,
+                              options_.closure_sigma_rad);
+  double chi2 = 0.0;
+  for (const Tie& t : Ties(c)) {
+    chi2 += t.share * Chi2(poses_[t.node], poses_[c.scan], t.node_T_scan, sigma);
+  }
+  return chi2;
+}
+
 void PoseGraph::AddClosure(const LoopClosure& closure) {
   LoopClosure c = closure;
   c.anchor = submaps_.at(c.submap)->anchor;
@@ -454,9 +503,12 @@ bool PoseGraph::Solve(bool first) {
   const Eigen::Vector3d closure_sigma(o.closure_sigma_m, o.closure_sigma_m, o.closure_sigma_rad);
   for (const LoopClosure& c : closures_) {
     if (!c.accepted) continue;
-    problem.AddResidualBlock(RelativePoseError::Create(c.anchor_T_scan, closure_sigma),
-                             new ceres::HuberLoss(o.closure_huber), x[c.anchor].data(),
-                             x[c.scan].data());
+    for (const Tie& t : Ties(c)) {
+      problem.AddResidualBlock(RelativePoseError::Create(t.node_T_scan, closure_sigma),
+                               new ceres::ScaledLoss(new ceres::HuberLoss(o.closure_huber), t.share,
+                                                     ceres::TAKE_OWNERSHIP),
+                               x[t.node].data(), x[c.scan].data());
+    }
   }
   if (n < 2) return true;  // nothing to optimise (the caller says so)
   problem.AddParameterBlock(x[0].data(), 3);
@@ -488,8 +540,6 @@ void PoseGraph::Optimise() {
     }
   }
   poses_ = search_;  // the online poses, corrected by the resolved episodes
-  const Eigen::Vector3d closure_sigma(options_.closure_sigma_m, options_.closure_sigma_m,
-                                      options_.closure_sigma_rad);
   for (int round = 0;; ++round) {
     if (!Solve(round == 0)) {
       summary_.converged = false;
@@ -500,7 +550,7 @@ void PoseGraph::Optimise() {
     if (round == 3) break;
     bool rejected = false;
     for (LoopClosure& c : closures_) {
-      c.chi2 = Chi2(poses_[c.anchor], poses_[c.scan], c.anchor_T_scan, closure_sigma);
+      c.chi2 = ClosureChi2(c);
       if (c.inconsistent) continue;
       if (c.accepted && c.chi2 > options_.closure_reject_chi2) {
         c.accepted = false;

@@ -140,6 +140,57 @@ TEST_F(OfficeLoopTest, AWrongTurnAtADoubtfulLinkIsUndoneByGlobalClosures) {
   EXPECT_GT(unresolved_m, 3.0);
 }
 
+// The office loop's scans, with an online heading that drifts by 0.01 degrees a scan (12.6
+// degrees round the loop), in submaps of 200 scans (7.5 m; fhw's 40 scans span 33 m). A
+// closure matched in a submap's far end is a fit to the points of the scans that saw what it
+// matched; tied to the submap's first scan alone, it carries the drift between the two (up
+// to 2 degrees) into the graph: 0.294 m / 2.30 deg worst (0.172 m / 1.29 deg tied to them).
+TEST_F(OfficeLoopTest, AClosureIsTiedToTheScansThatSawWhatItMatched) {
+  io::ReadOptions read;
+  read.load_images = false;
+  io::LogReader reader(*dir_ / "noisy", read);
+  const LrfConfig& lrf = reader.sensors().lrf;
+  Trajectory truth;
+  std::vector<LaserRecord> scans;
+  while (auto record = reader.Next()) {
+    if (const auto* t = std::get_if<TruthRecord>(&*record)) truth.Add(t->time_s, t->world_T_robot);
+    if (auto* scan = std::get_if<LaserRecord>(&*record)) scans.push_back(std::move(*scan));
+  }
+  const EstimatorOptions estimator;
+  PoseGraphOptions o;
+  o.submap_scans = 200;
+  PoseGraph graph(o, estimator.correlative, estimator.point_to_line);
+  std::vector<Pose2> reference;
+  Pose2 online;
+  double online_m = 0.0;
+  for (const LaserRecord& scan : scans) {
+    const auto t = truth.At(scan.time_s);
+    if (!t) continue;
+    const Pose2 world_T_lrf = *t * lrf.mount.planar();
+    online = reference.empty()
+                 ? world_T_lrf
+                 : online * Between(reference.back(), world_T_lrf) * Pose2(0, 0, 0.01 * M_PI / 180);
+    reference.push_back(world_T_lrf);
+    online_m = std::max(online_m, (online.translation() - world_T_lrf.translation()).norm());
+    graph.AddScan(ComputeFeatures(scan, lrf, estimator), online);
+  }
+  graph.Optimise();
+  double worst_m = 0.0, worst_rad = 0.0;
+  for (size_t i = 0; i < reference.size(); ++i) {
+    const Pose2 error = Between(reference[i], graph.poses()[i]);
+    worst_m = std::max(worst_m, error.translation().norm());
+    worst_rad = std::max(worst_rad, std::fabs(error.theta));
+  }
+  std::printf(
+      "drifting online heading (worst %.2f m off): optimised worst %.3f m, %.2f deg; closures "
+      "%ld accepted, %ld rejected\n",
+      online_m, worst_m, worst_rad * 180.0 / M_PI, graph.summary().closures_accepted,
+      graph.summary().closures_rejected);
+  EXPECT_GT(graph.summary().closures_accepted, 10);
+  EXPECT_LT(worst_m, 0.23);
+  EXPECT_LT(worst_rad * 180.0 / M_PI, 1.8);
+}
+
 // A room of 14 m by 7-10 m with six boxes, as points 5 cm apart, and what a 180-degree LRF
 // sees of them from a pose (no occlusion: enough for a likelihood field).
 class TurnRoom {

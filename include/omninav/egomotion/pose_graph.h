@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "omninav/core/options.h"
@@ -29,9 +30,12 @@ struct LoopClosure {
   Pose2 anchor_T_scan;  // the match (LRF frames)
   double score = 0.0;
   bool accepted = true;
-  double chi2 = 0.0;  // squared whitened residual after the last optimisation
+  double chi2 = 0.0;  // squared whitened residual after the last optimisation (ties weighted)
   int episode = -1;   // found by the global search of this doubt episode (-1: the local one)
   bool inconsistent = false;  // a global closure its episode's agreeing ones contradict
+  // The submap's scans whose points are nearest to the matched ones, each with its share of
+  // them (see PoseGraph::Ties); empty: the anchor alone.
+  std::vector<std::pair<int, double>> seen_by;
 };
 
 struct PoseGraphSummary {
@@ -136,6 +140,14 @@ class PoseGraph {
   // The correction of the chain after the episode that closure c implies (search frame).
   Pose2 Correction(const LoopClosure& c) const;
   const LikelihoodGrid& SubmapGrid(int submap, bool global = false);
+  // Closure c as relative poses from the scans that saw what it matched (see the .cc).
+  struct Tie {
+    int node = 0;
+    Pose2 node_T_scan;
+    double share = 1.0;
+  };
+  std::vector<Tie> Ties(const LoopClosure& c) const;
+  double ClosureChi2(const LoopClosure& c) const;  // its ties' chi2, weighted, at poses_
   // Solves once over the accepted closures; returns false when Ceres failed.
   bool Solve(bool first);
 
