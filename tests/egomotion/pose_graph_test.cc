@@ -53,6 +53,43 @@ class OfficeLoopTest : public ::testing::Test {
     }
     return {worst, end};
   }
+  // The noisy log's scans that have a true pose, and their LRF's true poses.
+  struct TrueScans {
+    LrfConfig lrf;
+    std::vector<LaserRecord> scans;
+    std::vector<Pose2> world_T_lrf;
+  };
+  static TrueScans ReadTrueScans() {
+    io::ReadOptions read;
+    read.load_images = false;
+    io::LogReader reader(*dir_ / "noisy", read);
+    TrueScans s{reader.sensors().lrf, {}, {}};
+    Trajectory truth;
+    std::vector<LaserRecord> scans;
+    while (auto record = reader.Next()) {
+      if (const auto* t = std::get_if<TruthRecord>(&*record))
+        truth.Add(t->time_s, t->world_T_robot);
+      if (auto* scan = std::get_if<LaserRecord>(&*record)) scans.push_back(std::move(*scan));
+    }
+    for (LaserRecord& scan : scans) {
+      const auto t = truth.At(scan.time_s);
+      if (!t) continue;
+      s.world_T_lrf.push_back(*t * s.lrf.mount.planar());
+      s.scans.push_back(std::move(scan));
+    }
+    return s;
+  }
+  // The largest position error (m) and heading error (deg) of the graph's poses.
+  static std::pair<double, double> WorstError(const std::vector<Pose2>& reference,
+                                              const PoseGraph& graph) {
+    double worst_m = 0.0, worst_rad = 0.0;
+    for (size_t i = 0; i < reference.size(); ++i) {
+      const Pose2 error = Between(reference[i], graph.poses()[i]);
+      worst_m = std::max(worst_m, error.translation().norm());
+      worst_rad = std::max(worst_rad, std::fabs(error.theta));
+    }
+    return {worst_m, worst_rad * 180.0 / M_PI};
+  }
   static TempDir* dir_;
 };
 TempDir* OfficeLoopTest::dir_ = nullptr;
@@ -87,45 +124,25 @@ TEST_F(OfficeLoopTest, ANoiseFreeLogOptimisesToTheTruthWithinOneCentimetre) {
 // placed at the right link (not spread over the doubtful ones, not at a later one), and the
 // optimised poses fall back on the truth.
 TEST_F(OfficeLoopTest, AWrongTurnAtADoubtfulLinkIsUndoneByGlobalClosures) {
-  io::ReadOptions read;
-  read.load_images = false;
-  io::LogReader reader(*dir_ / "noisy", read);
-  const LrfConfig& lrf = reader.sensors().lrf;
-  Trajectory truth;
-  std::vector<LaserRecord> scans;
-  while (auto record = reader.Next()) {
-    if (const auto* t = std::get_if<TruthRecord>(&*record)) truth.Add(t->time_s, t->world_T_robot);
-    if (auto* scan = std::get_if<LaserRecord>(&*record)) scans.push_back(std::move(*scan));
-  }
-  const Pose2 robot_T_lrf = lrf.mount.planar();
+  const TrueScans s = ReadTrueScans();
   const EstimatorOptions estimator;
   auto run = [&](double doubt_score) {
     PoseGraphOptions o;
     o.doubt_score = doubt_score;
     o.global_min_agreeing = 8;  // the episode stays open past the turn
     PoseGraph graph(o, estimator.correlative, estimator.point_to_line);
-    std::vector<Pose2> reference;
     std::optional<Pose2> turn;  // about the doubtful link's scan
-    for (size_t i = 0; i < scans.size(); ++i) {
-      const auto t = truth.At(scans[i].time_s);
-      if (!t) continue;
-      reference.push_back(*t * robot_T_lrf);
-      const bool doubtful = reference.size() >= 300 && reference.size() <= 310;
-      if (reference.size() == 304) {
-        const Pose2 at = reference.back();
-        turn = at * Pose2(0.0, 0.0, 60.0 * M_PI / 180.0) * at.inverse();
-      }
-      const Pose2 online = turn ? *turn * reference.back() : reference.back();
-      graph.AddScan(ComputeFeatures(scans[i], lrf, estimator), online, doubtful ? 0.2 : 0.8);
+    for (size_t i = 0; i < s.scans.size(); ++i) {
+      const Pose2& reference = s.world_T_lrf[i];
+      const bool doubtful = i + 1 >= 300 && i + 1 <= 310;
+      if (i + 1 == 304)
+        turn = reference * Pose2(0.0, 0.0, 60.0 * M_PI / 180.0) * reference.inverse();
+      const Pose2 online = turn ? *turn * reference : reference;
+      graph.AddScan(ComputeFeatures(s.scans[i], s.lrf, estimator), online, doubtful ? 0.2 : 0.8);
     }
     graph.Optimise();
-    double worst_m = 0.0, worst_rad = 0.0;
-    for (size_t i = 0; i < reference.size(); ++i) {
-      const Pose2 error = Between(reference[i], graph.poses()[i]);
-      worst_m = std::max(worst_m, error.translation().norm());
-      worst_rad = std::max(worst_rad, std::fabs(error.theta));
-    }
-    return std::make_tuple(worst_m, worst_rad * 180.0 / M_PI, graph.summary());
+    const auto [worst_m, worst_deg] = WorstError(s.world_T_lrf, graph);
+    return std::make_tuple(worst_m, worst_deg, graph.summary());
   };
   const auto [worst_m, worst_deg, summary] = run(PoseGraphOptions{}.doubt_score);
   const auto [unresolved_m, unresolved_deg, plain] = run(0.0);  // no link is doubtful
@@ -146,49 +163,31 @@ TEST_F(OfficeLoopTest, AWrongTurnAtADoubtfulLinkIsUndoneByGlobalClosures) {
 // matched; tied to the submap's first scan alone, it carries the drift between the two (up
 // to 2 degrees) into the graph: 0.294 m / 2.30 deg worst (0.172 m / 1.29 deg tied to them).
 TEST_F(OfficeLoopTest, AClosureIsTiedToTheScansThatSawWhatItMatched) {
-  io::ReadOptions read;
-  read.load_images = false;
-  io::LogReader reader(*dir_ / "noisy", read);
-  const LrfConfig& lrf = reader.sensors().lrf;
-  Trajectory truth;
-  std::vector<LaserRecord> scans;
-  while (auto record = reader.Next()) {
-    if (const auto* t = std::get_if<TruthRecord>(&*record)) truth.Add(t->time_s, t->world_T_robot);
-    if (auto* scan = std::get_if<LaserRecord>(&*record)) scans.push_back(std::move(*scan));
-  }
+  const TrueScans s = ReadTrueScans();
   const EstimatorOptions estimator;
   PoseGraphOptions o;
   o.submap_scans = 200;
   PoseGraph graph(o, estimator.correlative, estimator.point_to_line);
-  std::vector<Pose2> reference;
-  Pose2 online;
+  Pose2 online = s.world_T_lrf.front();
   double online_m = 0.0;
-  for (const LaserRecord& scan : scans) {
-    const auto t = truth.At(scan.time_s);
-    if (!t) continue;
-    const Pose2 world_T_lrf = *t * lrf.mount.planar();
-    online = reference.empty()
-                 ? world_T_lrf
-                 : online * Between(reference.back(), world_T_lrf) * Pose2(0, 0, 0.01 * M_PI / 180);
-    reference.push_back(world_T_lrf);
-    online_m = std::max(online_m, (online.translation() - world_T_lrf.translation()).norm());
-    graph.AddScan(ComputeFeatures(scan, lrf, estimator), online);
+  for (size_t i = 0; i < s.scans.size(); ++i) {
+    if (i > 0) {
+      online = online * Between(s.world_T_lrf[i - 1], s.world_T_lrf[i]) *
+               Pose2(0.0, 0.0, 0.01 * M_PI / 180.0);
+    }
+    online_m = std::max(online_m, (online.translation() - s.world_T_lrf[i].translation()).norm());
+    graph.AddScan(ComputeFeatures(s.scans[i], s.lrf, estimator), online);
   }
   graph.Optimise();
-  double worst_m = 0.0, worst_rad = 0.0;
-  for (size_t i = 0; i < reference.size(); ++i) {
-    const Pose2 error = Between(reference[i], graph.poses()[i]);
-    worst_m = std::max(worst_m, error.translation().norm());
-    worst_rad = std::max(worst_rad, std::fabs(error.theta));
-  }
+  const auto [worst_m, worst_deg] = WorstError(s.world_T_lrf, graph);
   std::printf(
       "drifting online heading (worst %.2f m off): optimised worst %.3f m, %.2f deg; closures "
       "%ld accepted, %ld rejected\n",
-      online_m, worst_m, worst_rad * 180.0 / M_PI, graph.summary().closures_accepted,
+      online_m, worst_m, worst_deg, graph.summary().closures_accepted,
       graph.summary().closures_rejected);
   EXPECT_GT(graph.summary().closures_accepted, 10);
   EXPECT_LT(worst_m, 0.23);
-  EXPECT_LT(worst_rad * 180.0 / M_PI, 1.8);
+  EXPECT_LT(worst_deg, 1.8);
 }
 
 // A room of 14 m by 7-10 m with six boxes, as points 5 cm apart, and what a 180-degree LRF
