@@ -67,8 +67,9 @@ class OfficeLoopTest : public ::testing::Test {
     Trajectory truth;
     std::vector<LaserRecord> scans;
     while (auto record = reader.Next()) {
-      if (const auto* t = std::get_if<TruthRecord>(&*record))
+      if (const auto* t = std::get_if<TruthRecord>(&*record)) {
         truth.Add(t->time_s, t->world_T_robot);
+      }
       if (auto* scan = std::get_if<LaserRecord>(&*record)) scans.push_back(std::move(*scan));
     }
     for (LaserRecord& scan : scans) {
@@ -135,8 +136,9 @@ TEST_F(OfficeLoopTest, AWrongTurnAtADoubtfulLinkIsUndoneByGlobalClosures) {
     for (size_t i = 0; i < s.scans.size(); ++i) {
       const Pose2& reference = s.world_T_lrf[i];
       const bool doubtful = i + 1 >= 300 && i + 1 <= 310;
-      if (i + 1 == 304)
+      if (i + 1 == 304) {
         turn = reference * Pose2(0.0, 0.0, 60.0 * M_PI / 180.0) * reference.inverse();
+      }
       const Pose2 online = turn ? *turn * reference : reference;
       graph.AddScan(ComputeFeatures(s.scans[i], s.lrf, estimator), online, doubtful ? 0.2 : 0.8);
     }
