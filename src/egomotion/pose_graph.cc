@@ -135,7 +135,10 @@ struct PoseGraph::Submap {
 
 PoseGraph::PoseGraph(const PoseGraphOptions& options, const CorrelativeOptions& grid,
                      const PointToLineOptions& refine)
-    : options_(options), grid_options_(grid), refine_(refine) {
+    : options_(options),
+      grid_options_(grid),
+      refine_(refine),
+      closure_sigma_(options.closure_sigma_m, options.closure_sigma_m, options.closure_sigma_rad) {
   grid_options_.window_m = options_.closure_window_m;
 }
 
@@ -462,11 +465,9 @@ std::vector<PoseGraph::Tie> PoseGraph::Ties(const LoopClosure& c) const {
 }
 
 double PoseGraph::ClosureChi2(const LoopClosure& c) const {
-  const Eigen::Vector3d sigma(options_.closure_sigma_m, options_.closure_sigma_m,
-                              options_.closure_sigma_rad);
   double chi2 = 0.0;
   for (const Tie& t : Ties(c)) {
-    chi2 += t.share * Chi2(poses_[t.node], poses_[c.scan], t.node_T_scan, sigma);
+    chi2 += t.share * Chi2(poses_[t.node], poses_[c.scan], t.node_T_scan, closure_sigma_);
   }
   return chi2;
 }
@@ -500,11 +501,10 @@ bool PoseGraph::Solve(bool first) {
     problem.AddResidualBlock(RelativePoseError::Create(step, Eigen::Vector3d(sm, sm, sr)), nullptr,
                              x[i - 1].data(), x[i].data());
   }
-  const Eigen::Vector3d closure_sigma(o.closure_sigma_m, o.closure_sigma_m, o.closure_sigma_rad);
   for (const LoopClosure& c : closures_) {
     if (!c.accepted) continue;
     for (const Tie& t : Ties(c)) {
-      problem.AddResidualBlock(RelativePoseError::Create(t.node_T_scan, closure_sigma),
+      problem.AddResidualBlock(RelativePoseError::Create(t.node_T_scan, closure_sigma_),
                                new ceres::ScaledLoss(new ceres::HuberLoss(o.closure_huber), t.share,
                                                      ceres::TAKE_OWNERSHIP),
                                x[t.node].data(), x[c.scan].data());

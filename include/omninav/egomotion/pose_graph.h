@@ -154,7 +154,8 @@ class PoseGraph {
   PoseGraphOptions options_;
   CorrelativeOptions grid_options_;
   PointToLineOptions refine_;
-  std::vector<Pose2> online_;  // world_T_lrf at the online estimate
+  Eigen::Vector3d closure_sigma_;  // x, y, theta of every closure's tie
+  std::vector<Pose2> online_;      // world_T_lrf at the online estimate
   std::vector<Pose2> poses_;
   std::vector<Pose2> search_;            // the online poses corrected by the resolved episodes
   Pose2 correction_;                     // ... the newest node's correction
